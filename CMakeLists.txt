@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.16)
+project(sandpile VERSION 0.1.0 DESCRIPTION "Fluctuations of the top of a sandpile: LAMMPS plugin, reference DEM, analysis"
+        LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+option(SANDPILE_WITH_LAMMPS "Build the LAMMPS plugin, the inputs' demo and their tests" ON)
+option(SANDPILE_BUILD_TESTS "Build the Google Test suite (run with ctest)" ON)
+option(SANDPILE_BUILD_BENCH "Build the benchmarks under bench/" ON)
+option(SANDPILE_WERROR "Treat compiler warnings as errors" OFF)
+
+include(Warnings)
+
+# Version string written into every output file's parameters.
+set(SANDPILE_VERSION ${PROJECT_VERSION})
+
+add_subdirectory(analysis)
+add_subdirectory(reference-dem)
+if(SANDPILE_WITH_LAMMPS)
+  add_subdirectory(lammps-plugin)
+endif()
+
+if(SANDPILE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SANDPILE_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

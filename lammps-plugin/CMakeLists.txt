@@ -1,0 +1,1 @@
+# filled in by the part's own build
