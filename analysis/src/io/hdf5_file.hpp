@@ -1,0 +1,80 @@
+// Thin checked wrappers around the HDF5 C API: every call that can fail is checked and a
+// failure throws Hdf5Error naming the file and the object; handles are move-only RAII owners
+// whose destructors never throw. The automatic HDF5 error printer is switched off so the only
+// report a user sees is the exception message.
+#pragma once
+
+#include <hdf5.h>
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sandpile::hdf5 {
+
+class Hdf5Error : public std::runtime_error {
+public:
+  using runtime_error::runtime_error;
+};
+
+// Owns one hid_t and closes it with H5Oclose/H5Fclose/... as appropriate (H5Iget_type).
+class Handle {
+public:
+  Handle() = default;
+  explicit Handle(hid_t id) : id_(id) {}
+  ~Handle() { close(); }
+  Handle(Handle &&other) noexcept : id_(std::exchange(other.id_, -1)) {}
+  Handle &operator=(Handle &&other) noexcept
+  {
+    if (this != &other) {
+      close();
+      id_ = std::exchange(other.id_, -1);
+    }
+    return *this;
+  }
+  Handle(const Handle &) = delete;
+  Handle &operator=(const Handle &) = delete;
+  hid_t id() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+private:
+  void close() noexcept;
+  hid_t id_ = -1;
+};
+
+// A file or a group: something that holds datasets, groups and attributes.
+class Location {
+public:
+  Location(Handle handle, std::string file, std::string path)
+      : handle_(std::move(handle)), file_(std::move(file)), path_(std::move(path))
+  {}
+  hid_t id() const { return handle_.id(); }
+  const std::string &file() const { return file_; }
+  const std::string &path() const { return path_; }
+
+  Location create_group(const std::string &name) const;
+  Location open_group(const std::string &name) const;
+  void write(const std::string &name, const std::vector<double> &values) const;
+  void write(const std::string &name, const std::vector<long> &values) const;
+  void write_attribute(const std::string &name, const std::string &value) const;
+  void write_attribute(const std::string &name, double value) const;
+
+  std::vector<double> read_doubles(const std::string &name) const;
+  bool has_attribute(const std::string &name) const;
+  // Reads a string attribute (fixed or variable length); numeric scalars are converted.
+  std::string read_attribute(const std::string &name) const;
+  std::vector<std::string> attribute_names() const;
+  std::vector<std::string> dataset_names() const;
+
+private:
+  std::string where(const std::string &name) const;
+  Handle handle_;
+  std::string file_;
+  std::string path_;
+};
+
+Location create_file(const std::string &path); // truncates
+Location open_file(const std::string &path);   // read-only
+
+} // namespace sandpile::hdf5

@@ -1,0 +1,77 @@
+// HDF5 time series: one 1-D float64 dataset per column at the root, root attribute `columns`
+// with the order, every parameter a root string attribute.
+#include <sandpile/series.hpp>
+
+#include "io/atomic_output.hpp"
+#include "io/hdf5_file.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace sandpile {
+
+Series read_series_hdf5(const std::string &path)
+{
+  try {
+    const hdf5::Location file = hdf5::open_file(path);
+    Series s;
+    s.source = path;
+    if (file.has_attribute("columns")) {
+      std::istringstream words(file.read_attribute("columns"));
+      for (std::string w; words >> w;) s.names.push_back(w);
+    } else {
+      s.names = file.dataset_names();
+    }
+    if (s.names.empty()) throw SeriesError(path + ": no columns (no datasets at the root)");
+    for (const auto &name : s.names) {
+      s.columns.push_back(file.read_doubles(name));
+      const auto &col = s.columns.back();
+      if (col.size() != s.columns.front().size())
+        throw SeriesError(path + ": dataset '" + name + "' has " + std::to_string(col.size()) +
+                          " rows, '" + s.names.front() + "' has " +
+                          std::to_string(s.columns.front().size()));
+      for (std::size_t i = 0; i < col.size(); ++i)
+        if (!std::isfinite(col[i]))
+          throw SeriesError(path + ": dataset '" + name + "' row " + std::to_string(i) +
+                            " is not finite");
+    }
+    if (s.rows() == 0) throw SeriesError(path + ": no data rows");
+    for (const auto &key : file.attribute_names())
+      if (key != "columns") s.parameters.emplace_back(key, file.read_attribute(key));
+    return s;
+  } catch (const hdf5::Hdf5Error &e) {
+    throw SeriesError(e.what());
+  }
+}
+
+void write_series_hdf5(const std::string &path, const Series &s)
+{
+  if (s.names.size() != s.columns.size())
+    throw SeriesError(path + ": series has " + std::to_string(s.names.size()) + " names but " +
+                      std::to_string(s.columns.size()) + " columns");
+  for (std::size_t c = 0; c < s.columns.size(); ++c)
+    if (s.columns[c].size() != s.rows())
+      throw SeriesError(path + ": column '" + s.names[c] + "' has " +
+                        std::to_string(s.columns[c].size()) + " rows, expected " +
+                        std::to_string(s.rows()));
+  try {
+    AtomicOutput out(path);
+    {
+      const hdf5::Location file = hdf5::create_file(out.temporary_path());
+      std::string order;
+      for (const auto &name : s.names) order += (order.empty() ? "" : " ") + name;
+      file.write_attribute("columns", order);
+      for (const auto &[key, value] : s.parameters)
+        if (key != "columns") file.write_attribute(key, value);
+      for (std::size_t c = 0; c < s.columns.size(); ++c) file.write(s.names[c], s.columns[c]);
+    } // file closed (flushed) before the rename
+    out.commit();
+  } catch (const hdf5::Hdf5Error &e) {
+    throw SeriesError(path + ": " + e.what());
+  } catch (const std::runtime_error &e) {
+    if (dynamic_cast<const SeriesError *>(&e)) throw;
+    throw SeriesError(e.what());
+  }
+}
+
+} // namespace sandpile

@@ -1,0 +1,139 @@
+// Pile membership, top and left/right kinetic energies (SPEC section 2).
+//
+// Contacts are found with a cell list: cells of side >= 2 r_max (the largest possible contact
+// distance), so every contact partner of a disc lies in its own or one of the 8 neighbouring
+// cells. Discs are bucketed with a counting sort, which keeps the test O(N).
+#include <sandpile/pile.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace sandpile {
+
+namespace {
+
+void check_sizes(const DiscState &s)
+{
+  const std::size_t n = s.x.size();
+  auto need = [&](std::size_t size, const char *name, bool may_be_empty) {
+    if (size != n && !(may_be_empty && size == 0))
+      throw std::invalid_argument(std::string("measure_pile: DiscState.") + name + " has " +
+                                  std::to_string(size) + " entries, x has " + std::to_string(n));
+  };
+  need(s.y.size(), "y", false);
+  need(s.vx.size(), "vx", false);
+  need(s.vy.size(), "vy", false);
+  need(s.omega.size(), "omega", false);
+  need(s.radius.size(), "radius", false);
+  need(s.mass.size(), "mass", false);
+  need(s.id.size(), "id", true);
+  need(s.fixed.size(), "fixed", true);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
+      throw std::invalid_argument("measure_pile: disc " + std::to_string(i) +
+                                  " has a non-finite position");
+    if (!(s.radius[i] > 0) || !std::isfinite(s.radius[i]))
+      throw std::invalid_argument("measure_pile: disc " + std::to_string(i) +
+                                  " has a radius that is not a positive finite number");
+  }
+}
+
+bool is_fixed(const DiscState &s, std::size_t i)
+{
+  return !s.fixed.empty() && s.fixed[i] != 0;
+}
+
+long disc_id(const DiscState &s, std::size_t i)
+{
+  return s.id.empty() ? static_cast<long>(i) + 1 : s.id[i];
+}
+
+} // namespace
+
+std::vector<char> pile_membership(const DiscState &s)
+{
+  check_sizes(s);
+  const std::size_t n = s.x.size();
+  std::vector<char> in_pile(n, 0);
+  if (n < 2) return in_pile;
+
+  double xmin = s.x[0], xmax = s.x[0], ymin = s.y[0], ymax = s.y[0], rmax = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    xmin = std::min(xmin, s.x[i]);
+    xmax = std::max(xmax, s.x[i]);
+    ymin = std::min(ymin, s.y[i]);
+    ymax = std::max(ymax, s.y[i]);
+    rmax = std::max(rmax, s.radius[i]);
+  }
+  // Cell side >= the largest contact distance; enlarged if the box is so sparse (a disc far
+  // away) that the grid would have many more cells than discs.
+  if (!std::isfinite(xmax - xmin) || !std::isfinite(ymax - ymin))
+    throw std::invalid_argument("measure_pile: positions span more than the range of a double");
+  double cell = 2.0 * rmax;
+  const double max_cells = 4.0 * static_cast<double>(n) + 16.0;
+  while (((xmax - xmin) / cell + 1.0) * ((ymax - ymin) / cell + 1.0) > max_cells) cell *= 2.0;
+  const auto nx = static_cast<std::size_t>((xmax - xmin) / cell) + 1;
+  const auto ny = static_cast<std::size_t>((ymax - ymin) / cell) + 1;
+
+  std::vector<std::size_t> cell_of(n), start(nx * ny + 1, 0), order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto cx = std::min(nx - 1, static_cast<std::size_t>((s.x[i] - xmin) / cell));
+    const auto cy = std::min(ny - 1, static_cast<std::size_t>((s.y[i] - ymin) / cell));
+    cell_of[i] = cy * nx + cx;
+    ++start[cell_of[i] + 1];
+  }
+  for (std::size_t c = 0; c < nx * ny; ++c) start[c + 1] += start[c];
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = i;
+  }
+
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t cx = cell_of[i] % nx, cy = cell_of[i] / nx;
+    for (std::size_t yy = (cy > 0 ? cy - 1 : 0); yy <= std::min(ny - 1, cy + 1); ++yy)
+      for (std::size_t xx = (cx > 0 ? cx - 1 : 0); xx <= std::min(nx - 1, cx + 1); ++xx) {
+        const std::size_t c = yy * nx + xx;
+        for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
+          const std::size_t j = order[k];
+          if (j <= i) continue; // each pair once
+          if (is_fixed(s, i) && is_fixed(s, j)) continue;
+          const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
+          const double reach = s.radius[i] + s.radius[j];
+          if (dx * dx + dy * dy < reach * reach) { // strict: touching at exactly r_i + r_j is not
+            if (!is_fixed(s, i)) in_pile[i] = 1;
+            if (!is_fixed(s, j)) in_pile[j] = 1;
+          }
+        }
+      }
+  }
+  return in_pile;
+}
+
+PileObservables measure_pile(const DiscState &s, double strip_half_width)
+{
+  const std::vector<char> in_pile = pile_membership(s);
+  PileObservables obs{0.0, 0.0, 0.0, 0.0, 0, 0};
+  bool have_top = false;
+  for (std::size_t i = 0; i < in_pile.size(); ++i) {
+    if (!in_pile[i]) continue;
+    ++obs.n_pile;
+    const long id = disc_id(s, i);
+    if (!have_top || s.y[i] > obs.y_top || (s.y[i] == obs.y_top && id < obs.top_id)) {
+      obs.x_top = s.x[i];
+      obs.y_top = s.y[i];
+      obs.top_id = id;
+      have_top = true;
+    }
+    // Translational m v^2/2 plus rotational I w^2/2 with I = m r^2/2 (a disc).
+    const double m = s.mass[i], r = s.radius[i];
+    const double kinetic = 0.5 * m * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]) +
+                           0.25 * m * r * r * s.omega[i] * s.omega[i];
+    if (s.x[i] < -strip_half_width) obs.K_l += kinetic;
+    if (s.x[i] > strip_half_width) obs.K_r += kinetic;
+  }
+  return obs;
+}
+
+} // namespace sandpile

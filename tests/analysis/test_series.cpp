@@ -1,0 +1,215 @@
+// sandpile::series: real text and HDF5 files written, read back and compared bit for bit;
+// every bad input must raise SeriesError naming the file, the line and the problem.
+#include <sandpile/series.hpp>
+
+#include "temp_dir.hpp"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <limits>
+
+using sandpile::read_series;
+using sandpile::Series;
+using sandpile::SeriesError;
+using sandpile::test::fresh_dir;
+using sandpile::test::write_text;
+
+namespace {
+
+// Values whose shortest decimal form needs all 17 digits, or that are extreme.
+Series awkward_series()
+{
+  Series s;
+  s.names = {"time", "x_top", "y_top", "n_pile"};
+  s.columns.resize(4);
+  const double values[] = {0.1,
+                           1.0 / 3.0,
+                           -2.0 / 7.0,
+                           3.141592653589793,
+                           1e-300,
+                           std::numeric_limits<double>::denorm_min(),
+                           std::numeric_limits<double>::max(),
+                           -0.0,
+                           123456789.123456789,
+                           0.30000000000000004};
+  for (int i = 0; i < 10; ++i) {
+    s.columns[0].push_back(0.1 * i);
+    s.columns[1].push_back(values[i]);
+    s.columns[2].push_back(std::nextafter(values[i], 1.0));
+    s.columns[3].push_back(static_cast<double>(100 + i));
+  }
+  s.parameters = {{"engine", "reference-dem"}, {"T", "2"},        {"H", "20"},
+                  {"seed", "12345"},           {"dt", "0.001"},   {"contact_law", "paper"},
+                  {"version", "0.1.0"},        {"note", "a b: c"}};
+  return s;
+}
+
+void expect_identical(const Series &a, const Series &b)
+{
+  ASSERT_EQ(a.names, b.names);
+  ASSERT_EQ(a.columns.size(), b.columns.size());
+  for (std::size_t c = 0; c < a.columns.size(); ++c) {
+    ASSERT_EQ(a.columns[c].size(), b.columns[c].size());
+    for (std::size_t r = 0; r < a.columns[c].size(); ++r) {
+      // Bit-identical, so -0.0 and denormals count too.
+      EXPECT_EQ(0, std::memcmp(&a.columns[c][r], &b.columns[c][r], sizeof(double)))
+          << a.names[c] << " row " << r << ": " << a.columns[c][r] << " vs " << b.columns[c][r];
+    }
+  }
+  EXPECT_EQ(a.parameters, b.parameters);
+}
+
+// Runs fn, expects a SeriesError whose message contains every fragment.
+void expect_series_error(const std::function<void()> &fn, const std::vector<std::string> &fragments)
+{
+  try {
+    fn();
+    ADD_FAILURE() << "no SeriesError thrown";
+  } catch (const SeriesError &e) {
+    const std::string what = e.what();
+    for (const auto &f : fragments)
+      EXPECT_NE(what.find(f), std::string::npos) << "message '" << what << "' lacks '" << f << "'";
+  }
+}
+
+} // namespace
+
+TEST(SeriesText, RoundTripIsBitExact)
+{
+  const std::string dir = fresh_dir();
+  const Series s = awkward_series();
+  write_series_text(dir + "/run.top.txt", s);
+  const Series back = read_series(dir + "/run.top.txt");
+  expect_identical(s, back);
+  EXPECT_EQ(back.source, dir + "/run.top.txt");
+  EXPECT_EQ(*back.parameter("note"), "a b: c");
+  EXPECT_FALSE(back.parameter("missing").has_value());
+  EXPECT_EQ(sandpile::test::count_hidden(dir), 0) << "temporary file left behind";
+}
+
+TEST(SeriesHdf5, RoundTripIsBitExact)
+{
+  const std::string dir = fresh_dir();
+  const Series s = awkward_series();
+  write_series_hdf5(dir + "/run.top.h5", s);
+  expect_identical(s, read_series(dir + "/run.top.h5"));
+  EXPECT_EQ(sandpile::test::count_hidden(dir), 0);
+}
+
+TEST(SeriesHdf5, LayoutIsOneDatasetPerColumnWithStringAttributes)
+{
+  // Read the file with the raw HDF5 C API, independently of the library's reader.
+  const std::string dir = fresh_dir();
+  const Series s = awkward_series();
+  const std::string path = dir + "/run.energy.h5";
+  write_series_hdf5(path, s);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, "x_top", H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  const hid_t type = H5Dget_type(d);
+  EXPECT_EQ(H5Tget_class(type), H5T_FLOAT);
+  EXPECT_EQ(H5Tget_size(type), 8u);
+  H5Tclose(type);
+  std::vector<double> x(s.rows());
+  ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data()), 0);
+  EXPECT_EQ(x[1], 1.0 / 3.0);
+  H5Dclose(d);
+  for (const char *key : {"columns", "engine", "T", "H", "seed", "dt", "contact_law", "version"}) {
+    const hid_t a = H5Aopen(f, key, H5P_DEFAULT);
+    ASSERT_GE(a, 0) << key;
+    const hid_t at = H5Aget_type(a);
+    EXPECT_EQ(H5Tget_class(at), H5T_STRING) << key;
+    H5Tclose(at);
+    H5Aclose(a);
+  }
+  H5Fclose(f);
+}
+
+TEST(SeriesText, ColumnsAreReadByNameNotPosition)
+{
+  const std::string dir = fresh_dir();
+  write_text(dir + "/a.txt", "# engine: lammps\n# T: 2\n# some free comment\n"
+                             "# n_pile time x_top\n10 0 1.5\n11 1 -2.25\n\n12 2 3e-1\n");
+  const Series s = read_series(dir + "/a.txt");
+  ASSERT_EQ(s.rows(), 3u);
+  EXPECT_EQ(s.column("time"), (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(s.column("x_top"), (std::vector<double>{1.5, -2.25, 0.3}));
+  EXPECT_EQ(s.column("n_pile"), (std::vector<double>{10, 11, 12}));
+  EXPECT_EQ(*s.parameter("T"), "2");
+  EXPECT_EQ(*s.parameter("engine"), "lammps");
+  EXPECT_EQ(s.parameters.size(), 2u) << "the free comment and the header are not parameters";
+}
+
+TEST(SeriesText, BadInputsNameFileLineAndProblem)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/bad.txt";
+  expect_series_error([&] { read_series(dir + "/does-not-exist.txt"); },
+                      {"does-not-exist.txt", "cannot open"});
+  write_text(p, "");
+  expect_series_error([&] { read_series(p); }, {p, "empty file"});
+  write_text(p, "# time x_top\n0 1\n1 2 3\n");
+  expect_series_error([&] { read_series(p); }, {p + ":3:", "expected 2 fields", "found 3"});
+  write_text(p, "# time x_top\n0 1\n1\n");
+  expect_series_error([&] { read_series(p); }, {p + ":3:", "found 1"});
+  write_text(p, "# time x_top\n0 1\n1 abc\n");
+  expect_series_error([&] { read_series(p); }, {p + ":3:", "'abc'", "x_top", "not a number"});
+  write_text(p, "# time x_top\n0 1.5.2\n");
+  expect_series_error([&] { read_series(p); }, {p + ":2:", "not a number"});
+  write_text(p, "# time x_top\n0 1\n1 nan\n");
+  expect_series_error([&] { read_series(p); }, {p + ":3:", "not finite"});
+  write_text(p, "# time x_top\n0 -inf\n");
+  expect_series_error([&] { read_series(p); }, {p + ":2:", "not finite"});
+  write_text(p, "# time x_top\n0 1e999\n");
+  expect_series_error([&] { read_series(p); }, {p + ":2:", "out of the range"});
+  write_text(p, "0 1\n1 2\n");
+  expect_series_error([&] { read_series(p); }, {p + ":1:", "header"});
+  write_text(p, "# time x_top time\n0 1 2\n");
+  expect_series_error([&] { read_series(p); }, {p, "'time' appears twice"});
+  write_text(p, "# T: 2\n# time x_top\n");
+  expect_series_error([&] { read_series(p); }, {p, "no data rows"});
+  write_text(p, "# time x_top\n0 1\n");
+  expect_series_error([&] { read_series(p).column("K_l"); }, {p, "missing column 'K_l'"});
+  expect_series_error([&] { read_series(dir); }, {"directory"});
+}
+
+TEST(SeriesHdf5, BadInputs)
+{
+  const std::string dir = fresh_dir();
+  expect_series_error([&] { read_series(dir + "/missing.h5"); }, {"missing.h5", "does not exist"});
+  write_text(dir + "/text.h5", "# time x\n0 1\n");
+  expect_series_error([&] { read_series(dir + "/text.h5"); }, {"text.h5", "not an HDF5 file"});
+  // A file whose `columns` attribute names a dataset that is not there.
+  Series s = awkward_series();
+  write_series_hdf5(dir + "/ok.h5", s);
+  const hid_t f = H5Fopen((dir + "/ok.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  ASSERT_GE(H5Ldelete(f, "y_top", H5P_DEFAULT), 0);
+  H5Fclose(f);
+  expect_series_error([&] { read_series(dir + "/ok.h5"); }, {"ok.h5", "y_top", "no such dataset"});
+}
+
+TEST(SeriesWrite, FailedWriteLeavesNoFileAndKeepsTheOldOne)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/run.top.txt";
+  Series good = awkward_series();
+  write_series_text(p, good);
+  Series ragged = good;
+  ragged.columns[2].pop_back();
+  expect_series_error([&] { write_series_text(p, ragged); }, {p, "y_top", "rows"});
+  expect_series_error([&] { write_series_hdf5(dir + "/x.h5", ragged); }, {"x.h5", "rows"});
+  expect_identical(good, read_series(p));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.h5"));
+  expect_series_error([&] { write_series_text(dir + "/no/such/dir/a.txt", good); },
+                      {"no/such/dir/a.txt", "cannot open"});
+  expect_series_error([&] { write_series_hdf5(dir + "/no/such/dir/a.h5", good); },
+                      {"no/such/dir/a.h5"});
+  EXPECT_EQ(sandpile::test::count_hidden(dir), 0);
+}
