@@ -1,0 +1,237 @@
+/* ----------------------------------------------------------------------
+   sandpile-top: LAMMPS plugin for the sandpile of C. Urabe,
+   J. Phys. Soc. Jpn. 74, 2475 (2005).
+
+   compute sandpile/top: global vector
+     1 x_top, 2 y_top   centre of the highest pile disc (ties: smallest ID)
+     3 K_l, 4 K_r       kinetic energy (translation + rotation, I = m r^2/2)
+                        of the pile discs with x < -w and x > w
+     5 n_pile           number of pile discs
+     6 top_id           atom ID of the top disc
+   A disc of the compute group is in the pile if it touches another disc
+   of any group (floor included): |x_i - x_j| < r_i + r_j, strictly. A
+   disc in free flight touches nothing and is not in the pile. An empty
+   pile gives 0 for every entry.
+------------------------------------------------------------------------- */
+
+#include "compute_sandpile_top.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+// LAMMPS's version as YYYYMMDD (set by the plugin's CMake from src/version.h)
+#ifndef SANDPILE_LAMMPS_VERSION_ID
+#define SANDPILE_LAMMPS_VERSION_ID 20210929
+#endif
+
+using namespace LAMMPS_NS;
+
+enum { TOP_X, TOP_Y, TOP_KL, TOP_KR, TOP_NPILE, TOP_ID, TOP_SIZE };
+
+static constexpr double BIG = 1.0e300;
+
+/* ---------------------------------------------------------------------- */
+
+ComputeSandpileTop::ComputeSandpileTop(LAMMPS *_lmp, int narg, char **arg)
+    : Compute(_lmp, narg, arg), list(nullptr)
+{
+  if (domain->dimension != 2)
+    error->all(FLERR, "compute sandpile/top: the sandpile is two-dimensional; use dimension 2");
+  if (!atom->sphere_flag || !atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
+    error->all(FLERR, "compute sandpile/top: requires atom_style sphere (radius, rmass, omega)");
+  if (!atom->tag_enable)
+    error->all(FLERR, "compute sandpile/top: requires atom IDs (atom_modify id yes)");
+
+  strip_half_width = 1.0;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "strip") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "compute sandpile/top: keyword strip needs a value");
+      strip_half_width = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (strip_half_width < 0.0)
+        error->all(FLERR, "compute sandpile/top: strip half-width = {} must be >= 0",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "compute sandpile/top: unknown keyword {}", arg[iarg]);
+  }
+
+  vector_flag = 1;
+  size_vector = TOP_SIZE;
+  extvector = 0;
+  vector = new double[TOP_SIZE];
+  for (int k = 0; k < TOP_SIZE; k++) vector[k] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeSandpileTop::~ComputeSandpileTop()
+{
+  delete[] vector;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSandpileTop::init()
+{
+  if (!force->pair)
+    error->all(
+        FLERR,
+        "compute sandpile/top: requires a pair style (its cutoff bounds the contact search)");
+  check_cutoff();
+
+  // an occasional full list: every owned disc sees all its neighbours,
+  // owned and ghost, so membership is decided without reverse communication
+
+#if SANDPILE_LAMMPS_VERSION_ID >= 20220504
+  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+#else
+  int irequest = neighbor->request(this, instance_me);
+  neighbor->requests[irequest]->pair = 0;
+  neighbor->requests[irequest]->compute = 1;
+  neighbor->requests[irequest]->half = 0;
+  neighbor->requests[irequest]->full = 1;
+  neighbor->requests[irequest]->occasional = 1;
+#endif
+}
+
+/* ----------------------------------------------------------------------
+   the list holds pairs closer than the pair cutoff + skin: that must cover
+   r_i + r_j for the discs present (fix sandpile/feed checks its own discs)
+------------------------------------------------------------------------- */
+
+void ComputeSandpileTop::check_cutoff()
+{
+  double **cutsq = force->pair->cutsq;
+  if (!cutsq) return;
+  int ntypes = atom->ntypes;
+  std::vector<double> rlocal(ntypes + 1, 0.0), rmax(ntypes + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    rlocal[atom->type[i]] = MAX(rlocal[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(rlocal.data(), rmax.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      if (rmax[i] <= 0.0 || rmax[j] <= 0.0) continue;
+      double reach = std::sqrt(cutsq[i][j]) + neighbor->skin;
+      if (reach < rmax[i] + rmax[j])
+        error->all(
+            FLERR,
+            "compute sandpile/top: pair cutoff + skin {} for atom types {} {} is shorter than "
+            "the contact distance {} of their largest discs",
+            reach, i, j, rmax[i] + rmax[j]);
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSandpileTop::init_list(int /*id*/, NeighList *ptr)
+{
+  list = ptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSandpileTop::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+
+  neighbor->build_one(list);
+
+  int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **omega = atom->omega;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *mask = atom->mask;
+  tagint *tag = atom->tag;
+
+  // sums over my pile discs: n_pile, K_l, K_r; and my highest pile disc
+
+  double sums[3] = {0.0, 0.0, 0.0};
+  double ybest = -BIG, xbest = 0.0;
+  tagint tagbest = MAXTAGINT;
+
+  for (int ii = 0; ii < inum; ii++) {
+    int i = ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+
+    // in the pile: touches at least one other disc, |x_i - x_j| < r_i + r_j
+
+    int *jlist = firstneigh[i];
+    int jnum = numneigh[i];
+    bool in_pile = false;
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj] & NEIGHMASK;
+      double dx = x[i][0] - x[j][0];
+      double dy = x[i][1] - x[j][1];
+      double radsum = radius[i] + radius[j];
+      if (dx * dx + dy * dy < radsum * radsum) {
+        in_pile = true;
+        break;
+      }
+    }
+    if (!in_pile) continue;
+
+    // kinetic energy of a disc: m v^2 / 2 + I w^2 / 2 with I = m r^2 / 2
+    // (2D: v in the xy plane, w about z)
+
+    double vsq = v[i][0] * v[i][0] + v[i][1] * v[i][1];
+    double inertia = 0.5 * rmass[i] * radius[i] * radius[i];
+    double kinetic = 0.5 * rmass[i] * vsq + 0.5 * inertia * omega[i][2] * omega[i][2];
+
+    sums[0] += 1.0;
+    if (x[i][0] < -strip_half_width)
+      sums[1] += kinetic;
+    else if (x[i][0] > strip_half_width)
+      sums[2] += kinetic;
+
+    if (x[i][1] > ybest || (x[i][1] == ybest && tag[i] < tagbest)) {
+      ybest = x[i][1];
+      xbest = x[i][0];
+      tagbest = tag[i];
+    }
+  }
+
+  // across ranks: sums; the highest y; among the ranks holding it the
+  // smallest ID; x of that disc from its owner
+
+  double sums_all[3];
+  MPI_Allreduce(sums, sums_all, 3, MPI_DOUBLE, MPI_SUM, world);
+  double ytop;
+  MPI_Allreduce(&ybest, &ytop, 1, MPI_DOUBLE, MPI_MAX, world);
+  tagint tagmine = (ybest == ytop) ? tagbest : MAXTAGINT;
+  tagint tagtop;
+  MPI_Allreduce(&tagmine, &tagtop, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  double xmine = (ybest == ytop && tagbest == tagtop) ? xbest : -BIG;
+  double xtop;
+  MPI_Allreduce(&xmine, &xtop, 1, MPI_DOUBLE, MPI_MAX, world);
+
+  if (sums_all[0] == 0.0) {
+    for (int k = 0; k < TOP_SIZE; k++) vector[k] = 0.0;
+    return;
+  }
+  vector[TOP_X] = xtop;
+  vector[TOP_Y] = ytop;
+  vector[TOP_KL] = sums_all[1];
+  vector[TOP_KR] = sums_all[2];
+  vector[TOP_NPILE] = sums_all[0];
+  vector[TOP_ID] = static_cast<double>(tagtop);
+}

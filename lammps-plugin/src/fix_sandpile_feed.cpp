@@ -1,0 +1,682 @@
+/* ----------------------------------------------------------------------
+   sandpile-top: LAMMPS plugin for the sandpile of C. Urabe,
+   J. Phys. Soc. Jpn. 74, 2475 (2005).
+
+   fix sandpile/feed: the paper's feeding. Every T time units one disc,
+   at rest, with a diameter drawn uniformly from [lo, hi] or from a set
+   of diameter classes (one atom type per class), is released at
+   x = x0 + uniform[-dx, dx] and y = y_top + H, where y_top is the top
+   of the *pile* as defined by compute sandpile/top (discs touching
+   another disc), not the highest atom. Discs of the group that fall
+   below a drain level are removed and counted.
+------------------------------------------------------------------------- */
+
+#include "fix_sandpile_feed.h"
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "comm.h"
+#include "compute.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "math_const.h"
+#include "modify.h"
+#include "pair.h"
+#include "random_park.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using MathConst::MY_PI;
+
+// entries of the global output vector, in order (1-based in input scripts)
+enum {
+  OUT_INSERTED,
+  OUT_REMOVED,
+  OUT_OVERLAPS,
+  OUT_NEXT_STEP,
+  OUT_LAST_X,
+  OUT_LAST_Y,
+  OUT_LAST_DIAMETER,
+  OUT_LAST_YTOP,
+  OUT_MASS_INSERTED,
+  OUT_MASS_REMOVED,
+  OUT_SIZE
+};
+
+// number of doubles in the restart record
+static constexpr int RESTART_SIZE = 13;
+
+/* ---------------------------------------------------------------------- */
+
+FixSandpileFeed::FixSandpileFeed(LAMMPS *_lmp, int narg, char **arg)
+    : Fix(_lmp, narg, arg), id_top(nullptr), random(nullptr), top(nullptr)
+{
+  if (narg < 6)
+    error->all(FLERR, "Illegal fix sandpile/feed command: expected "
+                      "'fix ID group sandpile/feed T H seed top compute-ID [keyword value ...]'");
+  if (domain->dimension != 2)
+    error->all(FLERR, "fix sandpile/feed: the sandpile is two-dimensional; use dimension 2");
+  if (!atom->sphere_flag || !atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
+    error->all(FLERR, "fix sandpile/feed: requires atom_style sphere (radius, rmass, omega)");
+  if (!atom->tag_enable)
+    error->all(FLERR, "fix sandpile/feed: requires atom IDs (atom_modify id yes)");
+  if (domain->triclinic) error->all(FLERR, "fix sandpile/feed: does not support triclinic boxes");
+
+  restart_global = 1;
+  time_depend = 1;
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = OUT_SIZE;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  nevery = 1;
+
+  feed_interval = utils::numeric(FLERR, arg[3], false, lmp);
+  if (feed_interval <= 0.0)
+    error->all(FLERR, "fix sandpile/feed: feed interval T = {} must be > 0", arg[3]);
+  release_height = utils::numeric(FLERR, arg[4], false, lmp);
+  if (release_height <= 0.0)
+    error->all(FLERR, "fix sandpile/feed: release height H = {} must be > 0", arg[4]);
+  seed = utils::inumeric(FLERR, arg[5], false, lmp);
+  if (seed <= 0)
+    error->all(FLERR, "fix sandpile/feed: seed = {} must be a positive integer", arg[5]);
+
+  // defaults: the paper's feed (diameters uniform in [0.8, 1.0], rho0 = 4/pi
+  // so that a disc of diameter D has mass D^2), the floor's centre x0 = 0 with
+  // a +-0.01 offset, drain 2 below the floor centres, checked every 100 steps.
+
+  uniform_flag = 1;
+  dlo = 0.8;
+  dhi = 1.0;
+  first_type = 2;
+  density = 4.0 / MY_PI;
+  x_release = 0.0;
+  x_offset = 0.01;
+  drain_level = -2.0;
+  drain_every = 100;
+  overlap_error = 0;
+
+  int iarg = 6;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "top") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "fix sandpile/feed: keyword top needs a compute ID");
+      delete[] id_top;
+      id_top = utils::strdup(arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "diameter") == 0) {
+      if (iarg + 2 > narg)
+        error->all(
+            FLERR,
+            "fix sandpile/feed: keyword diameter needs 'uniform lo hi' or 'classes N d1 ... dN'");
+      if (strcmp(arg[iarg + 1], "uniform") == 0) {
+        if (iarg + 4 > narg)
+          error->all(FLERR, "fix sandpile/feed: diameter uniform needs two values lo hi");
+        uniform_flag = 1;
+        dlo = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        dhi = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+        if (dlo <= 0.0 || dhi < dlo)
+          error->all(FLERR, "fix sandpile/feed: diameter uniform {} {}: need 0 < lo <= hi",
+                     arg[iarg + 2], arg[iarg + 3]);
+        iarg += 4;
+      } else if (strcmp(arg[iarg + 1], "classes") == 0) {
+        if (iarg + 3 > narg)
+          error->all(FLERR, "fix sandpile/feed: diameter classes needs N and N diameters");
+        int nclass = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+        if (nclass < 1)
+          error->all(FLERR, "fix sandpile/feed: diameter classes N = {} must be >= 1",
+                     arg[iarg + 2]);
+        if (iarg + 3 + nclass > narg)
+          error->all(FLERR, "fix sandpile/feed: diameter classes {} needs {} diameters, got {}",
+                     nclass, nclass, narg - iarg - 3);
+        uniform_flag = 0;
+        class_diameter.clear();
+        for (int c = 0; c < nclass; c++) {
+          double d = utils::numeric(FLERR, arg[iarg + 3 + c], false, lmp);
+          if (d <= 0.0)
+            error->all(FLERR, "fix sandpile/feed: diameter of class {} = {} must be > 0", c + 1,
+                       arg[iarg + 3 + c]);
+          class_diameter.push_back(d);
+        }
+        iarg += 3 + nclass;
+      } else
+        error->all(FLERR, "fix sandpile/feed: unknown diameter mode {} (use uniform or classes)",
+                   arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "type") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "fix sandpile/feed: keyword type needs a value");
+      first_type = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "density") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "fix sandpile/feed: keyword density needs a value");
+      density = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (density <= 0.0)
+        error->all(FLERR, "fix sandpile/feed: density = {} must be > 0", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "x0") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "fix sandpile/feed: keyword x0 needs a value");
+      x_release = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "offset") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "fix sandpile/feed: keyword offset needs a value");
+      x_offset = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (x_offset < 0.0)
+        error->all(FLERR, "fix sandpile/feed: offset = {} must be >= 0", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "drain") == 0) {
+      if (iarg + 3 > narg)
+        error->all(FLERR, "fix sandpile/feed: keyword drain needs two values: ylevel Nevery");
+      drain_level = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      drain_every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      if (drain_every < 1)
+        error->all(FLERR, "fix sandpile/feed: drain Nevery = {} must be >= 1", arg[iarg + 2]);
+      iarg += 3;
+    } else if (strcmp(arg[iarg], "overlap") == 0) {
+      if (iarg + 2 > narg)
+        error->all(FLERR, "fix sandpile/feed: keyword overlap needs a value (warn or error)");
+      if (strcmp(arg[iarg + 1], "warn") == 0)
+        overlap_error = 0;
+      else if (strcmp(arg[iarg + 1], "error") == 0)
+        overlap_error = 1;
+      else
+        error->all(FLERR, "fix sandpile/feed: overlap {} is not warn or error", arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "fix sandpile/feed: unknown keyword {}", arg[iarg]);
+  }
+
+  if (!id_top)
+    error->all(FLERR,
+               "fix sandpile/feed: keyword 'top compute-ID' (a compute sandpile/top) is required");
+  int last_type = first_type + feed_type_count() - 1;
+  if (first_type < 1 || last_type > atom->ntypes)
+    error->all(FLERR, "fix sandpile/feed: atom types {}..{} of the fed discs are not in 1..{}",
+               first_type, last_type, atom->ntypes);
+
+  // one generator with the same seed on every rank: every rank draws the
+  // same numbers in the same order, so the sequence of discs (diameter,
+  // release x) depends only on the seed, never on the number of ranks
+
+  random = new RanPark(lmp, seed);
+
+  // the first disc is released T after the fix is defined, then every T:
+  // after a run of n T there are exactly n discs
+
+  interval_steps = 0;
+  next_insert = -1;
+  ninserted = nremoved = noverlap = 0;
+  mass_inserted = mass_removed = 0.0;
+  last_x = last_y = last_diameter = last_ytop = 0.0;
+  y_top = 0.0;
+  y_top_step = -1;
+
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSandpileFeed::~FixSandpileFeed()
+{
+  delete random;
+  delete[] id_top;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSandpileFeed::setmask()
+{
+  int mask = 0;
+  mask |= PRE_EXCHANGE;
+  mask |= END_OF_STEP;
+  return mask;
+}
+
+/* ----------------------------------------------------------------------
+   re-checked at every run: time step, compute, pair cutoff
+------------------------------------------------------------------------- */
+
+void FixSandpileFeed::init()
+{
+  // the feed interval in steps: T must be a whole number of time steps
+
+  double steps = feed_interval / update->dt;
+  interval_steps = static_cast<int>(std::lround(steps));
+  if (interval_steps < 1 || std::fabs(steps - interval_steps) > 1.0e-6 * steps)
+    error->all(
+        FLERR,
+        "fix sandpile/feed: feed interval T = {} is not a whole number of time steps (dt = {})",
+        feed_interval, update->dt);
+  if (next_insert < 0) next_insert = update->ntimestep + interval_steps;
+
+  int icompute = modify->find_compute(id_top);
+  if (icompute < 0)
+    error->all(FLERR, "fix sandpile/feed: compute ID {} (keyword top) does not exist", id_top);
+  top = modify->compute[icompute];
+  if (strcmp(top->style, "sandpile/top") != 0)
+    error->all(FLERR, "fix sandpile/feed: compute {} (keyword top) has style {}, not sandpile/top",
+               id_top, top->style);
+
+  int nfeed = feed_type_count();
+  for (int t = first_type; t < first_type + nfeed; t++)
+    if (t > atom->ntypes)
+      error->all(FLERR,
+                 "fix sandpile/feed: atom type {} of the fed discs exceeds the {} atom types", t,
+                 atom->ntypes);
+
+  check_cutoff();
+}
+
+/* ----------------------------------------------------------------------
+   the pair cutoff must cover the contact of the largest fed disc with the
+   largest disc of every type. pair_style granular derives its cutoff from
+   the radii present at init and from fixes whose style matches ^pour or
+   ^deposit; it does not know about this fix, so a class type that is not
+   present yet would get a cutoff too short for contacts. Stop instead.
+------------------------------------------------------------------------- */
+
+void FixSandpileFeed::check_cutoff()
+{
+  if (!force->pair)
+    error->all(FLERR, "fix sandpile/feed: requires a pair style (pair_style granular)");
+  double **cutsq = force->pair->cutsq;
+  if (!cutsq)
+    error->all(FLERR, "fix sandpile/feed: pair style {} has no per-type cutoffs",
+               force->pair_style);
+
+  // largest radius of each type: present atoms and the discs this fix feeds
+
+  int ntypes = atom->ntypes;
+  std::vector<double> rlocal(ntypes + 1, 0.0), rmax(ntypes + 1, 0.0);
+  double *radius = atom->radius;
+  int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) rlocal[type[i]] = MAX(rlocal[type[i]], radius[i]);
+  MPI_Allreduce(rlocal.data(), rmax.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  int nfeed = feed_type_count();
+  for (int c = 0; c < nfeed; c++) {
+    double r = uniform_flag ? 0.5 * dhi : 0.5 * class_diameter[c];
+    rmax[first_type + c] = MAX(rmax[first_type + c], r);
+  }
+
+  for (int c = 0; c < nfeed; c++) {
+    int t = first_type + c;
+    for (int j = 1; j <= ntypes; j++) {
+      if (rmax[j] <= 0.0) continue;
+      double contact = rmax[t] + rmax[j];
+      double cut = std::sqrt(cutsq[t][j]);
+      if (cut < contact)
+        error->all(
+            FLERR,
+            "fix sandpile/feed: pair cutoff {} for atom types {} {} is shorter than the contact "
+            "distance {} of their largest discs; set it explicitly (pair_coeff {} {} ... cutoff "
+            "{})",
+            cut, t, j, contact, MIN(t, j), MAX(t, j), contact);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   start of a run: measure the top now if the first insertion of the run
+   comes at the next step (end_of_step() does it in every other case)
+------------------------------------------------------------------------- */
+
+void FixSandpileFeed::setup(int /*vflag*/)
+{
+  if (next_insert <= update->ntimestep)
+    error->all(FLERR,
+               "fix sandpile/feed: next insertion step {} is not after the current step {} "
+               "(was the time step reset after the fix was defined?)",
+               next_insert, update->ntimestep);
+  if (next_insert == update->ntimestep + 1) measure_top();
+  schedule();
+}
+
+/* ----------------------------------------------------------------------
+   the top is measured at the end of the step before an insertion: then
+   owned and ghost positions agree, so the contact test of the compute is
+   exact. The release happens one step (dt) later.
+------------------------------------------------------------------------- */
+
+void FixSandpileFeed::end_of_step()
+{
+  if (update->ntimestep == next_insert - 1) measure_top();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSandpileFeed::measure_top()
+{
+  // invoke the compute the way fix ave/time does: clear the invocation
+  // flags, compute once, and tell computes that need it when we come back
+
+  modify->clearstep_compute();
+  if (!(top->invoked_flag & Compute::INVOKED_VECTOR)) {
+    top->compute_vector();
+    top->invoked_flag |= Compute::INVOKED_VECTOR;
+  }
+  y_top = top->vector[1];
+  y_top_step = update->ntimestep;
+  modify->addstep_compute(next_insert + interval_steps - 1);
+}
+
+/* ----------------------------------------------------------------------
+   insertion and drain both change the atom arrays: they happen here, on
+   steps for which next_reneighbor forces a reneighboring
+------------------------------------------------------------------------- */
+
+void FixSandpileFeed::pre_exchange()
+{
+  if (next_reneighbor != update->ntimestep) return;
+  if (update->ntimestep % drain_every == 0) drain();
+  if (update->ntimestep == next_insert) {
+    // a run that did not pass through the step before (run 0 or run N
+    // pre no after an unusual schedule): measure with the ghosts of the
+    // last communication, one step old
+    if (y_top_step != next_insert - 1) measure_top();
+    insert_disc();
+    next_insert += interval_steps;
+  }
+  schedule();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSandpileFeed::schedule()
+{
+  bigint next_drain = (update->ntimestep / drain_every + 1) * drain_every;
+  next_reneighbor = MIN(next_insert, next_drain);
+}
+
+/* ----------------------------------------------------------------------
+   insert one disc: the random numbers are drawn on every rank, the disc is
+   created on the one rank whose subdomain holds the release point
+------------------------------------------------------------------------- */
+
+void FixSandpileFeed::insert_disc()
+{
+  // two numbers per disc whatever the mode, so the stream stays aligned:
+  // u1 picks the diameter (or its class, each with probability 1/N),
+  // u2 the release offset
+
+  double u1 = random->uniform();
+  double u2 = random->uniform();
+
+  int itype;
+  double diameter;
+  if (uniform_flag) {
+    itype = first_type;
+    diameter = dlo + u1 * (dhi - dlo);
+  } else {
+    int nclass = static_cast<int>(class_diameter.size());
+    int c = MIN(static_cast<int>(u1 * nclass), nclass - 1);
+    itype = first_type + c;
+    diameter = class_diameter[c];
+  }
+  double radius = 0.5 * diameter;
+
+  // 2D: area density, m = rho0 pi r^2 (rho0 = 4/pi gives m = D^2);
+  // a disc's moment of inertia m r^2 / 2 is what fix nve/sphere disc uses
+
+  double mass = density * MY_PI * radius * radius;
+
+  // release point: a disc released exactly at x = 0 onto a disc exactly at
+  // x = 0 feels only vertical forces and the column never falls, hence the
+  // small offset uniform in [-dx, dx]
+
+  double coord[3];
+  coord[0] = x_release + x_offset * (2.0 * u2 - 1.0);
+  coord[1] = y_top + release_height;
+  coord[2] = 0.0;
+
+  // a release point outside the box is fine along shrink-wrapped
+  // boundaries (the box grows at the next reneighboring), wrapped along
+  // periodic ones, and an error along fixed ones
+
+  double *boxlo = domain->boxlo;
+  double *boxhi = domain->boxhi;
+  imageint image = ((imageint)IMGMAX << IMG2BITS) | ((imageint)IMGMAX << IMGBITS) | IMGMAX;
+  domain->remap(coord, image);
+  for (int d = 0; d < 2; d++) {
+    if (domain->periodicity[d]) continue;
+    bool outside = coord[d] < boxlo[d] || coord[d] >= boxhi[d];
+    bool shrink = domain->boundary[d][0] >= 2 && domain->boundary[d][1] >= 2;
+    if (outside && !shrink)
+      error->all(FLERR,
+                 "fix sandpile/feed: release point ({}, {}) is outside the box along {} and that "
+                 "boundary is fixed; use a shrink-wrapped boundary (m) or a larger box",
+                 coord[0], coord[1], d == 0 ? "x" : "y");
+  }
+
+  // overlap with an existing disc (of any group): never silent. Each atom
+  // is owned by one rank, so the owned atoms of all ranks cover all discs.
+
+  double **x = atom->x;
+  double *rad = atom->radius;
+  int nlocal = atom->nlocal;
+  int overlap = 0;
+  for (int i = 0; i < nlocal; i++) {
+    double dx = coord[0] - x[i][0];
+    double dy = coord[1] - x[i][1];
+    double radsum = radius + rad[i];
+    if (dx * dx + dy * dy < radsum * radsum) overlap = 1;
+  }
+  int overlap_all;
+  MPI_Allreduce(&overlap, &overlap_all, 1, MPI_INT, MPI_MAX, world);
+  if (overlap_all) {
+    noverlap++;
+    if (overlap_error)
+      error->all(FLERR,
+                 "fix sandpile/feed: the disc released at step {} at ({}, {}) overlaps an existing "
+                 "disc (y_top = {}, H = {})",
+                 update->ntimestep, coord[0], coord[1], y_top, release_height);
+    else if (comm->me == 0)
+      error->warning(FLERR,
+                     "fix sandpile/feed: the disc released at step {} at ({}, {}) overlaps an "
+                     "existing disc (y_top = {}, H = {}); inserted anyway",
+                     update->ntimestep, coord[0], coord[1], y_top, release_height);
+  }
+
+  // the next atom ID is one past the largest present (as fix deposit does)
+
+  tagint maxtag = 0;
+  for (int i = 0; i < nlocal; i++) maxtag = MAX(maxtag, atom->tag[i]);
+  tagint maxtag_all;
+  MPI_Allreduce(&maxtag, &maxtag_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (maxtag_all >= MAXTAGINT)
+    error->all(FLERR, "fix sandpile/feed: new atom ID exceeds the largest allowed ID");
+
+  // the owner: the rank whose subdomain [sublo, subhi) holds the point; the
+  // ranks at the box faces also own what lies beyond them (shrink-wrapped)
+
+  double *sublo = domain->sublo;
+  double *subhi = domain->subhi;
+  int mine = 1;
+  for (int d = 0; d < 2; d++) {
+    bool above_lo = coord[d] >= sublo[d] || sublo[d] == boxlo[d];
+    bool below_hi = coord[d] < subhi[d] || (subhi[d] == boxhi[d] && coord[d] >= boxhi[d]);
+    if (!above_lo || !below_hi) mine = 0;
+  }
+  int owners;
+  MPI_Allreduce(&mine, &owners, 1, MPI_INT, MPI_SUM, world);
+  if (owners != 1)
+    error->all(FLERR, "fix sandpile/feed: release point ({}, {}) is owned by {} ranks, not one",
+               coord[0], coord[1], owners);
+
+  if (mine) {
+    atom->avec->create_atom(itype, coord);
+    int n = atom->nlocal - 1;
+    atom->tag[n] = maxtag_all + 1;
+    atom->mask[n] = 1 | groupbit;
+    atom->image[n] = image;
+    atom->radius[n] = radius;
+    atom->rmass[n] = mass;
+    for (int d = 0; d < 3; d++) {
+      atom->v[n][d] = 0.0;
+      atom->omega[n][d] = 0.0;
+    }
+    modify->create_attribute(n);
+  }
+
+  atom->natoms += 1;
+  if (atom->map_style != Atom::MAP_NONE) {
+    atom->map_init();
+    atom->map_set();
+  }
+
+  ninserted++;
+  mass_inserted += mass;
+  last_x = coord[0];
+  last_y = coord[1];
+  last_diameter = diameter;
+  last_ytop = y_top;
+}
+
+/* ----------------------------------------------------------------------
+   remove the discs of the group below the drain level (they ran off the
+   floor edges); inserted = present + removed holds at every step
+------------------------------------------------------------------------- */
+
+void FixSandpileFeed::drain()
+{
+  double **x = atom->x;
+  int *mask = atom->mask;
+  double *rmass = atom->rmass;
+  AtomVec *avec = atom->avec;
+
+  // delete in reverse order so no disc marked for removal is copied over
+  // one not yet looked at
+
+  bigint nlocal_removed = 0;
+  double mass_local = 0.0;
+  for (int i = atom->nlocal - 1; i >= 0; i--) {
+    if ((mask[i] & groupbit) && x[i][1] < drain_level) {
+      mass_local += rmass[i];
+      avec->copy(atom->nlocal - 1, i, 1);
+      atom->nlocal--;
+      nlocal_removed++;
+    }
+  }
+
+  bigint nremoved_now;
+  double mass_now;
+  MPI_Allreduce(&nlocal_removed, &nremoved_now, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&mass_local, &mass_now, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (nremoved_now == 0) return;
+
+  atom->natoms -= nremoved_now;
+  nremoved += nremoved_now;
+  mass_removed += mass_now;
+  if (atom->map_style != Atom::MAP_NONE) {
+    atom->map_init();
+    atom->map_set();
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSandpileFeed::compute_scalar()
+{
+  return static_cast<double>(ninserted);
+}
+
+/* ----------------------------------------------------------------------
+   1 inserted, 2 removed, 3 overlaps at release, 4 next insertion step,
+   5-6 last release point x y, 7 its diameter, 8 the y_top it used,
+   9 mass inserted, 10 mass removed
+------------------------------------------------------------------------- */
+
+double FixSandpileFeed::compute_vector(int n)
+{
+  switch (n) {
+  case OUT_INSERTED:
+    return static_cast<double>(ninserted);
+  case OUT_REMOVED:
+    return static_cast<double>(nremoved);
+  case OUT_OVERLAPS:
+    return static_cast<double>(noverlap);
+  case OUT_NEXT_STEP:
+    return static_cast<double>(next_insert);
+  case OUT_LAST_X:
+    return last_x;
+  case OUT_LAST_Y:
+    return last_y;
+  case OUT_LAST_DIAMETER:
+    return last_diameter;
+  case OUT_LAST_YTOP:
+    return last_ytop;
+  case OUT_MASS_INSERTED:
+    return mass_inserted;
+  case OUT_MASS_REMOVED:
+    return mass_removed;
+  default:
+    return 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   restart state: generator state, next insertion step, counters. A run
+   split by write_restart/read_restart inserts the same discs at the same
+   steps as the unsplit run.
+------------------------------------------------------------------------- */
+
+void FixSandpileFeed::write_restart(FILE *fp)
+{
+  double list[RESTART_SIZE];
+  int n = 0;
+  list[n++] = random->state();
+  list[n++] = ubuf(next_insert).d;
+  list[n++] = ubuf(ninserted).d;
+  list[n++] = ubuf(nremoved).d;
+  list[n++] = ubuf(noverlap).d;
+  list[n++] = mass_inserted;
+  list[n++] = mass_removed;
+  list[n++] = last_x;
+  list[n++] = last_y;
+  list[n++] = last_diameter;
+  list[n++] = last_ytop;
+  list[n++] = ubuf(update->ntimestep).d;
+  list[n++] = ubuf(interval_steps).d;
+
+  if (comm->me == 0) {
+    int size = n * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), n, fp);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSandpileFeed::restart(char *buf)
+{
+  double *list = (double *)buf;
+  int n = 0;
+  int state = static_cast<int>(list[n++]);
+  next_insert = (bigint)ubuf(list[n++]).i;
+  ninserted = (bigint)ubuf(list[n++]).i;
+  nremoved = (bigint)ubuf(list[n++]).i;
+  noverlap = (bigint)ubuf(list[n++]).i;
+  mass_inserted = list[n++];
+  mass_removed = list[n++];
+  last_x = list[n++];
+  last_y = list[n++];
+  last_diameter = list[n++];
+  last_ytop = list[n++];
+  bigint ntimestep_restart = (bigint)ubuf(list[n++]).i;
+  if (ntimestep_restart != update->ntimestep)
+    error->all(FLERR,
+               "fix sandpile/feed: restart file is from step {}, the current step is {}; "
+               "do not reset the time step when restarting this fix",
+               ntimestep_restart, update->ntimestep);
+  random->reset(state);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSandpileFeed::feed_type_count() const
+{
+  return uniform_flag ? 1 : static_cast<int>(class_diameter.size());
+}
