@@ -1,0 +1,112 @@
+// sandpile-dem: command-line front end of the reference DEM.
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <unistd.h>
+
+#include "core/simulation.hpp"
+#include "io/binary.hpp"
+#include "io/config.hpp"
+
+#ifndef SANDPILE_VERSION
+#define SANDPILE_VERSION "unknown"
+#endif
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string hms(double seconds)
+{
+  if (!(seconds >= 0.0) || seconds > 1e8) return "--:--:--";
+  long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+// "\r t=... (..%)  ... steps/s  ETA hh:mm:ss  discs ... pile ..." at most twice a second.
+class ProgressLine {
+public:
+  void operator()(const sandpile::dem::Simulation &sim)
+  {
+    const auto now = Clock::now();
+    const long step = sim.steps_done();
+    if (!started_) {
+      started_ = true;
+      start_ = last_ = now;
+      start_step_ = step;
+      return;
+    }
+    const bool done = step >= sim.total_steps();
+    if (!done && now - last_ < std::chrono::milliseconds(500)) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = elapsed > 0 ? (step - start_step_) / elapsed : 0.0;
+    const double eta = rate > 0 ? (sim.total_steps() - step) / rate : -1.0;
+    const double pct = sim.total_steps() > 0 ? 100.0 * step / sim.total_steps() : 100.0;
+    std::fprintf(stderr,
+                 "\rt = %.1f / %.1f (%5.1f%%)  %.0f steps/s  ETA %s  discs %zu  pile %ld   ",
+                 sim.time(), sim.total_steps() * sim.params().dt, pct, rate, hms(eta).c_str(),
+                 sim.discs().mobile(), sim.last_pile_size());
+    if (done) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+private:
+  bool started_ = false;
+  Clock::time_point start_, last_;
+  long start_step_ = 0;
+};
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+  using namespace sandpile::dem;
+  try {
+    CommandLine cl = parse_command_line(std::vector<std::string>(argv + 1, argv + argc));
+    if (cl.help) {
+      std::cout << usage();
+      return 0;
+    }
+    if (cl.version) {
+      std::cout << "sandpile-dem " << SANDPILE_VERSION << '\n';
+      return 0;
+    }
+    cl.params.validate();
+    if (cl.print_config) {
+      for (const auto &[k, v] : cl.params.to_pairs()) std::cout << k << " = " << v << '\n';
+      return 0;
+    }
+    Simulation sim(cl.params);
+    const bool progress = cl.params.progress == 1 || (cl.params.progress < 0 && ::isatty(2));
+    ProgressLine line;
+    const auto t0 = Clock::now();
+    const long step0 = sim.steps_done();
+    if (progress)
+      sim.run([&line](const Simulation &s) { line(s); });
+    else
+      sim.run();
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    sim.write_outputs();
+    const auto &c = sim.counters();
+    std::fprintf(stderr,
+                 "sandpile-dem: %ld steps in %.2f s (%.0f steps/s); discs: %ld initial + %ld fed "
+                 "= %zu present + %ld removed\n",
+                 sim.steps_done() - step0, seconds,
+                 seconds > 0 ? (sim.steps_done() - step0) / seconds : 0.0, c.initial, c.fed,
+                 sim.discs().mobile(), c.removed);
+    return 0;
+  } catch (const ConfigError &e) {
+    std::fprintf(stderr, "sandpile-dem: configuration error: %s\n", e.what());
+    return 2;
+  } catch (const CheckpointError &e) {
+    std::fprintf(stderr, "sandpile-dem: checkpoint error: %s\n", e.what());
+    return 3;
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "sandpile-dem: error: %s\n", e.what());
+    return 1;
+  }
+}

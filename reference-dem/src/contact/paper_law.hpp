@@ -1,0 +1,62 @@
+// The paper's contact law (Urabe 2005, eqs. 2-5; SPEC section 2) for one contact at one
+// instant. A value type: it knows nothing of neighbour lists, storage or time stepping.
+//
+// Geometry (both laws of this folder): n = (x_i - x_j) / |x_i - x_j| points from j to i,
+// t = (n_y, -n_x), overlap delta = r_i + r_j - |x_i - x_j| > 0. The paper writes the same
+// force with n_ij = -n (from i to j), hence its minus signs:
+//   F~_n = -k_n m_r delta - eta m_r n_ij.(v_i - v_j)      (negative = repulsive)
+//   F_n  = F~_n Theta(-F~_n)                               (the contact never pulls)
+// Here f_n = -F_n >= 0 is the repulsive magnitude; the force on i is f_n n + f_t t.
+//   slip  = (v_i - v_j).t + r_i w_i + r_j w_j   (velocity of i's contact point relative to j's)
+//   f_t   = k_t m_r u_t,   du_t/dt = -slip Theta(mu |f_n| - |f_t|)
+// Torques: r_i f_t on i and r_j f_t on j (the arm is the radius, as in the paper's eq. 1).
+#pragma once
+
+#include <cmath>
+
+#include "core/parameters.hpp"
+
+namespace sandpile::dem {
+
+struct PaperContactForce {
+  double f_n;      // repulsive normal force magnitude, >= 0
+  double f_t;      // tangential force along t
+  double u_t;      // spring elongation used for f_t (changed only by the truncation rule)
+  double u_t_rate; // du_t/dt at this instant
+};
+
+struct PaperContactLaw {
+  double k_n, k_t, eta, mu;
+  CoulombRule rule;
+
+  static PaperContactLaw from(const Parameters &p)
+  {
+    return {p.k_n, p.k_t, p.eta, p.mu, p.coulomb};
+  }
+
+  // delta > 0 overlap, v_n = (v_i - v_j).n (> 0: separating), slip as above, m_r reduced
+  // mass, u_t current tangential elongation.
+  PaperContactForce evaluate(double delta, double v_n, double slip, double m_r, double u_t) const
+  {
+    double f_trial = m_r * (k_n * delta - eta * v_n); // = -F~_n
+    double f_n = f_trial > 0.0 ? f_trial : 0.0;       // Theta: never attractive
+    double k_tangential = k_t * m_r;
+    double f_t = k_tangential * u_t;
+    double limit = mu * f_n;
+    double rate;
+    if (rule == CoulombRule::freeze) {
+      // Literal: u_t integrates only while |f_t| < mu |f_n| (Theta(0) = 0), else it is frozen.
+      rate = (limit - std::fabs(f_t) > 0.0) ? -slip : 0.0;
+    } else {
+      // Cundall-Strack: the spring is cut back so that |f_t| = mu |f_n|, and keeps sliding.
+      if (std::fabs(f_t) > limit) {
+        f_t = std::copysign(limit, f_t);
+        u_t = k_tangential > 0.0 ? f_t / k_tangential : 0.0;
+      }
+      rate = -slip;
+    }
+    return {f_n, f_t, u_t, rate};
+  }
+};
+
+} // namespace sandpile::dem

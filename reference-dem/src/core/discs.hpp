@@ -1,0 +1,36 @@
+// Storage of all discs, structure of arrays. The first `n_fixed` entries are the floor discs
+// (never moved, never removed); mobile discs follow in insertion order. Removal keeps the
+// order of the remaining discs (stable compaction), so index order = insertion order always.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace sandpile::dem {
+
+struct Discs {
+  // state
+  std::vector<double> x, y, vx, vy, omega;
+  // contact forces and torque of the last evaluation (gravity is added by the integrator)
+  std::vector<double> fx, fy, torque;
+  // previous rates for Adams-Bashforth 2: velocity (rate of x) and acceleration (rate of v)
+  std::vector<double> vx_prev, vy_prev, ax_prev, ay_prev, alpha_prev;
+  // properties
+  std::vector<double> radius, mass, inv_mass, inv_inertia;
+  std::vector<long> id;  // 1-based, unique, increasing
+  std::vector<int> type; // 1 = floor, 2..1+K = diameter class (0 for continuous diameters)
+  std::size_t n_fixed = 0;
+
+  std::size_t size() const { return x.size(); }
+  std::size_t mobile() const { return x.size() - n_fixed; }
+
+  void reserve(std::size_t n);
+  // Append a disc; returns its index. Rates are zero.
+  std::size_t add(long disc_id, int disc_type, double px, double py, double diameter,
+                  double mass_value);
+  // Keep disc k iff keep[k]; keeps order. Returns old index of each new index.
+  std::vector<std::size_t> compact(const std::vector<char> &keep);
+  void resize(std::size_t n);
+};
+
+} // namespace sandpile::dem

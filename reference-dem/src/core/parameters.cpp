@@ -1,0 +1,361 @@
+#include "core/parameters.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+namespace sandpile::dem {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+double parse_double(const std::string &key, const std::string &text)
+{
+  double value = 0.0;
+  const char *first = text.data();
+  const char *last = first + text.size();
+  auto [ptr, ec] = std::from_chars(first, last, value);
+  if (ec != std::errc() || ptr != last || text.empty())
+    throw ConfigError(key + ": '" + text + "' is not a number");
+  if (!std::isfinite(value)) throw ConfigError(key + ": '" + text + "' is not finite");
+  return value;
+}
+
+long long parse_integer(const std::string &key, const std::string &text)
+{
+  long long value = 0;
+  const char *first = text.data();
+  const char *last = first + text.size();
+  auto [ptr, ec] = std::from_chars(first, last, value);
+  if (ec != std::errc() || ptr != last || text.empty())
+    throw ConfigError(key + ": '" + text + "' is not an integer");
+  return value;
+}
+
+std::string format_double(double v)
+{
+  char buf[64];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  (void)ec;
+  return std::string(buf, ptr);
+}
+
+struct Key {
+  const char *name;
+  const char *alias; // may be empty
+  bool physics;      // changes the trajectory
+  const char *help;
+  std::function<void(Parameters &, const std::string &, const std::string &)> set;
+  std::function<std::string(const Parameters &)> get;
+};
+
+#define SPD_DOUBLE(field)                                                                          \
+  [](Parameters &p, const std::string &k, const std::string &v) { p.field = parse_double(k, v); }, \
+      [](const Parameters &p) { return format_double(p.field); }
+#define SPD_STRING(field)                                                                          \
+  [](Parameters &p, const std::string &, const std::string &v) { p.field = v; },                   \
+      [](const Parameters &p) { return p.field; }
+
+const std::vector<Key> &keys()
+{
+  static const std::vector<Key> table = {
+      {"mode", "", true, "paper | lammps: contact law and integrator (default paper)",
+       [](Parameters &p, const std::string &k, const std::string &v) {
+         if (v == "paper")
+           p.mode = Mode::paper;
+         else if (v == "lammps")
+           p.mode = Mode::lammps;
+         else
+           throw ConfigError(k + ": '" + v + "' is not one of paper, lammps");
+       },
+       [](const Parameters &p) { return std::string(to_string(p.mode)); }},
+      {"coulomb", "", true,
+       "freeze | truncate: paper mode's Coulomb rule (default freeze, the literal one)",
+       [](Parameters &p, const std::string &k, const std::string &v) {
+         if (v == "freeze")
+           p.coulomb = CoulombRule::freeze;
+         else if (v == "truncate")
+           p.coulomb = CoulombRule::truncate;
+         else
+           throw ConfigError(k + ": '" + v + "' is not one of freeze, truncate");
+       },
+       [](const Parameters &p) { return std::string(to_string(p.coulomb)); }},
+      {"k_n", "", true, "normal spring constant per unit reduced mass (1e4)", SPD_DOUBLE(k_n)},
+      {"k_t", "", true, "tangential spring constant per unit reduced mass (2e3)", SPD_DOUBLE(k_t)},
+      {"eta", "", true, "normal damping per unit reduced mass (1e2)", SPD_DOUBLE(eta)},
+      {"mu", "", true, "Coulomb friction coefficient (0.5)", SPD_DOUBLE(mu)},
+      {"gravity", "", true, "gravitational acceleration along -y (1)", SPD_DOUBLE(gravity)},
+      {"dt", "", true, "time step (1e-3)", SPD_DOUBLE(dt)},
+      {"floor_discs", "", true, "number of fixed floor discs, diameter 1, centred on x = 0 (80)",
+       [](Parameters &p, const std::string &k, const std::string &v) {
+         long long n = parse_integer(k, v);
+         if (n < 0 || n > 1000000) throw ConfigError(k + ": " + v + " is out of range");
+         p.floor_discs = static_cast<int>(n);
+       },
+       [](const Parameters &p) { return std::to_string(p.floor_discs); }},
+      {"feed_interval", "T", true, "time between fed discs, T (2); 0 = no feeding",
+       SPD_DOUBLE(feed_interval)},
+      {"drop_height", "H", true, "release height above the top, H (20)", SPD_DOUBLE(drop_height)},
+      {"release_x", "", true, "release x centre x0 (0)", SPD_DOUBLE(release_x)},
+      {"release_jitter", "", true,
+       "release x = x0 + uniform in [-jitter, jitter] (0.01; 0 allowed)",
+       SPD_DOUBLE(release_jitter)},
+      {"diameters", "", true, "classes | continuous: diameter distribution (classes)",
+       [](Parameters &p, const std::string &k, const std::string &v) {
+         if (v == "classes")
+           p.diameters = DiameterDistribution::classes;
+         else if (v == "continuous")
+           p.diameters = DiameterDistribution::continuous;
+         else
+           throw ConfigError(k + ": '" + v + "' is not one of classes, continuous");
+       },
+       [](const Parameters &p) { return std::string(to_string(p.diameters)); }},
+      {"classes", "", true, "number of diameter classes K (10)",
+       [](Parameters &p, const std::string &k, const std::string &v) {
+         long long n = parse_integer(k, v);
+         if (n < 1 || n > 1000) throw ConfigError(k + ": " + v + " is not in 1..1000");
+         p.classes = static_cast<int>(n);
+       },
+       [](const Parameters &p) { return std::to_string(p.classes); }},
+      {"d_min", "", true, "smallest fed diameter (0.8)", SPD_DOUBLE(d_min)},
+      {"d_max", "", true, "largest fed diameter (1.0)", SPD_DOUBLE(d_max)},
+      {"removal_y", "", true, "discs below this y are removed and counted (-2)",
+       SPD_DOUBLE(removal_y)},
+      {"strip_half_width", "", false, "K_l uses x < -w, K_r x > w (1)",
+       SPD_DOUBLE(strip_half_width)},
+      {"duration", "", false, "simulated time of the run (100)", SPD_DOUBLE(duration)},
+      {"transient", "", false, "no samples for t <= transient (0)", SPD_DOUBLE(transient)},
+      {"top_interval", "", false, "x_top sampling interval (1)", SPD_DOUBLE(top_interval)},
+      {"energy_interval", "", false, "K_l, K_r sampling interval (0.1)",
+       SPD_DOUBLE(energy_interval)},
+      {"seed", "", true, "random seed (1)",
+       [](Parameters &p, const std::string &k, const std::string &v) {
+         if (!v.empty() && v[0] == '-') throw ConfigError(k + ": '" + v + "' is negative");
+         std::uint64_t s = 0;
+         auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), s);
+         if (ec != std::errc() || ptr != v.data() + v.size() || v.empty())
+           throw ConfigError(k + ": '" + v + "' is not a non-negative integer");
+         p.seed = s;
+       },
+       [](const Parameters &p) { return std::to_string(p.seed); }},
+      {"skin", "", false, "Verlet-list skin (0.3); numerics only", SPD_DOUBLE(skin)},
+      {"output", "o", false, "series prefix: <prefix>.top.txt, .energy.txt, .top.h5, ...",
+       SPD_STRING(output)},
+      {"formats", "", false, "comma-separated subset of txt,h5 (txt,h5)", SPD_STRING(formats)},
+      {"initial", "", false, "start from this state file or checkpoint", SPD_STRING(initial)},
+      {"save_state", "", false, "write the final pile as a checkpoint-format file",
+       SPD_STRING(save_state)},
+      {"write_final", "", false, "write the final disc state as text", SPD_STRING(write_final)},
+      {"checkpoint", "", false, "checkpoint file", SPD_STRING(checkpoint)},
+      {"checkpoint_interval", "", false, "simulated time between checkpoints (0 = off)",
+       SPD_DOUBLE(checkpoint_interval)},
+      {"restart", "", false, "resume from this checkpoint (initial is then ignored)",
+       SPD_STRING(restart)},
+  };
+  return table;
+}
+
+#undef SPD_DOUBLE
+#undef SPD_STRING
+
+} // namespace
+
+const char *to_string(Mode m)
+{
+  return m == Mode::paper ? "paper" : "lammps";
+}
+const char *to_string(CoulombRule c)
+{
+  return c == CoulombRule::freeze ? "freeze" : "truncate";
+}
+const char *to_string(DiameterDistribution d)
+{
+  return d == DiameterDistribution::classes ? "classes" : "continuous";
+}
+
+void Parameters::set(const std::string &key, const std::string &value)
+{
+  for (const Key &k : keys()) {
+    if (key == k.name || (k.alias[0] != '\0' && key == k.alias)) {
+      k.set(*this, k.name, value);
+      return;
+    }
+  }
+  throw ConfigError("unknown parameter '" + key + "' (see --help for the list)");
+}
+
+std::vector<std::pair<std::string, std::string>> Parameters::to_pairs() const
+{
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Key &k : keys()) out.emplace_back(k.name, k.get(*this));
+  return out;
+}
+
+bool Parameters::is_physics_key(const std::string &key)
+{
+  for (const Key &k : keys())
+    if (key == k.name) return k.physics;
+  return false;
+}
+
+std::string Parameters::describe_keys()
+{
+  std::ostringstream os;
+  for (const Key &k : keys()) {
+    std::string name = std::string("--") + k.name;
+    for (char &c : name)
+      if (c == '_') c = '-';
+    if (k.alias[0] != '\0') name += std::string(", -") + (k.alias[1] ? "-" : "") + k.alias;
+    os << "  " << name;
+    for (std::size_t pad = name.size(); pad < 30; ++pad) os << ' ';
+    os << k.help << '\n';
+  }
+  return os.str();
+}
+
+long Parameters::steps_in(double interval, const char *key) const
+{
+  double n = interval / dt;
+  double r = std::round(n);
+  if (r < 1.0 || std::fabs(n - r) > 1e-9 * r)
+    throw ConfigError(std::string(key) + ": " + format_double(interval) +
+                      " is not a positive whole number of time steps dt = " + format_double(dt));
+  return static_cast<long>(r);
+}
+
+void Parameters::validate() const
+{
+  auto positive = [](double v, const char *key) {
+    if (!(v > 0.0)) throw ConfigError(std::string(key) + ": must be > 0, got " + format_double(v));
+  };
+  auto non_negative = [](double v, const char *key) {
+    if (!(v >= 0.0))
+      throw ConfigError(std::string(key) + ": must be >= 0, got " + format_double(v));
+  };
+  positive(k_n, "k_n");
+  non_negative(k_t, "k_t");
+  non_negative(eta, "eta");
+  non_negative(mu, "mu");
+  non_negative(gravity, "gravity");
+  positive(dt, "dt");
+  non_negative(feed_interval, "feed_interval");
+  non_negative(drop_height, "drop_height");
+  non_negative(release_jitter, "release_jitter");
+  positive(d_min, "d_min");
+  positive(d_max, "d_max");
+  if (d_min > d_max)
+    throw ConfigError("d_min: " + format_double(d_min) +
+                      " is larger than d_max = " + format_double(d_max));
+  if (d_max > 1.0)
+    throw ConfigError("d_max: " + format_double(d_max) +
+                      " exceeds the unit diameter d = 1 (the largest disc defines the units)");
+  non_negative(strip_half_width, "strip_half_width");
+  non_negative(duration, "duration");
+  non_negative(transient, "transient");
+  positive(skin, "skin");
+  non_negative(checkpoint_interval, "checkpoint_interval");
+  // The explicit integrators need several steps per collision; 10 is a hard floor.
+  SpringDashpot sd{k_n, eta};
+  if (sd.damping_ratio() < 1.0 / std::sqrt(2.0) && dt > sd.collision_time_with_cut() / 10.0)
+    throw ConfigError("dt: " + format_double(dt) + " resolves a collision (duration " +
+                      format_double(sd.collision_time_with_cut()) + ") with fewer than 10 steps");
+  if (!(sd.damping_ratio() < 1.0 / std::sqrt(2.0)))
+    throw ConfigError("eta: " + format_double(eta) +
+                      " gives damping ratio >= 1/sqrt(2); the model needs an underdamped contact");
+  steps_in(top_interval, "top_interval");
+  steps_in(energy_interval, "energy_interval");
+  if (steps_in(top_interval, "top_interval") % steps_in(energy_interval, "energy_interval") != 0)
+    throw ConfigError("top_interval: must be a multiple of energy_interval");
+  if (feed_interval > 0.0) steps_in(feed_interval, "feed_interval");
+  if (checkpoint_interval > 0.0) {
+    steps_in(checkpoint_interval, "checkpoint_interval");
+    if (checkpoint.empty())
+      throw ConfigError("checkpoint_interval: set, but no checkpoint file given (--checkpoint)");
+  }
+  if (duration > 0.0) steps_in(duration, "duration");
+  if (output.empty()) throw ConfigError("output: empty prefix");
+  std::stringstream fs(formats);
+  std::string f;
+  bool any = false;
+  while (std::getline(fs, f, ',')) {
+    if (f != "txt" && f != "h5") throw ConfigError("formats: '" + f + "' is not one of txt, h5");
+    any = true;
+  }
+  if (!any) throw ConfigError("formats: empty list");
+}
+
+std::string Parameters::contact_law_name() const
+{
+  if (mode == Mode::lammps)
+    return "lammps-granular: hooke k_n*m_r eta mass_velocity limit_damping, linear_history "
+           "k_t*m_r 0 mu";
+  return std::string("paper: spring-dashpot k_n*m_r eta*m_r Theta, Coulomb ") + to_string(coulomb);
+}
+
+std::string Parameters::integrator_name() const
+{
+  if (mode == Mode::lammps) return "velocity-verlet (fix nve/sphere disc)";
+  return "adams-bashforth-2 (first step euler)";
+}
+
+// ---------------------------------------------------------------------------------------
+
+double SpringDashpot::natural_frequency() const
+{
+  return std::sqrt(k_n);
+}
+double SpringDashpot::damping_ratio() const
+{
+  return eta / (2.0 * std::sqrt(k_n));
+}
+double SpringDashpot::damped_frequency() const
+{
+  double z = damping_ratio();
+  return natural_frequency() * std::sqrt(1.0 - z * z);
+}
+double SpringDashpot::restitution_linear() const
+{
+  double z = damping_ratio();
+  return std::exp(-pi * z / std::sqrt(1.0 - z * z));
+}
+double SpringDashpot::collision_time_linear() const
+{
+  return pi / damped_frequency();
+}
+
+double SpringDashpot::collision_time_with_cut() const
+{
+  // delta(t) = (v0/wd) e^{-z w0 t} sin(wd t); the force k delta + eta delta' vanishes where
+  // tan(wd t) = -2 z sqrt(1-z^2) / (1 - 2 z^2), first root in (pi/2, pi) for z < 1/sqrt(2).
+  double z = damping_ratio();
+  double phase = pi - std::atan(2.0 * z * std::sqrt(1.0 - z * z) / (1.0 - 2.0 * z * z));
+  return phase / damped_frequency();
+}
+
+double SpringDashpot::restitution_with_cut() const
+{
+  double z = damping_ratio();
+  double w0 = natural_frequency();
+  double wd = damped_frequency();
+  double t = collision_time_with_cut();
+  // delta'(t) / v0 = e^{-z w0 t} (cos wd t - z w0 / wd sin wd t)
+  double rate = std::exp(-z * w0 * t) * (std::cos(wd * t) - z * w0 / wd * std::sin(wd * t));
+  return std::fabs(rate);
+}
+
+double SpringDashpot::damping_for_restitution(double e, double k_n)
+{
+  double l = std::log(e);
+  double z = -l / std::sqrt(pi * pi + l * l);
+  return 2.0 * z * std::sqrt(k_n);
+}
+
+double SpringDashpot::time_step(double steps_per_collision) const
+{
+  return collision_time_with_cut() / steps_per_collision;
+}
+
+} // namespace sandpile::dem

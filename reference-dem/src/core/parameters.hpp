@@ -1,0 +1,146 @@
+// Every parameter of a reference-DEM run in one struct, with the physics helpers that belong
+// to them (restitution <-> damping, collision time -> time step) next to it.
+//
+// Units (SPEC section 1): largest diameter d = 1, mass of a disc of diameter d m = 1, g = 1.
+// A disc of diameter D has mass D^2 (rho0 = 4/pi) and moment of inertia I = m r^2 / 2.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sandpile::dem {
+
+// Any invalid configuration value: the message names the key and the problem.
+class ConfigError : public std::runtime_error {
+public:
+  using runtime_error::runtime_error;
+};
+
+enum class Mode {
+  paper,  // SPEC section 2: m_r-scaled spring-dashpot, AB2 (first step Euler), torque arm r_i
+  lammps, // pair_style granular hooke/mass_velocity/linear_history/limit_damping, fix nve/sphere
+};
+
+enum class CoulombRule {
+  freeze,   // paper, read literally: du_t/dt = -slip * Theta(mu|Fn| - |Ft|)
+  truncate, // Cundall-Strack: |Ft| is cut back to mu|Fn| (what LAMMPS does)
+};
+
+enum class DiameterDistribution {
+  classes,    // K classes at the bin centres of [d_min, d_max], equal probability
+  continuous, // uniform in [d_min, d_max]
+};
+
+struct Parameters {
+  // --- model ---------------------------------------------------------------------------
+  Mode mode = Mode::paper;
+  CoulombRule coulomb = CoulombRule::freeze; // paper mode only; lammps mode always truncates
+  double k_n = 1.0e4; // normal spring per unit reduced mass (k_n m_r is the spring constant)
+  double k_t = 2.0e3; // tangential spring per unit reduced mass
+  double eta = 1.0e2; // normal damping per unit reduced mass
+  double mu = 0.5;    // Coulomb friction coefficient
+  double gravity = 1.0;
+  double dt = 1.0e-3;
+
+  // --- experiment ----------------------------------------------------------------------
+  int floor_discs = 80;         // diameter 1, mass 1, centres y = 0, x = -39.5 ... 39.5
+  double feed_interval = 2.0;   // T; 0 switches feeding off
+  double drop_height = 20.0;    // H: release at y_top + H
+  double release_x = 0.0;       // x0
+  double release_jitter = 0.01; // release x = x0 + uniform in [-jitter, jitter]
+  DiameterDistribution diameters = DiameterDistribution::classes;
+  int classes = 10;
+  double d_min = 0.8;
+  double d_max = 1.0;
+  double removal_y = -2.0;       // discs with y below this are removed and counted
+  double strip_half_width = 1.0; // K_l: x < -w, K_r: x > w
+  double duration = 100.0;       // simulated time of this run
+  double transient = 0.0;        // no samples are recorded for t <= transient
+  double top_interval = 1.0;     // x_top sampling interval
+  double energy_interval = 0.1;  // K_l, K_r sampling interval
+  std::uint64_t seed = 1;
+
+  // --- numerics (do not change the physics) ----------------------------------------------
+  double skin = 0.3; // Verlet-list skin
+
+  // --- files and run control -------------------------------------------------------------
+  std::string output = "sandpile";  // series go to <output>.top.txt, <output>.energy.txt, .h5
+  std::string formats = "txt,h5";   // any of txt, h5
+  std::string initial;              // start from this state (text state file or checkpoint)
+  std::string save_state;           // write a checkpoint-format pile here at the end
+  std::string write_final;          // write the final disc state as text here
+  std::string checkpoint;           // checkpoint file (written every checkpoint_interval)
+  double checkpoint_interval = 0.0; // simulated time between checkpoints; 0 = off
+  std::string restart;              // resume from this checkpoint
+  int progress = -1;                // -1 auto (stderr is a terminal), 0 off, 1 on
+
+  // Throws ConfigError naming the first inconsistent value.
+  void validate() const;
+
+  // Number of steps in an interval that must be a whole number of steps; throws ConfigError
+  // naming `key` if it is not (relative tolerance 1e-9).
+  long steps_in(double interval, const char *key) const;
+
+  // Set one value from text, by key (the same keys as the command line and config files,
+  // e.g. "feed_interval" or its alias "T"). Throws ConfigError on an unknown key or a value
+  // that does not parse.
+  void set(const std::string &key, const std::string &value);
+  // All keys with their current values as text, in a fixed order (written into series files
+  // and checkpoints).
+  std::vector<std::pair<std::string, std::string>> to_pairs() const;
+  // The keys that change the trajectory (a checkpoint must match these on restart).
+  static bool is_physics_key(const std::string &key);
+  // One line per key: name and meaning, for --help.
+  static std::string describe_keys();
+
+  std::string contact_law_name() const;
+  std::string integrator_name() const;
+};
+
+const char *to_string(Mode m);
+const char *to_string(CoulombRule c);
+const char *to_string(DiameterDistribution d);
+
+// --- physics helpers of the linear spring-dashpot ------------------------------------------
+// Per unit reduced mass the normal relative motion obeys  delta'' = -k_n delta - eta delta',
+// so everything below depends on k_n and eta only (the m_r scaling cancels).
+struct SpringDashpot {
+  double k_n, eta;
+
+  double natural_frequency() const; // omega_0 = sqrt(k_n)
+  double damping_ratio() const;     // zeta = eta / (2 sqrt(k_n))
+  double damped_frequency() const;  // omega_d = omega_0 sqrt(1 - zeta^2)
+  // Restitution of the full linear contact (force allowed to pull at the end):
+  // e = exp(-pi zeta / sqrt(1 - zeta^2)); duration pi / omega_d.
+  double restitution_linear() const;
+  double collision_time_linear() const;
+  // With the paper's Theta (no attractive force) the contact ends when the total force
+  // k_n delta + eta delta' first vanishes, at omega_d t* = pi - atan(2 zeta sqrt(1-zeta^2) /
+  // (1 - 2 zeta^2)) (zeta < 1/sqrt 2), and e = |delta'(t*)| / v0.
+  double restitution_with_cut() const;
+  double collision_time_with_cut() const;
+  // Damping that gives restitution e for the full linear contact (inverse of
+  // restitution_linear): zeta = -ln e / sqrt(pi^2 + ln^2 e), eta = 2 zeta sqrt(k_n).
+  static double damping_for_restitution(double e, double k_n);
+  // A time step resolving the collision with `steps_per_collision` steps.
+  double time_step(double steps_per_collision) const;
+};
+
+// Mass and moment of inertia of a disc of diameter D (rho0 = 4/pi).
+inline double disc_mass(double diameter)
+{
+  return diameter * diameter;
+}
+inline double disc_inertia(double mass, double radius)
+{
+  return 0.5 * mass * radius * radius;
+}
+inline double reduced_mass(double m_i, double m_j)
+{
+  return m_i * m_j / (m_i + m_j);
+}
+
+} // namespace sandpile::dem

@@ -1,0 +1,481 @@
+#include "core/simulation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "contact/force_loop.hpp"
+#include "integrate/adams_bashforth.hpp"
+#include "integrate/velocity_verlet.hpp"
+#include "io/binary.hpp"
+#include "io/checkpoint_file.hpp"
+#include "io/state_text.hpp"
+
+#ifndef SANDPILE_VERSION
+#define SANDPILE_VERSION "unknown"
+#endif
+
+namespace sandpile::dem {
+
+namespace {
+constexpr std::uint64_t payload_tag_state = 0x5354415445ULL; // "STATE"
+constexpr std::uint64_t payload_tag_run = 0x52554eULL;       // "RUN"
+
+void put_series(BinaryWriter &w, const sandpile::Series &s)
+{
+  w.put<std::uint64_t>(s.columns.size());
+  for (const auto &c : s.columns) w.put(c);
+}
+void get_series(BinaryReader &r, sandpile::Series &s)
+{
+  auto n = r.get<std::uint64_t>();
+  if (n != s.names.size())
+    r.fail("series has " + std::to_string(n) + " columns, expected " +
+           std::to_string(s.names.size()));
+  for (auto &c : s.columns) r.get(c);
+  for (const auto &c : s.columns)
+    if (c.size() != s.columns[0].size()) r.fail("series columns of unequal length");
+}
+} // namespace
+
+Simulation::Simulation(const Parameters &params) : params_(params), feeder_(params)
+{
+  params_.validate();
+  list_.skin = params_.skin;
+  energy_steps_ = params_.steps_in(params_.energy_interval, "energy_interval");
+  top_steps_ = params_.steps_in(params_.top_interval, "top_interval");
+  feed_steps_ = params_.feed_interval > 0.0 ? params_.steps_in(params_.feed_interval, "T") : 0;
+  checkpoint_steps_ = params_.checkpoint_interval > 0.0
+                          ? params_.steps_in(params_.checkpoint_interval, "checkpoint_interval")
+                          : 0;
+  total_steps_ = params_.duration > 0.0 ? params_.steps_in(params_.duration, "duration") : 0;
+  transient_steps_ = std::lround(params_.transient / params_.dt);
+  const double inv = 1.0 / params_.dt;
+  if (std::fabs(inv - std::round(inv)) < 1e-9 * inv) inv_dt_whole_ = std::round(inv);
+
+  top_.names = {"time", "x_top", "y_top", "n_pile", "top_id", "n_removed"};
+  top_.columns.assign(top_.names.size(), {});
+  energy_.names = {"time", "K_l", "K_r"};
+  energy_.columns.assign(energy_.names.size(), {});
+
+  discs_.reserve(4096);
+  if (!params_.restart.empty()) {
+    restore(params_.restart);
+    return;
+  }
+  build_floor();
+  if (!params_.initial.empty()) load_initial(params_.initial);
+}
+
+double Simulation::time() const
+{
+  return inv_dt_whole_ > 0.0 ? static_cast<double>(step_) / inv_dt_whole_
+                             : static_cast<double>(step_) * params_.dt;
+}
+
+void Simulation::build_floor()
+{
+  // 80 discs of diameter 1, touching, centres y = 0, symmetric about x = 0.
+  const int n = params_.floor_discs;
+  for (int k = 0; k < n; ++k) {
+    const double x = -0.5 * (n - 1) + k;
+    discs_.add(next_id_++, 1, x, 0.0, 1.0, disc_mass(1.0));
+  }
+  discs_.n_fixed = discs_.size();
+}
+
+std::size_t Simulation::add_disc(double x, double y, double vx, double vy, double omega,
+                                 double diameter, int type)
+{
+  if (!(diameter > 0.0) || diameter > 1.0 + 1e-12)
+    throw ConfigError("disc diameter " + std::to_string(diameter) + " is not in (0, 1]");
+  std::size_t k = discs_.add(next_id_++, type, x, y, diameter, disc_mass(diameter));
+  discs_.vx[k] = vx;
+  discs_.vy[k] = vy;
+  discs_.omega[k] = omega;
+  if (!old_of_new_.empty()) old_of_new_.push_back(std::numeric_limits<std::size_t>::max());
+  fresh_.push_back(k);
+  rebuild_pending_ = true;
+  setup_done_ = false; // lammps mode: forces on the new disc are computed before its kick
+  return k;
+}
+
+void Simulation::load_initial(const std::string &path)
+{
+  if (is_checkpoint_file(path)) {
+    // A saved pile: discs, pair list with its contact history and rates; the run itself
+    // (time, series, counters, random numbers) starts afresh.
+    const std::string payload = read_checkpoint_file(path);
+    BinaryReader r(payload, path);
+    std::string saved = r.get_string();
+    (void)saved;
+    deserialize_state(r, false);
+    counters_ = RunCounters{};
+    counters_.initial = static_cast<long>(discs_.mobile());
+    all_fresh_ = true;
+    setup_done_ = false;
+    return;
+  }
+  for (const StateDisc &s : read_state_text(path))
+    add_disc(s.x, s.y, s.vx, s.vy, s.omega, s.diameter, s.type);
+  counters_.initial = static_cast<long>(discs_.mobile());
+}
+
+void Simulation::insert_pending()
+{
+  if (!insert_pending_) return;
+  insert_pending_ = false;
+  add_disc(pending_.x, pending_.y, 0.0, 0.0, 0.0, pending_.diameter, pending_.type);
+  ++counters_.fed;
+}
+
+void Simulation::rebuild_if_needed()
+{
+  if (rebuild_pending_ || list_.needs_rebuild(discs_)) {
+    list_.build(discs_, old_of_new_);
+    old_of_new_.clear();
+    rebuild_pending_ = false;
+  }
+}
+
+void Simulation::step()
+{
+  const double dt = params_.dt, g = params_.gravity;
+  if (params_.mode == Mode::paper) {
+    insert_pending();
+    rebuild_if_needed();
+    paper_forces(discs_, list_, PaperContactLaw::from(params_), dt);
+    if (all_fresh_) {
+      for (std::size_t k = discs_.n_fixed; k < discs_.size(); ++k) ab2_start(discs_, k, g);
+      all_fresh_ = false;
+    } else {
+      for (std::size_t k : fresh_) ab2_start(discs_, k, g);
+    }
+    fresh_.clear();
+    ab2_step(discs_, dt, g);
+  } else {
+    const LammpsContactLaw law = LammpsContactLaw::from(params_);
+    if (!setup_done_) {
+      // LAMMPS setup(): forces of the initial state without a history update
+      rebuild_if_needed();
+      lammps_forces(discs_, list_, law, dt, false);
+      setup_done_ = true;
+    }
+    verlet_initial(discs_, dt, g);
+    if (insert_pending_) {
+      insert_pending();
+      setup_done_ = true; // the new disc is at rest: its first kick uses the forces below
+    }
+    rebuild_if_needed();
+    lammps_forces(discs_, list_, law, dt, true);
+    verlet_final(discs_, dt, g);
+    fresh_.clear();
+    all_fresh_ = false;
+  }
+  ++step_;
+  after_step();
+}
+
+void Simulation::remove_fallen()
+{
+  std::vector<char> keep;
+  bool any = false;
+  for (std::size_t k = discs_.n_fixed; k < discs_.size(); ++k)
+    if (discs_.y[k] < params_.removal_y) any = true;
+  if (!any) return;
+  keep.assign(discs_.size(), 1);
+  for (std::size_t k = discs_.n_fixed; k < discs_.size(); ++k)
+    if (discs_.y[k] < params_.removal_y) {
+      keep[k] = 0;
+      ++counters_.removed;
+    }
+  std::vector<std::size_t> old_of_new = discs_.compact(keep);
+  // indices of discs still waiting for their Euler start move with the compaction
+  std::vector<std::size_t> fresh;
+  for (std::size_t k = 0; k < old_of_new.size(); ++k)
+    for (std::size_t f : fresh_)
+      if (old_of_new[k] == f) fresh.push_back(k);
+  fresh_ = std::move(fresh);
+  // compose with a pending map (if the list has not been rebuilt since the last removal)
+  if (!old_of_new_.empty())
+    for (auto &o : old_of_new) o = old_of_new_[o];
+  old_of_new_ = std::move(old_of_new);
+  rebuild_pending_ = true;
+}
+
+sandpile::PileObservables Simulation::observe()
+{
+  const std::size_t n = discs_.size();
+  scratch_.x = discs_.x;
+  scratch_.y = discs_.y;
+  scratch_.vx = discs_.vx;
+  scratch_.vy = discs_.vy;
+  scratch_.omega = discs_.omega;
+  scratch_.radius = discs_.radius;
+  scratch_.mass = discs_.mass;
+  scratch_.id = discs_.id;
+  scratch_.fixed.assign(n, 0);
+  for (std::size_t k = 0; k < discs_.n_fixed; ++k) scratch_.fixed[k] = 1;
+  sandpile::PileObservables o = sandpile::measure_pile(scratch_, params_.strip_half_width);
+  last_n_pile_ = o.n_pile;
+  return o;
+}
+
+void Simulation::after_step()
+{
+  const bool energy_tick = step_ % energy_steps_ == 0;
+  const bool feed_tick = feed_steps_ > 0 && step_ % feed_steps_ == 0 && step_ < total_steps_;
+  if (energy_tick) remove_fallen();
+  if (energy_tick || feed_tick) {
+    const sandpile::PileObservables o = observe();
+    if (energy_tick && step_ > transient_steps_) {
+      const double t = time();
+      energy_.columns[0].push_back(t);
+      energy_.columns[1].push_back(o.K_l);
+      energy_.columns[2].push_back(o.K_r);
+      if (step_ % top_steps_ == 0) {
+        top_.columns[0].push_back(t);
+        top_.columns[1].push_back(o.x_top);
+        top_.columns[2].push_back(o.y_top);
+        top_.columns[3].push_back(static_cast<double>(o.n_pile));
+        top_.columns[4].push_back(static_cast<double>(o.top_id));
+        top_.columns[5].push_back(static_cast<double>(counters_.removed));
+      }
+    }
+    if (feed_tick) {
+      pending_ = feeder_.next(o.y_top);
+      insert_pending_ = true;
+    }
+  }
+  if (checkpoint_steps_ > 0 && step_ % checkpoint_steps_ == 0 && step_ < total_steps_)
+    save_checkpoint(params_.checkpoint);
+}
+
+void Simulation::run(const std::function<void(const Simulation &)> &progress)
+{
+  if (progress) progress(*this);
+  while (step_ < total_steps_) {
+    step();
+    if (progress && (step_ & 1023) == 0) progress(*this);
+  }
+  if (progress) progress(*this);
+}
+
+double Simulation::kinetic_energy() const
+{
+  double e = 0.0;
+  for (std::size_t k = discs_.n_fixed; k < discs_.size(); ++k) {
+    const double m = discs_.mass[k], r = discs_.radius[k];
+    e += 0.5 * m * (discs_.vx[k] * discs_.vx[k] + discs_.vy[k] * discs_.vy[k]) +
+         0.5 * disc_inertia(m, r) * discs_.omega[k] * discs_.omega[k];
+  }
+  return e;
+}
+
+double Simulation::potential_energy() const
+{
+  double e = 0.0;
+  for (std::size_t k = discs_.n_fixed; k < discs_.size(); ++k)
+    e += discs_.mass[k] * params_.gravity * discs_.y[k];
+  return e;
+}
+
+// --- checkpoints ---------------------------------------------------------------------------
+
+void Simulation::serialize_state(BinaryWriter &w, bool with_run) const
+{
+  w.put(payload_tag_state);
+  const Discs &d = discs_;
+  w.put<std::uint64_t>(d.n_fixed);
+  w.put(d.x), w.put(d.y), w.put(d.vx), w.put(d.vy), w.put(d.omega);
+  w.put(d.fx), w.put(d.fy), w.put(d.torque);
+  w.put(d.vx_prev), w.put(d.vy_prev), w.put(d.ax_prev), w.put(d.ay_prev), w.put(d.alpha_prev);
+  w.put(d.radius), w.put(d.mass), w.put(d.inv_mass), w.put(d.inv_inertia);
+  w.put(d.id), w.put(d.type);
+  w.put(list_.first), w.put(list_.second), w.put(list_.reduced_mass);
+  w.put(list_.h0), w.put(list_.h1), w.put(list_.touching);
+  w.put(list_.x_ref), w.put(list_.y_ref);
+  w.put<std::int64_t>(next_id_);
+  w.put<std::uint8_t>(rebuild_pending_);
+  w.put(old_of_new_);
+  w.put(fresh_);
+  w.put<std::uint8_t>(all_fresh_);
+  w.put<std::uint8_t>(setup_done_);
+  if (!with_run) return;
+  w.put(payload_tag_run);
+  w.put<std::int64_t>(step_);
+  w.put<std::int64_t>(counters_.initial);
+  w.put<std::int64_t>(counters_.fed);
+  w.put<std::int64_t>(counters_.removed);
+  w.put<std::int64_t>(list_.builds);
+  for (std::uint64_t s : feeder_.random().state) w.put(s);
+  w.put<std::uint8_t>(insert_pending_);
+  w.put(pending_);
+  put_series(w, top_);
+  put_series(w, energy_);
+}
+
+void Simulation::deserialize_state(BinaryReader &r, bool with_run)
+{
+  if (r.get<std::uint64_t>() != payload_tag_state) r.fail("state block missing");
+  Discs &d = discs_;
+  d.n_fixed = r.get<std::uint64_t>();
+  r.get(d.x), r.get(d.y), r.get(d.vx), r.get(d.vy), r.get(d.omega);
+  r.get(d.fx), r.get(d.fy), r.get(d.torque);
+  r.get(d.vx_prev), r.get(d.vy_prev), r.get(d.ax_prev), r.get(d.ay_prev), r.get(d.alpha_prev);
+  r.get(d.radius), r.get(d.mass), r.get(d.inv_mass), r.get(d.inv_inertia);
+  r.get(d.id), r.get(d.type);
+  const std::size_t n = d.x.size();
+  for (std::size_t s :
+       {d.y.size(), d.vx.size(), d.vy.size(), d.omega.size(), d.fx.size(), d.fy.size(),
+        d.torque.size(), d.vx_prev.size(), d.vy_prev.size(), d.ax_prev.size(), d.ay_prev.size(),
+        d.alpha_prev.size(), d.radius.size(), d.mass.size(), d.inv_mass.size(),
+        d.inv_inertia.size(), d.id.size(), d.type.size()})
+    if (s != n) r.fail("disc arrays of unequal length");
+  if (d.n_fixed > n) r.fail("more floor discs than discs");
+  if (static_cast<long>(d.n_fixed) != params_.floor_discs)
+    r.fail("saved state has " + std::to_string(d.n_fixed) +
+           " floor discs, floor_discs = " + std::to_string(params_.floor_discs));
+  r.get(list_.first), r.get(list_.second), r.get(list_.reduced_mass);
+  r.get(list_.h0), r.get(list_.h1), r.get(list_.touching);
+  r.get(list_.x_ref), r.get(list_.y_ref);
+  const std::size_t np = list_.first.size();
+  for (std::size_t s : {list_.second.size(), list_.reduced_mass.size(), list_.h0.size(),
+                        list_.h1.size(), list_.touching.size()})
+    if (s != np) r.fail("pair arrays of unequal length");
+  for (std::size_t p = 0; p < np; ++p)
+    if (list_.first[p] >= n || list_.second[p] >= n) r.fail("pair index out of range");
+  if (list_.x_ref.size() != list_.y_ref.size()) r.fail("reference positions of unequal length");
+  next_id_ = r.get<std::int64_t>();
+  rebuild_pending_ = r.get<std::uint8_t>() != 0;
+  r.get(old_of_new_);
+  r.get(fresh_);
+  for (std::size_t f : fresh_)
+    if (f >= n) r.fail("fresh disc index out of range");
+  all_fresh_ = r.get<std::uint8_t>() != 0;
+  setup_done_ = r.get<std::uint8_t>() != 0;
+  if (!with_run) {
+    // a saved pile used as a new start: its list is rebuilt on the first step
+    rebuild_pending_ = true;
+    if (list_.x_ref.size() != n) list_.x_ref.assign(d.x.begin(), d.x.end());
+    if (list_.y_ref.size() != n) list_.y_ref.assign(d.y.begin(), d.y.end());
+    return;
+  }
+  if (r.get<std::uint64_t>() != payload_tag_run) r.fail("run block missing");
+  step_ = r.get<std::int64_t>();
+  counters_.initial = r.get<std::int64_t>();
+  counters_.fed = r.get<std::int64_t>();
+  counters_.removed = r.get<std::int64_t>();
+  list_.builds = r.get<std::int64_t>();
+  for (std::uint64_t &s : feeder_.random().state) s = r.get<std::uint64_t>();
+  insert_pending_ = r.get<std::uint8_t>() != 0;
+  pending_ = r.get<FedDisc>();
+  get_series(r, top_);
+  get_series(r, energy_);
+  if (!r.at_end()) r.fail("trailing data after the run block");
+}
+
+std::string Simulation::checkpoint_payload() const
+{
+  BinaryWriter w;
+  std::ostringstream params;
+  for (const auto &[k, v] : params_.to_pairs()) params << k << '=' << v << '\n';
+  w.put(params.str());
+  serialize_state(w, true);
+  return w.bytes;
+}
+
+void Simulation::save_checkpoint(const std::string &path) const
+{
+  write_checkpoint_file(path, checkpoint_payload());
+}
+
+void Simulation::restore(const std::string &path)
+{
+  const std::string payload = read_checkpoint_file(path);
+  BinaryReader r(payload, path);
+  // The trajectory-changing parameters must be those of the checkpoint.
+  std::istringstream saved(r.get_string());
+  std::string line;
+  std::vector<std::pair<std::string, std::string>> now = params_.to_pairs();
+  while (std::getline(saved, line)) {
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) r.fail("bad parameter line '" + line + "'");
+    const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+    if (!Parameters::is_physics_key(key)) continue;
+    for (const auto &[k, v] : now)
+      if (k == key && v != value)
+        throw CheckpointError(path + ": checkpoint was written with " + key + " = " + value +
+                              ", this run has " + key + " = " + v);
+  }
+  deserialize_state(r, true);
+  if (step_ > total_steps_)
+    throw CheckpointError(path + ": checkpoint is at step " + std::to_string(step_) +
+                          ", beyond the end of this run (" + std::to_string(total_steps_) +
+                          " steps)");
+}
+
+// --- outputs -------------------------------------------------------------------------------
+
+std::vector<std::pair<std::string, std::string>> Simulation::run_parameters() const
+{
+  auto fmt = [](double v) {
+    std::ostringstream os;
+    os.precision(17);
+    os << v;
+    return os.str();
+  };
+  std::vector<std::pair<std::string, std::string>> out = {
+      {"engine", "sandpile-dem"},
+      {"version", SANDPILE_VERSION},
+      {"T", fmt(params_.feed_interval)},
+      {"H", fmt(params_.drop_height)},
+      {"seed", std::to_string(params_.seed)},
+      {"dt", fmt(params_.dt)},
+      {"contact_law", params_.contact_law_name()},
+      {"integrator", params_.integrator_name()},
+      {"floor_mass_rule", "literal (floor disc mass 1 in m_r)"},
+  };
+  for (const auto &kv : params_.to_pairs()) {
+    if (kv.first == "restart" || kv.first == "checkpoint" || kv.first == "output") continue;
+    bool present = false;
+    for (const auto &o : out) present = present || o.first == kv.first;
+    if (!present) out.push_back(kv);
+  }
+  out.emplace_back("discs_initial", std::to_string(counters_.initial));
+  out.emplace_back("discs_fed", std::to_string(counters_.fed));
+  out.emplace_back("discs_removed", std::to_string(counters_.removed));
+  out.emplace_back("discs_present", std::to_string(discs_.mobile()));
+  out.emplace_back("end_time", fmt(time()));
+  return out;
+}
+
+void Simulation::write_outputs()
+{
+  const auto parameters = run_parameters();
+  std::stringstream fs(params_.formats);
+  std::string f;
+  while (std::getline(fs, f, ',')) {
+    for (sandpile::Series *s : {&top_, &energy_}) {
+      s->parameters = parameters;
+      const std::string name = params_.output + (s == &top_ ? ".top" : ".energy");
+      if (f == "txt")
+        sandpile::write_series_text(name + ".txt", *s);
+      else
+        sandpile::write_series_hdf5(name + ".h5", *s);
+    }
+  }
+  if (!params_.save_state.empty()) save_checkpoint(params_.save_state);
+  if (!params_.write_final.empty()) write_state_text(params_.write_final);
+}
+
+void Simulation::write_state_text(const std::string &path) const
+{
+  std::vector<StateDisc> out;
+  for (std::size_t k = discs_.n_fixed; k < discs_.size(); ++k)
+    out.push_back({discs_.id[k], discs_.type[k], discs_.x[k], discs_.y[k], discs_.vx[k],
+                   discs_.vy[k], discs_.omega[k], 2.0 * discs_.radius[k]});
+  write_state_text_file(path, out, time());
+}
+
+} // namespace sandpile::dem

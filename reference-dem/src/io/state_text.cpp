@@ -1,0 +1,91 @@
+#include "io/state_text.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/checkpoint_file.hpp"
+
+namespace sandpile::dem {
+
+std::vector<StateDisc> read_state_text(const std::string &path)
+{
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open state file");
+  std::string line, header;
+  std::vector<std::string> names;
+  std::vector<StateDisc> out;
+  long lineno = 0;
+  const char *required[] = {"id", "type", "x", "y", "vx", "vy", "omega", "diameter"};
+  std::map<std::string, std::size_t> column;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (line[0] == '#') {
+      header = line.substr(1);
+      continue;
+    }
+    if (column.empty()) {
+      std::istringstream hs(header);
+      std::string name;
+      std::size_t k = 0;
+      while (hs >> name) column[name] = k++, names.push_back(name);
+      for (const char *r : required)
+        if (!column.count(r))
+          throw std::runtime_error(path + ":" + std::to_string(lineno) +
+                                   ": the column header (last '#' line) has no column '" + r + "'");
+    }
+    std::istringstream ls(line);
+    std::vector<double> v;
+    std::string field;
+    while (ls >> field) {
+      char *end = nullptr;
+      double value = std::strtod(field.c_str(), &end);
+      if (end == field.c_str() || *end != '\0' || !std::isfinite(value))
+        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": '" + field +
+                                 "' is not a finite number");
+      v.push_back(value);
+    }
+    if (v.size() != names.size())
+      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": expected " +
+                               std::to_string(names.size()) + " fields, found " +
+                               std::to_string(v.size()));
+    StateDisc d{static_cast<long>(v[column["id"]]),
+                static_cast<int>(v[column["type"]]),
+                v[column["x"]],
+                v[column["y"]],
+                v[column["vx"]],
+                v[column["vy"]],
+                v[column["omega"]],
+                v[column["diameter"]]};
+    if (d.type == 1)
+      throw std::runtime_error(path + ":" + std::to_string(lineno) +
+                               ": type 1 is the floor; the floor comes from floor_discs");
+    if (!(d.diameter > 0.0) || d.diameter > 1.0)
+      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": diameter " +
+                               std::to_string(d.diameter) + " is not in (0, 1]");
+    out.push_back(d);
+  }
+  if (column.empty()) throw std::runtime_error(path + ": no disc rows");
+  return out;
+}
+
+void write_state_text_file(const std::string &path, const std::vector<StateDisc> &discs,
+                           double time)
+{
+  std::ostringstream os;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "# sandpile-dem state\n# time: %.17g\n", time);
+  os << buf << "# id type x y vx vy omega diameter\n";
+  for (const StateDisc &d : discs) {
+    std::snprintf(buf, sizeof buf, "%ld %d %.17g %.17g %.17g %.17g %.17g %.17g\n", d.id, d.type,
+                  d.x, d.y, d.vx, d.vy, d.omega, d.diameter);
+    os << buf;
+  }
+  write_file_atomically(path, os.str());
+}
+
+} // namespace sandpile::dem

@@ -1,0 +1,130 @@
+#include "neighbor/verlet_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sandpile::dem {
+
+void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_new)
+{
+  const std::size_t n = d.size();
+  const std::size_t n_old = x_ref.size();
+  ++builds;
+
+  // Keep the previous list for the history carry-over.
+  old_first_.swap(first);
+  old_second_.swap(second);
+  old_h0_.swap(h0);
+  old_h1_.swap(h1);
+  old_touching_.swap(touching);
+  old_row_start_.assign(n_old + 1, 0);
+  for (std::uint32_t i : old_first_) ++old_row_start_[i + 1];
+  for (std::size_t k = 0; k < n_old; ++k) old_row_start_[k + 1] += old_row_start_[k];
+  first.clear();
+  second.clear();
+  reduced_mass.clear();
+  h0.clear();
+  h1.clear();
+  touching.clear();
+
+  x_ref.assign(d.x.begin(), d.x.end());
+  y_ref.assign(d.y.begin(), d.y.end());
+  if (n == 0) return;
+
+  // Cell list over the bounding box; a cell is at least one cutoff wide so that all partners
+  // of a disc lie in its own and the 8 surrounding cells.
+  double xmin = d.x[0], xmax = d.x[0], ymin = d.y[0], ymax = d.y[0], rmax = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    xmin = std::min(xmin, d.x[k]);
+    xmax = std::max(xmax, d.x[k]);
+    ymin = std::min(ymin, d.y[k]);
+    ymax = std::max(ymax, d.y[k]);
+    rmax = std::max(rmax, d.radius[k]);
+  }
+  double cell = 2.0 * rmax + skin;
+  // A few far-flung discs must not blow up the grid: cap the cell count at ~16 per disc.
+  const double max_cells = std::max<double>(16.0 * static_cast<double>(n), 4096.0);
+  while (((xmax - xmin) / cell + 1.0) * ((ymax - ymin) / cell + 1.0) > max_cells) cell *= 2.0;
+  const std::size_t ncx = static_cast<std::size_t>((xmax - xmin) / cell) + 1;
+  const std::size_t ncy = static_cast<std::size_t>((ymax - ymin) / cell) + 1;
+  const std::size_t ncell = ncx * ncy;
+  const double inv_cell = 1.0 / cell;
+
+  cell_of_.resize(n);
+  cell_start_.assign(ncell + 1, 0);
+  cell_items_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::size_t cx = std::min(ncx - 1, static_cast<std::size_t>((d.x[k] - xmin) * inv_cell));
+    std::size_t cy = std::min(ncy - 1, static_cast<std::size_t>((d.y[k] - ymin) * inv_cell));
+    cell_of_[k] = static_cast<std::uint32_t>(cx + ncx * cy);
+    ++cell_start_[cell_of_[k] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  {
+    // counting sort, disc order kept inside a cell
+    std::vector<std::uint32_t> &fill = candidates_;
+    fill.assign(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t k = 0; k < n; ++k)
+      cell_items_[fill[cell_of_[k]]++] = static_cast<std::uint32_t>(k);
+  }
+
+  const std::size_t n_fixed = d.n_fixed;
+  const std::size_t no_disc = std::numeric_limits<std::size_t>::max();
+  for (std::size_t i = 0; i < n; ++i) {
+    candidates_.clear();
+    const std::size_t cx = cell_of_[i] % ncx;
+    const std::size_t cy = cell_of_[i] / ncx;
+    const double xi = d.x[i], yi = d.y[i], ri = d.radius[i];
+    const bool i_fixed = i < n_fixed;
+    for (std::size_t yy = (cy > 0 ? cy - 1 : 0); yy <= std::min(cy + 1, ncy - 1); ++yy) {
+      for (std::size_t xx = (cx > 0 ? cx - 1 : 0); xx <= std::min(cx + 1, ncx - 1); ++xx) {
+        const std::size_t c = xx + ncx * yy;
+        for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
+          const std::uint32_t k = cell_items_[s];
+          if (k <= i) continue;
+          if (i_fixed && k < n_fixed) continue; // floor-floor pairs never matter
+          const double dx = xi - d.x[k], dy = yi - d.y[k];
+          const double cut = ri + d.radius[k] + skin;
+          if (dx * dx + dy * dy < cut * cut) candidates_.push_back(k);
+        }
+      }
+    }
+    std::sort(candidates_.begin(), candidates_.end());
+    const std::size_t oi = old_of_new.empty() ? i : old_of_new[i];
+    for (std::uint32_t k : candidates_) {
+      first.push_back(static_cast<std::uint32_t>(i));
+      second.push_back(k);
+      reduced_mass.push_back(d.mass[i] * d.mass[k] / (d.mass[i] + d.mass[k]));
+      double a = 0.0, b = 0.0;
+      unsigned char t = 0;
+      const std::size_t ok = old_of_new.empty() ? k : old_of_new[k];
+      if (oi != no_disc && ok != no_disc && oi < n_old && ok < n_old) {
+        for (std::uint32_t p = old_row_start_[oi]; p < old_row_start_[oi + 1]; ++p) {
+          if (old_second_[p] == ok) {
+            a = old_h0_[p];
+            b = old_h1_[p];
+            t = old_touching_[p];
+            break;
+          }
+        }
+      }
+      h0.push_back(a);
+      h1.push_back(b);
+      touching.push_back(t);
+    }
+  }
+}
+
+bool VerletList::needs_rebuild(const Discs &d) const
+{
+  if (d.size() != x_ref.size()) return true;
+  const double limit = 0.25 * skin * skin;
+  for (std::size_t k = d.n_fixed; k < d.size(); ++k) {
+    const double dx = d.x[k] - x_ref[k], dy = d.y[k] - y_ref[k];
+    if (dx * dx + dy * dy > limit) return true;
+  }
+  return false;
+}
+
+} // namespace sandpile::dem

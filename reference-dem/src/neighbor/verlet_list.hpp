@@ -1,0 +1,51 @@
+// Verlet pair list built with a cell list, with per-pair contact history.
+//
+// A pair (i < j, not both floor discs) is listed if |x_i - x_j| < r_i + r_j + skin at the
+// build positions. The list stays valid (holds every touching pair) as long as no disc has
+// moved more than skin/2 since the build: `needs_rebuild` tells. Pairs are ordered by i, then
+// j, so the order in which forces are summed depends only on the set of listed pairs.
+//
+// The history (h0, h1, touching) of each pair is carried over a rebuild, also across an
+// index change by stable compaction (old_of_new) or by appended discs.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/discs.hpp"
+
+namespace sandpile::dem {
+
+class VerletList {
+public:
+  // pair arrays (structure of arrays)
+  std::vector<std::uint32_t> first, second;
+  std::vector<double> reduced_mass;
+  std::vector<double> h0, h1;          // history: paper (u_t, previous rate), lammps (hx, hy)
+  std::vector<unsigned char> touching; // pair was in contact at the last evaluation
+  // positions of the build
+  std::vector<double> x_ref, y_ref;
+  double skin = 0.3;
+  long builds = 0;
+
+  std::size_t pairs() const { return first.size(); }
+
+  // Build from the current positions. `old_of_new[k]` = index disc k had when the current
+  // list was built (SIZE_MAX for a new disc); empty = same indices (appended discs are new).
+  void build(const Discs &d, const std::vector<std::size_t> &old_of_new = {});
+
+  // Largest squared displacement since the build exceeds (skin/2)^2.
+  bool needs_rebuild(const Discs &d) const;
+
+private:
+  // cell list scratch (grow-only)
+  std::vector<std::uint32_t> cell_start_, cell_items_, cell_of_;
+  std::vector<std::uint32_t> candidates_;
+  // previous list, for the history carry-over
+  std::vector<std::uint32_t> old_first_, old_second_, old_row_start_;
+  std::vector<double> old_h0_, old_h1_;
+  std::vector<unsigned char> old_touching_;
+};
+
+} // namespace sandpile::dem
