@@ -26,3 +26,42 @@ add_library(sandpile::pile ALIAS sandpile_pile)
 target_include_directories(sandpile_pile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 set_target_properties(sandpile_pile PROPERTIES POSITION_INDEPENDENT_CODE ON)
 sandpile_set_warnings(sandpile_pile)
+
+# --- sandpile::analysis: spectra, fits, switching, dumps, reports, plots ------------------
+find_package(FFTW3 REQUIRED)
+set_target_properties(FFTW3::fftw3 PROPERTIES IMPORTED_GLOBAL TRUE)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(sandpile_analysis
+  src/io/lammps_dump.cpp
+  src/spectrum/fftw_plan.cpp
+  src/spectrum/spectrum.cpp
+  src/fit/line_fit.cpp
+  src/fit/log_bins.cpp
+  src/fit/spectrum_fit.cpp
+  src/fit/lorentzian_fit.cpp
+  src/fit/power_law_mle.cpp
+  src/switching/binary_series.cpp
+  src/switching/waiting_time_density.cpp
+  src/switching/conditional_probability.cpp
+  src/run/sampling.cpp
+  src/run/run_analysis.cpp
+  src/sweep/sweep.cpp
+  src/report/summary_json.cpp
+  src/report/results_hdf5.cpp
+  src/plot/gnuplot.cpp
+  src/plot/run_plots.cpp)
+add_library(sandpile::analysis ALIAS sandpile_analysis)
+target_include_directories(sandpile_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(sandpile_analysis
+  PUBLIC sandpile::series sandpile::pile FFTW3::fftw3 HDF5::HDF5 nlohmann_json::nlohmann_json)
+target_compile_definitions(sandpile_analysis PRIVATE SANDPILE_VERSION="${SANDPILE_VERSION}")
+sandpile_set_warnings(sandpile_analysis)
+
+# --- the executable ------------------------------------------------------------------------
+add_executable(sandpile-analyze src/app/main.cpp src/app/cli.cpp src/app/commands.cpp
+                                src/app/help.cpp)
+target_link_libraries(sandpile-analyze PRIVATE sandpile::analysis)
+target_compile_definitions(sandpile-analyze PRIVATE SANDPILE_VERSION="${SANDPILE_VERSION}")
+set_target_properties(sandpile-analyze PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+sandpile_set_warnings(sandpile-analyze)

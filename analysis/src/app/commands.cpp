@@ -1,0 +1,360 @@
+#include "app/commands.hpp"
+
+#include "app/cli.hpp"
+#include "io/atomic_output.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/lammps_dump.hpp"
+#include "plot/run_plots.hpp"
+#include "report/results_hdf5.hpp"
+#include "report/summary_json.hpp"
+#include "run/run_analysis.hpp"
+#include "run/sampling.hpp"
+#include "sweep/sweep.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace sandpile {
+
+namespace {
+
+const std::vector<std::string> common_valued = {"segments",
+                                                "segment-samples",
+                                                "energy-segment-samples",
+                                                "T",
+                                                "H",
+                                                "fmin",
+                                                "fmax",
+                                                "log-bins",
+                                                "median-width",
+                                                "density-bins",
+                                                "tau-fit-min",
+                                                "tau-min",
+                                                "mle-min-tail",
+                                                "x-bins",
+                                                "lorentz-fmin",
+                                                "lorentz-fmax",
+                                                "out"};
+const std::vector<std::string> common_flags = {"hann", "remove-mean", "no-plots"};
+
+cli::Spec spec_with(std::vector<std::string> valued, std::vector<std::string> flags = {})
+{
+  cli::Spec s;
+  s.valued = common_valued;
+  s.valued.insert(s.valued.end(), valued.begin(), valued.end());
+  s.flags = common_flags;
+  s.flags.insert(s.flags.end(), flags.begin(), flags.end());
+  return s;
+}
+
+AnalysisOptions options_from(const cli::Args &a)
+{
+  AnalysisOptions o;
+  if (auto v = a.count("segments")) {
+    if (*v == 0) throw cli::UsageError("--segments must be >= 1");
+    o.spectrum.segments = *v;
+  }
+  if (auto v = a.count("segment-samples")) o.spectrum.samples_per_segment = *v;
+  if (auto v = a.count("energy-segment-samples")) o.energy_samples_per_segment = *v;
+  o.spectrum.hann_window = a.flag("hann");
+  o.spectrum.remove_mean = a.flag("remove-mean");
+  if (auto v = a.number("T")) {
+    if (!(*v > 0)) throw cli::UsageError("--T must be > 0");
+    o.feed_interval = *v;
+  }
+  if (auto v = a.number("H")) o.drop_height = *v;
+  if (auto v = a.number("fmin")) o.f_min = *v;
+  if (auto v = a.number("fmax")) o.f_max = *v;
+  if (auto v = a.count("log-bins")) o.log_bins_per_decade = *v;
+  if (auto v = a.number("median-width")) {
+    if (!(*v >= 0)) throw cli::UsageError("--median-width must be >= 0");
+    o.median_width = *v;
+  }
+  if (auto v = a.count("density-bins")) {
+    if (*v == 0) throw cli::UsageError("--density-bins must be >= 1");
+    o.density_bins_per_decade = *v;
+  }
+  if (auto v = a.number("tau-fit-min")) o.d_lsq_tau_min = *v;
+  if (auto v = a.number("tau-min")) o.mle.fixed_x_min = *v;
+  if (auto v = a.count("mle-min-tail")) o.mle.min_tail = *v;
+  if (auto v = a.count("x-bins")) {
+    if (*v == 0) throw cli::UsageError("--x-bins must be >= 1");
+    o.x_top_bins = *v;
+  }
+  if (auto v = a.number("lorentz-fmin")) o.lorentz_f_min = *v;
+  if (auto v = a.number("lorentz-fmax")) o.lorentz_f_max = *v;
+  if (auto v = a.value("column")) o.x_column = *v;
+  return o;
+}
+
+// Output files of one invocation: on failure the ones already written are removed, so an
+// output directory never holds a mixture that looks like a finished analysis.
+class OutputSet {
+public:
+  explicit OutputSet(std::string dir) : dir_(std::move(dir))
+  {
+    std::error_code ec;
+    std::filesystem::create_directories(dir_, ec);
+    if (ec || !std::filesystem::is_directory(dir_))
+      throw std::runtime_error(dir_ + ": cannot create the output directory (" + ec.message() +
+                               ")");
+  }
+  ~OutputSet()
+  {
+    if (!done_)
+      for (const auto &f : files_) std::remove(f.c_str());
+  }
+  OutputSet(const OutputSet &) = delete;
+  OutputSet &operator=(const OutputSet &) = delete;
+  std::string path(const std::string &name) const { return dir_ + "/" + name; }
+  void add(const std::string &f) { files_.push_back(f); }
+  void add(const std::vector<std::string> &fs)
+  {
+    files_.insert(files_.end(), fs.begin(), fs.end());
+  }
+  void finish()
+  {
+    done_ = true;
+    for (const auto &f : files_) std::cout << "wrote " << f << "\n";
+  }
+
+private:
+  std::string dir_;
+  std::vector<std::string> files_;
+  bool done_ = false;
+};
+
+void write_run_outputs(OutputSet &out, const RunInput &in, const RunResults &r,
+                       const AnalysisOptions &o, const nlohmann::json &inputs, bool plots,
+                       bool single_spectrum)
+{
+  const nlohmann::json summary = run_summary_json(r, o, inputs);
+  write_results_hdf5(out.path("analysis.h5"), r, summary);
+  out.add(out.path("analysis.h5"));
+  if (plots) {
+    if (single_spectrum) {
+      const std::string p = out.path("spectrum_" + r.spectra.front().name + ".png");
+      plot_spectrum(r.spectra.front(), run_title(r), p);
+      out.add(p);
+    } else {
+      out.add(plot_run(in, r, out.path("").substr(0, out.path("").size() - 1)));
+    }
+  }
+  write_json(out.path("summary.json"), summary); // last: its presence marks a finished analysis
+  out.add(out.path("summary.json"));
+}
+
+void print_run_summary(const RunResults &r)
+{
+  for (const auto &s : r.spectra) {
+    std::printf("%-11s alpha = %+.4f +- %.4f (segment SD %.4f, %zu points in [%g, %g])",
+                s.name.c_str(), s.fit.alpha, s.fit.alpha_stderr, s.fit.alpha_segment_sd,
+                s.fit.points, s.fit.f_min, s.fit.f_max);
+    if (s.lorentzian) std::printf("  f_c = %.4g", s.lorentzian->corner_frequency);
+    std::printf("\n");
+  }
+  if (r.switching) {
+    const auto &w = *r.switching;
+    std::printf("switching   %zu waiting times, D_lsq = %.3f", w.waiting_times.size(),
+                w.density.D_lsq);
+    if (w.mle)
+      std::printf(", D_mle = %.3f +- %.3f (tau_min = %g, %zu in tail)", -w.mle->exponent,
+                  w.mle->exponent_stderr, w.mle->x_min, w.mle->n_tail);
+    std::printf("\n");
+  }
+  std::fflush(stdout);
+}
+
+} // namespace
+
+int command_all(const std::vector<std::string> &argv)
+{
+  const cli::Args a(argv, spec_with({"top", "energy", "column"}));
+  if (a.positional().size() > 1) throw cli::UsageError("all takes one PREFIX");
+  const std::string prefix = a.positional().empty() ? "" : a.positional().front();
+  if (prefix.empty() && (!a.value("top") || !a.value("energy")))
+    throw cli::UsageError("give a run PREFIX, or both --top and --energy");
+  const AnalysisOptions o = options_from(a);
+  const std::string top = a.value("top") ? *a.value("top") : series_path_for(prefix, "top");
+  const std::string energy =
+      a.value("energy") ? *a.value("energy") : series_path_for(prefix, "energy");
+  const RunInput in = load_run(top, energy, o);
+  const RunResults r = analyze_run(in, o);
+  OutputSet out(a.value("out").value_or((prefix.empty() ? top : prefix) + ".analysis"));
+  write_run_outputs(out, in, r, o, {{"top", top}, {"energy", energy}}, !a.flag("no-plots"), false);
+  print_run_summary(r);
+  out.finish();
+  return 0;
+}
+
+int command_spectrum(const std::vector<std::string> &argv)
+{
+  const cli::Args a(argv, spec_with({"column"}, {"lorentzian"}));
+  if (a.positional().size() != 1) throw cli::UsageError("spectrum takes one series FILE");
+  const std::string file = a.positional().front();
+  const AnalysisOptions o = options_from(a);
+  const Series s = read_series(file);
+  s.column("time");
+  const std::string column = o.x_column;
+  s.column(column);
+  RunInput in;
+  in.top = s;
+  in.top_dt = uniform_sample_interval(s);
+  RunResults r;
+  r.parameters = s.parameters;
+  r.feed_interval = o.feed_interval ? o.feed_interval : numeric_parameter(s, "T");
+  r.drop_height = o.drop_height ? o.drop_height : numeric_parameter(s, "H");
+  const std::size_t n = (column == "K_l" || column == "K_r") && o.energy_samples_per_segment > 0
+                            ? o.energy_samples_per_segment
+                            : o.spectrum.samples_per_segment;
+  r.spectra.push_back(analyze_spectrum(column, s.column(column), in.top_dt, n, o, r.feed_interval,
+                                       a.flag("lorentzian"), file + " column " + column));
+  OutputSet out(a.value("out").value_or(file + ".analysis"));
+  write_run_outputs(out, in, r, o, {{"series", file}}, !a.flag("no-plots"), true);
+  print_run_summary(r);
+  out.finish();
+  return 0;
+}
+
+int command_switching(const std::vector<std::string> &argv)
+{
+  const cli::Args a(argv, spec_with({"top", "column"}));
+  if (a.positional().size() != 1) throw cli::UsageError("switching takes one energy series FILE");
+  const std::string energy = a.positional().front();
+  const AnalysisOptions o = options_from(a);
+  RunInput in = load_run(a.value("top").value_or(""), energy, o);
+  RunResults r = analyze_run(in, o);
+  // Without --top there is no x_top spectrum; with it, keep x_top for P(K=-1|x_top) only.
+  OutputSet out(a.value("out").value_or(energy + ".analysis"));
+  nlohmann::json inputs = {{"energy", energy}};
+  if (a.value("top")) inputs["top"] = *a.value("top");
+  write_run_outputs(out, in, r, o, inputs, !a.flag("no-plots"), false);
+  print_run_summary(r);
+  out.finish();
+  return 0;
+}
+
+int command_recompute(const std::vector<std::string> &argv)
+{
+  cli::Spec spec;
+  spec.valued = {"prefix",          "dt",    "floor-type", "strip-half-width", "top-interval",
+                 "energy-interval", "format"};
+  spec.repeated = {"param"};
+  const cli::Args a(argv, spec);
+  if (a.positional().empty()) throw cli::UsageError("recompute needs at least one DUMP file");
+  if (!a.value("prefix")) throw cli::UsageError("recompute needs --prefix");
+  RecomputeOptions o;
+  if (auto v = a.number("dt")) {
+    if (!(*v > 0)) throw cli::UsageError("--dt must be > 0");
+    o.timestep_size = *v;
+  }
+  if (auto v = a.count("floor-type")) o.floor_type = static_cast<int>(*v);
+  if (auto v = a.number("strip-half-width")) o.strip_half_width = *v;
+  if (auto v = a.number("top-interval")) o.top_interval = *v;
+  if (auto v = a.number("energy-interval")) o.energy_interval = *v;
+  const std::string format = a.value("format").value_or("txt");
+  if (format != "txt" && format != "h5") throw cli::UsageError("--format must be txt or h5");
+  for (const auto &kv : a.values("param")) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw cli::UsageError("--param wants KEY=VALUE, got '" + kv + "'");
+    o.parameters.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  o.parameters.emplace_back("dt", std::to_string(o.timestep_size));
+  const RecomputedSeries rs = recompute_from_dumps(a.positional(), o);
+  if (rs.top.rows() == 0 || rs.energy.rows() == 0)
+    throw std::runtime_error("recompute: no snapshot time is a multiple of --top-interval or "
+                             "--energy-interval");
+  const std::string prefix = *a.value("prefix");
+  const std::string top = prefix + ".top." + format, energy = prefix + ".energy." + format;
+  write_series(top, rs.top);
+  try {
+    write_series(energy, rs.energy);
+  } catch (...) {
+    std::remove(top.c_str());
+    throw;
+  }
+  std::printf("read %zu snapshots (%zu duplicate timesteps skipped, %.1f MB)\nwrote %s (%zu rows)\n"
+              "wrote %s (%zu rows)\n",
+              rs.snapshots, rs.skipped_duplicates, static_cast<double>(rs.bytes) / 1e6, top.c_str(),
+              rs.top.rows(), energy.c_str(), rs.energy.rows());
+  return 0;
+}
+
+int command_sweep(const std::vector<std::string> &argv)
+{
+  const cli::Args a(argv, spec_with({"by", "column"}));
+  if (!a.value("by")) throw cli::UsageError("sweep needs --by T or --by H");
+  const std::string by = *a.value("by");
+  if (by != "T" && by != "H") throw cli::UsageError("--by must be T or H");
+  if (a.positional().empty()) throw cli::UsageError("sweep needs at least one RUN");
+  const AnalysisOptions o = options_from(a);
+  if (by == "T" && o.feed_interval)
+    throw cli::UsageError("--T cannot be combined with --by T (each run's T is read from it)");
+  const auto runs = analyze_sweep_runs(a.positional(), by, o);
+  const auto rows = sweep_table(runs);
+
+  OutputSet out(a.value("out").value_or("sweep.analysis"));
+  std::string tsv = "# sandpile-analyze sweep: alpha of " + o.x_column + " against " + by + "\n# " +
+                    by + " runs alpha_mean alpha_run_sd alpha_stderr_mean alpha_segment_sd\n";
+  nlohmann::json j;
+  j["by"] = by;
+  j["rows"] = nlohmann::json::array();
+  j["runs"] = nlohmann::json::array();
+  char line[256];
+  for (const auto &r : rows) {
+    std::snprintf(line, sizeof line, "%.17g %zu %.17g %.17g %.17g %.17g\n", r.value, r.runs,
+                  r.alpha_mean, r.alpha_run_sd, r.alpha_stderr_mean, r.alpha_segment_sd);
+    tsv += line;
+    j["rows"].push_back({{by, r.value},
+                         {"runs", r.runs},
+                         {"alpha_mean", r.alpha_mean},
+                         {"alpha_run_sd", r.alpha_run_sd},
+                         {"alpha_stderr_mean", r.alpha_stderr_mean},
+                         {"alpha_segment_sd", r.alpha_segment_sd}});
+  }
+  for (const auto &r : runs) {
+    nlohmann::json rj = spectrum_json(r.x_top, o);
+    rj["top"] = r.top_path;
+    rj[by] = r.value;
+    j["runs"].push_back(rj);
+  }
+  write_file_atomically(out.path("sweep.tsv"), tsv);
+  out.add(out.path("sweep.tsv"));
+  {
+    AtomicOutput h5(out.path("sweep.h5"));
+    {
+      const auto f = hdf5::create_file(h5.temporary_path());
+      f.write_attribute("by", by);
+      std::vector<double> v, n, am, asd, ase, ass;
+      for (const auto &r : rows) {
+        v.push_back(r.value);
+        n.push_back(static_cast<double>(r.runs));
+        am.push_back(r.alpha_mean);
+        asd.push_back(r.alpha_run_sd);
+        ase.push_back(r.alpha_stderr_mean);
+        ass.push_back(r.alpha_segment_sd);
+      }
+      f.write(by, v);
+      f.write("runs", n);
+      f.write("alpha_mean", am);
+      f.write("alpha_run_sd", asd);
+      f.write("alpha_stderr_mean", ase);
+      f.write("alpha_segment_sd", ass);
+    }
+    h5.commit();
+  }
+  out.add(out.path("sweep.h5"));
+  if (!a.flag("no-plots"))
+    out.add(plot_sweep(rows, by, out.path("").substr(0, out.path("").size() - 1)));
+  write_json(out.path("sweep.json"), j);
+  out.add(out.path("sweep.json"));
+  for (const auto &r : rows)
+    std::printf("%s = %-8g runs = %zu  alpha = %+.4f  SD over runs = %.4f  mean stderr = %.4f\n",
+                by.c_str(), r.value, r.runs, r.alpha_mean, r.alpha_run_sd, r.alpha_stderr_mean);
+  out.finish();
+  return 0;
+}
+
+} // namespace sandpile

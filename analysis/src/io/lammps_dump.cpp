@@ -1,0 +1,357 @@
+#include "io/lammps_dump.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <string_view>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace sandpile {
+
+namespace {
+
+enum Field { F_ID, F_TYPE, F_X, F_Y, F_VX, F_VY, F_OMEGA, F_RADIUS, F_MASS, F_SKIP };
+
+inline bool is_blank(char c)
+{
+  return c == ' ' || c == '\t' || c == '\r';
+}
+
+} // namespace
+
+struct DumpReader::Impl {
+  std::string path;
+  int floor_type = 1;
+  int fd = -1;
+  const char *begin = nullptr, *cur = nullptr, *end = nullptr;
+  std::size_t size = 0;
+  std::size_t line = 0; // number of the line last returned by next_line()
+
+  [[noreturn]] void fail(const std::string &problem) const
+  {
+    throw DumpError(path + ":" + std::to_string(line) + ": " + problem);
+  }
+
+  // Next line without its newline; false at end of file.
+  bool next_line(std::string_view &out)
+  {
+    if (cur >= end) return false;
+    const char *eol =
+        static_cast<const char *>(std::memchr(cur, '\n', static_cast<std::size_t>(end - cur)));
+    if (!eol) eol = end;
+    out = std::string_view(cur, static_cast<std::size_t>(eol - cur));
+    cur = eol < end ? eol + 1 : end;
+    ++line;
+    return true;
+  }
+
+  void require_line(std::string_view &out, const std::string &what)
+  {
+    if (!next_line(out)) fail("file ends where " + what + " was expected (truncated snapshot)");
+  }
+
+  long parse_long(std::string_view s, const std::string &what)
+  {
+    while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
+    while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
+    long v = 0;
+    const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (res.ec != std::errc() || res.ptr != s.data() + s.size())
+      fail(what + " '" + std::string(s) + "' is not an integer");
+    return v;
+  }
+
+  double parse_double(const char *b, const char *e, const char *column)
+  {
+    double v = 0;
+    const auto res = std::from_chars(b, e, v);
+    if (res.ec != std::errc() || res.ptr != e)
+      fail(std::string("column '") + column + "': '" + std::string(b, e) + "' is not a number");
+    if (!std::isfinite(v))
+      fail(std::string("column '") + column + "': value '" + std::string(b, e) + "' is not finite");
+    return v;
+  }
+};
+
+DumpReader::DumpReader(const std::string &path, int floor_type) : impl_(std::make_unique<Impl>())
+{
+  impl_->path = path;
+  impl_->floor_type = floor_type;
+  impl_->fd = ::open(path.c_str(), O_RDONLY);
+  if (impl_->fd < 0) throw DumpError(path + ": cannot open (" + std::strerror(errno) + ")");
+  struct stat st {};
+  if (::fstat(impl_->fd, &st) != 0 || S_ISDIR(st.st_mode)) {
+    ::close(impl_->fd);
+    impl_->fd = -1;
+    throw DumpError(path + ": not a readable file");
+  }
+  impl_->size = static_cast<std::size_t>(st.st_size);
+  if (impl_->size == 0) {
+    ::close(impl_->fd);
+    impl_->fd = -1;
+    throw DumpError(path + ": empty file (no snapshot)");
+  }
+  void *map = ::mmap(nullptr, impl_->size, PROT_READ, MAP_PRIVATE, impl_->fd, 0);
+  if (map == MAP_FAILED) {
+    ::close(impl_->fd);
+    impl_->fd = -1;
+    throw DumpError(path + ": cannot map the file (" + std::strerror(errno) + ")");
+  }
+  ::madvise(map, impl_->size, MADV_SEQUENTIAL);
+  impl_->begin = impl_->cur = static_cast<const char *>(map);
+  impl_->end = impl_->begin + impl_->size;
+}
+
+DumpReader::~DumpReader()
+{
+  if (impl_->begin) ::munmap(const_cast<char *>(impl_->begin), impl_->size);
+  if (impl_->fd >= 0) ::close(impl_->fd);
+}
+
+std::size_t DumpReader::bytes() const
+{
+  return impl_->size;
+}
+
+bool DumpReader::next(DumpSnapshot &snap)
+{
+  Impl &d = *impl_;
+  std::string_view line;
+  // Skip blank lines between snapshots.
+  do {
+    if (!d.next_line(line)) return false;
+  } while (line.find_first_not_of(" \t\r") == std::string_view::npos);
+
+  auto starts = [](std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; };
+  if (!starts(line, "ITEM: TIMESTEP"))
+    d.fail("expected 'ITEM: TIMESTEP' at the start of a snapshot, found '" +
+           std::string(line.substr(0, 60)) + "'");
+  d.require_line(line, "the timestep");
+  snap.timestep = d.parse_long(line, "timestep");
+  snap.has_time = false;
+
+  long natoms = -1;
+  double box[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+  while (true) {
+    d.require_line(line, "an ITEM: line");
+    if (starts(line, "ITEM: TIME")) {
+      d.require_line(line, "the time");
+      std::string_view t = line;
+      while (!t.empty() && is_blank(t.back())) t.remove_suffix(1);
+      while (!t.empty() && is_blank(t.front())) t.remove_prefix(1);
+      snap.time = d.parse_double(t.data(), t.data() + t.size(), "TIME");
+      snap.has_time = true;
+    } else if (starts(line, "ITEM: UNITS")) {
+      d.require_line(line, "the units");
+    } else if (starts(line, "ITEM: NUMBER OF ATOMS")) {
+      d.require_line(line, "the number of atoms");
+      natoms = d.parse_long(line, "number of atoms");
+      if (natoms < 0) d.fail("negative number of atoms");
+    } else if (starts(line, "ITEM: BOX BOUNDS")) {
+      for (int k = 0; k < 3; ++k) {
+        d.require_line(line, "a box bounds line");
+        const char *p = line.data(), *e = p + line.size();
+        for (int m = 0; m < 2; ++m) {
+          while (p < e && is_blank(*p)) ++p;
+          const char *s = p;
+          while (p < e && !is_blank(*p)) ++p;
+          if (s == p) d.fail("box bounds line needs at least 2 numbers");
+          box[k][m] = d.parse_double(s, p, "BOX BOUNDS");
+        }
+      }
+    } else if (starts(line, "ITEM: ATOMS")) {
+      break;
+    } else {
+      d.fail("unexpected line '" + std::string(line.substr(0, 60)) + "' in a snapshot header");
+    }
+  }
+  if (natoms < 0) d.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS");
+
+  // Column map from the header.
+  std::vector<Field> fields;
+  bool have[F_SKIP] = {};
+  bool scaled_x = false, scaled_y = false, diameter = false;
+  {
+    std::string_view cols = line.substr(std::string_view("ITEM: ATOMS").size());
+    const char *p = cols.data(), *e = p + cols.size();
+    while (p < e) {
+      while (p < e && is_blank(*p)) ++p;
+      const char *s = p;
+      while (p < e && !is_blank(*p)) ++p;
+      if (s == p) break;
+      const std::string_view name(s, static_cast<std::size_t>(p - s));
+      Field f = F_SKIP;
+      if (name == "id")
+        f = F_ID;
+      else if (name == "type")
+        f = F_TYPE;
+      else if (name == "x" || name == "xu")
+        f = F_X;
+      else if (name == "xs" || name == "xsu")
+        f = F_X, scaled_x = true;
+      else if (name == "y" || name == "yu")
+        f = F_Y;
+      else if (name == "ys" || name == "ysu")
+        f = F_Y, scaled_y = true;
+      else if (name == "vx")
+        f = F_VX;
+      else if (name == "vy")
+        f = F_VY;
+      else if (name == "omegaz")
+        f = F_OMEGA;
+      else if (name == "radius")
+        f = F_RADIUS;
+      else if (name == "diameter")
+        f = F_RADIUS, diameter = true;
+      else if (name == "mass")
+        f = F_MASS;
+      if (f != F_SKIP) {
+        if (have[f]) d.fail("column '" + std::string(name) + "' duplicates another column");
+        have[f] = true;
+      }
+      fields.push_back(f);
+    }
+    const char *names[] = {"id", "type", "x", "y", "vx", "vy", "omegaz", "radius or diameter"};
+    for (int f = F_ID; f <= F_RADIUS; ++f)
+      if (!have[f]) d.fail(std::string("ITEM: ATOMS header lacks the column ") + names[f]);
+  }
+  // Drop trailing skipped columns: the line parser stops after the last needed field.
+  std::size_t needed_fields = fields.size();
+  while (needed_fields > 0 && fields[needed_fields - 1] == F_SKIP) --needed_fields;
+
+  DiscState &s = snap.discs;
+  const auto n = static_cast<std::size_t>(natoms);
+  for (auto *v : {&s.x, &s.y, &s.vx, &s.vy, &s.omega, &s.radius, &s.mass}) v->resize(n);
+  s.id.resize(n);
+  s.fixed.resize(n);
+  static const char *field_name[] = {"id", "type",   "x",      "y",   "vx",
+                                     "vy", "omegaz", "radius", "mass"};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!d.next_line(line))
+      d.fail("snapshot at timestep " + std::to_string(snap.timestep) + " is truncated: " +
+             std::to_string(i) + " of " + std::to_string(n) + " atom lines before the end of file");
+    if (line.substr(0, 5) == "ITEM:")
+      d.fail("snapshot at timestep " + std::to_string(snap.timestep) + " is truncated: " +
+             std::to_string(i) + " of " + std::to_string(n) + " atom lines before the next ITEM:");
+    const char *p = line.data(), *e = p + line.size();
+    double mass = -1;
+    long type = 0;
+    for (std::size_t k = 0; k < needed_fields; ++k) {
+      while (p < e && is_blank(*p)) ++p;
+      const char *b = p;
+      while (p < e && !is_blank(*p)) ++p;
+      if (b == p) {
+        d.fail("atom line has " + std::to_string(k) + " fields, the header names " +
+               std::to_string(fields.size()));
+      }
+      switch (fields[k]) {
+      case F_ID:
+        s.id[i] = d.parse_long(std::string_view(b, static_cast<std::size_t>(p - b)), "id");
+        break;
+      case F_TYPE:
+        type = d.parse_long(std::string_view(b, static_cast<std::size_t>(p - b)), "type");
+        break;
+      case F_X:
+        s.x[i] = d.parse_double(b, p, field_name[F_X]);
+        break;
+      case F_Y:
+        s.y[i] = d.parse_double(b, p, field_name[F_Y]);
+        break;
+      case F_VX:
+        s.vx[i] = d.parse_double(b, p, field_name[F_VX]);
+        break;
+      case F_VY:
+        s.vy[i] = d.parse_double(b, p, field_name[F_VY]);
+        break;
+      case F_OMEGA:
+        s.omega[i] = d.parse_double(b, p, field_name[F_OMEGA]);
+        break;
+      case F_RADIUS:
+        s.radius[i] = d.parse_double(b, p, field_name[F_RADIUS]);
+        break;
+      case F_MASS:
+        mass = d.parse_double(b, p, field_name[F_MASS]);
+        break;
+      case F_SKIP:
+        break;
+      }
+    }
+    if (diameter) s.radius[i] *= 0.5;
+    if (!(s.radius[i] > 0)) d.fail("radius must be > 0");
+    s.mass[i] = mass >= 0 ? mass : 4.0 * s.radius[i] * s.radius[i];
+    s.fixed[i] = type == d.floor_type ? 1 : 0;
+    if (scaled_x) s.x[i] = box[0][0] + s.x[i] * (box[0][1] - box[0][0]);
+    if (scaled_y) s.y[i] = box[1][0] + s.y[i] * (box[1][1] - box[1][0]);
+  }
+  return true;
+}
+
+RecomputedSeries recompute_from_dumps(const std::vector<std::string> &paths,
+                                      const RecomputeOptions &options)
+{
+  if (paths.empty()) throw DumpError("recompute: no dump files given");
+  RecomputedSeries out;
+  out.top.names = {"time", "x_top", "y_top", "n_pile", "top_id"};
+  out.top.columns.assign(5, {});
+  out.energy.names = {"time", "K_l", "K_r"};
+  out.energy.columns.assign(3, {});
+  auto keep = [](double t, double interval) {
+    if (interval <= 0) return true;
+    const double r = t / interval;
+    return std::abs(r - std::round(r)) < 1e-6;
+  };
+  bool have_previous = false;
+  long previous = 0;
+  DumpSnapshot snap;
+  for (const auto &path : paths) {
+    DumpReader reader(path, options.floor_type);
+    out.bytes += reader.bytes();
+    std::size_t in_file = 0;
+    while (reader.next(snap)) {
+      ++in_file;
+      if (have_previous && snap.timestep == previous) {
+        ++out.skipped_duplicates;
+        continue;
+      }
+      if (have_previous && snap.timestep < previous)
+        throw DumpError(path + ": snapshot " + std::to_string(in_file) + " has timestep " +
+                        std::to_string(snap.timestep) + ", smaller than the previous " +
+                        std::to_string(previous) + " (give the files in time order)");
+      previous = snap.timestep;
+      have_previous = true;
+      ++out.snapshots;
+      const double t =
+          snap.has_time ? snap.time : static_cast<double>(snap.timestep) * options.timestep_size;
+      const PileObservables obs = measure_pile(snap.discs, options.strip_half_width);
+      if (keep(t, options.top_interval)) {
+        out.top.columns[0].push_back(t);
+        out.top.columns[1].push_back(obs.x_top);
+        out.top.columns[2].push_back(obs.y_top);
+        out.top.columns[3].push_back(static_cast<double>(obs.n_pile));
+        out.top.columns[4].push_back(static_cast<double>(obs.top_id));
+      }
+      if (keep(t, options.energy_interval)) {
+        out.energy.columns[0].push_back(t);
+        out.energy.columns[1].push_back(obs.K_l);
+        out.energy.columns[2].push_back(obs.K_r);
+      }
+    }
+    if (in_file == 0) throw DumpError(path + ": no snapshot in the file");
+  }
+  std::string sources;
+  for (const auto &p : paths) sources += (sources.empty() ? "" : " ") + p;
+  for (Series *s : {&out.top, &out.energy}) {
+    s->parameters = options.parameters;
+    s->parameters.emplace_back("source", "lammps-dump");
+    s->parameters.emplace_back("dump_files", sources);
+    s->parameters.emplace_back("floor_type", std::to_string(options.floor_type));
+    s->parameters.emplace_back("strip_half_width", std::to_string(options.strip_half_width));
+  }
+  return out;
+}
+
+} // namespace sandpile

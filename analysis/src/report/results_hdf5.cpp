@@ -1,0 +1,96 @@
+#include "report/results_hdf5.hpp"
+
+#include "io/atomic_output.hpp"
+#include "io/hdf5_file.hpp"
+#include "switching/binary_series.hpp"
+
+namespace sandpile {
+
+namespace {
+
+// Scalar JSON members become attributes (numbers as float64, strings/bools as strings);
+// nested objects and arrays are skipped (they are datasets or subgroups).
+void attributes_from_json(const hdf5::Location &loc, const nlohmann::json &j)
+{
+  if (!j.is_object()) return;
+  for (const auto &[key, value] : j.items()) {
+    if (value.is_number())
+      loc.write_attribute(key, value.get<double>());
+    else if (value.is_string())
+      loc.write_attribute(key, value.get<std::string>());
+    else if (value.is_boolean())
+      loc.write_attribute(key, std::string(value.get<bool>() ? "true" : "false"));
+    else if (value.is_null())
+      loc.write_attribute(key, std::string("null"));
+  }
+}
+
+} // namespace
+
+void write_results_hdf5(const std::string &path, const RunResults &r, const nlohmann::json &summary)
+{
+  AtomicOutput out(path);
+  try {
+    const hdf5::Location file = hdf5::create_file(out.temporary_path());
+    for (const auto &[k, v] : r.parameters)
+      if (k != "T" && k != "H") file.write_attribute(k, v);
+    if (r.feed_interval) file.write_attribute("T", *r.feed_interval);
+    if (r.drop_height) file.write_attribute("H", *r.drop_height);
+    file.write_attribute("sandpile_analyze_version",
+                         summary.value("sandpile_analyze_version", std::string("unknown")));
+    if (!r.spectra.empty()) {
+      const auto group = file.create_group("spectrum");
+      for (const auto &s : r.spectra) {
+        const auto g = group.create_group(s.name);
+        g.write("frequency", s.spectrum.frequency);
+        g.write("power", s.spectrum.power);
+        g.write("segment_alpha", s.fit.segment_alpha);
+        g.write("fit_frequency", s.fit.fit_frequency);
+        g.write("fit_power", s.fit.fit_power);
+        attributes_from_json(g, summary["spectrum"][s.name]);
+        if (s.lorentzian) {
+          const auto lg = g.create_group("lorentzian");
+          attributes_from_json(lg, summary["spectrum"][s.name]["lorentzian"]);
+        }
+        if (s.log_binned_fit) {
+          const auto lb = g.create_group("log_binned");
+          lb.write("fit_frequency", s.log_binned_fit->fit_frequency);
+          lb.write("fit_power", s.log_binned_fit->fit_power);
+          attributes_from_json(lb, summary["spectrum"][s.name]["log_binned"]);
+        }
+      }
+    }
+    if (r.switching) {
+      const auto &w = *r.switching;
+      const auto g = file.create_group("switching");
+      g.write("time", w.time);
+      g.write("K", to_double(w.K));
+      g.write("K_filtered", to_double(w.K_filtered));
+      g.write("waiting_times", w.waiting_times);
+      g.write("waiting_times_unfiltered", w.waiting_times_raw);
+      const auto d = g.create_group("density");
+      d.write("bin_lower", w.density.bin_lower);
+      d.write("bin_upper", w.density.bin_upper);
+      d.write("bin_centre", w.density.bin_centre);
+      d.write("density", w.density.density);
+      d.write("count", w.density.count);
+      attributes_from_json(g, summary["switching"]);
+    }
+    if (r.conditional) {
+      const auto &c = *r.conditional;
+      const auto g = file.create_group("conditional");
+      g.write("bin_lower", c.bin_lower);
+      g.write("bin_upper", c.bin_upper);
+      g.write("bin_centre", c.bin_centre);
+      g.write("probability", c.probability);
+      g.write("stderr", c.stderr_);
+      g.write("count", c.count);
+      g.write_attribute("matched_samples", static_cast<double>(c.matched_samples));
+    }
+  } catch (const hdf5::Hdf5Error &e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  out.commit();
+}
+
+} // namespace sandpile

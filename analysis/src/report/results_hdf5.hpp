@@ -1,0 +1,23 @@
+// The HDF5 file of an analysis: every array, with the run's parameters and the analysis
+// options as attributes. Layout (documented in docs/analysis.md):
+//   /                    attributes: every run parameter, T, H, sandpile_analyze_version
+//   /spectrum/<name>/    frequency, power, segment_alpha, fit_frequency, fit_power;
+//                        attributes alpha, alpha_stderr, ... (the JSON keys)
+//   /switching/          time, K, K_filtered, waiting_times, waiting_times_unfiltered,
+//                        density/{bin_lower, bin_upper, bin_centre, density, count}
+//   /conditional/        bin_lower, bin_upper, bin_centre, probability, stderr, count
+#pragma once
+
+#include "run/run_analysis.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace sandpile {
+
+// Atomic (temporary name + rename). `summary` supplies the scalar attributes of each group.
+void write_results_hdf5(const std::string &path, const RunResults &r,
+                        const nlohmann::json &summary);
+
+} // namespace sandpile

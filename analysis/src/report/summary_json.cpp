@@ -1,0 +1,142 @@
+#include "report/summary_json.hpp"
+
+#include "io/atomic_output.hpp"
+
+#include <cmath>
+
+#ifndef SANDPILE_VERSION
+#define SANDPILE_VERSION "unknown"
+#endif
+
+namespace sandpile {
+
+namespace {
+
+nlohmann::json number_or_null(double v)
+{
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json optional_number(const std::optional<double> &v)
+{
+  return v ? number_or_null(*v) : nlohmann::json(nullptr);
+}
+
+} // namespace
+
+nlohmann::json spectrum_json(const SpectrumResult &r, const AnalysisOptions &options)
+{
+  const auto &s = r.spectrum;
+  nlohmann::json j;
+  j["alpha"] = number_or_null(r.fit.alpha);
+  j["alpha_stderr"] = number_or_null(r.fit.alpha_stderr);
+  j["alpha_segment_sd"] = number_or_null(r.fit.alpha_segment_sd);
+  j["segments_fitted"] = r.fit.segments_fitted;
+  j["fit_fmin"] = r.fit.f_min;
+  j["fit_fmax"] = r.fit.f_max;
+  j["n_fit_points"] = r.fit.points;
+  j["segments"] = s.segments;
+  j["samples_per_segment"] = s.samples_per_segment;
+  j["segment_length"] = s.segment_length;
+  j["sample_interval"] = s.sample_interval;
+  j["samples_used"] = s.samples_used;
+  j["hann_window"] = options.spectrum.hann_window;
+  j["remove_mean"] = options.spectrum.remove_mean;
+  if (r.log_binned_fit) {
+    j["log_binned"] = {{"alpha", number_or_null(r.log_binned_fit->alpha)},
+                       {"alpha_stderr", number_or_null(r.log_binned_fit->alpha_stderr)},
+                       {"alpha_segment_sd", number_or_null(r.log_binned_fit->alpha_segment_sd)},
+                       {"n_fit_points", r.log_binned_fit->points},
+                       {"bins_per_decade", options.log_bins_per_decade}};
+  } else {
+    j["log_binned"] = nullptr;
+  }
+  if (r.lorentzian) {
+    const auto &l = *r.lorentzian;
+    j["lorentzian"] = {{"A", l.amplitude},
+                       {"f_c", l.corner_frequency},
+                       {"log_residual_rms", l.log_residual_rms},
+                       {"fit_fmin", l.f_min},
+                       {"fit_fmax", l.f_max},
+                       {"n_fit_points", l.points},
+                       {"f_c_at_search_edge", l.corner_at_range_edge}};
+  }
+  return j;
+}
+
+nlohmann::json switching_json(const RunResults &r, const AnalysisOptions &options)
+{
+  const SwitchingResult &w = *r.switching;
+  nlohmann::json j;
+  j["median_filter_width"] = w.median_width;
+  j["median_filter_samples"] = w.median_width_samples;
+  j["n_waiting_times"] = w.waiting_times.size();
+  j["n_waiting_times_unfiltered"] = w.waiting_times_raw.size();
+  j["fraction_K_minus"] = w.fraction_K_minus;
+  j["D_lsq"] = number_or_null(w.density.D_lsq);
+  j["D_lsq_stderr"] = number_or_null(w.density.D_lsq_stderr);
+  j["D_lsq_bins"] = w.density.fit_bins;
+  j["D_lsq_tau_min"] = w.d_lsq_tau_min;
+  j["density_bins_per_decade"] = options.density_bins_per_decade;
+  if (w.mle) {
+    j["D_mle"] = -w.mle->exponent;
+    j["D_mle_stderr"] = w.mle->exponent_stderr;
+    j["tau_min_mle"] = w.mle->x_min;
+    j["ks_distance"] = w.mle->ks_distance;
+    j["n_tail_mle"] = w.mle->n_tail;
+  } else {
+    for (const char *k : {"D_mle", "D_mle_stderr", "tau_min_mle", "ks_distance", "n_tail_mle"})
+      j[k] = nullptr;
+  }
+  const SpectrumResult *k = r.find("K");
+  const SpectrumResult *kf = r.find("K_filtered");
+  const double alpha_K = k ? k->fit.alpha : std::nan("");
+  const double alpha_Kf = kf ? kf->fit.alpha : std::nan("");
+  j["alpha_K"] = number_or_null(alpha_K);
+  j["alpha_K_stderr"] = k ? number_or_null(k->fit.alpha_stderr) : nlohmann::json(nullptr);
+  j["alpha_K_filtered"] = number_or_null(alpha_Kf);
+  j["alpha_K_filtered_stderr"] =
+      kf ? number_or_null(kf->fit.alpha_stderr) : nlohmann::json(nullptr);
+  const double D = w.mle ? -w.mle->exponent : std::nan("");
+  j["alpha_plus_D"] = number_or_null(alpha_K + D);
+  j["alpha_K_filtered_plus_D"] = number_or_null(alpha_Kf + D);
+  j["alpha_plus_D_lsq"] = number_or_null(alpha_K + w.density.D_lsq);
+  return j;
+}
+
+nlohmann::json run_summary_json(const RunResults &r, const AnalysisOptions &options,
+                                const nlohmann::json &inputs)
+{
+  nlohmann::json j;
+  j["sandpile_analyze_version"] = SANDPILE_VERSION;
+  j["inputs"] = inputs;
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto &[k, v] : r.parameters) params[k] = v;
+  j["parameters"] = params;
+  j["T"] = optional_number(r.feed_interval);
+  j["H"] = optional_number(r.drop_height);
+  nlohmann::json spectra = nlohmann::json::object();
+  for (const auto &s : r.spectra) spectra[s.name] = spectrum_json(s, options);
+  j["spectrum"] = spectra;
+  j["switching"] = r.switching ? switching_json(r, options) : nlohmann::json(nullptr);
+  if (r.conditional) {
+    const auto &c = *r.conditional;
+    nlohmann::json p = nlohmann::json::array();
+    for (std::size_t b = 0; b < c.bin_centre.size(); ++b)
+      p.push_back({{"x_top", c.bin_centre[b]},
+                   {"count", c.count[b]},
+                   {"P", number_or_null(c.probability[b])},
+                   {"stderr", number_or_null(c.stderr_[b])}});
+    j["conditional"] = {{"matched_samples", c.matched_samples}, {"bins", p}};
+  } else {
+    j["conditional"] = nullptr;
+  }
+  return j;
+}
+
+void write_json(const std::string &path, const nlohmann::json &j)
+{
+  write_file_atomically(path, j.dump(2) + "\n");
+}
+
+} // namespace sandpile

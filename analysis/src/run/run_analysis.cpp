@@ -1,0 +1,160 @@
+#include "run/run_analysis.hpp"
+
+#include "run/sampling.hpp"
+#include "switching/binary_series.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace sandpile {
+
+const SpectrumResult *RunResults::find(const std::string &name) const
+{
+  for (const auto &s : spectra)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::string series_path_for(const std::string &prefix, const std::string &kind)
+{
+  for (const char *ext : {".txt", ".h5", ".hdf5"}) {
+    const std::string p = prefix + "." + kind + ext;
+    if (std::ifstream(p).good()) return p;
+  }
+  throw SeriesError(prefix + "." + kind + ".txt: does not exist (nor ." + kind + ".h5 / ." + kind +
+                    ".hdf5)");
+}
+
+namespace {
+
+std::optional<double> pick(std::optional<double> given, const Series &a, const Series &b,
+                           const std::string &key)
+{
+  if (given) return given;
+  if (a.rows() > 0)
+    if (auto v = numeric_parameter(a, key)) return v;
+  if (b.rows() > 0)
+    if (auto v = numeric_parameter(b, key)) return v;
+  return std::nullopt;
+}
+
+} // namespace
+
+RunInput load_run(const std::string &top_path, const std::string &energy_path,
+                  const AnalysisOptions &options)
+{
+  RunInput in;
+  if (!top_path.empty()) {
+    in.top = read_series(top_path);
+    in.top.column("time");
+    in.top.column(options.x_column);
+    in.top_dt = uniform_sample_interval(in.top);
+  }
+  if (!energy_path.empty()) {
+    in.energy = read_series(energy_path);
+    in.energy.column("time");
+    in.energy.column("K_l");
+    in.energy.column("K_r");
+    in.energy_dt = uniform_sample_interval(in.energy);
+  }
+  in.feed_interval = pick(options.feed_interval, in.top, in.energy, "T");
+  in.drop_height = pick(options.drop_height, in.top, in.energy, "H");
+  if (in.feed_interval && !(*in.feed_interval > 0))
+    throw SeriesError((top_path.empty() ? energy_path : top_path) +
+                      ": feed interval T must be > 0, got " + std::to_string(*in.feed_interval));
+  return in;
+}
+
+SpectrumResult analyze_spectrum(const std::string &name, const std::vector<double> &x, double dt,
+                                std::size_t samples_per_segment, const AnalysisOptions &options,
+                                std::optional<double> feed_interval, bool lorentzian,
+                                const std::string &what)
+{
+  SpectrumResult r;
+  r.name = name;
+  SpectrumOptions so = options.spectrum;
+  so.samples_per_segment = samples_per_segment;
+  r.spectrum = power_spectrum(x, dt, so, what);
+  SpectrumFitOptions fo;
+  fo.f_min = options.f_min;
+  fo.f_max = options.f_max;
+  fo.feed_interval = feed_interval.value_or(0.0);
+  r.fit = fit_spectrum(r.spectrum, fo, what);
+  if (options.log_bins_per_decade > 0) {
+    fo.log_bins_per_decade = options.log_bins_per_decade;
+    try {
+      r.log_binned_fit = fit_spectrum(r.spectrum, fo, what + " (log-binned)");
+    } catch (const std::invalid_argument &) {
+      // Too few bins in a narrow range: the raw fit stands alone, the summary says so.
+    }
+  }
+  if (lorentzian)
+    r.lorentzian = fit_lorentzian(r.spectrum, options.lorentz_f_min, options.lorentz_f_max, what);
+  return r;
+}
+
+SwitchingResult analyze_switching(const Series &energy, double dt, const AnalysisOptions &options)
+{
+  SwitchingResult r;
+  r.time = energy.column("time");
+  r.K = binarize(energy.column("K_l"), energy.column("K_r"));
+  r.median_width = options.median_width;
+  r.median_width_samples =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(options.median_width / dt)));
+  r.K_filtered = median_filter_binary(r.K, r.median_width_samples);
+  r.waiting_times = waiting_times(r.K_filtered, dt);
+  r.waiting_times_raw = waiting_times(r.K, dt);
+  long minus = 0;
+  for (auto k : r.K) minus += k < 0;
+  r.fraction_K_minus = static_cast<double>(minus) / static_cast<double>(r.K.size());
+  if (r.waiting_times.empty())
+    throw std::invalid_argument(energy.source + ": the median-filtered K(t) (width " +
+                                std::to_string(options.median_width) +
+                                " t.u.) has fewer than 2 switchings: no complete waiting time");
+  // Intervals shorter than the filter width are mostly the filter's flicker while the window
+  // majority crosses over at a switching; by default D_lsq is fitted above the width.
+  const double tau_fit_min =
+      options.d_lsq_tau_min >= 0 ? options.d_lsq_tau_min : options.median_width;
+  r.d_lsq_tau_min = tau_fit_min;
+  r.density = waiting_time_density(r.waiting_times, options.density_bins_per_decade, tau_fit_min);
+  try {
+    r.mle = fit_power_law_mle(r.waiting_times, options.mle);
+  } catch (const std::invalid_argument &) {
+    // Too few waiting times for the MLE: reported as absent (null in the JSON summary).
+  }
+  return r;
+}
+
+RunResults analyze_run(const RunInput &in, const AnalysisOptions &options)
+{
+  RunResults out;
+  out.feed_interval = in.feed_interval;
+  out.drop_height = in.drop_height;
+  out.parameters = in.top.rows() > 0 ? in.top.parameters : in.energy.parameters;
+  if (in.top.rows() > 0)
+    out.spectra.push_back(analyze_spectrum(options.x_column, in.top.column(options.x_column),
+                                           in.top_dt, options.spectrum.samples_per_segment, options,
+                                           in.feed_interval, false, in.top.source));
+  if (in.energy.rows() > 0) {
+    const std::size_t n = options.energy_samples_per_segment;
+    for (const char *name : {"K_l", "K_r"})
+      out.spectra.push_back(analyze_spectrum(name, in.energy.column(name), in.energy_dt, n, options,
+                                             in.feed_interval, true,
+                                             in.energy.source + " column " + name));
+    out.switching = analyze_switching(in.energy, in.energy_dt, options);
+    out.spectra.push_back(analyze_spectrum("K", to_double(out.switching->K), in.energy_dt, n,
+                                           options, in.feed_interval, false,
+                                           in.energy.source + " K(t)"));
+    out.spectra.push_back(analyze_spectrum("K_filtered", to_double(out.switching->K_filtered),
+                                           in.energy_dt, n, options, in.feed_interval, false,
+                                           in.energy.source + " filtered K(t)"));
+    if (in.top.rows() > 0)
+      out.conditional = probability_K_minus_given_x_top(
+          in.top.column("time"), in.top.column(options.x_column), out.switching->time,
+          out.switching->K, options.x_top_bins);
+  }
+  return out;
+}
+
+} // namespace sandpile

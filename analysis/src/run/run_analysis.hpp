@@ -1,0 +1,90 @@
+// The full analysis of one run (SPEC section 4): spectra and exponents of x_top, K_l, K_r and
+// the binarized K, the Lorentzian fits, the switching statistics and P(K = -1 | x_top).
+// Pure computation: reading files is load_run(), writing results is in report/ and plot/.
+#pragma once
+
+#include "fit/lorentzian_fit.hpp"
+#include "fit/power_law_mle.hpp"
+#include "fit/spectrum_fit.hpp"
+#include "spectrum/spectrum.hpp"
+#include "switching/conditional_probability.hpp"
+#include "switching/waiting_time_density.hpp"
+
+#include <sandpile/series.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sandpile {
+
+struct AnalysisOptions {
+  SpectrumOptions spectrum;                   // segments, samples per segment, window, mean removal
+  std::size_t energy_samples_per_segment = 0; // N for K_l, K_r, K (0: rows / M)
+  double f_min = 0, f_max = 0;                // alpha fit range (0: 5/T_s and 1/(2T))
+  std::size_t log_bins_per_decade = 10;       // the additional log-binned alpha fit (0: none)
+  std::optional<double> feed_interval;        // T (else the files' parameter T)
+  std::optional<double> drop_height;          // H (else the files' parameter H)
+  double median_width = 60.0;                 // median filter width in time units
+  std::size_t density_bins_per_decade = 5;
+  double d_lsq_tau_min = -1; // fit D_lsq on bins with tau >= this (< 0: median_width)
+  PowerLawMleOptions mle;
+  std::size_t x_top_bins = 20; // P(K=-1|x_top)
+  double lorentz_f_min = 0, lorentz_f_max = 0;
+  std::string x_column = "x_top";
+};
+
+struct SpectrumResult {
+  std::string name;
+  Spectrum spectrum;
+  SpectrumFit fit;
+  std::optional<SpectrumFit> log_binned_fit;
+  std::optional<LorentzianFit> lorentzian;
+};
+
+struct SwitchingResult {
+  double median_width = 0;
+  std::size_t median_width_samples = 0;
+  double d_lsq_tau_min = 0; // D_lsq fitted on bins with tau' >= this
+  std::vector<double> time; // energy-series time
+  std::vector<std::int8_t> K, K_filtered;
+  std::vector<double> waiting_times, waiting_times_raw; // filtered / unfiltered K
+  WaitingTimeDensity density;                           // of the filtered waiting times
+  std::optional<PowerLawMle> mle;
+  double fraction_K_minus = 0;
+};
+
+struct RunInput {
+  Series top, energy; // either may be empty (rows() == 0) for a partial analysis
+  double top_dt = 0, energy_dt = 0;
+  std::optional<double> feed_interval, drop_height;
+};
+
+struct RunResults {
+  std::vector<std::pair<std::string, std::string>> parameters; // of the run
+  std::optional<double> feed_interval, drop_height;
+  std::vector<SpectrumResult> spectra; // x_top, K_l, K_r, K, K_filtered (those available)
+  std::optional<SwitchingResult> switching;
+  std::optional<ConditionalProbability> conditional;
+  const SpectrumResult *find(const std::string &name) const;
+};
+
+// Reads and checks `<prefix>.top.txt|.h5` and `<prefix>.energy.txt|.h5` (explicit paths win;
+// an empty path skips that series). Throws SeriesError on any bad input.
+RunInput load_run(const std::string &top_path, const std::string &energy_path,
+                  const AnalysisOptions &options);
+// The series file for a prefix and a kind ("top" / "energy"): .txt, .h5 or .hdf5, whichever
+// exists (text first); throws SeriesError if none does.
+std::string series_path_for(const std::string &prefix, const std::string &kind);
+
+SpectrumResult analyze_spectrum(const std::string &name, const std::vector<double> &x, double dt,
+                                std::size_t samples_per_segment, const AnalysisOptions &options,
+                                std::optional<double> feed_interval, bool lorentzian,
+                                const std::string &what);
+
+SwitchingResult analyze_switching(const Series &energy, double dt, const AnalysisOptions &options);
+
+RunResults analyze_run(const RunInput &in, const AnalysisOptions &options);
+
+} // namespace sandpile

@@ -1,0 +1,77 @@
+#include "run/sampling.hpp"
+
+#include "io/read_file.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+namespace sandpile {
+
+std::size_t text_line_of_row(const std::string &path, std::size_t row)
+{
+  if (is_hdf5_path(path) || path.empty()) return 0;
+  std::string text;
+  try {
+    text = read_whole_file(path);
+  } catch (...) {
+    return 0;
+  }
+  std::size_t line = 0, data_rows = 0, pos = 0;
+  while (pos < text.size()) {
+    std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) eol = text.size();
+    ++line;
+    std::size_t first = pos;
+    while (first < eol && (text[first] == ' ' || text[first] == '\t' || text[first] == '\r'))
+      ++first;
+    if (first < eol && text[first] != '#') {
+      if (data_rows == row) return line;
+      ++data_rows;
+    }
+    pos = eol + 1;
+  }
+  return 0;
+}
+
+std::string where_row(const Series &s, std::size_t row)
+{
+  const std::size_t line = text_line_of_row(s.source, row);
+  if (line > 0) return s.source + ":" + std::to_string(line);
+  return s.source + " (row " + std::to_string(row) + ")";
+}
+
+double uniform_sample_interval(const Series &s, const std::string &time_column)
+{
+  const auto &t = s.column(time_column);
+  if (t.size() < 2)
+    throw SeriesError(s.source + ": " + std::to_string(t.size()) +
+                      " sample(s); at least 2 are needed to know the sampling interval");
+  const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  if (!(dt > 0)) throw SeriesError(where_row(s, 1) + ": time does not increase");
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double step = t[i] - t[i - 1];
+    // 1e-6 relative: text files with 17-digit times are exact to ~1e-16 relative; a real
+    // sampling error (a dropped or doubled sample) is a change of 100%.
+    if (std::abs(step - dt) > 1e-6 * dt + 1e-9 * std::abs(t[i]))
+      throw SeriesError(where_row(s, i) + ": non-uniform sampling: time step " +
+                        std::to_string(step) + " (from " + std::to_string(t[i - 1]) + " to " +
+                        std::to_string(t[i]) + "), the series' mean step is " + std::to_string(dt));
+  }
+  return dt;
+}
+
+std::optional<double> numeric_parameter(const Series &s, const std::string &key)
+{
+  const auto v = s.parameter(key);
+  if (!v) return std::nullopt;
+  double x = 0;
+  const char *b = v->data(), *e = v->data() + v->size();
+  while (b < e && *b == ' ') ++b;
+  const auto res = std::from_chars(b, e, x);
+  if (res.ec != std::errc() || res.ptr != e || !std::isfinite(x))
+    throw SeriesError(s.source + ": parameter '" + key + "' = '" + *v + "' is not a number");
+  return x;
+}
+
+} // namespace sandpile
