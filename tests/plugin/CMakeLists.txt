@@ -1,0 +1,35 @@
+# Plugin tests: each test writes a small LAMMPS input, runs the real lmp with the real
+# sandpile plugin (1 or 2 MPI ranks) and checks its output against values computed here.
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+add_executable(test_plugin
+  lmp_run.cpp
+  test_feed.cpp
+  test_top.cpp
+  test_parallel_restart.cpp
+  test_errors.cpp)
+target_link_libraries(test_plugin PRIVATE GTest::gtest_main)
+target_compile_definitions(test_plugin PRIVATE
+  SANDPILE_TEST_LMP="${SANDPILE_LMP}"
+  SANDPILE_TEST_PLUGIN="${SANDPILE_PLUGIN}"
+  SANDPILE_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+  SANDPILE_TEST_INPUTS="${PROJECT_SOURCE_DIR}/inputs"
+  SANDPILE_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work")
+add_dependencies(test_plugin ${SANDPILE_PLUGIN_TARGET})
+sandpile_set_warnings(test_plugin)
+
+# OpenMPI refuses to run as root without these (CI runs as root); --oversubscribe is
+# passed by the tests themselves.
+gtest_discover_tests(test_plugin
+  TEST_PREFIX "plugin."
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;SANDPILE_VERSION=${SANDPILE_VERSION}"
+             TIMEOUT 300)
+
+# The lmp this build made must load its own liblammps.so.0, never Debian's
+# (package liblammps0 has the same soname).
+if(SANDPILE_LAMMPS_LIBRARY_DIR)
+  add_test(NAME plugin.LmpLoadsItsOwnLiblammps
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_own_liblammps.sh ${SANDPILE_LMP}
+                   ${SANDPILE_LAMMPS_LIBRARY_DIR})
+endif()
