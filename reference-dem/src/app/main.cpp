@@ -92,6 +92,11 @@ int main(int argc, char **argv)
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     sim.write_outputs();
     const auto &c = sim.counters();
+    if (c.overlaps > 0)
+      std::fprintf(stderr,
+                   "sandpile-dem: warning: %ld fed discs were released overlapping another disc "
+                   "(T too short for the previous disc to fall clear: g T^2/2 < 1?)\n",
+                   c.overlaps);
     std::fprintf(stderr,
                  "sandpile-dem: %ld steps in %.2f s (%.0f steps/s); discs: %ld initial + %ld fed "
                  "= %zu present + %ld removed\n",

@@ -88,6 +88,8 @@ const std::vector<Key> &keys()
       {"eta", "", true, "normal damping per unit reduced mass (1e2)", SPD_DOUBLE(eta)},
       {"mu", "", true, "Coulomb friction coefficient (0.5)", SPD_DOUBLE(mu)},
       {"gravity", "", true, "gravitational acceleration along -y (1)", SPD_DOUBLE(gravity)},
+      {"gravity_angle", "", true, "direction of g in radians from -y towards +x (0)",
+       SPD_DOUBLE(gravity_angle)},
       {"dt", "", true, "time step (1e-3)", SPD_DOUBLE(dt)},
       {"floor_discs", "", true, "number of fixed floor discs, diameter 1, centred on x = 0 (80)",
        [](Parameters &p, const std::string &k, const std::string &v) {

@@ -43,6 +43,7 @@ struct Parameters {
   double eta = 1.0e2; // normal damping per unit reduced mass
   double mu = 0.5;    // Coulomb friction coefficient
   double gravity = 1.0;
+  double gravity_angle = 0.0; // direction of g, radians from -y towards +x (0: straight down)
   double dt = 1.0e-3;
 
   // --- experiment ----------------------------------------------------------------------

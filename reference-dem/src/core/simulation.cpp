@@ -125,6 +125,17 @@ void Simulation::insert_pending()
 {
   if (!insert_pending_) return;
   insert_pending_ = false;
+  // A release position inside another disc (T too short for the free fall to clear the
+  // previous disc, g T^2 / 2 < 1) is counted, as the LAMMPS feed fix warns about it.
+  const double r = 0.5 * pending_.diameter;
+  for (std::size_t k = 0; k < discs_.size(); ++k) {
+    const double dx = discs_.x[k] - pending_.x, dy = discs_.y[k] - pending_.y;
+    const double reach = discs_.radius[k] + r;
+    if (dx * dx + dy * dy < reach * reach) {
+      ++counters_.overlaps;
+      break;
+    }
+  }
   add_disc(pending_.x, pending_.y, 0.0, 0.0, 0.0, pending_.diameter, pending_.type);
   ++counters_.fed;
 }
@@ -140,19 +151,21 @@ void Simulation::rebuild_if_needed()
 
 void Simulation::step()
 {
-  const double dt = params_.dt, g = params_.gravity;
+  const double dt = params_.dt;
+  const double gx = params_.gravity * std::sin(params_.gravity_angle);
+  const double gy = -params_.gravity * std::cos(params_.gravity_angle);
   if (params_.mode == Mode::paper) {
     insert_pending();
     rebuild_if_needed();
     paper_forces(discs_, list_, PaperContactLaw::from(params_), dt);
     if (all_fresh_) {
-      for (std::size_t k = discs_.n_fixed; k < discs_.size(); ++k) ab2_start(discs_, k, g);
+      for (std::size_t k = discs_.n_fixed; k < discs_.size(); ++k) ab2_start(discs_, k, gx, gy);
       all_fresh_ = false;
     } else {
-      for (std::size_t k : fresh_) ab2_start(discs_, k, g);
+      for (std::size_t k : fresh_) ab2_start(discs_, k, gx, gy);
     }
     fresh_.clear();
-    ab2_step(discs_, dt, g);
+    ab2_step(discs_, dt, gx, gy);
   } else {
     const LammpsContactLaw law = LammpsContactLaw::from(params_);
     if (!setup_done_) {
@@ -161,14 +174,14 @@ void Simulation::step()
       lammps_forces(discs_, list_, law, dt, false);
       setup_done_ = true;
     }
-    verlet_initial(discs_, dt, g);
+    verlet_initial(discs_, dt, gx, gy);
     if (insert_pending_) {
       insert_pending();
       setup_done_ = true; // the new disc is at rest: its first kick uses the forces below
     }
     rebuild_if_needed();
     lammps_forces(discs_, list_, law, dt, true);
-    verlet_final(discs_, dt, g);
+    verlet_final(discs_, dt, gx, gy);
     fresh_.clear();
     all_fresh_ = false;
   }
@@ -276,7 +289,9 @@ double Simulation::potential_energy() const
 {
   double e = 0.0;
   for (std::size_t k = discs_.n_fixed; k < discs_.size(); ++k)
-    e += discs_.mass[k] * params_.gravity * discs_.y[k];
+    e += discs_.mass[k] * params_.gravity *
+         (std::cos(params_.gravity_angle) * discs_.y[k] -
+          std::sin(params_.gravity_angle) * discs_.x[k]);
   return e;
 }
 
@@ -307,6 +322,7 @@ void Simulation::serialize_state(BinaryWriter &w, bool with_run) const
   w.put<std::int64_t>(counters_.initial);
   w.put<std::int64_t>(counters_.fed);
   w.put<std::int64_t>(counters_.removed);
+  w.put<std::int64_t>(counters_.overlaps);
   w.put<std::int64_t>(list_.builds);
   for (std::uint64_t s : feeder_.random().state) w.put(s);
   w.put<std::uint8_t>(insert_pending_);
@@ -366,6 +382,7 @@ void Simulation::deserialize_state(BinaryReader &r, bool with_run)
   counters_.initial = r.get<std::int64_t>();
   counters_.fed = r.get<std::int64_t>();
   counters_.removed = r.get<std::int64_t>();
+  counters_.overlaps = r.get<std::int64_t>();
   list_.builds = r.get<std::int64_t>();
   for (std::uint64_t &s : feeder_.random().state) s = r.get<std::uint64_t>();
   insert_pending_ = r.get<std::uint8_t>() != 0;
@@ -446,6 +463,7 @@ std::vector<std::pair<std::string, std::string>> Simulation::run_parameters() co
   out.emplace_back("discs_fed", std::to_string(counters_.fed));
   out.emplace_back("discs_removed", std::to_string(counters_.removed));
   out.emplace_back("discs_present", std::to_string(discs_.mobile()));
+  out.emplace_back("overlaps_at_release", std::to_string(counters_.overlaps));
   out.emplace_back("end_time", fmt(time()));
   return out;
 }

@@ -29,9 +29,10 @@
 namespace sandpile::dem {
 
 struct RunCounters {
-  long initial = 0; // mobile discs at the start (from --initial)
-  long fed = 0;     // discs inserted by the feeder
-  long removed = 0; // discs removed below removal_y
+  long initial = 0;  // mobile discs at the start (from --initial)
+  long fed = 0;      // discs inserted by the feeder
+  long removed = 0;  // discs removed below removal_y
+  long overlaps = 0; // fed discs released overlapping an existing disc (inserted anyway)
 };
 
 class Simulation {
@@ -57,6 +58,8 @@ public:
   std::string checkpoint_payload() const;
 
   const Parameters &params() const { return params_; }
+  // Change the direction of gravity during a run (quasi-static incline tests).
+  void set_gravity_angle(double radians) { params_.gravity_angle = radians; }
   const Discs &discs() const { return discs_; }
   Discs &discs() { return discs_; }
   const VerletList &pairs() const { return list_; }

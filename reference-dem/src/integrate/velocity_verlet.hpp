@@ -11,24 +11,24 @@
 
 namespace sandpile::dem {
 
-inline void verlet_initial(Discs &d, double dt, double gravity)
+inline void verlet_initial(Discs &d, double dt, double gx, double gy)
 {
   const double dtf = 0.5 * dt;
   for (std::size_t k = d.n_fixed, n = d.size(); k < n; ++k) {
-    d.vx[k] += dtf * d.fx[k] * d.inv_mass[k];
-    d.vy[k] += dtf * (d.fy[k] * d.inv_mass[k] - gravity);
+    d.vx[k] += dtf * (d.fx[k] * d.inv_mass[k] + gx);
+    d.vy[k] += dtf * (d.fy[k] * d.inv_mass[k] + gy);
     d.x[k] += dt * d.vx[k];
     d.y[k] += dt * d.vy[k];
     d.omega[k] += dtf * d.torque[k] * d.inv_inertia[k];
   }
 }
 
-inline void verlet_final(Discs &d, double dt, double gravity)
+inline void verlet_final(Discs &d, double dt, double gx, double gy)
 {
   const double dtf = 0.5 * dt;
   for (std::size_t k = d.n_fixed, n = d.size(); k < n; ++k) {
-    d.vx[k] += dtf * d.fx[k] * d.inv_mass[k];
-    d.vy[k] += dtf * (d.fy[k] * d.inv_mass[k] - gravity);
+    d.vx[k] += dtf * (d.fx[k] * d.inv_mass[k] + gx);
+    d.vy[k] += dtf * (d.fy[k] * d.inv_mass[k] + gy);
     d.omega[k] += dtf * d.torque[k] * d.inv_inertia[k];
   }
 }

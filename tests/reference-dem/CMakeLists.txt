@@ -1,0 +1,17 @@
+# Reference DEM tests: physics against analytic results, the engine's bookkeeping, files.
+add_executable(reference_dem_tests
+  test_contact_law.cpp
+  test_collision.cpp
+  test_integrators.cpp
+  test_incline.cpp
+  test_neighbor_list.cpp
+  test_run.cpp
+  test_checkpoint.cpp
+  test_config.cpp)
+target_link_libraries(reference_dem_tests PRIVATE sandpile::dem sandpile::series GTest::gtest_main)
+target_compile_definitions(reference_dem_tests PRIVATE
+  SANDPILE_DEM_EXE="$<TARGET_FILE:sandpile-dem>")
+add_dependencies(reference_dem_tests sandpile-dem)
+sandpile_set_warnings(reference_dem_tests)
+gtest_discover_tests(reference_dem_tests TEST_PREFIX "reference-dem." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS reference-dem)

@@ -1,0 +1,140 @@
+// Checkpoint/restart: a run stopped after a checkpoint and restarted from it gives the same
+// series, bit for bit, as an uninterrupted run; damaged or mismatched checkpoints are refused.
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include <gtest/gtest.h>
+
+#include "io/binary.hpp"
+#include "test_support.hpp"
+
+using namespace sandpile::dem;
+using namespace sandpile::dem::test;
+
+namespace {
+Parameters restart_case(Mode mode, const std::string &name)
+{
+  Parameters p;
+  p.mode = mode;
+  p.floor_discs = 6;
+  // T = 2.5: the previous disc has fallen g T^2 / 2 = 3.1 when the next one is released,
+  // more than the top can drop in this small pile: no release overlaps another disc.
+  p.feed_interval = 2.5;
+  p.drop_height = 5.0;
+  p.duration = 80.0;
+  p.transient = 2.0;
+  p.output = temp_path(name);
+  p.seed = 9;
+  return p;
+}
+
+std::string read_all(const std::string &path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+void write_all(const std::string &path, const std::string &s)
+{
+  std::ofstream out(path, std::ios::binary);
+  out << s;
+}
+} // namespace
+
+TEST(Checkpoint, RestartGivesBitIdenticalSeries)
+{
+  for (Mode mode : {Mode::paper, Mode::lammps}) {
+    for (CoulombRule rule : {CoulombRule::freeze, CoulombRule::truncate}) {
+      if (mode == Mode::lammps && rule == CoulombRule::freeze) continue;
+      Parameters p = restart_case(mode, "ckpt");
+      p.coulomb = rule;
+      Simulation whole(p);
+      whole.run();
+
+      // the same run, checkpointing every 15, "killed" at t = 56 (last checkpoint t = 45)
+      Parameters pk = p;
+      pk.checkpoint = temp_path("run.ckpt");
+      pk.checkpoint_interval = 15.0;
+      std::remove(pk.checkpoint.c_str());
+      {
+        Simulation killed(pk);
+        while (killed.time() < 56.0) killed.step();
+        EXPECT_GT(killed.counters().removed, 0) << "removals should happen before the kill";
+      }
+      Parameters pr = pk;
+      pr.restart = pk.checkpoint;
+      Simulation resumed(pr);
+      EXPECT_EQ(resumed.steps_done(), 45000);
+      resumed.run();
+      EXPECT_EQ(resumed.top_series().columns, whole.top_series().columns) << to_string(mode);
+      EXPECT_EQ(resumed.energy_series().columns, whole.energy_series().columns);
+      EXPECT_EQ(resumed.discs().x, whole.discs().x);
+      EXPECT_EQ(resumed.discs().omega, whole.discs().omega);
+      EXPECT_EQ(resumed.counters().removed, whole.counters().removed);
+    }
+  }
+}
+
+TEST(Checkpoint, CorruptTruncatedOrForeignFilesAreRefused)
+{
+  Parameters p = restart_case(Mode::paper, "bad");
+  p.duration = 7.5;
+  p.checkpoint = temp_path("good.ckpt");
+  p.checkpoint_interval = 2.5;
+  {
+    Simulation sim(p);
+    sim.run();
+  }
+  const std::string good = read_all(p.checkpoint);
+  ASSERT_GT(good.size(), 100u);
+  auto expect_refused = [&](const std::string &content, const char *what) {
+    const std::string path = temp_path("damaged.ckpt");
+    write_all(path, content);
+    Parameters pr = p;
+    pr.restart = path;
+    try {
+      Simulation sim(pr);
+      ADD_FAILURE() << "accepted a checkpoint with " << what;
+    } catch (const CheckpointError &e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  };
+  std::string flipped = good;
+  flipped[good.size() / 2] ^= 0x10;
+  expect_refused(flipped, "checksum");
+  expect_refused(good.substr(0, good.size() - 9), "truncated");
+  expect_refused("# not a checkpoint\n", "bad magic");
+  std::string other_version = good;
+  other_version[8] = 7;
+  expect_refused(other_version, "version");
+  // mismatched physics: the checkpoint was written with T = 2.5
+  Parameters pm = p;
+  pm.restart = p.checkpoint;
+  pm.feed_interval = 1.0;
+  try {
+    Simulation sim(pm);
+    ADD_FAILURE() << "accepted a checkpoint of another T";
+  } catch (const CheckpointError &e) {
+    EXPECT_NE(std::string(e.what()).find("feed_interval"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Checkpoint, WrittenAtomically)
+{
+  // The checkpoint is renamed into place: no temporary file is left, and an existing good
+  // checkpoint is replaced only by a complete one.
+  Parameters p = restart_case(Mode::paper, "atomic");
+  p.duration = 5.0;
+  p.checkpoint = temp_path("atomic.ckpt");
+  p.checkpoint_interval = 2.5;
+  Simulation sim(p);
+  sim.run();
+  std::ifstream in(p.checkpoint, std::ios::binary);
+  EXPECT_TRUE(in.good());
+  const std::string dir = ::testing::TempDir();
+  for (int pid_guess = 0; pid_guess < 1; ++pid_guess) {
+    std::ifstream tmp(p.checkpoint + ".tmp." + std::to_string(::getpid()));
+    EXPECT_FALSE(tmp.good());
+  }
+}

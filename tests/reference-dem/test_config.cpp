@@ -1,0 +1,90 @@
+// Bad configuration values are rejected with a message naming the value; the executable
+// exits non-zero and writes nothing.
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include "io/config.hpp"
+#include "test_support.hpp"
+
+using namespace sandpile::dem;
+
+namespace {
+std::string error_of(const std::vector<std::string> &args)
+{
+  try {
+    CommandLine cl = parse_command_line(args);
+    cl.params.validate();
+  } catch (const ConfigError &e) {
+    return e.what();
+  }
+  return "";
+}
+
+struct Result {
+  int status;
+  std::string output;
+};
+Result run_exe(const std::string &args)
+{
+  const std::string cmd = std::string(SANDPILE_DEM_EXE) + " " + args + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE *)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 256> buf{};
+  while (fgets(buf.data(), buf.size(), pipe.get())) out += buf.data();
+  int status = pclose(pipe.release());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+} // namespace
+
+TEST(Config, BadValuesNameTheParameter)
+{
+  EXPECT_NE(error_of({"--dt", "abc"}).find("dt: 'abc' is not a number"), std::string::npos);
+  EXPECT_NE(error_of({"--T", "-1"}).find("feed_interval: must be >= 0"), std::string::npos);
+  EXPECT_NE(error_of({"--T", "0.0015"}).find("not a positive whole number of time steps"),
+            std::string::npos);
+  EXPECT_NE(error_of({"--d-min", "0.9", "--d-max", "0.8"}).find("d_min"), std::string::npos);
+  EXPECT_NE(error_of({"--d-max", "1.2"}).find("d_max"), std::string::npos);
+  EXPECT_NE(error_of({"--dt", "0.01"}).find("fewer than 10 steps"), std::string::npos);
+  EXPECT_NE(error_of({"--mode", "hertz"}).find("mode: 'hertz' is not one of paper, lammps"),
+            std::string::npos);
+  EXPECT_NE(error_of({"--coulomb", "slip"}).find("coulomb"), std::string::npos);
+  EXPECT_NE(error_of({"--no-such-key", "1"}).find("unknown parameter 'no_such_key'"),
+            std::string::npos);
+  EXPECT_NE(error_of({"--seed", "-3"}).find("seed"), std::string::npos);
+  EXPECT_NE(error_of({"--mu", "nan"}).find("mu"), std::string::npos);
+  EXPECT_NE(error_of({"--formats", "txt,csv"}).find("formats: 'csv'"), std::string::npos);
+  EXPECT_NE(error_of({"--checkpoint-interval", "10"}).find("no checkpoint file"),
+            std::string::npos);
+  EXPECT_NE(error_of({"--eta", "150"}).find("underdamped"), std::string::npos);
+  EXPECT_NE(error_of({"--H"}).find("missing value"), std::string::npos);
+  EXPECT_EQ(error_of({"--T=2", "--H", "40", "--mode", "lammps"}), "");
+}
+
+TEST(Config, ConfigFileLinesAreCheckedToo)
+{
+  const std::string path = sandpile::dem::test::temp_path("bad.cfg");
+  std::ofstream(path) << "# comment\nT = 2\ndrop_height = high\n";
+  const std::string e = error_of({"--config", path});
+  EXPECT_NE(e.find("bad.cfg:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("drop_height"), std::string::npos) << e;
+}
+
+TEST(Config, ExecutableRejectsBadInputWithoutWritingOutput)
+{
+  const std::string prefix = sandpile::dem::test::temp_path("rejected");
+  Result r = run_exe("--dt 0 -o " + prefix);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("dt: must be > 0"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::ifstream(prefix + ".top.txt").good());
+  Result missing = run_exe("--restart /nonexistent/run.ckpt -o " + prefix);
+  EXPECT_EQ(missing.status, 3) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/run.ckpt"), std::string::npos);
+  Result help = run_exe("--help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.output.find("--feed-interval, -T"), std::string::npos) << help.output;
+}

@@ -1,0 +1,107 @@
+// The Verlet list holds every touching pair as long as it claims to be valid, and carries
+// the contact history over rebuilds and index changes.
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "feed/random.hpp"
+#include "neighbor/verlet_list.hpp"
+#include "test_support.hpp"
+
+using namespace sandpile::dem;
+
+namespace {
+Discs random_discs(std::size_t n, std::uint64_t seed)
+{
+  Discs d;
+  Random rng(seed);
+  for (int k = 0; k < 10; ++k) d.add(k + 1, 1, k - 4.5, 0.0, 1.0, 1.0); // a floor
+  d.n_fixed = 10;
+  for (std::size_t k = 0; k < n; ++k) {
+    double diameter = 0.8 + 0.2 * rng.uniform();
+    d.add(static_cast<long>(k + 11), 2, -6.0 + 12.0 * rng.uniform(), 8.0 * rng.uniform(), diameter,
+          diameter * diameter);
+  }
+  return d;
+}
+
+std::set<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Discs &d, double extra)
+{
+  std::set<std::pair<std::uint32_t, std::uint32_t>> out;
+  for (std::uint32_t i = 0; i < d.size(); ++i)
+    for (std::uint32_t j = i + 1; j < d.size(); ++j) {
+      if (i < d.n_fixed && j < d.n_fixed) continue;
+      const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
+      const double cut = d.radius[i] + d.radius[j] + extra;
+      if (dx * dx + dy * dy < cut * cut) out.insert({i, j});
+    }
+  return out;
+}
+} // namespace
+
+TEST(NeighborList, ListsExactlyThePairsWithinCutoffPlusSkin)
+{
+  Discs d = random_discs(400, 7);
+  VerletList list;
+  list.skin = 0.3;
+  list.build(d);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+  for (std::size_t p = 0; p < list.pairs(); ++p) {
+    listed.insert({list.first[p], list.second[p]});
+    if (p > 0) { // sorted by (first, second)
+      EXPECT_TRUE(list.first[p - 1] < list.first[p] ||
+                  (list.first[p - 1] == list.first[p] && list.second[p - 1] < list.second[p]));
+    }
+  }
+  EXPECT_EQ(listed, brute_force_pairs(d, 0.3));
+}
+
+TEST(NeighborList, StaysCompleteUntilItAsksForARebuild)
+{
+  Discs d = random_discs(300, 11);
+  VerletList list;
+  list.skin = 0.2;
+  list.build(d);
+  Random rng(3);
+  int checks = 0;
+  for (int move = 0; move < 200 && !list.needs_rebuild(d); ++move) {
+    for (std::size_t k = d.n_fixed; k < d.size(); ++k) {
+      d.x[k] += 0.004 * (rng.uniform() - 0.5);
+      d.y[k] += 0.004 * (rng.uniform() - 0.5);
+    }
+    if (list.needs_rebuild(d)) break;
+    std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+    for (std::size_t p = 0; p < list.pairs(); ++p) listed.insert({list.first[p], list.second[p]});
+    for (const auto &pair : brute_force_pairs(d, 0.0)) EXPECT_TRUE(listed.count(pair));
+    ++checks;
+  }
+  EXPECT_GT(checks, 5);
+}
+
+TEST(NeighborList, HistorySurvivesRebuildAndCompaction)
+{
+  Discs d = random_discs(200, 5);
+  VerletList list;
+  list.build(d);
+  for (std::size_t p = 0; p < list.pairs(); ++p) {
+    list.h0[p] = 1000.0 * d.id[list.first[p]] + d.id[list.second[p]];
+    list.touching[p] = 1;
+  }
+  // remove every third mobile disc, keep order
+  std::vector<char> keep(d.size(), 1);
+  for (std::size_t k = d.n_fixed; k < d.size(); k += 3) keep[k] = 0;
+  std::vector<std::size_t> old_of_new = d.compact(keep);
+  list.build(d, old_of_new);
+  for (std::size_t p = 0; p < list.pairs(); ++p) {
+    EXPECT_EQ(list.h0[p], 1000.0 * d.id[list.first[p]] + d.id[list.second[p]]);
+    EXPECT_EQ(list.touching[p], 1);
+  }
+  // an appended disc starts without history
+  d.add(9999, 2, 0.0, 0.9, 0.9, 0.81);
+  list.build(d);
+  for (std::size_t p = 0; p < list.pairs(); ++p)
+    if (list.second[p] == d.size() - 1) {
+      EXPECT_EQ(list.h0[p], 0.0);
+    }
+}

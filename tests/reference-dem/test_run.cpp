@@ -1,0 +1,128 @@
+// Whole runs: mass balance, determinism, the series files.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <sandpile/series.hpp>
+
+#include "test_support.hpp"
+
+using namespace sandpile::dem;
+using namespace sandpile::dem::test;
+
+namespace {
+// A narrow floor (12 discs) fed every 0.5: discs run off the edges within a few tens of time.
+Parameters small_pile(Mode mode, const std::string &name)
+{
+  Parameters p;
+  p.mode = mode;
+  p.coulomb = CoulombRule::truncate;
+  p.floor_discs = 6;
+  // T = 2.5: the previous disc has fallen g T^2 / 2 = 3.1 when the next one is released,
+  // more than the top can drop in this small pile: no release overlaps another disc.
+  p.feed_interval = 2.5;
+  p.drop_height = 5.0;
+  p.duration = 60.0;
+  p.transient = 10.0;
+  p.output = temp_path(name);
+  p.seed = 42;
+  return p;
+}
+} // namespace
+
+TEST(Run, MassBalanceInsertedEqualsPresentPlusRemoved)
+{
+  for (Mode mode : {Mode::paper, Mode::lammps}) {
+    Parameters p = small_pile(mode, "balance");
+    p.duration = 150.0;
+    Simulation sim(p);
+    sim.run();
+    const RunCounters &c = sim.counters();
+    // one disc per T, the last queued one (at t = duration) is not inserted
+    EXPECT_EQ(c.fed, 59) << to_string(mode);
+    EXPECT_EQ(c.overlaps, 0) << to_string(mode);
+    EXPECT_GT(c.removed, 2) << to_string(mode) << ": the test needs discs leaving";
+    EXPECT_EQ(c.initial + c.fed, static_cast<long>(sim.discs().mobile()) + c.removed);
+    // the series' removal count is the counter's
+    EXPECT_EQ(sim.top_series().columns[5].back(), static_cast<double>(c.removed));
+    // nothing below the removal line survives a removal check
+    for (std::size_t k = sim.discs().n_fixed; k < sim.discs().size(); ++k)
+      EXPECT_GE(sim.discs().y[k], -2.0 - 0.1 * 0.1 * 20);
+  }
+}
+
+TEST(Run, SameSeedSameSeriesOtherSeedOtherSeries)
+{
+  Parameters p = small_pile(Mode::paper, "seed");
+  p.duration = 30.0;
+  Simulation a(p), b(p);
+  a.run();
+  b.run();
+  EXPECT_EQ(a.top_series().columns, b.top_series().columns);
+  EXPECT_EQ(a.energy_series().columns, b.energy_series().columns);
+  p.seed = 43;
+  Simulation c(p);
+  c.run();
+  EXPECT_NE(a.top_series().columns, c.top_series().columns);
+}
+
+TEST(Run, SeriesFilesReadBackInTextAndHdf5)
+{
+  Parameters p = small_pile(Mode::paper, "files");
+  p.duration = 20.0;
+  Simulation sim(p);
+  sim.run();
+  sim.write_outputs();
+  for (const char *ext : {".txt", ".h5"}) {
+    sandpile::Series top = sandpile::read_series(p.output + ".top" + ext);
+    sandpile::Series energy = sandpile::read_series(p.output + ".energy" + ext);
+    // samples for transient < t <= duration: every 1 and every 0.1
+    ASSERT_EQ(top.rows(), 10u) << ext;
+    ASSERT_EQ(energy.rows(), 100u) << ext;
+    EXPECT_EQ(top.column("time").front(), 11.0);
+    EXPECT_EQ(top.column("time").back(), 20.0);
+    EXPECT_NEAR(energy.column("time").front(), 10.1, 1e-12);
+    EXPECT_EQ(top.column("x_top"), sim.top_series().columns[1]) << ext; // exact round trip
+    EXPECT_EQ(energy.column("K_l"), sim.energy_series().columns[1]) << ext;
+    for (const char *key : {"engine", "T", "H", "seed", "dt", "contact_law", "version"})
+      EXPECT_TRUE(top.parameter(key).has_value()) << key << ext;
+    EXPECT_EQ(*top.parameter("engine"), "sandpile-dem");
+    EXPECT_EQ(*top.parameter("T"), "2.5");
+    EXPECT_EQ(*top.parameter("coulomb"), "truncate");
+    // a non-empty pile has its top above the floor discs' centres; an empty one reports 0
+    for (std::size_t r = 0; r < top.rows(); ++r) {
+      if (top.column("n_pile")[r] > 0) {
+        EXPECT_GT(top.column("y_top")[r], 0.5);
+      } else {
+        EXPECT_EQ(top.column("y_top")[r], 0.0);
+      }
+      EXPECT_LE(top.column("n_pile")[r], 8.0); // at most the 8 discs fed by t = 20
+    }
+  }
+}
+
+TEST(Run, FedDiscsAreReleasedAtTheTopPlusH)
+{
+  Parameters p = small_pile(Mode::paper, "release");
+  p.duration = 30.0;
+  p.floor_discs = 20;
+  p.release_jitter = 0.0;
+  Simulation sim(p);
+  // step to a feed time (multiple of T = 2.5) at which the pile is not empty
+  double y_top = 0.0;
+  long fed_before = 0;
+  for (int tick = 1; tick < 8 && !(y_top > 0.5); ++tick) {
+    while (sim.time() < 2.5 * tick) sim.step();
+    y_top = sim.observe().y_top;
+    fed_before = sim.counters().fed;
+  }
+  ASSERT_GT(y_top, 0.5);
+  // the disc queued at this feed time is inserted on the next step at y_top + H, x = x0 = 0,
+  // at rest, and makes one Euler step of free fall: y = y0 + dt * 0, vy = -g dt
+  sim.step();
+  const Discs &d = sim.discs();
+  const std::size_t k = d.size() - 1;
+  EXPECT_EQ(d.x[k], 0.0);
+  EXPECT_NEAR(d.y[k], y_top + 5.0, 1e-12);
+  EXPECT_NEAR(d.vy[k], -p.dt, 1e-15);
+  EXPECT_EQ(sim.counters().fed, fed_before + 1);
+}
