@@ -61,6 +61,7 @@ else()
     endif()
   endif()
 
+  set(MPI_CXX_SKIP_MPICXX TRUE)
   find_package(MPI REQUIRED COMPONENTS CXX)
   if(SANDPILE_LAMMPS_EXCEPTIONS)
     set(_lmp_exceptions ON)
@@ -126,6 +127,7 @@ message(STATUS "LAMMPS for the plugin: ${SANDPILE_LAMMPS_VERSION_STRING} (${SAND
 
 # Headers and compile definitions a plugin needs (after examples/plugins/LAMMPSInterfaceCXX.cmake).
 if(NOT TARGET sandpile_lammps_headers)
+  set(MPI_CXX_SKIP_MPICXX TRUE)
   find_package(MPI REQUIRED COMPONENTS CXX)
   add_library(sandpile_lammps_headers INTERFACE)
   target_include_directories(sandpile_lammps_headers SYSTEM INTERFACE ${SANDPILE_LAMMPS_HEADER_DIR})

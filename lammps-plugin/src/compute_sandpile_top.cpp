@@ -49,7 +49,7 @@ ComputeSandpileTop::ComputeSandpileTop(LAMMPS *_lmp, int narg, char **arg)
 {
   if (domain->dimension != 2)
     error->all(FLERR, "compute sandpile/top: the sandpile is two-dimensional; use dimension 2");
-  if (!atom->sphere_flag || !atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
     error->all(FLERR, "compute sandpile/top: requires atom_style sphere (radius, rmass, omega)");
   if (!atom->tag_enable)
     error->all(FLERR, "compute sandpile/top: requires atom IDs (atom_modify id yes)");

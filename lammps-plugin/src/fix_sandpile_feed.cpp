@@ -61,7 +61,7 @@ FixSandpileFeed::FixSandpileFeed(LAMMPS *_lmp, int narg, char **arg)
                       "'fix ID group sandpile/feed T H seed top compute-ID [keyword value ...]'");
   if (domain->dimension != 2)
     error->all(FLERR, "fix sandpile/feed: the sandpile is two-dimensional; use dimension 2");
-  if (!atom->sphere_flag || !atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
     error->all(FLERR, "fix sandpile/feed: requires atom_style sphere (radius, rmass, omega)");
   if (!atom->tag_enable)
     error->all(FLERR, "fix sandpile/feed: requires atom IDs (atom_modify id yes)");
@@ -89,7 +89,7 @@ FixSandpileFeed::FixSandpileFeed(LAMMPS *_lmp, int narg, char **arg)
 
   // defaults: the paper's feed (diameters uniform in [0.8, 1.0], rho0 = 4/pi
   // so that a disc of diameter D has mass D^2), the floor's centre x0 = 0 with
-  // a +-0.01 offset, drain 2 below the floor centres, checked every 100 steps.
+  // a +-0.01 offset, drain 2 below the floor centres, looked for every 100 steps.
 
   uniform_flag = 1;
   dlo = 0.8;
@@ -213,6 +213,7 @@ FixSandpileFeed::FixSandpileFeed(LAMMPS *_lmp, int narg, char **arg)
   last_x = last_y = last_diameter = last_ytop = 0.0;
   y_top = 0.0;
   y_top_step = -1;
+  drain_pending = 0;
 
   force_reneighbor = 1;
   next_reneighbor = -1;
@@ -332,6 +333,7 @@ void FixSandpileFeed::setup(int /*vflag*/)
                "(was the time step reset after the fix was defined?)",
                next_insert, update->ntimestep);
   if (next_insert == update->ntimestep + 1) measure_top();
+  check_drain();
   schedule();
 }
 
@@ -344,6 +346,29 @@ void FixSandpileFeed::setup(int /*vflag*/)
 void FixSandpileFeed::end_of_step()
 {
   if (update->ntimestep == next_insert - 1) measure_top();
+  check_drain();
+  schedule();
+}
+
+/* ----------------------------------------------------------------------
+   at the end of the step before a drain step: is there anything to drain?
+   Only then is a reneighboring forced for it (a forced reneighboring costs
+   a neighbor list build; the pile mostly has nothing below the floor).
+------------------------------------------------------------------------- */
+
+void FixSandpileFeed::check_drain()
+{
+  drain_pending = 0;
+  if ((update->ntimestep + 1) % drain_every != 0) return;
+  double **x = atom->x;
+  int *mask = atom->mask;
+  int below = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && x[i][1] < drain_level) {
+      below = 1;
+      break;
+    }
+  MPI_Allreduce(&below, &drain_pending, 1, MPI_INT, MPI_MAX, world);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -371,7 +396,8 @@ void FixSandpileFeed::measure_top()
 void FixSandpileFeed::pre_exchange()
 {
   if (next_reneighbor != update->ntimestep) return;
-  if (update->ntimestep % drain_every == 0) drain();
+  if (drain_pending) drain();
+  drain_pending = 0;
   if (update->ntimestep == next_insert) {
     // a run that did not pass through the step before (run 0 or run N
     // pre no after an unusual schedule): measure with the ghosts of the
@@ -387,8 +413,7 @@ void FixSandpileFeed::pre_exchange()
 
 void FixSandpileFeed::schedule()
 {
-  bigint next_drain = (update->ntimestep / drain_every + 1) * drain_every;
-  next_reneighbor = MIN(next_insert, next_drain);
+  next_reneighbor = drain_pending ? MIN(next_insert, update->ntimestep + 1) : next_insert;
 }
 
 /* ----------------------------------------------------------------------

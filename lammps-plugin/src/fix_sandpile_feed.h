@@ -59,10 +59,12 @@ private:
   class Compute *top;
   double y_top;      // top of the pile measured at the end of step next_insert-1
   bigint y_top_step; // step at which y_top was measured (-1: never)
+  int drain_pending; // 1: discs below the drain level, remove them at the next step
 
   void measure_top();
   void insert_disc();
   void drain();
+  void check_drain();
   void schedule();
   void check_cutoff();
   int feed_type_count() const;

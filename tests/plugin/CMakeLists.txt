@@ -1,5 +1,8 @@
 # Plugin tests: each test writes a small LAMMPS input, runs the real lmp with the real
 # sandpile plugin (1 or 2 MPI ranks) and checks its output against values computed here.
+if(NOT SANDPILE_WITH_LAMMPS)
+  return()
+endif()
 find_package(MPI REQUIRED COMPONENTS CXX)
 
 add_executable(test_plugin

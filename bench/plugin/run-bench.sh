@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Plugin path vs stock LAMMPS on the same ~1000-disc pile, one core each.
+#
+#   bash bench/plugin/run-bench.sh [BUILD_DIR] [REPEATS] [RUN_TIME]
+#
+# plugin: inputs/sandpile.in from the saved pile: fix sandpile/feed (T = 5, H = 20),
+#         compute sandpile/top, the paper's sampling (x_top every 1, K_l K_r every 0.1
+#         time unit) written to the two series files.
+# stock:  bench/plugin/stock.in from the same pile: fix deposit (T = 5), no compute,
+#         no series.
+# Both: the same contact law, integrator, dt = 1e-3, RUN_TIME time units (default 50),
+# REPEATS runs each (default 5), alternating. Prints the median steps/s of each and the
+# ratio plugin/stock. The pile is grown once with inputs/sandpile.in (-var start grow,
+# T = 3) and cached in BUILD_DIR/bench/plugin/bench-pile.restart.
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=$(cd "${1:-$repo/build}" && pwd)
+repeats=${2:-5}
+run_time=${3:-50}
+lmp=$build/bin/lmp
+[ -x "$lmp" ] || { echo "run-bench: $lmp not found: build first (cmake --build $build)" >&2; exit 1; }
+work=$build/bench/plugin
+mkdir -p "$work"
+cd "$work"
+
+if [ ! -f bench-pile.restart ]; then
+  echo "run-bench: growing the benchmark pile (once; a few minutes)"
+  "$lmp" -in "$repo/inputs/sandpile.in" -var start grow -var T 3 -var H 20 -var chunk 300 \
+    -var grow_max 3000 -var balance 0.8 -var pile bench-pile.tmp.restart -var prefix grow \
+    -log grow.log -screen none
+  mv bench-pile.tmp.restart bench-pile.restart
+  grep "sandpile grow:" grow.log | tail -n 2
+fi
+
+steps_per_second() {  # from "Loop time of X on 1 procs for N steps"
+  awk '/^Loop time of/ {t=$4; n=$9} END {if (t > 0) printf "%.1f\n", n / t}' "$1"
+}
+median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
+
+: >plugin.rates
+: >stock.rates
+for i in $(seq 1 "$repeats"); do
+  "$lmp" -in "$repo/inputs/sandpile.in" -var start pile -var pile bench-pile.restart -var T 5 \
+    -var H 20 -var run "$run_time" -var prefix plugin -log "plugin.$i.log" -screen none
+  steps_per_second "plugin.$i.log" >>plugin.rates
+  "$lmp" -in "$repo/bench/plugin/stock.in" -var pile bench-pile.restart -var T 5 \
+    -var run "$run_time" -log "stock.$i.log" -screen none
+  steps_per_second "stock.$i.log" >>stock.rates
+done
+
+natoms=$(awk '/^Loop time of/ {getline; getline} /atoms in/ {n=$1} END {print n}' plugin.1.log)
+plugin=$(median <plugin.rates)
+stock=$(median <stock.rates)
+model=$(lscpu | sed -n 's/^Model name:[[:space:]]*//p' | head -n 1)
+echo "machine: $model, $(nproc) cores; 1 MPI rank each; $repeats runs of $run_time time units ($(awk -v t="$run_time" 'BEGIN{print t*1000}') steps) each"
+echo "pile: $(awk '/^Loop time of/{f=1} f && /Nlocal/ {print $2; exit}' plugin.1.log) atoms at the start (80 floor discs included)"
+echo "plugin (sandpile/feed + sandpile/top + series): $(tr '\n' ' ' <plugin.rates)steps/s, median $plugin"
+echo "stock  (fix deposit, no compute):               $(tr '\n' ' ' <stock.rates)steps/s, median $stock"
+awk -v p="$plugin" -v s="$stock" 'BEGIN {printf "ratio plugin/stock: %.4f (plugin overhead %+.1f%%)\n", p / s, (s / p - 1) * 100}'
