@@ -1,14 +1,20 @@
 # Analysis tests: real files written and read back, real FFTW, analytic references.
 function(sandpile_analysis_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main ${SANDPILE_ANALYSIS_TEST_LIBS})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
-  target_compile_definitions(${name} PRIVATE SANDPILE_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  target_compile_definitions(${name} PRIVATE
+    SANDPILE_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    SANDPILE_ANALYZE="$<TARGET_FILE:sandpile-analyze>")
   sandpile_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS analysis)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS analysis TIMEOUT 120)
 endfunction()
 
-set(SANDPILE_ANALYSIS_TEST_LIBS sandpile::series HDF5::HDF5)
-sandpile_analysis_test(test_analysis_series test_series.cpp)
-set(SANDPILE_ANALYSIS_TEST_LIBS sandpile::pile)
-sandpile_analysis_test(test_analysis_pile test_pile.cpp)
+sandpile_analysis_test(test_analysis_series SOURCES test_series.cpp LIBS sandpile::series HDF5::HDF5)
+sandpile_analysis_test(test_analysis_pile SOURCES test_pile.cpp LIBS sandpile::pile)
+sandpile_analysis_test(test_analysis_spectrum SOURCES test_spectrum.cpp LIBS sandpile::analysis)
+sandpile_analysis_test(test_analysis_switching SOURCES test_switching.cpp LIBS sandpile::analysis)
+sandpile_analysis_test(test_analysis_dump SOURCES test_dump.cpp LIBS sandpile::analysis)
+sandpile_analysis_test(test_analysis_cli SOURCES test_cli.cpp LIBS sandpile::analysis)
+add_dependencies(test_analysis_cli sandpile-analyze)

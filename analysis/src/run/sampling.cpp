@@ -47,17 +47,18 @@ double uniform_sample_interval(const Series &s, const std::string &time_column)
   if (t.size() < 2)
     throw SeriesError(s.source + ": " + std::to_string(t.size()) +
                       " sample(s); at least 2 are needed to know the sampling interval");
-  const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
-  if (!(dt > 0)) throw SeriesError(where_row(s, 1) + ": time does not increase");
+  const double first = t[1] - t[0];
+  if (!(first > 0)) throw SeriesError(where_row(s, 1) + ": time does not increase");
   for (std::size_t i = 1; i < t.size(); ++i) {
     const double step = t[i] - t[i - 1];
     // 1e-6 relative: text files with 17-digit times are exact to ~1e-16 relative; a real
     // sampling error (a dropped or doubled sample) is a change of 100%.
-    if (std::abs(step - dt) > 1e-6 * dt + 1e-9 * std::abs(t[i]))
+    if (std::abs(step - first) > 1e-6 * first + 1e-9 * std::abs(t[i]))
       throw SeriesError(where_row(s, i) + ": non-uniform sampling: time step " +
                         std::to_string(step) + " (from " + std::to_string(t[i - 1]) + " to " +
-                        std::to_string(t[i]) + "), the series' mean step is " + std::to_string(dt));
+                        std::to_string(t[i]) + "), the first step is " + std::to_string(first));
   }
+  const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
   return dt;
 }
 

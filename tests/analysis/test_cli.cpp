@@ -1,0 +1,351 @@
+// The sandpile-analyze executable end to end: a small synthetic run analysed by `all` (JSON
+// keys, HDF5 read back by the HDF5 C API and by h5dump, PNG files), `spectrum`, `sweep`,
+// `recompute`, and every bad input of the issue (exit status 1, a message naming the file, the
+// line and the problem, no output that looks complete).
+#include <sandpile/series.hpp>
+
+#include "temp_dir.hpp"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+using sandpile::Series;
+using sandpile::test::fresh_dir;
+using sandpile::test::write_text;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string &path)
+{
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Result run(const std::string &dir, const std::string &args)
+{
+  const std::string cmd = std::string("'") + SANDPILE_ANALYZE + "' " + args + " > '" + dir +
+                          "/stdout.log' 2> '" + dir + "/stderr.log'";
+  const int rc = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.out = slurp(dir + "/stdout.log");
+  r.err = slurp(dir + "/stderr.log");
+  return r;
+}
+
+// A small run: switching modes with Pareto waiting times (D = -2, tau >= 30), K_l / K_r
+// exponential noise whose mean depends on the mode, x_top drifting opposite to the active side.
+void write_run(const std::string &prefix, double T, std::uint64_t seed, std::size_t n_top = 20000)
+{
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::exponential_distribution<double> e(1.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const std::size_t n_energy = 10 * n_top;
+  std::vector<int> mode(n_energy);
+  int s = 1;
+  double next = 30.0 / (1.0 - u(rng));
+  for (std::size_t i = 0; i < n_energy; ++i) {
+    while (0.1 * static_cast<double>(i) >= next) {
+      s = -s;
+      next += 30.0 / (1.0 - u(rng));
+    }
+    mode[i] = s;
+  }
+  Series energy, top;
+  energy.names = {"time", "K_l", "K_r"};
+  energy.columns.assign(3, {});
+  for (std::size_t i = 0; i < n_energy; ++i) {
+    energy.columns[0].push_back(0.1 * static_cast<double>(i));
+    energy.columns[1].push_back((mode[i] < 0 ? 1.0 : 0.05) * e(rng));
+    energy.columns[2].push_back((mode[i] > 0 ? 1.0 : 0.05) * e(rng));
+  }
+  top.names = {"time", "x_top", "y_top", "n_pile"};
+  top.columns.assign(4, {});
+  double x = 0;
+  for (std::size_t k = 0; k < n_top; ++k) {
+    x += 0.05 * (-2.0 * mode[10 * k] - x) + 0.3 * g(rng);
+    top.columns[0].push_back(static_cast<double>(k));
+    top.columns[1].push_back(x);
+    top.columns[2].push_back(30.0);
+    top.columns[3].push_back(1000.0);
+  }
+  char t[32];
+  std::snprintf(t, sizeof t, "%g", T);
+  top.parameters = {{"engine", "test"}, {"T", t}, {"H", "20"}, {"seed", std::to_string(seed)}};
+  energy.parameters = top.parameters;
+  write_series_text(prefix + ".top.txt", top);
+  write_series_text(prefix + ".energy.txt", energy);
+}
+
+bool is_png(const std::string &path)
+{
+  const std::string head = slurp(path).substr(0, 8);
+  return head == std::string("\x89PNG\r\n\x1a\n", 8);
+}
+
+void expect_contains(const std::string &text, const std::vector<std::string> &fragments)
+{
+  for (const auto &f : fragments)
+    EXPECT_NE(text.find(f), std::string::npos) << "'" << text << "' lacks '" << f << "'";
+}
+
+// Nothing that looks like finished output: no summary, no series, no hidden temporaries.
+void expect_no_output(const std::string &out_dir)
+{
+  if (!fs::exists(out_dir)) return;
+  for (const auto &e : fs::directory_iterator(out_dir))
+    ADD_FAILURE() << "left behind: " << e.path();
+}
+
+} // namespace
+
+TEST(Cli, HelpListsTheCommands)
+{
+  const std::string dir = fresh_dir();
+  const Result r = run(dir, "--help");
+  EXPECT_EQ(r.status, 0);
+  expect_contains(r.out, {"all PREFIX", "spectrum FILE", "switching FILE", "recompute DUMP",
+                          "sweep RUN", "Exit status"});
+  const Result a = run(dir, "all --help");
+  EXPECT_EQ(a.status, 0);
+  expect_contains(a.out, {"--segments", "--median-width", "--no-plots", "summary.json"});
+  EXPECT_EQ(run(dir, "").status, 2);
+  const Result bad = run(dir, "all x --frobnicate 3");
+  EXPECT_EQ(bad.status, 2);
+  expect_contains(bad.err, {"unknown option --frobnicate"});
+  EXPECT_EQ(run(dir, "nonsense").status, 2);
+}
+
+TEST(Cli, AllWritesJsonHdf5AndPlots)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 1);
+  const Result r = run(dir, "all '" + dir + "/run' --out '" + dir + "/out'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir + "/out/summary.json"));
+  const auto &x = j.at("spectrum").at("x_top");
+  for (const char *key : {"alpha", "alpha_stderr", "alpha_segment_sd", "fit_fmin", "fit_fmax",
+                          "n_fit_points", "segments", "samples_per_segment", "segment_length"})
+    EXPECT_TRUE(x.contains(key)) << key;
+  EXPECT_EQ(x.at("segments"), 10);
+  EXPECT_EQ(x.at("samples_per_segment"), 2000);
+  EXPECT_DOUBLE_EQ(x.at("segment_length").get<double>(), 2000.0);
+  EXPECT_DOUBLE_EQ(x.at("fit_fmin").get<double>(), 5.0 / 2000); // 5 / T_s
+  EXPECT_DOUBLE_EQ(x.at("fit_fmax").get<double>(), 0.25);       // 1 / (2T), T from the file
+  EXPECT_LT(x.at("alpha").get<double>(), -0.5);                 // a red spectrum
+  const auto &w = j.at("switching");
+  for (const char *key : {"D_lsq", "D_mle", "tau_min_mle", "n_waiting_times", "alpha_K",
+                          "alpha_plus_D", "alpha_K_filtered"})
+    EXPECT_TRUE(w.contains(key) && w.at(key).is_number()) << key;
+  EXPECT_NEAR(w.at("alpha_plus_D").get<double>(),
+              w.at("alpha_K").get<double>() + w.at("D_mle").get<double>(), 1e-12);
+  // Waiting times are Pareto with D = -2 above 30 t.u., but only ~100 of them, and the filter
+  // (width 60 > 30) merges the short ones: this checks the wiring, not the estimator (that is
+  // PowerLawMle.RecoversAKnownExponentAndItsXmin), so a wide bracket.
+  EXPECT_GT(w.at("D_mle").get<double>(), -3.5);
+  EXPECT_LT(w.at("D_mle").get<double>(), -1.5);
+  EXPECT_GT(w.at("n_waiting_times").get<int>(), 20);
+  EXPECT_GT(j.at("spectrum").at("K_l").at("lorentzian").at("f_c").get<double>(), 0.0);
+  // P(K=-1 | x_top) increases with x_top (x_top drifts away from the avalanching side).
+  const auto &bins = j.at("conditional").at("bins");
+  double first = -1, last = -1;
+  for (const auto &b : bins)
+    if (b.at("count").get<long>() > 200) {
+      if (first < 0) first = b.at("P").get<double>();
+      last = b.at("P").get<double>();
+    }
+  EXPECT_LT(first, 0.3);
+  EXPECT_GT(last, 0.7);
+
+  // HDF5: read back with the C API; the attribute matches the JSON.
+  const std::string h5 = dir + "/out/analysis.h5";
+  const hid_t f = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, "/spectrum/x_top/power", H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  const hid_t sp = H5Dget_space(d);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(sp, &n, nullptr);
+  EXPECT_EQ(n, 1001u);
+  H5Sclose(sp);
+  H5Dclose(d);
+  const hid_t g = H5Gopen2(f, "/spectrum/x_top", H5P_DEFAULT);
+  const hid_t a = H5Aopen(g, "alpha", H5P_DEFAULT);
+  double alpha = 0;
+  H5Aread(a, H5T_NATIVE_DOUBLE, &alpha);
+  EXPECT_EQ(alpha, x.at("alpha").get<double>());
+  H5Aclose(a);
+  H5Gclose(g);
+  for (const char *path : {"/switching/K", "/switching/waiting_times", "/switching/density/density",
+                           "/conditional/probability", "/spectrum/K_l/frequency"})
+    EXPECT_GT(H5Lexists(f, path, H5P_DEFAULT), 0) << path;
+  EXPECT_GT(H5Aexists(f, "seed"), 0);
+  H5Fclose(f);
+  // h5dump (hdf5-tools) reads it too.
+  EXPECT_EQ(std::system(("h5dump -H '" + h5 + "' > /dev/null").c_str()), 0);
+
+  for (const char *png : {"spectrum_x_top.png", "spectrum_energy.png", "spectrum_K.png",
+                          "timeseries.png", "waiting_times.png", "conditional.png"})
+    EXPECT_TRUE(is_png(dir + "/out/" + png)) << png;
+  for (const auto &e : fs::directory_iterator(dir + "/out"))
+    EXPECT_NE(e.path().filename().string().front(), '.') << "temporary left: " << e.path();
+}
+
+TEST(Cli, SpectrumOfOneColumnAndHdf5Input)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 2, 10000);
+  // The same series through HDF5 gives the same alpha.
+  write_series_hdf5(dir + "/run.energy.h5", sandpile::read_series(dir + "/run.energy.txt"));
+  const Result a = run(dir, "spectrum '" + dir +
+                                "/run.energy.txt' --column K_l --lorentzian "
+                                "--no-plots --out '" +
+                                dir + "/t'");
+  ASSERT_EQ(a.status, 0) << a.err;
+  const Result b = run(dir, "spectrum '" + dir +
+                                "/run.energy.h5' --column K_l --lorentzian "
+                                "--out '" +
+                                dir + "/h'");
+  ASSERT_EQ(b.status, 0) << b.err;
+  const auto ja = nlohmann::json::parse(slurp(dir + "/t/summary.json"));
+  const auto jb = nlohmann::json::parse(slurp(dir + "/h/summary.json"));
+  EXPECT_EQ(ja["spectrum"]["K_l"]["alpha"], jb["spectrum"]["K_l"]["alpha"]);
+  EXPECT_EQ(ja["spectrum"]["K_l"]["samples_per_segment"], 10000);
+  EXPECT_TRUE(is_png(dir + "/h/spectrum_K_l.png"));
+  EXPECT_FALSE(fs::exists(dir + "/t/spectrum_K_l.png"));
+}
+
+TEST(Cli, SweepTabulatesAlphaAgainstT)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/a", 2.0, 11, 10000);
+  write_run(dir + "/b", 2.0, 12, 10000);
+  write_run(dir + "/c", 10.0, 13, 10000);
+  write_run(dir + "/d", 10.0, 14, 10000);
+  const Result r = run(dir, "sweep '" + dir + "/a' '" + dir + "/b' '" + dir + "/c.top.txt' '" +
+                                dir + "/d' --by T --out '" + dir + "/s'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir + "/s/sweep.json"));
+  ASSERT_EQ(j["rows"].size(), 2u);
+  EXPECT_EQ(j["rows"][0]["T"], 2.0);
+  EXPECT_EQ(j["rows"][0]["runs"], 2);
+  EXPECT_EQ(j["rows"][1]["T"], 10.0);
+  const double a1 = j["runs"][0]["alpha"], a2 = j["runs"][1]["alpha"];
+  EXPECT_NEAR(j["rows"][0]["alpha_mean"].get<double>(), 0.5 * (a1 + a2), 1e-12);
+  EXPECT_NEAR(j["rows"][0]["alpha_run_sd"].get<double>(), std::abs(a1 - a2) / std::sqrt(2.0),
+              1e-12);
+  EXPECT_EQ(j["runs"][2]["fit_fmax"], 0.05); // 1 / (2 T) with T = 10
+  EXPECT_TRUE(is_png(dir + "/s/alpha_vs_T.png"));
+  EXPECT_NE(slurp(dir + "/s/sweep.tsv").find("# T runs alpha_mean"), std::string::npos);
+}
+
+TEST(Cli, RecomputeFromDumpsWritesSeries)
+{
+  const std::string dir = fresh_dir();
+  std::string dump;
+  for (int step = 0; step < 5; ++step)
+    dump += "ITEM: TIMESTEP\n" + std::to_string(step * 1000) +
+            "\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS pp pp pp\n-40 40\n-5 50\n-0.5 0.5\n"
+            "ITEM: ATOMS id type x y vx vy omegaz radius mass\n"
+            "1 1 -0.5 0 0 0 0 0.5 1\n2 1 0.5 0 0 0 0 0.5 1\n"
+            "3 2 " +
+            std::to_string(0.5 * step) + " 0.9 1 0 0 0.45 0.81\n";
+  write_text(dir + "/d.dump", dump);
+  const Result r =
+      run(dir, "recompute '" + dir + "/d.dump' --prefix '" + dir + "/rc' --param T=2 --param H=20");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Series top = sandpile::read_series(dir + "/rc.top.txt");
+  const Series en = sandpile::read_series(dir + "/rc.energy.txt");
+  EXPECT_EQ(top.column("time"), (std::vector<double>{0, 1, 2, 3, 4}));
+  // Disc 3 at x = 0.5 step touches a floor disc while |x - (+-0.5)| < 0.95 (steps 0..2 here:
+  // x = 0, 0.5, 1.0 -> distances to the nearer floor disc sqrt(0.25+0.81)=1.03?  No: the
+  // nearer floor centre is at |dx| = 0.5, 0, 0.5 -> distances 1.03, 0.9, 1.03: only step 1.
+  EXPECT_EQ(top.column("n_pile"), (std::vector<double>{0, 1, 0, 0, 0}));
+  EXPECT_EQ(top.column("x_top")[1], 0.5);
+  EXPECT_EQ(en.column("K_l"), (std::vector<double>(5, 0.0)));
+  EXPECT_EQ(en.column("K_r"), (std::vector<double>(5, 0.0))); // x = 0.5 is inside the strip
+  EXPECT_EQ(*top.parameter("T"), "2");
+}
+
+TEST(Cli, BadInputsFailCleanly)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/good", 2.0, 3, 10000);
+  const std::string good_energy = dir + "/good.energy.txt";
+  const std::string header = "# T: 2\n# time x_top y_top n_pile\n";
+  struct Case {
+    std::string name, top_text, extra_args;
+    std::vector<std::string> message;
+  };
+  std::string rows;
+  for (int i = 0; i < 3000; ++i) rows += std::to_string(i) + " 0.5 1 10\n";
+  const std::vector<Case> cases = {
+      {"missing_column",
+       "# T: 2\n# time y_top n_pile\n0 1 10\n1 1 10\n",
+       "",
+       {"missing_column.top.txt", "missing column 'x_top'"}},
+      {"ragged", header + "0 1 1 10\n1 1 1\n", "", {"ragged.top.txt:4:", "expected 4 fields"}},
+      {"non_numeric",
+       header + "0 1 1 10\n1 x1 1 10\n",
+       "",
+       {"non_numeric.top.txt:4:", "'x1'", "not a number"}},
+      {"nan", header + "0 1 1 10\n1 nan 1 10\n", "", {"nan.top.txt:4:", "not finite"}},
+      {"inf", header + "0 1 1 10\n1 -inf 1 10\n", "", {"inf.top.txt:4:", "not finite"}},
+      {"non_uniform",
+       header + "0 1 1 10\n1 1 1 10\n2 1 1 10\n4 1 1 10\n5 1 1 10\n",
+       "",
+       {"non_uniform.top.txt:6:", "non-uniform sampling"}},
+      {"too_short",
+       header + rows,
+       "--segment-samples 1000",
+       {"too_short.top.txt", "3000 samples, but 10 segments of 1000 samples need 10000"}},
+      {"empty", "", "", {"empty.top.txt", "empty file"}},
+  };
+  for (const auto &c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string top = dir + "/" + c.name + ".top.txt";
+    write_text(top, c.top_text);
+    const std::string out = dir + "/out_" + c.name;
+    const Result r = run(dir, "all --top '" + top + "' --energy '" + good_energy + "' --out '" +
+                                  out + "' " + c.extra_args);
+    EXPECT_EQ(r.status, 1);
+    expect_contains(r.err, c.message);
+    expect_no_output(out);
+  }
+  {
+    const Result r = run(dir, "all '" + dir + "/no_such_run' --out '" + dir + "/out_none'");
+    EXPECT_EQ(r.status, 1);
+    expect_contains(r.err, {"no_such_run.top.txt", "does not exist"});
+    EXPECT_FALSE(fs::exists(dir + "/out_none"));
+    const Result s = run(dir, "spectrum '" + dir + "/missing.txt' --out '" + dir + "/out_m'");
+    EXPECT_EQ(s.status, 1);
+    expect_contains(s.err, {"missing.txt", "cannot open"});
+  }
+  {
+    // A truncated dump: recompute fails naming file and line and writes no series.
+    write_text(dir + "/t.dump", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS "
+                                "pp pp pp\n-1 1\n-1 1\n-1 1\nITEM: ATOMS id type x y vx vy "
+                                "omegaz radius mass\n1 1 0 0 0 0 0 0.5 1\n");
+    const Result r = run(dir, "recompute '" + dir + "/t.dump' --prefix '" + dir + "/t'");
+    EXPECT_EQ(r.status, 1);
+    expect_contains(r.err, {"t.dump:10:", "truncated", "1 of 3"});
+    EXPECT_FALSE(fs::exists(dir + "/t.top.txt"));
+    EXPECT_FALSE(fs::exists(dir + "/t.energy.txt"));
+  }
+}

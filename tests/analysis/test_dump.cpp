@@ -1,0 +1,191 @@
+// LAMMPS dump reader and the recomputation of the pile observables from snapshots: a
+// hand-built snapshot whose x_top, y_top, n_pile, K_l, K_r are worked out here, columns in an
+// unusual order with extra columns, several snapshots and files, and every malformed input.
+#include "io/lammps_dump.hpp"
+
+#include "temp_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+using namespace sandpile;
+using sandpile::test::fresh_dir;
+using sandpile::test::write_text;
+
+namespace {
+
+// Floor discs at x = -1.5 .. 1.5 (type 1, r = 0.5); disc 10 on the floor disc at x = -1.5,
+// disc 11 on top of it (the top), disc 12 resting on the floor at x = 1.5, disc 13 falling
+// (touching nothing, highest). Columns deliberately out of order, with z, vz, fx extra, and
+// `diameter` instead of radius.
+std::string snapshot(long step, double vx10, bool with_time = false, double time = 0)
+{
+  std::string s = "ITEM: TIMESTEP\n" + std::to_string(step) + "\n";
+  if (with_time) s += "ITEM: TIME\n" + std::to_string(time) + "\n";
+  s += "ITEM: NUMBER OF ATOMS\n8\nITEM: BOX BOUNDS pp fm pp\n-40 40\n-5 100\n-0.5 0.5\n"
+       "ITEM: ATOMS type id x z y vx vy vz fx omegaz mass diameter\n"
+       "1 1 -1.5 0 0 0 0 0 0 0 1 1\n"
+       "1 2 -0.5 0 0 0 0 0 0 0 1 1\n"
+       "1 3 0.5 0 0 0 0 0 0 0 1 1\n"
+       "1 4 1.5 0 0 0 0 0 0 0 1 1\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "2 10 -1.5 0 0.94 %.17g 0.5 0 9 2.0 0.81 0.9\n", vx10);
+  s += line;
+  s += "3 11 -1.4 0 1.82 0.1 0.2 0 0 -1.0 0.81 0.9\n"
+       "4 12 1.5 0 0.9 -0.3 0 0 0 4.0 0.7056 0.84\n"
+       "5 13 0.0 0 30.0 0 -3 0 0 0 0.81 0.9\n";
+  return s;
+}
+
+double kinetic(double m, double r, double vx, double vy, double w)
+{
+  return 0.5 * m * (vx * vx + vy * vy) + 0.25 * m * r * r * w * w;
+}
+
+void expect_dump_error(const std::function<void()> &fn, const std::vector<std::string> &fragments)
+{
+  try {
+    fn();
+    ADD_FAILURE() << "no DumpError";
+  } catch (const DumpError &e) {
+    for (const auto &f : fragments)
+      EXPECT_NE(std::string(e.what()).find(f), std::string::npos)
+          << "'" << e.what() << "' lacks '" << f << "'";
+  }
+}
+
+} // namespace
+
+TEST(Dump, HandBuiltSnapshotGivesTheWorkedOutObservables)
+{
+  const std::string dir = fresh_dir();
+  write_text(dir + "/a.dump", snapshot(1000, 0.3) + snapshot(2000, -0.6));
+  RecomputeOptions o;
+  o.timestep_size = 1e-3;
+  o.parameters = {{"T", "2"}};
+  const RecomputedSeries r = recompute_from_dumps({dir + "/a.dump"}, o);
+  ASSERT_EQ(r.snapshots, 2u);
+  ASSERT_EQ(r.top.rows(), 2u);
+  // Pile: 10 (distance 0.94 < 0.5 + 0.45 to floor disc 1), 11 (distance
+  // sqrt(0.1^2 + 0.88^2) = 0.886 < 0.9 to disc 10), 12 (0.9 < 0.5 + 0.42). 13 touches nothing.
+  EXPECT_EQ(r.top.column("n_pile"), (std::vector<double>{3, 3}));
+  EXPECT_EQ(r.top.column("top_id"), (std::vector<double>{11, 11}));
+  EXPECT_EQ(r.top.column("x_top")[0], -1.4);
+  EXPECT_EQ(r.top.column("y_top")[0], 1.82);
+  EXPECT_EQ(r.top.column("time"), (std::vector<double>{1.0, 2.0}));
+  // K_l: discs 10 and 11 (x < -1); K_r: disc 12 (x > 1). Radii from the diameters.
+  const double kl0 = kinetic(0.81, 0.45, 0.3, 0.5, 2.0) + kinetic(0.81, 0.45, 0.1, 0.2, -1.0);
+  const double kl1 = kinetic(0.81, 0.45, -0.6, 0.5, 2.0) + kinetic(0.81, 0.45, 0.1, 0.2, -1.0);
+  const double kr = kinetic(0.7056, 0.42, -0.3, 0.0, 4.0);
+  EXPECT_DOUBLE_EQ(r.energy.column("K_l")[0], kl0);
+  EXPECT_DOUBLE_EQ(r.energy.column("K_l")[1], kl1);
+  EXPECT_DOUBLE_EQ(r.energy.column("K_r")[0], kr);
+  EXPECT_EQ(*r.top.parameter("T"), "2");
+  EXPECT_EQ(*r.top.parameter("floor_type"), "1");
+}
+
+TEST(Dump, SeveralFilesDuplicateStepsTimeItemScaledCoordinatesAndIntervals)
+{
+  const std::string dir = fresh_dir();
+  write_text(dir + "/1.dump", snapshot(0, 0.1) + "\n" + snapshot(100, 0.1));
+  // The second file repeats step 100 (a new `run`), then continues; ITEM: TIME is used.
+  write_text(dir + "/2.dump", snapshot(100, 0.1, true, 0.1) + snapshot(200, 0.1, true, 0.2) +
+                                  snapshot(300, 0.1, true, 0.3));
+  RecomputeOptions o;
+  o.energy_interval = 0.1;
+  o.top_interval = 0.2;
+  const RecomputedSeries r = recompute_from_dumps({dir + "/1.dump", dir + "/2.dump"}, o);
+  EXPECT_EQ(r.snapshots, 4u);
+  EXPECT_EQ(r.skipped_duplicates, 1u);
+  EXPECT_EQ(r.energy.column("time"), (std::vector<double>{0.0, 0.1, 0.2, 0.3}));
+  EXPECT_EQ(r.top.column("time"), (std::vector<double>{0.0, 0.2}));
+
+  // Scaled coordinates: xs in [0, 1] of the box [-40, 40] give back the same pile.
+  std::string s = snapshot(0, 0.0);
+  s.replace(s.find("type id x z y"), 13, "type id xs z y");
+  for (const char *from : {"1 1 -1.5 ", "1 2 -0.5 ", "1 3 0.5 ", "1 4 1.5 "}) {
+    std::string f = from;
+    const double x = std::stod(f.substr(4));
+    char to[64];
+    std::snprintf(to, sizeof to, "1 %c %.17g ", f[2], (x + 40.0) / 80.0);
+    s.replace(s.find(f), f.size(), to);
+  }
+  for (const char *from : {"2 10 -1.5 ", "3 11 -1.4 ", "4 12 1.5 ", "5 13 0.0 "}) {
+    std::string f = from;
+    const auto sp = f.find(' ', 2);
+    const double x = std::stod(f.substr(sp + 1));
+    char to[64];
+    std::snprintf(to, sizeof to, "%s %.17g ", f.substr(0, sp).c_str(), (x + 40.0) / 80.0);
+    s.replace(s.find(f), f.size(), to);
+  }
+  write_text(dir + "/scaled.dump", s);
+  const RecomputedSeries sc = recompute_from_dumps({dir + "/scaled.dump"}, RecomputeOptions{});
+  EXPECT_EQ(sc.top.column("top_id")[0], 11);
+  EXPECT_NEAR(sc.top.column("x_top")[0], -1.4, 1e-12);
+  EXPECT_EQ(sc.top.column("n_pile")[0], 3);
+}
+
+TEST(Dump, MatchesMeasurePileOnTheSameState)
+{
+  const std::string dir = fresh_dir();
+  write_text(dir + "/a.dump", snapshot(5, 0.25));
+  DumpReader reader(dir + "/a.dump");
+  DumpSnapshot snap;
+  ASSERT_TRUE(reader.next(snap));
+  EXPECT_EQ(snap.timestep, 5);
+  EXPECT_EQ(snap.discs.fixed, (std::vector<char>{1, 1, 1, 1, 0, 0, 0, 0}));
+  EXPECT_EQ(snap.discs.radius[6], 0.42);
+  EXPECT_EQ(snap.discs.mass[6], 0.7056);
+  EXPECT_EQ(snap.discs.omega[4], 2.0);
+  EXPECT_FALSE(reader.next(snap));
+}
+
+TEST(Dump, BadInputsNameFileLineAndProblem)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/bad.dump";
+  auto run = [&] { recompute_from_dumps({p}, RecomputeOptions{}); };
+  expect_dump_error([&] { recompute_from_dumps({dir + "/nope.dump"}, {}); },
+                    {"nope.dump", "cannot open"});
+  write_text(p, "");
+  expect_dump_error(run, {p, "empty file"});
+  // Truncated: 8 atoms announced, the file ends after 5 atom lines (header is 9 lines).
+  std::string full = snapshot(0, 0.0);
+  std::string cut = full.substr(0, full.find("3 11 -1.4"));
+  write_text(p, cut);
+  expect_dump_error(run, {p + ":14:", "truncated", "5 of 8"});
+  // Truncated and followed by the next snapshot.
+  write_text(p, cut + snapshot(10, 0.0));
+  expect_dump_error(run, {p + ":15:", "truncated", "before the next ITEM:"});
+  // A short atom line.
+  std::string s = full;
+  s.replace(s.find("4 12 1.5 0 0.9 -0.3 0 0 0 4.0 0.7056 0.84"), 41, "4 12 1.5 0 0.9");
+  write_text(p, s);
+  expect_dump_error(run, {p + ":16:", "atom line has 5 fields"});
+  // A non-numeric and a non-finite field.
+  s = full;
+  s.replace(s.find("3 11 -1.4"), 9, "3 11 abc");
+  write_text(p, s);
+  expect_dump_error(run, {p + ":15:", "column 'x'", "'abc' is not a number"});
+  s = full;
+  s.replace(s.find("3 11 -1.4"), 9, "3 11 nan");
+  write_text(p, s);
+  expect_dump_error(run, {p + ":15:", "not finite"});
+  // A missing column.
+  s = full;
+  s.replace(s.find(" omegaz"), 7, " fy");
+  write_text(p, s);
+  expect_dump_error(run, {p + ":9:", "lacks the column omegaz"});
+  // Garbage instead of a dump.
+  write_text(p, "# time x_top\n0 1\n");
+  expect_dump_error(run, {p + ":1:", "ITEM: TIMESTEP"});
+  // Time going backwards across files.
+  write_text(dir + "/late.dump", snapshot(500, 0.0));
+  write_text(dir + "/early.dump", snapshot(100, 0.0));
+  expect_dump_error(
+      [&] {
+        recompute_from_dumps({dir + "/late.dump", dir + "/early.dump"}, {});
+      },
+      {"early.dump", "smaller than the previous"});
+}
