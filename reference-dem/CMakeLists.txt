@@ -15,13 +15,31 @@ add_library(sandpile::dem ALIAS sandpile_dem)
 target_include_directories(sandpile_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sandpile_dem PUBLIC sandpile::series sandpile::pile)
 target_compile_definitions(sandpile_dem PUBLIC SANDPILE_VERSION="${SANDPILE_VERSION}")
-# The hot loops are plain scalar code over arrays; -O3 lets GCC unroll and vectorise them.
-# No -ffast-math: results must not depend on reassociation (restart equivalence, tests).
-target_compile_options(sandpile_dem PRIVATE $<$<CONFIG:Release>:-O3>)
+# The hot loops are written for the vectoriser: -O3, OpenMP SIMD pragmas (no threads), and the
+# host's vector units unless SANDPILE_DEM_NATIVE=OFF. No -ffast-math and no FMA contraction:
+# every result is the correctly rounded IEEE one, the same in scalar and vector code, so a
+# native and a portable build give identical trajectories.
+option(SANDPILE_DEM_NATIVE "Build the reference DEM for the host CPU (-march=native)" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native SANDPILE_HAVE_MARCH_NATIVE)
+check_cxx_compiler_flag(-fopenmp-simd SANDPILE_HAVE_OPENMP_SIMD)
+set(_dem_flags $<$<CONFIG:Release>:-O3>)
+if(SANDPILE_HAVE_OPENMP_SIMD)
+  list(APPEND _dem_flags -fopenmp-simd)
+endif()
+if(SANDPILE_DEM_NATIVE AND SANDPILE_HAVE_MARCH_NATIVE)
+  list(APPEND _dem_flags -march=native)
+endif()
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # -fno-math-errno / -fno-trapping-math let sqrt and selects be vectorised; they change no
+  # result (errno and FP traps are never used here).
+  list(APPEND _dem_flags -ffp-contract=off -fno-math-errno -fno-trapping-math)
+endif()
+target_compile_options(sandpile_dem PRIVATE ${_dem_flags})
 sandpile_set_warnings(sandpile_dem)
 
 add_executable(sandpile-dem src/app/main.cpp)
 target_link_libraries(sandpile-dem PRIVATE sandpile_dem)
-target_compile_options(sandpile-dem PRIVATE $<$<CONFIG:Release>:-O3>)
+target_compile_options(sandpile-dem PRIVATE ${_dem_flags})
 sandpile_set_warnings(sandpile-dem)
 set_target_properties(sandpile-dem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -99,10 +99,10 @@ int main(int argc, char **argv)
                    c.overlaps);
     std::fprintf(stderr,
                  "sandpile-dem: %ld steps in %.2f s (%.0f steps/s); discs: %ld initial + %ld fed "
-                 "= %zu present + %ld removed\n",
+                 "= %zu present + %ld removed; %zu listed pairs, %ld list builds\n",
                  sim.steps_done() - step0, seconds,
                  seconds > 0 ? (sim.steps_done() - step0) / seconds : 0.0, c.initial, c.fed,
-                 sim.discs().mobile(), c.removed);
+                 sim.discs().mobile(), c.removed, sim.pairs().pairs(), sim.pairs().builds);
     return 0;
   } catch (const ConfigError &e) {
     std::fprintf(stderr, "sandpile-dem: configuration error: %s\n", e.what());

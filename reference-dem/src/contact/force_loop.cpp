@@ -5,109 +5,164 @@
 
 namespace sandpile::dem {
 
+// Two passes per evaluation (measured faster here than one fused scalar pass):
+//  1. per pair, independent of all other pairs: geometry, the law, the history update, the
+//     pair's force and torques into the list's scratch arrays. No stores to disc arrays, no
+//     branches (selects only): GCC vectorises it (gathers of the disc arrays).
+//  2. accumulation of the pair forces into the discs, in pair order (i, then j), so the sums
+//     come out the same whatever the vector width.
+// A pair whose discs do not touch gets zero force and its history reset (u_t = 0).
+
 namespace {
-void clear_forces(Discs &d)
+
+struct PairGeometry {
+  double nx, ny, delta, v_n, slip;
+  bool touch;
+};
+
+// Raw pointers to the disc arrays the pair loop reads.
+struct DiscView {
+  const double *x, *y, *vx, *vy, *omega;
+  explicit DiscView(const Discs &d)
+      : x(d.x.data()), y(d.y.data()), vx(d.vx.data()), vy(d.vy.data()), omega(d.omega.data())
+  {}
+};
+
+inline PairGeometry geometry(const DiscView &d, int i, int j, double r_i, double r_j)
+{
+  const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
+  const double rsq = dx * dx + dy * dy;
+  const double rsum = r_i + r_j;
+  const double r = std::sqrt(rsq > 1e-300 ? rsq : 1e-300); // coincident centres: n = 0
+  const double inv_r = 1.0 / r;
+  const double nx = dx * inv_r, ny = dy * inv_r;
+  const double dvx = d.vx[i] - d.vx[j], dvy = d.vy[i] - d.vy[j];
+  PairGeometry g;
+  g.nx = nx;
+  g.ny = ny;
+  g.delta = rsum - r;
+  g.v_n = dvx * nx + dvy * ny;
+  // t = (n_y, -n_x): slip of i's contact point relative to j's
+  g.slip = dvx * ny - dvy * nx + r_i * d.omega[i] + r_j * d.omega[j];
+  g.touch = rsq < rsum * rsum;
+  return g;
+}
+
+void accumulate(Discs &d, const VerletList &list)
 {
   std::fill(d.fx.begin(), d.fx.end(), 0.0);
   std::fill(d.fy.begin(), d.fy.end(), 0.0);
   std::fill(d.torque.begin(), d.torque.end(), 0.0);
+  const std::size_t np = list.pairs();
+  const std::uint32_t *first = list.first.data(), *second = list.second.data();
+  const double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
+  const double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
+  double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
+  // Pairs come in runs of equal i: sum a run in registers (no store-to-load chain through
+  // fx[i]), scatter to the partners j. The additions into each disc are in pair order.
+  std::size_t p = 0;
+  while (p < np) {
+    const std::uint32_t i = first[p];
+    double sx = 0.0, sy = 0.0, st = 0.0;
+    for (; p < np && first[p] == i; ++p) {
+      const std::uint32_t j = second[p];
+      sx += pfx[p];
+      sy += pfy[p];
+      st += pti[p];
+      fx[j] -= pfx[p];
+      fy[j] -= pfy[p];
+      tq[j] += ptj[p];
+    }
+    fx[i] += sx;
+    fy[i] += sy;
+    tq[i] += st;
+  }
 }
+
+template <CoulombRule Rule>
+void paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
+{
+  const std::size_t np = list.pairs();
+  list.reserve_scratch();
+  const std::uint32_t *first = list.first.data(), *second = list.second.data();
+  const double *m_r = list.reduced_mass.data();
+  double *u_t = list.h0.data(), *rate_prev = list.h1.data();
+  unsigned char *touching = list.touching.data();
+  double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
+  double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
+  const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();
+  const DiscView dc(d);
+#pragma omp simd
+  for (std::size_t p = 0; p < np; ++p) {
+    // signed 32-bit indices: the vector gathers take them as they are
+    const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
+    const PairGeometry g = geometry(dc, i, j, rad_i[p], rad_j[p]);
+    const PaperContactForce c = law.evaluate_with<Rule>(g.delta, g.v_n, g.slip, m_r[p], u_t[p]);
+    // AB2 for u_t; Euler on the contact's first step (no previous rate)
+    const double increment =
+        touching[p] ? dt * (1.5 * c.u_t_rate - 0.5 * rate_prev[p]) : dt * c.u_t_rate;
+    u_t[p] = g.touch ? c.u_t + increment : 0.0;
+    rate_prev[p] = g.touch ? c.u_t_rate : 0.0;
+    touching[p] = g.touch ? 1 : 0;
+    const double f_n = g.touch ? c.f_n : 0.0, f_t = g.touch ? c.f_t : 0.0;
+    pfx[p] = f_n * g.nx + f_t * g.ny; // force on i: f_n n + f_t t
+    pfy[p] = f_n * g.ny - f_t * g.nx;
+    pti[p] = rad_i[p] * f_t;
+    ptj[p] = rad_j[p] * f_t;
+  }
+}
+
+template <bool HistoryUpdate>
+void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt)
+{
+  const std::size_t np = list.pairs();
+  list.reserve_scratch();
+  const std::uint32_t *first = list.first.data(), *second = list.second.data();
+  const double *m_eff = list.reduced_mass.data();
+  double *u_t = list.h0.data();
+  unsigned char *touching = list.touching.data();
+  double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
+  double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
+  const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();
+  const DiscView dc(d);
+#pragma omp simd
+  for (std::size_t p = 0; p < np; ++p) {
+    // signed 32-bit indices: the vector gathers take them as they are
+    const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
+    const PairGeometry g = geometry(dc, i, j, rad_i[p], rad_j[p]);
+    double u = u_t[p];
+    const LammpsContactForce c = law.evaluate_with<HistoryUpdate>(g.delta, g.v_n, g.slip, m_eff[p],
+                                                                  rad_i[p], rad_j[p], dt, u);
+    // untouchflag: LAMMPS zeroes the history of a listed pair that does not touch
+    u_t[p] = g.touch ? u : 0.0;
+    touching[p] = g.touch ? 1 : 0;
+    const double f_n = g.touch ? c.f_n : 0.0, f_t = g.touch ? c.f_t : 0.0;
+    pfx[p] = f_n * g.nx + f_t * g.ny;
+    pfy[p] = f_n * g.ny - f_t * g.nx;
+    pti[p] = g.touch ? c.torque_i : 0.0;
+    ptj[p] = g.touch ? c.torque_j : 0.0;
+  }
+}
+
 } // namespace
 
 void paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
 {
-  clear_forces(d);
-  const std::size_t np = list.pairs();
-  const std::uint32_t *first = list.first.data();
-  const std::uint32_t *second = list.second.data();
-  const double *m_r = list.reduced_mass.data();
-  double *u_t = list.h0.data();
-  double *rate_prev = list.h1.data();
-  unsigned char *touching = list.touching.data();
-  const double *x = d.x.data(), *y = d.y.data(), *vx = d.vx.data(), *vy = d.vy.data();
-  const double *w = d.omega.data(), *rad = d.radius.data();
-  double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
-
-  for (std::size_t p = 0; p < np; ++p) {
-    const std::uint32_t i = first[p], j = second[p];
-    const double dx = x[i] - x[j], dy = y[i] - y[j];
-    const double rsq = dx * dx + dy * dy;
-    const double rsum = rad[i] + rad[j];
-    if (rsq >= rsum * rsum) {
-      // not in contact: u_t = 0 (SPEC: u_t is zero when the discs do not touch)
-      u_t[p] = 0.0;
-      rate_prev[p] = 0.0;
-      touching[p] = 0;
-      continue;
-    }
-    const double r = std::sqrt(rsq);
-    const double inv_r = 1.0 / r;
-    const double nx = dx * inv_r, ny = dy * inv_r;
-    const double delta = rsum - r;
-    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
-    const double v_n = dvx * nx + dvy * ny;
-    const double slip = dvx * ny - dvy * nx + rad[i] * w[i] + rad[j] * w[j];
-    const PaperContactForce c = law.evaluate(delta, v_n, slip, m_r[p], u_t[p]);
-    // AB2 for u_t; Euler on the contact's first step
-    const double increment =
-        touching[p] ? dt * (1.5 * c.u_t_rate - 0.5 * rate_prev[p]) : dt * c.u_t_rate;
-    u_t[p] = c.u_t + increment;
-    rate_prev[p] = c.u_t_rate;
-    touching[p] = 1;
-    // force on i: f_n n + f_t t with t = (n_y, -n_x)
-    const double fxp = c.f_n * nx + c.f_t * ny;
-    const double fyp = c.f_n * ny - c.f_t * nx;
-    fx[i] += fxp;
-    fy[i] += fyp;
-    fx[j] -= fxp;
-    fy[j] -= fyp;
-    tq[i] += rad[i] * c.f_t;
-    tq[j] += rad[j] * c.f_t;
-  }
+  if (law.rule == CoulombRule::freeze)
+    paper_pairs<CoulombRule::freeze>(d, list, law, dt);
+  else
+    paper_pairs<CoulombRule::truncate>(d, list, law, dt);
+  accumulate(d, list);
 }
 
 void lammps_forces(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
                    bool history_update)
 {
-  clear_forces(d);
-  const std::size_t np = list.pairs();
-  const std::uint32_t *first = list.first.data();
-  const std::uint32_t *second = list.second.data();
-  const double *m_eff = list.reduced_mass.data();
-  double *hx = list.h0.data();
-  double *hy = list.h1.data();
-  unsigned char *touching = list.touching.data();
-  const double *x = d.x.data(), *y = d.y.data(), *vx = d.vx.data(), *vy = d.vy.data();
-  const double *w = d.omega.data(), *rad = d.radius.data();
-  double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
-
-  for (std::size_t p = 0; p < np; ++p) {
-    const std::uint32_t i = first[p], j = second[p];
-    const double dx = x[i] - x[j], dy = y[i] - y[j];
-    const double rsq = dx * dx + dy * dy;
-    const double rsum = rad[i] + rad[j];
-    if (rsq >= rsum * rsum) {
-      // untouchflag: LAMMPS zeroes the history of a listed pair that does not touch
-      hx[p] = 0.0;
-      hy[p] = 0.0;
-      touching[p] = 0;
-      continue;
-    }
-    const double r = std::sqrt(rsq);
-    const double inv_r = 1.0 / r;
-    const double nx = dx * inv_r, ny = dy * inv_r;
-    const double delta = rsum - r;
-    const LammpsContactForce c =
-        law.evaluate(delta, nx, ny, vx[i] - vx[j], vy[i] - vy[j], rad[i] * w[i] + rad[j] * w[j],
-                     rad[i], rad[j], m_eff[p], dt, history_update, hx[p], hy[p]);
-    touching[p] = 1;
-    fx[i] += c.fx;
-    fy[i] += c.fy;
-    fx[j] -= c.fx;
-    fy[j] -= c.fy;
-    tq[i] += c.torque_i;
-    tq[j] += c.torque_j;
-  }
+  if (history_update)
+    lammps_pairs<true>(d, list, law, dt);
+  else
+    lammps_pairs<false>(d, list, law, dt);
+  accumulate(d, list);
 }
 
 } // namespace sandpile::dem

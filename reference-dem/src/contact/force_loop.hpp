@@ -14,7 +14,7 @@ namespace sandpile::dem {
 // Euler step; a pair not touching has u_t = 0.
 void paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double dt);
 
-// LAMMPS-equivalent mode (h0, h1 = tangential displacement history). history_update = false
+// LAMMPS-equivalent mode (h0 = tangential history u_t, see lammps_law.hpp). history_update = false
 // reproduces LAMMPS's setup() evaluation.
 void lammps_forces(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
                    bool history_update);

@@ -1,13 +1,21 @@
 // LAMMPS 29 Sep 2021 `pair_style granular` for one contact, with exactly the options of
-// inputs/sandpile.in: per type pair  hooke k_IJ eta  damping mass_velocity
-// tangential linear_history kt_IJ 0.0 mu  limit_damping, with k_IJ = k_n m_r(I,J) and
-// kt_IJ = k_t m_r(I,J). Follows PairGranular::compute() line by line for the 2D case
-// (z components zero); the comments name the LAMMPS variables.
-//
-// Geometry: n = (x_i - x_j)/r (LAMMPS nx, ny), delta = r_i + r_j - r, dv = v_i - v_j
-// (vr1, vr2), w_sum = r_i w_i + r_j w_j (wr3). Velocities are the half-step velocities of
-// velocity Verlet, as in LAMMPS. The tangential history h is the 2D displacement vector
-// (history[0], history[1]).
+// inputs/sandpile.in: per type pair  hooke k_IJ eta  tangential linear_history kt_IJ 0.0 mu
+// damping mass_velocity  limit_damping, with k_IJ = k_n m_r(I,J), kt_IJ = k_t m_r(I,J).
+// PairGranular::compute() for these options reads (3D vectors, z = 0 in 2D):
+//   vnnr = (v_i - v_j).n;  Fne = k_IJ delta;  Fdamp = -eta m_eff vnnr
+//   Fntot = Fne + Fdamp;  Fntot = max(Fntot, 0)                      (limit_damping)
+//   vtr = (v_i - v_j) - vnnr n - n x (r_i w_i + r_j w_j)               (half-step velocities)
+//   Fscrit = mu |Fntot|
+//   history update: rotate h into the tangent plane keeping |h| (when |h.n| kt > 1e-10
+//   Fscrit), then h += vtr dt
+//   fs = -kt h;  if |fs| > Fscrit: h = -(Fscrit fs/|fs|)/kt, fs = Fscrit fs/|fs|
+//   force on i: Fntot n + fs;  torque on i: -(r_i - delta/2) n x fs, on j: -(r_j - delta/2) n x fs
+// In 2D the tangent "plane" is the line t = (n_y, -n_x) and vtr = slip t with the slip of
+// paper_law.hpp, so after the rotation h = -u_t t with a scalar u_t (the paper's sign), and
+// the whole update is: u_t -= slip dt; u_t = clamp(u_t, +-mu Fntot/kt); f_t = kt u_t along t.
+// The rotation skipped below the 1e-10 threshold leaves a normal part of relative size
+// < 1e-10, which this scalar form drops. tests/reference-dem/test_contact_law.cpp checks the
+// scalar form against a literal transcription of the 3D code.
 #pragma once
 
 #include <cmath>
@@ -17,71 +25,40 @@
 namespace sandpile::dem {
 
 struct LammpsContactForce {
-  double fx, fy;             // force on i (on j: minus this)
+  double f_n;                // Fntot (force on i along n)
+  double f_t;                // tangential force on i along t
   double torque_i, torque_j; // z torques
-  double f_n;                // Fntot
 };
 
 struct LammpsContactLaw {
   double k_n, k_t, eta, mu;
-  static constexpr double epsilon = 1e-10; // EPSILON of pair_granular.cpp
 
   static LammpsContactLaw from(const Parameters &p) { return {p.k_n, p.k_t, p.eta, p.mu}; }
 
   // m_eff = m_i m_j / (m_i + m_j) (no fix freeze: floor discs enter with mass 1).
-  // history_update = 0 during LAMMPS's setup() force evaluation.
-  LammpsContactForce evaluate(double delta, double nx, double ny, double dvx, double dvy,
-                              double w_sum, double r_i, double r_j, double m_eff, double dt,
-                              bool history_update, double &hx, double &hy) const
+  // history_update = false reproduces LAMMPS's setup() evaluation. u_t is updated in place.
+  LammpsContactForce evaluate(double delta, double v_n, double slip, double m_eff, double r_i,
+                              double r_j, double dt, bool history_update, double &u_t) const
   {
-    double vnnr = dvx * nx + dvy * ny;
-    // normal: Fne = knfac*delta (hooke), Fdamp = -eta*meff*vnnr (mass_velocity)
-    double Fne = k_n * m_eff * delta;
-    double damp_normal_prefactor = eta * m_eff;
-    double Fdamp = -damp_normal_prefactor * vnnr;
-    double Fntot = Fne + Fdamp;
-    if (Fntot < 0.0) Fntot = 0.0; // limit_damping
-    // tangential relative velocity: vtr = vt - (n x wr), wr = (0, 0, w_sum)
-    double vt1 = dvx - nx * vnnr;
-    double vt2 = dvy - ny * vnnr;
-    double vtr1 = vt1 + ny * w_sum;
-    double vtr2 = vt2 - nx * w_sum;
-    double Fscrit = mu * std::fabs(Fntot);
-    double k_tangential = k_t * m_eff;
-    if (history_update) {
-      // rotate the history into the current tangent plane, keeping its magnitude
-      double rsht = hx * nx + hy * ny;
-      if (std::fabs(rsht) * k_tangential > epsilon * Fscrit) {
-        double shrmag = std::sqrt(hx * hx + hy * hy);
-        hx -= rsht * nx;
-        hy -= rsht * ny;
-        double prjmag = std::sqrt(hx * hx + hy * hy);
-        double scalefac = prjmag > 0 ? shrmag / prjmag : 0;
-        hx *= scalefac;
-        hy *= scalefac;
-      }
-      hx += vtr1 * dt;
-      hy += vtr2 * dt;
-    }
-    // tangential force, no tangential damping (x_gamma_t = 0)
-    double fs1 = -k_tangential * hx;
-    double fs2 = -k_tangential * hy;
-    double fs = std::sqrt(fs1 * fs1 + fs2 * fs2);
-    if (fs > Fscrit) {
-      double shrmag = std::sqrt(hx * hx + hy * hy);
-      if (shrmag != 0.0) {
-        hx = -1.0 / k_tangential * (Fscrit * fs1 / fs);
-        hy = -1.0 / k_tangential * (Fscrit * fs2 / fs);
-        fs1 *= Fscrit / fs;
-        fs2 *= Fscrit / fs;
-      } else {
-        fs1 = fs2 = 0.0;
-      }
-    }
-    double tor3 = nx * fs2 - ny * fs1;
-    // dist_to_contact = radius - 0.5*delta; torque -= dist_to_contact*tor
-    return {nx * Fntot + fs1, ny * Fntot + fs2, -(r_i - 0.5 * delta) * tor3,
-            -(r_j - 0.5 * delta) * tor3, Fntot};
+    return history_update ? evaluate_with<true>(delta, v_n, slip, m_eff, r_i, r_j, dt, u_t)
+                          : evaluate_with<false>(delta, v_n, slip, m_eff, r_i, r_j, dt, u_t);
+  }
+
+  template <bool HistoryUpdate>
+  LammpsContactForce evaluate_with(double delta, double v_n, double slip, double m_eff, double r_i,
+                                   double r_j, double dt, double &u_t) const
+  {
+    const double f_trial = k_n * delta - eta * v_n;      // (Fne + Fdamp) / m_eff
+    const double f_unit = f_trial > 0.0 ? f_trial : 0.0; // limit_damping
+    // |fs| > Fscrit  <=>  kt |u_t| > mu Fntot (both carry m_eff)
+    const double u_per_f = k_t > 0.0 ? mu / k_t : 0.0; // loop-invariant: hoisted
+    const double u_limit = u_per_f * f_unit;
+    double u = HistoryUpdate ? u_t - slip * dt : u_t;
+    u = u > u_limit ? u_limit : (u < -u_limit ? -u_limit : u);
+    u_t = u;
+    const double f_t = k_t * m_eff * u;
+    // dist_to_contact = r - delta/2; torque = -dist (n x fs)_z = dist * f_t
+    return {m_eff * f_unit, f_t, (r_i - 0.5 * delta) * f_t, (r_j - 0.5 * delta) * f_t};
   }
 };
 

@@ -10,6 +10,10 @@
 //   slip  = (v_i - v_j).t + r_i w_i + r_j w_j   (velocity of i's contact point relative to j's)
 //   f_t   = k_t m_r u_t,   du_t/dt = -slip Theta(mu |f_n| - |f_t|)
 // Torques: r_i f_t on i and r_j f_t on j (the arm is the radius, as in the paper's eq. 1).
+//
+// Both sides of the Coulomb test carry the factor m_r, so it is done on u_t:
+//   mu |f_n| - |f_t| > 0  <=>  |u_t| < u_limit = mu max(0, k_n delta - eta v_n) / k_t.
+// The code is branch-free (selects only) so that the pair loop vectorises.
 #pragma once
 
 #include <cmath>
@@ -38,24 +42,31 @@ struct PaperContactLaw {
   // mass, u_t current tangential elongation.
   PaperContactForce evaluate(double delta, double v_n, double slip, double m_r, double u_t) const
   {
-    double f_trial = m_r * (k_n * delta - eta * v_n); // = -F~_n
-    double f_n = f_trial > 0.0 ? f_trial : 0.0;       // Theta: never attractive
-    double k_tangential = k_t * m_r;
-    double f_t = k_tangential * u_t;
-    double limit = mu * f_n;
+    return rule == CoulombRule::freeze
+               ? evaluate_with<CoulombRule::freeze>(delta, v_n, slip, m_r, u_t)
+               : evaluate_with<CoulombRule::truncate>(delta, v_n, slip, m_r, u_t);
+  }
+
+  // The same with the rule fixed at compile time (the pair loop's form).
+  template <CoulombRule Rule>
+  PaperContactForce evaluate_with(double delta, double v_n, double slip, double m_r,
+                                  double u_t) const
+  {
+    const double f_trial = k_n * delta - eta * v_n;      // -F~_n per unit m_r
+    const double f_unit = f_trial > 0.0 ? f_trial : 0.0; // Theta: never attractive
+    const double u_per_f = k_t > 0.0 ? mu / k_t : 0.0;   // loop-invariant: hoisted
+    const double u_limit = u_per_f * f_unit;
     double rate;
-    if (rule == CoulombRule::freeze) {
-      // Literal: u_t integrates only while |f_t| < mu |f_n| (Theta(0) = 0), else it is frozen.
-      rate = (limit - std::fabs(f_t) > 0.0) ? -slip : 0.0;
+    if constexpr (Rule == CoulombRule::freeze) {
+      // Literal: u_t integrates only while |f_t| < mu |f_n| (Theta(0) = 0), else it is frozen
+      // and f_t is not cut back.
+      rate = std::fabs(u_t) < u_limit ? -slip : 0.0;
     } else {
-      // Cundall-Strack: the spring is cut back so that |f_t| = mu |f_n|, and keeps sliding.
-      if (std::fabs(f_t) > limit) {
-        f_t = std::copysign(limit, f_t);
-        u_t = k_tangential > 0.0 ? f_t / k_tangential : 0.0;
-      }
+      // Cundall-Strack: the spring is cut back so that |f_t| <= mu |f_n|, and keeps sliding.
+      u_t = u_t > u_limit ? u_limit : (u_t < -u_limit ? -u_limit : u_t);
       rate = -slip;
     }
-    return {f_n, f_t, u_t, rate};
+    return {m_r * f_unit, k_t * m_r * u_t, u_t, rate};
   }
 };
 

@@ -24,6 +24,8 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
   first.clear();
   second.clear();
   reduced_mass.clear();
+  radius_i.clear();
+  radius_j.clear();
   h0.clear();
   h1.clear();
   touching.clear();
@@ -96,6 +98,8 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
       first.push_back(static_cast<std::uint32_t>(i));
       second.push_back(k);
       reduced_mass.push_back(d.mass[i] * d.mass[k] / (d.mass[i] + d.mass[k]));
+      radius_i.push_back(d.radius[i]);
+      radius_j.push_back(d.radius[k]);
       double a = 0.0, b = 0.0;
       unsigned char t = 0;
       const std::size_t ok = old_of_new.empty() ? k : old_of_new[k];
@@ -114,6 +118,7 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
       touching.push_back(t);
     }
   }
+  reserve_scratch();
 }
 
 bool VerletList::needs_rebuild(const Discs &d) const

@@ -21,9 +21,11 @@ class VerletList {
 public:
   // pair arrays (structure of arrays)
   std::vector<std::uint32_t> first, second;
-  std::vector<double> reduced_mass;
-  std::vector<double> h0, h1;          // history: paper (u_t, previous rate), lammps (hx, hy)
+  std::vector<double> reduced_mass, radius_i, radius_j;
+  std::vector<double> h0, h1; // history: paper (u_t, previous rate of u_t), lammps (u_t, -)
   std::vector<unsigned char> touching; // pair was in contact at the last evaluation
+  // scratch of the force loop: each pair's force on i and torques (sized with the list)
+  std::vector<double> pair_fx, pair_fy, pair_torque_i, pair_torque_j;
   // positions of the build
   std::vector<double> x_ref, y_ref;
   double skin = 0.3;
@@ -34,6 +36,16 @@ public:
   // Build from the current positions. `old_of_new[k]` = index disc k had when the current
   // list was built (SIZE_MAX for a new disc); empty = same indices (appended discs are new).
   void build(const Discs &d, const std::vector<std::size_t> &old_of_new = {});
+
+  void reserve_scratch()
+  {
+    if (pair_fx.size() != first.size()) {
+      pair_fx.resize(first.size());
+      pair_fy.resize(first.size());
+      pair_torque_i.resize(first.size());
+      pair_torque_j.resize(first.size());
+    }
+  }
 
   // Largest squared displacement since the build exceeds (skin/2)^2.
   bool needs_rebuild(const Discs &d) const;
