@@ -43,7 +43,7 @@ if(SANDPILE_LAMMPS_SOURCE_DIR)
                         "lmp built from it (got '${SANDPILE_LAMMPS_EXECUTABLE}')")
   endif()
   set(_lmp_exe ${SANDPILE_LAMMPS_EXECUTABLE})
-  set(SANDPILE_LAMMPS_LIBRARY_DIR "")
+  set(SANDPILE_LAMMPS_LIBRARY_DIR "" CACHE INTERNAL "Directory of the liblammps this build made (empty: own LAMMPS)" FORCE)
   add_custom_target(sandpile_lammps_build)
 else()
   # ---- Debian's source package, built here --------------------------------
@@ -70,7 +70,7 @@ else()
   endif()
   set(_lmp_bin ${SANDPILE_LAMMPS_ROOT}/build)
   set(_lmp_exe ${_lmp_bin}/lmp)
-  set(SANDPILE_LAMMPS_LIBRARY_DIR ${_lmp_bin})
+  set(SANDPILE_LAMMPS_LIBRARY_DIR ${_lmp_bin} CACHE INTERNAL "Directory of the liblammps this build made (empty: own LAMMPS)" FORCE)
   include(ExternalProject)
   # The build tree's lmp keeps CMake's build RPATH (RUNPATH = ${_lmp_bin}), so it
   # loads this liblammps.so.0 and never Debian's (same soname) from liblammps0.
