@@ -1,6 +1,7 @@
 // sandpile-dem: command-line front end of the reference DEM.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <exception>
 #include <iostream>
 #include <unistd.h>
@@ -84,12 +85,14 @@ int main(int argc, char **argv)
     const bool progress = cl.params.progress == 1 || (cl.params.progress < 0 && ::isatty(2));
     ProgressLine line;
     const auto t0 = Clock::now();
+    const std::clock_t c0 = std::clock();
     const long step0 = sim.steps_done();
     if (progress)
       sim.run([&line](const Simulation &s) { line(s); });
     else
       sim.run();
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     sim.write_outputs();
     const auto &c = sim.counters();
     if (c.overlaps > 0)
@@ -98,10 +101,12 @@ int main(int argc, char **argv)
                    "(T too short for the previous disc to fall clear: g T^2/2 < 1?)\n",
                    c.overlaps);
     std::fprintf(stderr,
-                 "sandpile-dem: %ld steps in %.2f s (%.0f steps/s); discs: %ld initial + %ld fed "
-                 "= %zu present + %ld removed; %zu listed pairs, %ld list builds\n",
+                 "sandpile-dem: %ld steps in %.2f s (%.0f steps/s; CPU %.2f s, %.0f steps/s); "
+                 "discs: %ld initial + %ld fed = %zu present + %ld removed; %zu listed pairs, "
+                 "%ld list builds\n",
                  sim.steps_done() - step0, seconds,
-                 seconds > 0 ? (sim.steps_done() - step0) / seconds : 0.0, c.initial, c.fed,
+                 seconds > 0 ? (sim.steps_done() - step0) / seconds : 0.0, cpu_seconds,
+                 cpu_seconds > 0 ? (sim.steps_done() - step0) / cpu_seconds : 0.0, c.initial, c.fed,
                  sim.discs().mobile(), c.removed, sim.pairs().pairs(), sim.pairs().builds);
     return 0;
   } catch (const ConfigError &e) {

@@ -151,6 +151,8 @@ const std::vector<Key> &keys()
       {"save_state", "", false, "write the final pile as a checkpoint-format file",
        SPD_STRING(save_state)},
       {"write_final", "", false, "write the final disc state as text", SPD_STRING(write_final)},
+      {"write_lammps_data", "", false, "write the final state as a LAMMPS data file (sphere)",
+       SPD_STRING(write_lammps_data)},
       {"checkpoint", "", false, "checkpoint file", SPD_STRING(checkpoint)},
       {"checkpoint_interval", "", false, "simulated time between checkpoints (0 = off)",
        SPD_DOUBLE(checkpoint_interval)},

@@ -73,6 +73,7 @@ struct Parameters {
   std::string initial;              // start from this state (text state file or checkpoint)
   std::string save_state;           // write a checkpoint-format pile here at the end
   std::string write_final;          // write the final disc state as text here
+  std::string write_lammps_data;    // write the final state as a LAMMPS data file here
   std::string checkpoint;           // checkpoint file (written every checkpoint_interval)
   double checkpoint_interval = 0.0; // simulated time between checkpoints; 0 = off
   std::string restart;              // resume from this checkpoint

@@ -9,6 +9,7 @@
 #include "integrate/velocity_verlet.hpp"
 #include "io/binary.hpp"
 #include "io/checkpoint_file.hpp"
+#include "io/lammps_data.hpp"
 #include "io/state_text.hpp"
 
 #ifndef SANDPILE_VERSION
@@ -309,7 +310,7 @@ void Simulation::serialize_state(BinaryWriter &w, bool with_run) const
   w.put(d.id), w.put(d.type);
   w.put(list_.first), w.put(list_.second), w.put(list_.reduced_mass);
   w.put(list_.h0), w.put(list_.h1), w.put(list_.touching);
-  w.put(list_.x_ref), w.put(list_.y_ref);
+  w.put(list_.x_ref), w.put(list_.y_ref), w.put(list_.limit_sq);
   w.put<std::int64_t>(next_id_);
   w.put<std::uint8_t>(rebuild_pending_);
   w.put(old_of_new_);
@@ -354,14 +355,15 @@ void Simulation::deserialize_state(BinaryReader &r, bool with_run)
            " floor discs, floor_discs = " + std::to_string(params_.floor_discs));
   r.get(list_.first), r.get(list_.second), r.get(list_.reduced_mass);
   r.get(list_.h0), r.get(list_.h1), r.get(list_.touching);
-  r.get(list_.x_ref), r.get(list_.y_ref);
+  r.get(list_.x_ref), r.get(list_.y_ref), r.get(list_.limit_sq);
   const std::size_t np = list_.first.size();
   for (std::size_t s : {list_.second.size(), list_.reduced_mass.size(), list_.h0.size(),
                         list_.h1.size(), list_.touching.size()})
     if (s != np) r.fail("pair arrays of unequal length");
   for (std::size_t p = 0; p < np; ++p)
     if (list_.first[p] >= n || list_.second[p] >= n) r.fail("pair index out of range");
-  if (list_.x_ref.size() != list_.y_ref.size()) r.fail("reference positions of unequal length");
+  if (list_.x_ref.size() != list_.y_ref.size() || list_.limit_sq.size() != list_.x_ref.size())
+    r.fail("reference positions of unequal length");
   next_id_ = r.get<std::int64_t>();
   rebuild_pending_ = r.get<std::uint8_t>() != 0;
   r.get(old_of_new_);
@@ -485,6 +487,10 @@ void Simulation::write_outputs()
   }
   if (!params_.save_state.empty()) save_checkpoint(params_.save_state);
   if (!params_.write_final.empty()) write_state_text(params_.write_final);
+  if (!params_.write_lammps_data.empty())
+    write_lammps_data(params_.write_lammps_data, discs_,
+                      params_.diameters == DiameterDistribution::classes ? 1 + params_.classes : 2,
+                      time());
 }
 
 void Simulation::write_state_text(const std::string &path) const

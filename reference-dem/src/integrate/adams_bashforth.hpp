@@ -34,7 +34,9 @@ inline void ab2_step(Discs &d, double dt, double gx, double gy)
   double *axp = d.ax_prev.data(), *ayp = d.ay_prev.data(), *alp = d.alpha_prev.data();
   const double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
   const double *im = d.inv_mass.data(), *ii = d.inv_inertia.data();
-  for (std::size_t k = d.n_fixed, n = d.size(); k < n; ++k) {
+  const std::size_t n = d.size();
+#pragma omp simd // the arrays never overlap
+  for (std::size_t k = d.n_fixed; k < n; ++k) {
     const double ax = fx[k] * im[k] + gx;
     const double ay = fy[k] * im[k] + gy;
     const double al = tq[k] * ii[k];

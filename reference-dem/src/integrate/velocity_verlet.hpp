@@ -11,25 +11,38 @@
 
 namespace sandpile::dem {
 
+// The arrays of one Discs never overlap: `omp simd` lets the compiler vectorise without
+// runtime alias checks (-fopenmp-simd, no threads).
 inline void verlet_initial(Discs &d, double dt, double gx, double gy)
 {
   const double dtf = 0.5 * dt;
-  for (std::size_t k = d.n_fixed, n = d.size(); k < n; ++k) {
-    d.vx[k] += dtf * (d.fx[k] * d.inv_mass[k] + gx);
-    d.vy[k] += dtf * (d.fy[k] * d.inv_mass[k] + gy);
-    d.x[k] += dt * d.vx[k];
-    d.y[k] += dt * d.vy[k];
-    d.omega[k] += dtf * d.torque[k] * d.inv_inertia[k];
+  double *x = d.x.data(), *y = d.y.data(), *vx = d.vx.data(), *vy = d.vy.data();
+  double *w = d.omega.data();
+  const double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
+  const double *im = d.inv_mass.data(), *ii = d.inv_inertia.data();
+  const std::size_t n = d.size();
+#pragma omp simd
+  for (std::size_t k = d.n_fixed; k < n; ++k) {
+    vx[k] += dtf * (fx[k] * im[k] + gx);
+    vy[k] += dtf * (fy[k] * im[k] + gy);
+    x[k] += dt * vx[k];
+    y[k] += dt * vy[k];
+    w[k] += dtf * tq[k] * ii[k];
   }
 }
 
 inline void verlet_final(Discs &d, double dt, double gx, double gy)
 {
   const double dtf = 0.5 * dt;
-  for (std::size_t k = d.n_fixed, n = d.size(); k < n; ++k) {
-    d.vx[k] += dtf * (d.fx[k] * d.inv_mass[k] + gx);
-    d.vy[k] += dtf * (d.fy[k] * d.inv_mass[k] + gy);
-    d.omega[k] += dtf * d.torque[k] * d.inv_inertia[k];
+  double *vx = d.vx.data(), *vy = d.vy.data(), *w = d.omega.data();
+  const double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
+  const double *im = d.inv_mass.data(), *ii = d.inv_inertia.data();
+  const std::size_t n = d.size();
+#pragma omp simd
+  for (std::size_t k = d.n_fixed; k < n; ++k) {
+    vx[k] += dtf * (fx[k] * im[k] + gx);
+    vy[k] += dtf * (fy[k] * im[k] + gy);
+    w[k] += dtf * tq[k] * ii[k];
   }
 }
 

@@ -10,7 +10,7 @@
 
 namespace sandpile::dem {
 
-inline constexpr std::uint32_t checkpoint_version = 1;
+inline constexpr std::uint32_t checkpoint_version = 2;
 
 void write_checkpoint_file(const std::string &path, const std::string &payload);
 // Throws CheckpointError naming the file and the problem (missing, not a checkpoint, other

@@ -92,7 +92,10 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
         }
       }
     }
-    std::sort(candidates_.begin(), candidates_.end());
+    // insertion sort: a handful of candidates
+    for (std::size_t a = 1; a < candidates_.size(); ++a)
+      for (std::size_t b = a; b > 0 && candidates_[b - 1] > candidates_[b]; --b)
+        std::swap(candidates_[b - 1], candidates_[b]);
     const std::size_t oi = old_of_new.empty() ? i : old_of_new[i];
     for (std::uint32_t k : candidates_) {
       first.push_back(static_cast<std::uint32_t>(i));
@@ -119,17 +122,50 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
     }
   }
   reserve_scratch();
+
+  // Displacement limits: skin/2, or M/2 for a mobile disc with nobody within the gap M.
+  // Cells are >= 2 r_max + skin wide, so the 5 x 5 block around a disc holds every disc
+  // within r_i + r_k + M, M = 2 r_max + 2 skin.
+  const double margin = 2.0 * rmax + 2.0 * skin;
+  pair_count_.assign(n, 0);
+  for (std::size_t p = 0; p < first.size(); ++p) ++pair_count_[first[p]], ++pair_count_[second[p]];
+  limit_sq.assign(n, 0.25 * skin * skin);
+  for (std::size_t i = n_fixed; i < n; ++i) {
+    if (pair_count_[i] != 0 || cell < 2.0 * rmax + skin) continue;
+    const std::size_t cx = cell_of_[i] % ncx;
+    const std::size_t cy = cell_of_[i] / ncx;
+    bool alone = true;
+    for (std::size_t yy = (cy > 1 ? cy - 2 : 0); alone && yy <= std::min(cy + 2, ncy - 1); ++yy)
+      for (std::size_t xx = (cx > 1 ? cx - 2 : 0); alone && xx <= std::min(cx + 2, ncx - 1); ++xx) {
+        const std::size_t c = xx + ncx * yy;
+        for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
+          const std::uint32_t k = cell_items_[s];
+          if (k == i) continue;
+          const double dx = d.x[i] - d.x[k], dy = d.y[i] - d.y[k];
+          const double reach = d.radius[i] + d.radius[k] + margin;
+          if (dx * dx + dy * dy < reach * reach) {
+            alone = false;
+            break;
+          }
+        }
+      }
+    if (alone) limit_sq[i] = 0.25 * margin * margin;
+  }
 }
 
 bool VerletList::needs_rebuild(const Discs &d) const
 {
-  if (d.size() != x_ref.size()) return true;
-  const double limit = 0.25 * skin * skin;
-  for (std::size_t k = d.n_fixed; k < d.size(); ++k) {
-    const double dx = d.x[k] - x_ref[k], dy = d.y[k] - y_ref[k];
-    if (dx * dx + dy * dy > limit) return true;
+  if (d.size() != x_ref.size() || d.size() != limit_sq.size()) return true;
+  const double *x = d.x.data(), *y = d.y.data(), *xr = x_ref.data(), *yr = y_ref.data();
+  const double *lim = limit_sq.data();
+  int over = 0;
+  const std::size_t n = d.size();
+#pragma omp simd reduction(| : over)
+  for (std::size_t k = d.n_fixed; k < n; ++k) {
+    const double dx = x[k] - xr[k], dy = y[k] - yr[k];
+    over |= dx * dx + dy * dy > lim[k];
   }
-  return false;
+  return over != 0;
 }
 
 } // namespace sandpile::dem

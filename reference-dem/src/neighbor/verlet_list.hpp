@@ -2,8 +2,12 @@
 //
 // A pair (i < j, not both floor discs) is listed if |x_i - x_j| < r_i + r_j + skin at the
 // build positions. The list stays valid (holds every touching pair) as long as no disc has
-// moved more than skin/2 since the build: `needs_rebuild` tells. Pairs are ordered by i, then
-// j, so the order in which forces are summed depends only on the set of listed pairs.
+// moved more than skin/2 since the build: `needs_rebuild` tells. A disc with no other disc
+// within a gap M = 2 r_max + 2 skin (a fed disc falling through the air) may move M/2: a pair
+// it is in can only close if the two displacements add up to more than the gap, and
+// M/2 + skin/2 < M. This keeps the falling discs from forcing a rebuild every few steps. Pairs are
+// ordered by i, then j, so the order in which forces are summed depends only on the set of listed
+// pairs.
 //
 // The history (h0, h1, touching) of each pair is carried over a rebuild, also across an
 // index change by stable compaction (old_of_new) or by appended discs.
@@ -26,8 +30,8 @@ public:
   std::vector<unsigned char> touching; // pair was in contact at the last evaluation
   // scratch of the force loop: each pair's force on i and torques (sized with the list)
   std::vector<double> pair_fx, pair_fy, pair_torque_i, pair_torque_j;
-  // positions of the build
-  std::vector<double> x_ref, y_ref;
+  // positions of the build, and each disc's allowed squared displacement
+  std::vector<double> x_ref, y_ref, limit_sq;
   double skin = 0.3;
   long builds = 0;
 
@@ -53,7 +57,7 @@ public:
 private:
   // cell list scratch (grow-only)
   std::vector<std::uint32_t> cell_start_, cell_items_, cell_of_;
-  std::vector<std::uint32_t> candidates_;
+  std::vector<std::uint32_t> candidates_, pair_count_;
   // previous list, for the history carry-over
   std::vector<std::uint32_t> old_first_, old_second_, old_row_start_;
   std::vector<double> old_h0_, old_h1_;

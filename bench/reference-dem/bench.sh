@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Reference DEM vs stock LAMMPS on the same pile: same discs (LAMMPS reads the DEM's pile as a
+# data file), same contact law (pair_style granular hooke/mass_velocity/linear_history/
+# limit_damping with k_IJ = k_n m_r(I,J), as inputs/sandpile.in; the DEM in its
+# LAMMPS-equivalent mode), same dt = 1e-3, same feed (T = 2, H = 20) and removal, one core.
+# The engines run alternately, RUNS times each, STEPS steps per run; the script prints the
+# steps/s of every run, the medians and their ratio, from wall-clock time and from CPU time
+# (steps per CPU second: on a machine shared with other work this is the fair figure; LAMMPS's
+# is its loop time times its "% CPU use").
+#
+#   bash bench/reference-dem/bench.sh [BUILD_DIR]
+#   env: RUNS (5), STEPS (20000), PILE (a pile checkpoint; default: grown here, ~1 min),
+#        SANDPILE_DEM (<build>/bin/sandpile-dem), SANDPILE_LMP_WRAPPER (<build>/bin/lmp),
+#        MODE (lammps: the DEM's LAMMPS-equivalent mode; paper: its AB2 paper mode)
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+repo=$(cd "$here/../.." && pwd)
+build=${1:-$repo/build}
+dem=${SANDPILE_DEM:-$build/bin/sandpile-dem}
+lmp=${SANDPILE_LMP_WRAPPER:-$build/bin/lmp}
+runs=${RUNS:-5}
+steps=${STEPS:-20000}
+mode=${MODE:-lammps}
+for exe in "$dem" "$lmp"; do
+  [ -x "$exe" ] || { echo "bench: $exe is not an executable (build first)" >&2; exit 1; }
+done
+work=$(mktemp -d "${TMPDIR:-/tmp}/sandpile-bench.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+
+pile=${PILE:-}
+if [ -z "$pile" ]; then
+  echo "bench: growing a pile (3000 time units, T = 2, H = 20, LAMMPS-equivalent mode) ..."
+  "$dem" --mode lammps --duration 3000 --T 2 --H 20 --seed 7 --formats txt -o grow \
+    --save-state pile.ckpt --quiet 2>grow.log
+  pile=$work/pile.ckpt
+fi
+"$dem" --mode lammps --initial "$pile" --duration 0 --formats txt -o zero \
+  --write-lammps-data pile.data --quiet 2>/dev/null
+discs=$(awk '/ atoms$/ {print $1 - 80; exit}' pile.data)
+duration=$(awk -v s="$steps" 'BEGIN {printf "%g", s * 1e-3}')
+
+dem_rates=() lmp_rates=() dem_cpus=() lmp_cpus=()
+for r in $(seq 1 "$runs"); do
+  out=$("$dem" --mode "$mode" --coulomb truncate --initial "$pile" --duration "$duration" --T 2 \
+    --H 20 --seed "$r" --formats txt -o dem --quiet 2>&1)
+  dem_rate=$(sed -n 's/.*steps in [0-9.]* s (\([0-9.]*\) steps\/s;.*/\1/p' <<<"$out")
+  dem_cpu=$(sed -n 's/.*; CPU [0-9.]* s, \([0-9.]*\) steps\/s).*/\1/p' <<<"$out")
+  "$lmp" -in "$here/lammps-pile.in" -var data pile.data -var steps "$steps" -var seed "$r" \
+    -log none -screen lmp.out >/dev/null 2>&1 || true
+  loop=$(awk '/^Loop time of/ {print $4}' lmp.out)
+  [ -n "$loop" ] || { echo "bench: LAMMPS failed:" >&2; tail -20 lmp.out >&2; exit 1; }
+  lmp_rate=$(awk -v t="$loop" -v s="$steps" 'BEGIN {printf "%.0f", s / t}')
+  cpu=$(awk '/% CPU use/ {sub("%", "", $1); print $1}' lmp.out)
+  lmp_cpu=$(awk -v r="$lmp_rate" -v c="$cpu" 'BEGIN {printf "%.0f", r * 100 / c}')
+  printf 'run %d: wall: sandpile-dem %7.0f  lammps %7.0f steps/s | CPU: sandpile-dem %7.0f  lammps %7.0f steps/s\n' \
+    "$r" "$dem_rate" "$lmp_rate" "$dem_cpu" "$lmp_cpu"
+  dem_rates+=("$dem_rate")
+  lmp_rates+=("$lmp_rate")
+  dem_cpus+=("$dem_cpu")
+  lmp_cpus+=("$lmp_cpu")
+done
+median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+dem_med=$(median "${dem_rates[@]}")
+lmp_med=$(median "${lmp_rates[@]}")
+echo "pile: $discs discs on 80 floor discs; $steps steps per run, $runs runs each, alternating"
+echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; load average $(cut -d' ' -f1-3 /proc/loadavg)"
+dem_cmed=$(median "${dem_cpus[@]}")
+lmp_cmed=$(median "${lmp_cpus[@]}")
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
+printf 'median wall: sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS %.0f steps/s, ratio %s\n' \
+  "$mode" "$dem_med" "$lmp_med" "$(ratio "$dem_med" "$lmp_med")"
+printf 'median CPU:  sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS %.0f steps/s, ratio %s\n' \
+  "$mode" "$dem_cmed" "$lmp_cmed" "$(ratio "$dem_cmed" "$lmp_cmed")"
