@@ -48,12 +48,12 @@ for i in $(seq 1 "$repeats"); do
   steps_per_second "stock.$i.log" >>stock.rates
 done
 
-natoms=$(awk '/^Loop time of/ {getline; getline} /atoms in/ {n=$1} END {print n}' plugin.1.log)
+
 plugin=$(median <plugin.rates)
 stock=$(median <stock.rates)
 model=$(lscpu | sed -n 's/^Model name:[[:space:]]*//p' | head -n 1)
 echo "machine: $model, $(nproc) cores; 1 MPI rank each; $repeats runs of $run_time time units ($(awk -v t="$run_time" 'BEGIN{print t*1000}') steps) each"
-echo "pile: $(awk '/^Loop time of/{f=1} f && /Nlocal/ {print $2; exit}' plugin.1.log) atoms at the start (80 floor discs included)"
+echo "pile: $(awk '/^Loop time of/ {print $NF == "atoms" ? $(NF-1) : $0; exit}' plugin.1.log) atoms at the end of the timed run (80 floor discs included)"
 echo "plugin (sandpile/feed + sandpile/top + series): $(tr '\n' ' ' <plugin.rates)steps/s, median $plugin"
 echo "stock  (fix deposit, no compute):               $(tr '\n' ' ' <stock.rates)steps/s, median $stock"
 awk -v p="$plugin" -v s="$stock" 'BEGIN {printf "ratio plugin/stock: %.4f (plugin overhead %+.1f%%)\n", p / s, (s / p - 1) * 100}'

@@ -96,7 +96,7 @@ void ComputeSandpileTop::init()
   // an occasional full list: every owned disc sees all its neighbours,
   // owned and ghost, so membership is decided without reverse communication
 
-#if SANDPILE_LAMMPS_VERSION_ID >= 20220504
+#if SANDPILE_LAMMPS_VERSION_ID >= 20220324
   neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
 #else
   int irequest = neighbor->request(this, instance_me);
