@@ -77,7 +77,7 @@ std::vector<char> pile_membership(const DiscState &s)
   const auto nx = static_cast<std::size_t>((xmax - xmin) / cell) + 1;
   const auto ny = static_cast<std::size_t>((ymax - ymin) / cell) + 1;
 
-  std::vector<std::size_t> cell_of(n), start(nx * ny + 1, 0), order(n);
+  std::vector<std::size_t> cell_of(n), start(nx * ny + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const auto cx = std::min(nx - 1, static_cast<std::size_t>((s.x[i] - xmin) / cell));
     const auto cy = std::min(ny - 1, static_cast<std::size_t>((s.y[i] - ymin) / cell));
@@ -85,29 +85,45 @@ std::vector<char> pile_membership(const DiscState &s)
     ++start[cell_of[i] + 1];
   }
   for (std::size_t c = 0; c < nx * ny; ++c) start[c + 1] += start[c];
+  // Discs copied in cell order (x, y, r, fixed, original index), so each cell is contiguous.
+  struct Disc {
+    double x, y, r;
+    std::size_t index;
+    bool fixed;
+  };
+  std::vector<Disc> sorted(n);
   {
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = i;
+    for (std::size_t i = 0; i < n; ++i)
+      sorted[fill[cell_of[i]]++] = Disc{s.x[i], s.y[i], s.radius[i], i, is_fixed(s, i)};
   }
-
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t cx = cell_of[i] % nx, cy = cell_of[i] / nx;
-    for (std::size_t yy = (cy > 0 ? cy - 1 : 0); yy <= std::min(ny - 1, cy + 1); ++yy)
-      for (std::size_t xx = (cx > 0 ? cx - 1 : 0); xx <= std::min(nx - 1, cx + 1); ++xx) {
-        const std::size_t c = yy * nx + xx;
-        for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
-          const std::size_t j = order[k];
-          if (j <= i) continue; // each pair once
-          if (is_fixed(s, i) && is_fixed(s, j)) continue;
-          const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
-          const double reach = s.radius[i] + s.radius[j];
-          if (dx * dx + dy * dy < reach * reach) { // strict: touching at exactly r_i + r_j is not
-            if (!is_fixed(s, i)) in_pile[i] = 1;
-            if (!is_fixed(s, j)) in_pile[j] = 1;
-          }
+  auto test_pair = [&](const Disc &a, const Disc &b) {
+    if (a.fixed && b.fixed) return;
+    const double dx = a.x - b.x, dy = a.y - b.y, reach = a.r + b.r;
+    if (dx * dx + dy * dy < reach * reach) { // strict: touching at exactly r_i + r_j is not
+      if (!a.fixed) in_pile[a.index] = 1;
+      if (!b.fixed) in_pile[b.index] = 1;
+    }
+  };
+  // Half stencil: each pair of cells once (same cell, right, and the three cells above).
+  for (std::size_t cy = 0; cy < ny; ++cy)
+    for (std::size_t cx = 0; cx < nx; ++cx) {
+      const std::size_t c = cy * nx + cx;
+      for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
+        for (std::size_t l = k + 1; l < start[c + 1]; ++l) test_pair(sorted[k], sorted[l]);
+        auto with_cell = [&](std::size_t other) {
+          for (std::size_t l = start[other]; l < start[other + 1]; ++l)
+            test_pair(sorted[k], sorted[l]);
+        };
+        if (cx + 1 < nx) with_cell(c + 1);
+        if (cy + 1 < ny) {
+          const std::size_t up = c + nx;
+          if (cx > 0) with_cell(up - 1);
+          with_cell(up);
+          if (cx + 1 < nx) with_cell(up + 1);
         }
       }
-  }
+    }
   return in_pile;
 }
 

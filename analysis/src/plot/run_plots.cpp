@@ -49,6 +49,14 @@ std::vector<std::vector<double>> thin(const std::vector<double> &t, const std::v
   return {tt, xx};
 }
 
+// Column names for gnuplot's enhanced text: x_top -> x_{top}, K_filtered -> K_{filtered}.
+std::string label(const std::string &name)
+{
+  const auto u = name.find('_');
+  if (u == std::string::npos) return name;
+  return name.substr(0, u) + "_{" + name.substr(u + 1) + "}";
+}
+
 } // namespace
 
 void plot_spectrum(const SpectrumResult &x, const std::string &title, const std::string &path)
@@ -60,7 +68,7 @@ void plot_spectrum(const SpectrumResult &x, const std::string &title, const std:
       "set logscale xy\nset format y '10^{%L}'\nset format x '10^{%L}'\n"
       "set xlabel 'f'\nset ylabel 'S(f)'\nset grid\nset key top right\n"
       "set title " +
-      gnuplot_quote("Power spectrum of " + x.name + "  " + title) +
+      gnuplot_quote("Power spectrum of " + label(x.name) + "  " + title) +
       "\nplot $DATA0 using 1:2 with lines lc rgb '#1f77b4' title 'S(f)', "
       "$DATA1 using 1:2 with lines lw 3 lc rgb '#d62728' title " +
       gnuplot_quote("fit: alpha = " + fmt(x.fit.alpha) + " +- " + fmt(x.fit.alpha_stderr)) + "\n";
@@ -145,7 +153,7 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
     } else {
       script += "set title " + gnuplot_quote(title) + "\n";
     }
-    script += "set ylabel " + gnuplot_quote(xname) +
+    script += "set ylabel " + gnuplot_quote(label(xname)) +
               "\nplot $DATA0 using 1:2 with lines lc rgb "
               "'#1f77b4' notitle\n";
     if (r.switching)
@@ -212,7 +220,7 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
     job.data = {{c.bin_centre, c.probability, c.stderr_}};
     job.script = "set grid\nset xlabel 'x_{top}'\nset ylabel 'P(K = -1 | x_{top})'\n"
                  "set yrange [0:1]\nset title " +
-                 gnuplot_quote("P(K=-1 | x_top)  " + title) +
+                 gnuplot_quote("P(K = -1 | x_{top})  " + title) +
                  "\nplot $DATA0 using 1:2:3 with yerrorbars pt 7 lc rgb '#1f77b4' notitle, "
                  "$DATA0 using 1:2 with lines lc rgb '#1f77b4' notitle\n";
     render_plot(job);

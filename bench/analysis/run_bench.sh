@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Benchmarks of the analysis part (item 9 of its issue):
+#  1. the full analysis (`sandpile-analyze all`) of one paper-length synthetic run:
+#     1e5 samples of x_top and 1e6 samples of K_l, K_r; with and without the PNG plots;
+#  2. the LAMMPS dump parser's throughput (`sandpile-analyze recompute`, which parses every
+#     snapshot and recomputes the pile observables) on a synthetic dump of ~2000 discs.
+# Each is run REPEAT times (default 5); the median wall time and the median peak resident
+# memory (from /usr/bin/time -v) are printed.
+#   usage: bash bench/analysis/run_bench.sh [BUILD_DIR]   (default: build-analysis)
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=${1:-$repo/build-analysis}
+repeat=${REPEAT:-5}
+analyze=$build/bin/sandpile-analyze
+make_run=$build/bench/analysis/make_synthetic_run
+make_dump=$build/bench/analysis/make_synthetic_dump
+for exe in "$analyze" "$make_run" "$make_dump"; do
+  [ -x "$exe" ] || { echo "missing $exe: build the tree first (cmake --build $build)" >&2; exit 1; }
+done
+[ -x /usr/bin/time ] || { echo "needs /usr/bin/time (Debian package 'time')" >&2; exit 1; }
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
+
+# Runs "$@" REPEAT times; prints "median_seconds median_maxrss_MB".
+measure() {
+  local times=() rss=()
+  for _ in $(seq "$repeat"); do
+    /usr/bin/time -v -o "$work/time.log" "$@" > /dev/null
+    times+=("$(awk -F': ' '/Elapsed \(wall clock\)/ {n=split($2,p,":"); s=0; for(i=1;i<=n;i++) s=s*60+p[i]; print s}' "$work/time.log")")
+    rss+=("$(awk -F': ' '/Maximum resident set size/ {print $2/1024}' "$work/time.log")")
+  done
+  echo "$(printf '%s\n' "${times[@]}" | median) $(printf '%s\n' "${rss[@]}" | median)"
+}
+
+echo "machine: $(lscpu | awk -F: '/Model name/ {gsub(/^ +/, "", $2); print $2; exit}'), $(nproc) cores"
+echo "runs per figure: $repeat (medians)"
+
+"$make_run" "$work/run" 100000 1000000 1 > /dev/null
+echo "input: $(du -m "$work/run.top.txt" | cut -f1) MB top series, $(du -m "$work/run.energy.txt" | cut -f1) MB energy series"
+read -r t m < <(measure "$analyze" all "$work/run" --out "$work/out" --no-plots)
+echo "full analysis, no plots:   ${t} s, peak RSS ${m} MB"
+read -r t m < <(measure "$analyze" all "$work/run" --out "$work/out")
+echo "full analysis with plots:  ${t} s, peak RSS ${m} MB"
+
+"$make_dump" "$work/pile.dump" 300 2000 1
+bytes=$(stat -c %s "$work/pile.dump")
+read -r t m < <(measure "$analyze" recompute "$work/pile.dump" --prefix "$work/dumped")
+echo "dump: $((bytes / 1000000)) MB, 300 snapshots of 2080 discs"
+awk -v b="$bytes" -v t="$t" -v m="$m" 'BEGIN {printf "dump recompute: %.3f s, %.0f MB/s, peak RSS %s MB\n", t, b / 1e6 / t, m}'
