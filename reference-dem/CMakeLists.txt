@@ -10,6 +10,7 @@ add_library(sandpile_dem
   src/feed/feeder.cpp
   src/io/checkpoint_file.cpp
   src/io/config.cpp
+  src/io/dump_file.cpp
   src/io/lammps_data.cpp
   src/io/state_text.cpp)
 add_library(sandpile::dem ALIAS sandpile_dem)

@@ -153,6 +153,10 @@ const std::vector<Key> &keys()
       {"write_final", "", false, "write the final disc state as text", SPD_STRING(write_final)},
       {"write_lammps_data", "", false, "write the final state as a LAMMPS data file (sphere)",
        SPD_STRING(write_lammps_data)},
+      {"dump", "", false, "snapshots in LAMMPS dump format (id type x y vx vy omegaz radius mass)",
+       SPD_STRING(dump)},
+      {"dump_interval", "", false, "simulated time between snapshots (0 = off)",
+       SPD_DOUBLE(dump_interval)},
       {"checkpoint", "", false, "checkpoint file", SPD_STRING(checkpoint)},
       {"checkpoint_interval", "", false, "simulated time between checkpoints (0 = off)",
        SPD_DOUBLE(checkpoint_interval)},
@@ -274,6 +278,11 @@ void Parameters::validate() const
   if (steps_in(top_interval, "top_interval") % steps_in(energy_interval, "energy_interval") != 0)
     throw ConfigError("top_interval: must be a multiple of energy_interval");
   if (feed_interval > 0.0) steps_in(feed_interval, "feed_interval");
+  non_negative(dump_interval, "dump_interval");
+  if (dump_interval > 0.0) {
+    steps_in(dump_interval, "dump_interval");
+    if (dump.empty()) throw ConfigError("dump_interval: set, but no dump file given (--dump)");
+  }
   if (checkpoint_interval > 0.0) {
     steps_in(checkpoint_interval, "checkpoint_interval");
     if (checkpoint.empty())

@@ -77,6 +77,8 @@ struct Parameters {
   std::string checkpoint;           // checkpoint file (written every checkpoint_interval)
   double checkpoint_interval = 0.0; // simulated time between checkpoints; 0 = off
   std::string restart;              // resume from this checkpoint
+  std::string dump;                 // LAMMPS-style snapshot file (empty: none)
+  double dump_interval = 0.0;       // simulated time between snapshots; 0 = off
   int progress = -1;                // -1 auto (stderr is a terminal), 0 off, 1 on
 
   // Throws ConfigError naming the first inconsistent value.

@@ -49,6 +49,8 @@ Simulation::Simulation(const Parameters &params) : params_(params), feeder_(para
   checkpoint_steps_ = params_.checkpoint_interval > 0.0
                           ? params_.steps_in(params_.checkpoint_interval, "checkpoint_interval")
                           : 0;
+  dump_steps_ =
+      params_.dump_interval > 0.0 ? params_.steps_in(params_.dump_interval, "dump_interval") : 0;
   total_steps_ = params_.duration > 0.0 ? params_.steps_in(params_.duration, "duration") : 0;
   transient_steps_ = std::lround(params_.transient / params_.dt);
   const double inv = 1.0 / params_.dt;
@@ -62,10 +64,11 @@ Simulation::Simulation(const Parameters &params) : params_(params), feeder_(para
   discs_.reserve(4096);
   if (!params_.restart.empty()) {
     restore(params_.restart);
-    return;
+  } else {
+    build_floor();
+    if (!params_.initial.empty()) load_initial(params_.initial);
   }
-  build_floor();
-  if (!params_.initial.empty()) load_initial(params_.initial);
+  if (dump_steps_ > 0) dump_.open(params_.dump, !params_.restart.empty());
 }
 
 double Simulation::time() const
@@ -261,6 +264,8 @@ void Simulation::after_step()
       insert_pending_ = true;
     }
   }
+  if (dump_steps_ > 0 && step_ % dump_steps_ == 0 && step_ > transient_steps_)
+    dump_.write_frame(step_, discs_);
   if (checkpoint_steps_ > 0 && step_ % checkpoint_steps_ == 0 && step_ < total_steps_)
     save_checkpoint(params_.checkpoint);
 }

@@ -24,6 +24,7 @@
 #include "core/discs.hpp"
 #include "core/parameters.hpp"
 #include "feed/feeder.hpp"
+#include "io/dump_file.hpp"
 #include "neighbor/verlet_list.hpp"
 
 namespace sandpile::dem {
@@ -94,6 +95,8 @@ private:
   long step_ = 0;
   long total_steps_ = 0;
   long energy_steps_ = 0, top_steps_ = 0, feed_steps_ = 0, checkpoint_steps_ = 0;
+  long dump_steps_ = 0;
+  DumpFile dump_;
   long transient_steps_ = 0;
   long next_id_ = 1;
   double inv_dt_whole_ = 0.0; // 1/dt if that is a whole number (exact sample times), else 0
