@@ -8,6 +8,7 @@ set_target_properties(HDF5::HDF5 PROPERTIES IMPORTED_GLOBAL TRUE)
 add_library(sandpile_series
   src/io/atomic_output.cpp
   src/io/hdf5_file.cpp
+  src/io/mapped_file.cpp
   src/io/read_file.cpp
   src/io/series.cpp
   src/io/series_text.cpp

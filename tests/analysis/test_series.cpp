@@ -213,3 +213,16 @@ TEST(SeriesWrite, FailedWriteLeavesNoFileAndKeepsTheOldOne)
                       {"no/such/dir/a.h5"});
   EXPECT_EQ(sandpile::test::count_hidden(dir), 0);
 }
+
+TEST(SeriesHdf5, DuplicateParameterKeysAreAClearError)
+{
+  const std::string dir = fresh_dir();
+  Series s = awkward_series();
+  s.parameters.emplace_back("T", "3");
+  expect_series_error([&] { write_series_hdf5(dir + "/d.h5", s); }, {"d.h5", "'T' appears twice"});
+  EXPECT_FALSE(std::filesystem::exists(dir + "/d.h5"));
+  // Text keeps both, in order.
+  write_series_text(dir + "/d.txt", s);
+  EXPECT_EQ(read_series(dir + "/d.txt").parameters.back(),
+            (std::pair<std::string, std::string>{"T", "3"}));
+}

@@ -115,6 +115,11 @@ void Location::write(const std::string &name, const std::vector<long> &values) c
   write_1d(*this, name, values, H5T_NATIVE_LONG, H5T_STD_I64LE, where(name));
 }
 
+void Location::write(const std::string &name, const std::vector<std::int8_t> &values) const
+{
+  write_1d(*this, name, values, H5T_NATIVE_INT8, H5T_STD_I8LE, where(name));
+}
+
 void Location::write_attribute(const std::string &name, const std::string &value) const
 {
   Handle type = utf8_string_type();

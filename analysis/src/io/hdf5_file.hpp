@@ -6,6 +6,7 @@
 
 #include <hdf5.h>
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -57,6 +58,7 @@ public:
   Location open_group(const std::string &name) const;
   void write(const std::string &name, const std::vector<double> &values) const;
   void write(const std::string &name, const std::vector<long> &values) const;
+  void write(const std::string &name, const std::vector<std::int8_t> &values) const;
   void write_attribute(const std::string &name, const std::string &value) const;
   void write_attribute(const std::string &name, double value) const;
 

@@ -1,14 +1,13 @@
 #include "io/lammps_dump.hpp"
 
+#include "io/mapped_file.hpp"
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fcntl.h>
+#include <optional>
 #include <string_view>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace sandpile {
 
@@ -26,8 +25,8 @@ inline bool is_blank(char c)
 struct DumpReader::Impl {
   std::string path;
   int floor_type = 1;
-  int fd = -1;
-  const char *begin = nullptr, *cur = nullptr, *end = nullptr;
+  std::optional<MappedFile> file;
+  const char *cur = nullptr, *end = nullptr;
   std::size_t size = 0;
   std::size_t line = 0; // number of the line last returned by next_line()
 
@@ -81,36 +80,18 @@ DumpReader::DumpReader(const std::string &path, int floor_type) : impl_(std::mak
 {
   impl_->path = path;
   impl_->floor_type = floor_type;
-  impl_->fd = ::open(path.c_str(), O_RDONLY);
-  if (impl_->fd < 0) throw DumpError(path + ": cannot open (" + std::strerror(errno) + ")");
-  struct stat st {};
-  if (::fstat(impl_->fd, &st) != 0 || S_ISDIR(st.st_mode)) {
-    ::close(impl_->fd);
-    impl_->fd = -1;
-    throw DumpError(path + ": not a readable file");
+  try {
+    impl_->file.emplace(path);
+  } catch (const std::runtime_error &e) {
+    throw DumpError(e.what());
   }
-  impl_->size = static_cast<std::size_t>(st.st_size);
-  if (impl_->size == 0) {
-    ::close(impl_->fd);
-    impl_->fd = -1;
-    throw DumpError(path + ": empty file (no snapshot)");
-  }
-  void *map = ::mmap(nullptr, impl_->size, PROT_READ, MAP_PRIVATE, impl_->fd, 0);
-  if (map == MAP_FAILED) {
-    ::close(impl_->fd);
-    impl_->fd = -1;
-    throw DumpError(path + ": cannot map the file (" + std::strerror(errno) + ")");
-  }
-  ::madvise(map, impl_->size, MADV_SEQUENTIAL);
-  impl_->begin = impl_->cur = static_cast<const char *>(map);
-  impl_->end = impl_->begin + impl_->size;
+  impl_->size = impl_->file->size();
+  if (impl_->size == 0) throw DumpError(path + ": empty file (no snapshot)");
+  impl_->cur = impl_->file->view().data();
+  impl_->end = impl_->cur + impl_->size;
 }
 
-DumpReader::~DumpReader()
-{
-  if (impl_->begin) ::munmap(const_cast<char *>(impl_->begin), impl_->size);
-  if (impl_->fd >= 0) ::close(impl_->fd);
-}
+DumpReader::~DumpReader() = default;
 
 std::size_t DumpReader::bytes() const
 {

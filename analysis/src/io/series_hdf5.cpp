@@ -54,6 +54,11 @@ void write_series_hdf5(const std::string &path, const Series &s)
       throw SeriesError(path + ": column '" + s.names[c] + "' has " +
                         std::to_string(s.columns[c].size()) + " rows, expected " +
                         std::to_string(s.rows()));
+  for (std::size_t i = 0; i < s.parameters.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (s.parameters[k].first == s.parameters[i].first)
+        throw SeriesError(path + ": parameter '" + s.parameters[i].first +
+                          "' appears twice; an HDF5 attribute name must be unique");
   try {
     AtomicOutput out(path);
     {

@@ -3,11 +3,12 @@
 #include <sandpile/series.hpp>
 
 #include "io/atomic_output.hpp"
-#include "io/read_file.hpp"
+#include "io/mapped_file.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <set>
 #include <string_view>
 
@@ -58,12 +59,13 @@ bool parse_parameter(std::string_view comment, std::string &key, std::string &va
 
 Series read_series_text(const std::string &path)
 {
-  std::string text;
+  std::optional<MappedFile> file;
   try {
-    text = read_whole_file(path);
+    file.emplace(path);
   } catch (const std::runtime_error &e) {
     throw SeriesError(e.what());
   }
+  const std::string_view text = file->view();
   if (trim(text).empty()) throw SeriesError(path + ": empty file (no header, no data)");
 
   Series s;

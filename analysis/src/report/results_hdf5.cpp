@@ -4,6 +4,8 @@
 #include "io/hdf5_file.hpp"
 #include "switching/binary_series.hpp"
 
+#include <algorithm>
+
 namespace sandpile {
 
 namespace {
@@ -32,8 +34,14 @@ void write_results_hdf5(const std::string &path, const RunResults &r, const nloh
   AtomicOutput out(path);
   try {
     const hdf5::Location file = hdf5::create_file(out.temporary_path());
+    // Run parameters; a key repeated in the input keeps its first value (attribute names are
+    // unique in HDF5), T and H are written as numbers below.
+    std::vector<std::string> seen = {"T", "H", "sandpile_analyze_version"};
     for (const auto &[k, v] : r.parameters)
-      if (k != "T" && k != "H") file.write_attribute(k, v);
+      if (std::find(seen.begin(), seen.end(), k) == seen.end()) {
+        file.write_attribute(k, v);
+        seen.push_back(k);
+      }
     if (r.feed_interval) file.write_attribute("T", *r.feed_interval);
     if (r.drop_height) file.write_attribute("H", *r.drop_height);
     file.write_attribute("sandpile_analyze_version",
@@ -64,8 +72,8 @@ void write_results_hdf5(const std::string &path, const RunResults &r, const nloh
       const auto &w = *r.switching;
       const auto g = file.create_group("switching");
       g.write("time", w.time);
-      g.write("K", to_double(w.K));
-      g.write("K_filtered", to_double(w.K_filtered));
+      g.write("K", w.K); // int8, +-1
+      g.write("K_filtered", w.K_filtered);
       g.write("waiting_times", w.waiting_times);
       g.write("waiting_times_unfiltered", w.waiting_times_raw);
       const auto d = g.create_group("density");

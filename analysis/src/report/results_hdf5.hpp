@@ -3,7 +3,7 @@
 //   /                    attributes: every run parameter, T, H, sandpile_analyze_version
 //   /spectrum/<name>/    frequency, power, segment_alpha, fit_frequency, fit_power;
 //                        attributes alpha, alpha_stderr, ... (the JSON keys)
-//   /switching/          time, K, K_filtered, waiting_times, waiting_times_unfiltered,
+//   /switching/          time, K, K_filtered (int8), waiting_times, waiting_times_unfiltered,
 //                        density/{bin_lower, bin_upper, bin_centre, density, count}
 //   /conditional/        bin_lower, bin_upper, bin_centre, probability, stderr, count
 #pragma once
