@@ -1,5 +1,6 @@
 // Head-on collisions of two free discs (no gravity, no floor).
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -57,6 +58,8 @@ TEST(Collision, HeadOnRestitutionMatchesTheAnalyticValueWithTheCut)
     EXPECT_NEAR(e, e_exact, 0.06 * e_exact) << to_string(mode);
     // dt = 1e-5 (2400 steps per collision): agreement to 0.1%.
     double e_fine = head_on_restitution(mode, 1e-5, 0.81, 0.99);
+    std::printf("%s mode: e = %.4f (dt = 1e-3), %.5f (dt = 1e-5); analytic with the cut %.5f\n",
+                to_string(mode), e, e_fine, e_exact);
     EXPECT_NEAR(e_fine, e_exact, 1e-3 * e_exact) << to_string(mode);
   }
 }
