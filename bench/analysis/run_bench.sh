@@ -24,29 +24,33 @@ trap 'rm -rf "$work"' EXIT
 
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 
-# Runs "$@" REPEAT times; prints "median_seconds median_maxrss_MB".
+# Runs "$@" REPEAT times; prints "median_wall_s median_cpu_s median_maxrss_MB" (cpu = user +
+# system time of the command and the children it waited for, e.g. gnuplot; on a shared
+# machine it is less sensitive to other jobs than the wall time).
 measure() {
-  local times=() rss=()
+  local times=() cpus=() rss=()
   for _ in $(seq "$repeat"); do
     /usr/bin/time -v -o "$work/time.log" "$@" > /dev/null
     times+=("$(awk -F': ' '/Elapsed \(wall clock\)/ {n=split($2,p,":"); s=0; for(i=1;i<=n;i++) s=s*60+p[i]; print s}' "$work/time.log")")
-    rss+=("$(awk -F': ' '/Maximum resident set size/ {print $2/1024}' "$work/time.log")")
+    cpus+=("$(awk -F': ' '/User time/ {u=$2} /System time/ {s=$2} END {print u+s}' "$work/time.log")")
+    rss+=("$(awk -F': ' '/Maximum resident set size/ {printf "%.1f", $2/1024}' "$work/time.log")")
   done
-  echo "$(printf '%s\n' "${times[@]}" | median) $(printf '%s\n' "${rss[@]}" | median)"
+  echo "$(printf '%s\n' "${times[@]}" | median) $(printf '%s\n' "${cpus[@]}" | median) $(printf '%s\n' "${rss[@]}" | median)"
 }
 
 echo "machine: $(lscpu | awk -F: '/Model name/ {gsub(/^ +/, "", $2); print $2; exit}'), $(nproc) cores"
-echo "runs per figure: $repeat (medians)"
+echo "runs per figure: $repeat (medians); load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 "$make_run" "$work/run" 100000 1000000 1 > /dev/null
 echo "input: $(du -m "$work/run.top.txt" | cut -f1) MB top series, $(du -m "$work/run.energy.txt" | cut -f1) MB energy series"
-read -r t m < <(measure "$analyze" all "$work/run" --out "$work/out" --no-plots)
-echo "full analysis, no plots:   ${t} s, peak RSS ${m} MB"
-read -r t m < <(measure "$analyze" all "$work/run" --out "$work/out")
-echo "full analysis with plots:  ${t} s, peak RSS ${m} MB"
+read -r t c m < <(measure "$analyze" all "$work/run" --out "$work/out" --no-plots)
+echo "full analysis, no plots:   ${t} s wall, ${c} s cpu, peak RSS ${m} MB"
+read -r t c m < <(measure "$analyze" all "$work/run" --out "$work/out")
+echo "full analysis with plots:  ${t} s wall, ${c} s cpu, peak RSS ${m} MB"
 
 "$make_dump" "$work/pile.dump" 300 2000 1
+echo "load average before the dump benchmark: $(cut -d' ' -f1-3 /proc/loadavg)"
 bytes=$(stat -c %s "$work/pile.dump")
-read -r t m < <(measure "$analyze" recompute "$work/pile.dump" --prefix "$work/dumped")
+read -r t c m < <(measure "$analyze" recompute "$work/pile.dump" --prefix "$work/dumped")
 echo "dump: $((bytes / 1000000)) MB, 300 snapshots of 2080 discs"
-awk -v b="$bytes" -v t="$t" -v m="$m" 'BEGIN {printf "dump recompute: %.3f s, %.0f MB/s, peak RSS %s MB\n", t, b / 1e6 / t, m}'
+awk -v b="$bytes" -v t="$t" -v c="$c" -v m="$m" 'BEGIN {printf "dump recompute: %.3f s wall = %.0f MB/s, %.2f s cpu = %.0f MB/s, peak RSS %s MB\n", t, b / 1e6 / t, c, b / 1e6 / c, m}'

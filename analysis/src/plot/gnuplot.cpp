@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fcntl.h>
+#include <memory>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -67,26 +68,40 @@ void write_block(const std::string &path, const std::vector<std::vector<double>>
 
 void render_plot(const PlotJob &job)
 {
-  AtomicOutput png(job.output_png);
+  render_plots({job});
+}
+
+void render_plots(const std::vector<PlotJob> &jobs)
+{
+  if (jobs.empty()) return;
+  // One gnuplot process for all jobs (its start-up costs more than a plot); each job renders to
+  // its own temporary PNG, renamed into place only after gnuplot succeeded for all of them.
+  std::vector<std::unique_ptr<AtomicOutput>> pngs;
   TemporaryFiles temps;
-  const std::string base = png.temporary_path();
-  std::string script = job.script;
-  for (std::size_t k = 0; k < job.data.size(); ++k) {
-    const std::string path = base + ".data" + std::to_string(k);
-    temps.paths.push_back(path);
-    write_block(path, job.data[k]);
-    const std::string placeholder = "$DATA" + std::to_string(k);
-    for (std::size_t pos; (pos = script.find(placeholder)) != std::string::npos;)
-      script.replace(pos, placeholder.size(), gnuplot_quote(path));
+  std::string full;
+  for (const auto &job : jobs) {
+    pngs.push_back(std::make_unique<AtomicOutput>(job.output_png));
+    const std::string base = pngs.back()->temporary_path();
+    std::string script = job.script;
+    for (std::size_t k = 0; k < job.data.size(); ++k) {
+      const std::string path = base + ".data" + std::to_string(k);
+      temps.paths.push_back(path);
+      write_block(path, job.data[k]);
+      const std::string placeholder = "$DATA" + std::to_string(k);
+      for (std::size_t pos; (pos = script.find(placeholder)) != std::string::npos;)
+        script.replace(pos, placeholder.size(), gnuplot_quote(path));
+    }
+    full += "reset\nset terminal pngcairo size " + std::to_string(job.width) + "," +
+            std::to_string(job.height) + " enhanced font 'sans,11'\nset output " +
+            gnuplot_quote(base) + "\n" + script + "\nunset output\n";
   }
+  const std::string base = pngs.front()->temporary_path();
   const std::string script_path = base + ".gp";
   const std::string log_path = base + ".log";
   temps.paths.push_back(script_path);
   temps.paths.push_back(log_path);
-  const std::string full = "set terminal pngcairo size " + std::to_string(job.width) + "," +
-                           std::to_string(job.height) + " enhanced font 'sans,11'\nset output " +
-                           gnuplot_quote(png.temporary_path()) + "\n" + script + "\nunset output\n";
   write_file_atomically(script_path, full);
+  const std::string &first_png = jobs.front().output_png;
 
   const char *env = std::getenv("SANDPILE_GNUPLOT");
   const std::string program = env && *env ? env : "gnuplot";
@@ -101,7 +116,7 @@ void render_plot(const PlotJob &job)
   const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0)
-    throw PlotError(job.output_png + ": cannot run '" + program +
+    throw PlotError(first_png + ": cannot run '" + program +
                     "' (install gnuplot-nox, or pass --no-plots)");
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
@@ -112,11 +127,12 @@ void render_plot(const PlotJob &job)
       log = read_whole_file(log_path);
     } catch (...) {
     }
-    throw PlotError(job.output_png + ": gnuplot failed: " + log);
+    throw PlotError(first_png + ": gnuplot failed: " + log);
   }
-  if (access(png.temporary_path().c_str(), F_OK) != 0)
-    throw PlotError(job.output_png + ": gnuplot produced no image");
-  png.commit();
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (access(pngs[i]->temporary_path().c_str(), F_OK) != 0)
+      throw PlotError(jobs[i].output_png + ": gnuplot produced no image");
+  for (auto &png : pngs) png->commit();
 }
 
 } // namespace sandpile

@@ -26,6 +26,8 @@ struct PlotJob {
 };
 
 void render_plot(const PlotJob &job);
+// All jobs in one gnuplot process; nothing is renamed into place unless all succeed.
+void render_plots(const std::vector<PlotJob> &jobs);
 
 // Quote a string for a gnuplot script ('...' with ' doubled).
 std::string gnuplot_quote(const std::string &s);

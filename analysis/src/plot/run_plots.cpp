@@ -59,7 +59,7 @@ std::string label(const std::string &name)
 
 } // namespace
 
-void plot_spectrum(const SpectrumResult &x, const std::string &title, const std::string &path)
+PlotJob spectrum_job(const SpectrumResult &x, const std::string &title, const std::string &path)
 {
   PlotJob job;
   job.output_png = path;
@@ -72,7 +72,12 @@ void plot_spectrum(const SpectrumResult &x, const std::string &title, const std:
       "\nplot $DATA0 using 1:2 with lines lc rgb '#1f77b4' title 'S(f)', "
       "$DATA1 using 1:2 with lines lw 3 lc rgb '#d62728' title " +
       gnuplot_quote("fit: alpha = " + fmt(x.fit.alpha) + " +- " + fmt(x.fit.alpha_stderr)) + "\n";
-  render_plot(job);
+  return job;
+}
+
+void plot_spectrum(const SpectrumResult &x, const std::string &title, const std::string &path)
+{
+  render_plot(spectrum_job(x, title, path));
 }
 
 std::string run_title(const RunResults &r)
@@ -86,12 +91,10 @@ std::string run_title(const RunResults &r)
 std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const std::string &dir)
 {
   std::vector<std::string> written;
+  std::vector<PlotJob> jobs;
   const std::string title = run_title(r);
-  if (in.top.rows() > 0 && !r.spectra.empty()) {
-    const std::string path = dir + "/spectrum_x_top.png";
-    plot_spectrum(r.spectra.front(), title, path);
-    written.push_back(path);
-  }
+  if (in.top.rows() > 0 && !r.spectra.empty())
+    jobs.push_back(spectrum_job(r.spectra.front(), title, dir + "/spectrum_x_top.png"));
   const SpectrumResult *kl = r.find("K_l"), *kr = r.find("K_r");
   if (kl && kr) {
     PlotJob job;
@@ -118,8 +121,7 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
                  gnuplot_quote("K_l fit: f_c = " + fmt(kl->lorentzian->corner_frequency, 4)) +
                  ", $DATA3 using 1:2 with lines lw 2 dt 2 lc rgb '#006400' title " +
                  gnuplot_quote("K_r fit: f_c = " + fmt(kr->lorentzian->corner_frequency, 4)) + "\n";
-    render_plot(job);
-    written.push_back(job.output_png);
+    jobs.push_back(std::move(job));
   }
   const SpectrumResult *k = r.find("K"), *kf = r.find("K_filtered");
   if (k && kf) {
@@ -137,8 +139,7 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
                  gnuplot_quote("alpha_K = " + fmt(k->fit.alpha)) +
                  ", $DATA3 using 1:2 with lines lw 3 lc rgb '#8b4500' title " +
                  gnuplot_quote("alpha_K filtered = " + fmt(kf->fit.alpha)) + "\n";
-    render_plot(job);
-    written.push_back(job.output_png);
+    jobs.push_back(std::move(job));
   }
   if (in.top.rows() > 0) {
     PlotJob job;
@@ -160,8 +161,7 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
       script += "set ylabel 'filtered K(t)'\nset yrange [-1.3:1.3]\nset ytics (-1, 1)\n"
                 "plot $DATA1 using 1:2 with steps lc rgb '#d62728' notitle\nunset multiplot\n";
     job.script = script;
-    render_plot(job);
-    written.push_back(job.output_png);
+    jobs.push_back(std::move(job));
   }
   if (r.switching) {
     const auto &w = *r.switching;
@@ -210,8 +210,7 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
                  gnuplot_quote("Waiting times: " + std::to_string(w.waiting_times.size()) +
                                " intervals  " + title) +
                  "\nplot " + plots + "\n";
-    render_plot(job);
-    written.push_back(job.output_png);
+    jobs.push_back(std::move(job));
   }
   if (r.conditional) {
     const auto &c = *r.conditional;
@@ -223,9 +222,10 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
                  gnuplot_quote("P(K = -1 | x_{top})  " + title) +
                  "\nplot $DATA0 using 1:2:3 with yerrorbars pt 7 lc rgb '#1f77b4' notitle, "
                  "$DATA0 using 1:2 with lines lc rgb '#1f77b4' notitle\n";
-    render_plot(job);
-    written.push_back(job.output_png);
+    jobs.push_back(std::move(job));
   }
+  render_plots(jobs);
+  for (const auto &job : jobs) written.push_back(job.output_png);
   return written;
 }
 
