@@ -105,3 +105,37 @@ TEST(NeighborList, HistorySurvivesRebuildAndCompaction)
       EXPECT_EQ(list.h0[p], 0.0);
     }
 }
+
+TEST(NeighborList, FreeDiscsMayMoveHalfTheWideMarginButNoFurther)
+{
+  // A disc with nobody within M = 2 r_max + 2 skin may move M/2 before a rebuild, a disc with
+  // neighbours skin/2. Two free discs M + 1e-3 apart (surface to surface) moving straight at
+  // each other by just less than M/2 each end up 1e-3 apart: the list (which does not hold
+  // their pair) is still complete and says so; a little more and it asks for a rebuild.
+  const double skin = 0.3;
+  Discs d;
+  d.add(1, 1, -20.0, 0.0, 1.0, 1.0); // a floor disc far away
+  d.n_fixed = 1;
+  d.add(2, 2, -20.0, 1.0, 1.0, 1.0); // resting on it: has a neighbour
+  const double margin = 2.0 * 0.5 + 2.0 * skin;
+  d.add(3, 2, 0.0, 10.0, 1.0, 1.0);
+  d.add(4, 2, 0.0, 10.0 + 1.0 + margin + 1e-3, 1.0, 1.0);
+  VerletList list;
+  list.skin = skin;
+  list.build(d);
+  ASSERT_EQ(list.pairs(), 1u); // floor disc - disc 2 only
+  EXPECT_DOUBLE_EQ(list.limit_sq[1], 0.25 * skin * skin);
+  EXPECT_DOUBLE_EQ(list.limit_sq[2], 0.25 * margin * margin);
+  EXPECT_DOUBLE_EQ(list.limit_sq[3], 0.25 * margin * margin);
+  d.y[2] += 0.5 * margin - 1e-6;
+  d.y[3] -= 0.5 * margin - 1e-6;
+  EXPECT_FALSE(list.needs_rebuild(d));
+  EXPECT_EQ(brute_force_pairs(d, 0.0).count({2u, 3u}), 0u);
+  EXPECT_NEAR(d.y[3] - d.y[2] - 1.0, 1e-3 + 2e-6, 1e-9);
+  d.y[3] -= 2e-6;
+  EXPECT_TRUE(list.needs_rebuild(d));
+  // the disc with a neighbour may move only skin/2
+  d.y[3] += 2e-6;
+  d.x[1] += 0.5 * skin + 1e-6;
+  EXPECT_TRUE(list.needs_rebuild(d));
+}
