@@ -1,13 +1,18 @@
 // LAMMPS dump reader and the recomputation of the pile observables from snapshots: a
 // hand-built snapshot whose x_top, y_top, n_pile, K_l, K_r are worked out here, columns in an
 // unusual order with extra columns, several snapshots and files, and every malformed input.
+#include "io/fast_number.hpp"
 #include "io/lammps_dump.hpp"
 
 #include "temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cmath>
+#include <cstring>
 #include <functional>
+#include <random>
 
 using namespace sandpile;
 using sandpile::test::fresh_dir;
@@ -188,4 +193,38 @@ TEST(Dump, BadInputsNameFileLineAndProblem)
         recompute_from_dumps({dir + "/late.dump", dir + "/early.dump"}, {});
       },
       {"early.dump", "smaller than the previous"});
+}
+
+TEST(FastNumber, AgreesBitForBitWithFromChars)
+{
+  // The fast path must return exactly what std::from_chars returns (Clinger: one correctly
+  // rounded operation on exact operands), and defer everything else to it.
+  std::mt19937_64 rng(123);
+  std::uniform_real_distribution<double> mag(-30, 30);
+  std::uniform_int_distribution<int> prec(1, 19), fmt(0, 2);
+  char buf[64];
+  for (int i = 0; i < 200000; ++i) {
+    const double v = std::pow(10.0, mag(rng)) * (i % 2 ? -1 : 1);
+    const char *f = fmt(rng) == 0 ? "%.*g" : fmt(rng) == 1 ? "%.*e" : "%.*f";
+    const int n = std::snprintf(buf, sizeof buf, f, prec(rng), v);
+    if (n <= 0 || n >= static_cast<int>(sizeof buf)) continue;
+    double a = 0, b = 0;
+    ASSERT_TRUE(sandpile::parse_decimal(buf, buf + n, a)) << buf;
+    std::from_chars(buf, buf + n, b);
+    ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << buf;
+  }
+  for (const char *s : {"1e400", "nan", "inf", "-0", "0.1", "123456789012345678901234", "1e-22",
+                        "9007199254740993", "2.5e+3"}) {
+    double a = 0, b = 0;
+    const auto len = std::strlen(s);
+    const bool ok = sandpile::parse_decimal(s, s + len, a);
+    const auto res = std::from_chars(s, s + len, b);
+    EXPECT_EQ(ok, res.ec == std::errc() && res.ptr == s + len) << s;
+    if (ok) {
+      EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << s;
+    }
+  }
+  double x = 0;
+  for (const char *bad : {"", "-", "1.2.3", "abc", "1e", "--1", "1x"})
+    EXPECT_FALSE(sandpile::parse_decimal(bad, bad + std::strlen(bad), x)) << bad;
 }

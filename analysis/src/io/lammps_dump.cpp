@@ -1,5 +1,6 @@
 #include "io/lammps_dump.hpp"
 
+#include "io/fast_number.hpp"
 #include "io/mapped_file.hpp"
 
 #include <cerrno>
@@ -67,8 +68,7 @@ struct DumpReader::Impl {
   double parse_double(const char *b, const char *e, const char *column)
   {
     double v = 0;
-    const auto res = std::from_chars(b, e, v);
-    if (res.ec != std::errc() || res.ptr != e)
+    if (!parse_decimal(b, e, v))
       fail(std::string("column '") + column + "': '" + std::string(b, e) + "' is not a number");
     if (!std::isfinite(v))
       fail(std::string("column '") + column + "': value '" + std::string(b, e) + "' is not finite");

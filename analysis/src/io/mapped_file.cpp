@@ -27,7 +27,8 @@ MappedFile::MappedFile(const std::string &path)
   }
   size_ = static_cast<std::size_t>(st.st_size);
   if (size_ > 0) {
-    void *map = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+    // MAP_POPULATE: fault the pages in one pass (per-page faults cost more than the parsing).
+    void *map = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
     if (map == MAP_FAILED) {
       const int err = errno;
       ::close(fd);
