@@ -207,6 +207,28 @@ TEST(Cli, AllWritesJsonHdf5AndPlots)
     EXPECT_NE(e.path().filename().string().front(), '.') << "temporary left: " << e.path();
 }
 
+TEST(Cli, ARunWithoutSwitchingsStillGivesItsSpectra)
+{
+  // K_l > K_r at all times: K(t) = -1 throughout, no waiting time, alpha_K undefined. The
+  // analysis must still succeed, with the switching numbers null.
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 4, 10000);
+  Series e = sandpile::read_series(dir + "/run.energy.txt");
+  for (auto &v : e.columns[1]) v += 100.0; // K_r is exponential with mean <= 1: never above
+  write_series_text(dir + "/run.energy.txt", e);
+  const Result r = run(dir, "all '" + dir + "/run' --out '" + dir + "/out'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir + "/out/summary.json"));
+  EXPECT_EQ(j["switching"]["n_waiting_times"], 0);
+  EXPECT_TRUE(j["switching"]["D_mle"].is_null());
+  EXPECT_TRUE(j["switching"]["D_lsq"].is_null());
+  EXPECT_TRUE(j["switching"]["alpha_K"].is_null());
+  EXPECT_EQ(j["switching"]["fraction_K_minus"], 1.0);
+  EXPECT_TRUE(j["spectrum"]["x_top"]["alpha"].is_number());
+  EXPECT_TRUE(is_png(dir + "/out/spectrum_x_top.png"));
+  EXPECT_FALSE(fs::exists(dir + "/out/waiting_times.png"));
+}
+
 TEST(Cli, SpectrumOfOneColumnAndHdf5Input)
 {
   const std::string dir = fresh_dir();

@@ -51,6 +51,8 @@ Commands:
                      spread over runs (--by T|H)
   help [COMMAND]     this text, or a command's options
 
+Runs come from either engine: sandpile-dem -o PREFIX, or LAMMPS with inputs/sandpile.in
+(-var prefix PREFIX); both write PREFIX.top.txt and PREFIX.energy.txt.
 Input series (text): '# key: value' parameter lines, then a '#' line naming the columns,
 then one row per sample; columns are found by name. HDF5: one dataset per column.
 Every output file is written under a temporary name and renamed when complete;
@@ -79,7 +81,9 @@ default PREFIX.analysis).
 
   --top FILE, --energy FILE    explicit series files instead of PREFIX.{top,energy}.{txt,h5}
   --column NAME                the top-location column                     [x_top]
-)") + common_options;
+)"
+                       "\n") +
+           common_options;
   if (command == "spectrum")
     return std::string(R"(Usage: sandpile-analyze spectrum FILE [--column NAME] [options]
 
@@ -91,7 +95,9 @@ default FILE.analysis).
 
   --column NAME                column to analyse                           [x_top]
   --lorentzian                 also fit A / (1 + (f/f_c)^2)
-)") + common_options;
+)"
+                       "\n") +
+           common_options;
   if (command == "switching")
     return std::string(R"(Usage: sandpile-analyze switching ENERGYFILE [--top TOPFILE] [options]
 
@@ -103,7 +109,9 @@ and by MLE with x_min from the KS distance; spectra of K, filtered K, K_l, K_r; 
 With --top also P(K = -1 | x_top).
 Writes DIR/analysis.h5, DIR/summary.json and the plots (DIR = --out, default
 ENERGYFILE.analysis).
-)") + common_options;
+)"
+                       "\n") +
+           common_options;
   if (command == "recompute")
     return R"(Usage: sandpile-analyze recompute DUMP... --prefix PREFIX [options]
 
@@ -132,7 +140,9 @@ Writes DIR/sweep.tsv, DIR/sweep.json, DIR/sweep.h5 and DIR/alpha_vs_<T|H>.png
 (DIR = --out, default sweep.analysis).
 
   --by T|H                     the swept parameter (required)
-)") + common_options;
+)"
+                       "\n") +
+           common_options;
   return "";
 }
 

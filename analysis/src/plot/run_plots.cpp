@@ -124,7 +124,7 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
     jobs.push_back(std::move(job));
   }
   const SpectrumResult *k = r.find("K"), *kf = r.find("K_filtered");
-  if (k && kf) {
+  if (k && kf && std::isfinite(k->fit.alpha)) { // no plot if K(t) never switches
     PlotJob job;
     job.output_png = dir + "/spectrum_K.png";
     job.data = {display_spectrum(k->spectrum), display_spectrum(kf->spectrum), fitted_line(k->fit),
@@ -163,7 +163,7 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
     job.script = script;
     jobs.push_back(std::move(job));
   }
-  if (r.switching) {
+  if (r.switching && !r.switching->waiting_times.empty()) {
     const auto &w = *r.switching;
     PlotJob job;
     job.output_png = dir + "/waiting_times.png";

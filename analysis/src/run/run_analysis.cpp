@@ -69,7 +69,7 @@ RunInput load_run(const std::string &top_path, const std::string &energy_path,
 SpectrumResult analyze_spectrum(const std::string &name, const std::vector<double> &x, double dt,
                                 std::size_t samples_per_segment, const AnalysisOptions &options,
                                 std::optional<double> feed_interval, bool lorentzian,
-                                const std::string &what)
+                                const std::string &what, bool fit_required)
 {
   SpectrumResult r;
   r.name = name;
@@ -80,7 +80,17 @@ SpectrumResult analyze_spectrum(const std::string &name, const std::vector<doubl
   fo.f_min = options.f_min;
   fo.f_max = options.f_max;
   fo.feed_interval = feed_interval.value_or(0.0);
-  r.fit = fit_spectrum(r.spectrum, fo, what);
+  try {
+    r.fit = fit_spectrum(r.spectrum, fo, what);
+  } catch (const std::invalid_argument &) {
+    // A binary K(t) that never switches has no power at f > 0: its alpha is undefined (NaN,
+    // null in the summary) rather than a failed analysis.
+    if (fit_required) throw;
+    default_fit_range(r.spectrum, fo, r.fit.f_min, r.fit.f_max);
+    r.fit.alpha = r.fit.alpha_stderr = r.fit.alpha_segment_sd = r.fit.intercept = std::nan("");
+    r.fit.segment_alpha.assign(r.spectrum.segments, std::nan(""));
+    return r;
+  }
   if (options.log_bins_per_decade > 0) {
     fo.log_bins_per_decade = options.log_bins_per_decade;
     try {
@@ -108,15 +118,17 @@ SwitchingResult analyze_switching(const Series &energy, double dt, const Analysi
   long minus = 0;
   for (auto k : r.K) minus += k < 0;
   r.fraction_K_minus = static_cast<double>(minus) / static_cast<double>(r.K.size());
-  if (r.waiting_times.empty())
-    throw std::invalid_argument(energy.source + ": the median-filtered K(t) (width " +
-                                std::to_string(options.median_width) +
-                                " t.u.) has fewer than 2 switchings: no complete waiting time");
   // Intervals shorter than the filter width are mostly the filter's flicker while the window
   // majority crosses over at a switching; by default D_lsq is fitted above the width.
   const double tau_fit_min =
       options.d_lsq_tau_min >= 0 ? options.d_lsq_tau_min : options.median_width;
   r.d_lsq_tau_min = tau_fit_min;
+  if (r.waiting_times.empty()) {
+    // Fewer than 2 switchings of the filtered K: no waiting-time statistics (D_lsq, D_mle are
+    // reported as null); the spectra are still computed.
+    r.density.D_lsq = r.density.D_lsq_stderr = std::nan("");
+    return r;
+  }
   r.density = waiting_time_density(r.waiting_times, options.density_bins_per_decade, tau_fit_min);
   try {
     r.mle = fit_power_law_mle(r.waiting_times, options.mle);
@@ -145,10 +157,10 @@ RunResults analyze_run(const RunInput &in, const AnalysisOptions &options)
     out.switching = analyze_switching(in.energy, in.energy_dt, options);
     out.spectra.push_back(analyze_spectrum("K", to_double(out.switching->K), in.energy_dt, n,
                                            options, in.feed_interval, false,
-                                           in.energy.source + " K(t)"));
+                                           in.energy.source + " K(t)", false));
     out.spectra.push_back(analyze_spectrum("K_filtered", to_double(out.switching->K_filtered),
                                            in.energy_dt, n, options, in.feed_interval, false,
-                                           in.energy.source + " filtered K(t)"));
+                                           in.energy.source + " filtered K(t)", false));
     if (in.top.rows() > 0)
       out.conditional = probability_K_minus_given_x_top(
           in.top.column("time"), in.top.column(options.x_column), out.switching->time,

@@ -81,7 +81,7 @@ std::string series_path_for(const std::string &prefix, const std::string &kind);
 SpectrumResult analyze_spectrum(const std::string &name, const std::vector<double> &x, double dt,
                                 std::size_t samples_per_segment, const AnalysisOptions &options,
                                 std::optional<double> feed_interval, bool lorentzian,
-                                const std::string &what);
+                                const std::string &what, bool fit_required = true);
 
 SwitchingResult analyze_switching(const Series &energy, double dt, const AnalysisOptions &options);
 
