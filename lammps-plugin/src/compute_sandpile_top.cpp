@@ -21,6 +21,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "memory.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
@@ -45,7 +46,8 @@ static constexpr double BIG = 1.0e300;
 /* ---------------------------------------------------------------------- */
 
 ComputeSandpileTop::ComputeSandpileTop(LAMMPS *_lmp, int narg, char **arg)
-    : Compute(_lmp, narg, arg), list(nullptr)
+    : Compute(_lmp, narg, arg), list(nullptr), in_contact(nullptr), maxlocal(0), pair_list_ok(0),
+      first_init(1)
 {
   if (domain->dimension != 2)
     error->all(FLERR, "compute sandpile/top: the sandpile is two-dimensional; use dimension 2");
@@ -81,6 +83,7 @@ ComputeSandpileTop::ComputeSandpileTop(LAMMPS *_lmp, int narg, char **arg)
 ComputeSandpileTop::~ComputeSandpileTop()
 {
   delete[] vector;
+  memory->destroy(in_contact);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -92,6 +95,20 @@ void ComputeSandpileTop::init()
         FLERR,
         "compute sandpile/top: requires a pair style (its cutoff bounds the contact search)");
   check_cutoff();
+
+  // the granular pair styles' half list covers every contact (radius sums +
+  // skin); it can stand in for a list of our own when newton_pair is off
+
+  pair_list_ok =
+      (strcmp(force->pair_style, "granular") == 0 || utils::strmatch(force->pair_style, "^gran/"))
+          ? 1
+          : 0;
+  if (comm->me == 0 && first_init)
+    utils::logmesg(lmp, "compute sandpile/top: contacts from {}\n",
+                   (pair_list_ok && !force->newton_pair)
+                       ? "the pair style's neighbor list (newton_pair off)"
+                       : "an occasional full neighbor list");
+  first_init = 0;
 
   // an occasional full list: every owned disc sees all its neighbours,
   // owned and ghost, so membership is decided without reverse communication
@@ -146,14 +163,86 @@ void ComputeSandpileTop::init_list(int /*id*/, NeighList *ptr)
 
 void ComputeSandpileTop::compute_vector()
 {
+  measure(true);
+}
+
+/* ----------------------------------------------------------------------
+   in_contact[i] = 1 for every owned disc i that touches another disc,
+   |x_i - x_j| < r_i + r_j. Two sources of neighbors:
+   - the granular pair style's own half list, when newton_pair is off: it
+     holds every pair closer than r_i + r_j + skin, and with newton off a
+     pair with a ghost is stored on both ranks, so each rank sees all the
+     contacts of its owned discs. No list build at all.
+   - otherwise an occasional full list built now: every owned disc sees
+     all its owned and ghost neighbors.
+   The pair list is valid whenever the neighbor lists are current, i.e.
+   not between the position update and the reneighboring of a step (fix
+   sandpile/feed asks for the occasional list in that case).
+------------------------------------------------------------------------- */
+
+void ComputeSandpileTop::mark_contacts(bool allow_pair_list)
+{
+  int nlocal = atom->nlocal;
+  if (atom->nmax > maxlocal) {
+    maxlocal = atom->nmax;
+    memory->destroy(in_contact);
+    memory->create(in_contact, maxlocal, "sandpile/top:in_contact");
+  }
+  for (int i = 0; i < nlocal; i++) in_contact[i] = 0;
+
+  double **x = atom->x;
+  double *radius = atom->radius;
+
+  NeighList *contacts;
+  bool half;
+  if (allow_pair_list && pair_list_usable()) {
+    contacts = force->pair->list;
+    half = true;
+  } else {
+    neighbor->build_one(list);
+    contacts = list;
+    half = false;
+  }
+
+  int inum = contacts->inum;
+  int *ilist = contacts->ilist;
+  int *numneigh = contacts->numneigh;
+  int **firstneigh = contacts->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    int i = ilist[ii];
+    if (i >= nlocal) continue;
+    int *jlist = firstneigh[i];
+    int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj] & NEIGHMASK;
+      double dx = x[i][0] - x[j][0];
+      double dy = x[i][1] - x[j][1];
+      double radsum = radius[i] + radius[j];
+      if (dx * dx + dy * dy < radsum * radsum) {
+        in_contact[i] = 1;
+        if (!half) break;
+        if (j < nlocal) in_contact[j] = 1;
+      }
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool ComputeSandpileTop::pair_list_usable() const
+{
+  if (!pair_list_ok || force->newton_pair) return false;
+  Pair *pair = force->pair;
+  return pair && pair->list && pair->list->inum == atom->nlocal;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSandpileTop::measure(bool allow_pair_list)
+{
   invoked_vector = update->ntimestep;
 
-  neighbor->build_one(list);
-
-  int inum = list->inum;
-  int *ilist = list->ilist;
-  int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  mark_contacts(allow_pair_list);
 
   double **x = atom->x;
   double **v = atom->v;
@@ -162,6 +251,7 @@ void ComputeSandpileTop::compute_vector()
   double *rmass = atom->rmass;
   int *mask = atom->mask;
   tagint *tag = atom->tag;
+  int nlocal = atom->nlocal;
 
   // sums over my pile discs: n_pile, K_l, K_r; and my highest pile disc
 
@@ -169,26 +259,8 @@ void ComputeSandpileTop::compute_vector()
   double ybest = -BIG, xbest = 0.0;
   tagint tagbest = MAXTAGINT;
 
-  for (int ii = 0; ii < inum; ii++) {
-    int i = ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
-
-    // in the pile: touches at least one other disc, |x_i - x_j| < r_i + r_j
-
-    int *jlist = firstneigh[i];
-    int jnum = numneigh[i];
-    bool in_pile = false;
-    for (int jj = 0; jj < jnum; jj++) {
-      int j = jlist[jj] & NEIGHMASK;
-      double dx = x[i][0] - x[j][0];
-      double dy = x[i][1] - x[j][1];
-      double radsum = radius[i] + radius[j];
-      if (dx * dx + dy * dy < radsum * radsum) {
-        in_pile = true;
-        break;
-      }
-    }
-    if (!in_pile) continue;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit) || !in_contact[i]) continue;
 
     // kinetic energy of a disc: m v^2 / 2 + I w^2 / 2 with I = m r^2 / 2
     // (2D: v in the xy plane, w about z)

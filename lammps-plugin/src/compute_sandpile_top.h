@@ -23,11 +23,21 @@ public:
   void init_list(int, class NeighList *) override;
   void compute_vector() override;
 
+  // compute_vector() with a choice: allow_pair_list = false forces the occasional list
+  // (for callers between the position update and the reneighboring of a step)
+  void measure(bool allow_pair_list);
+
 private:
   double strip_half_width; // w: K_l sums pile discs with x < -w, K_r those with x > w
-  class NeighList *list;
+  class NeighList *list;   // occasional full list
+  int *in_contact;         // per owned disc: touches another disc
+  int maxlocal;
+  int pair_list_ok; // 1: the pair style is granular (its list covers contacts)
+  int first_init;
 
   void check_cutoff();
+  void mark_contacts(bool allow_pair_list);
+  bool pair_list_usable() const;
 };
 
 } // namespace LAMMPS_NS

@@ -17,6 +17,7 @@
 #include "atom_vec.h"
 #include "comm.h"
 #include "compute.h"
+#include "compute_sandpile_top.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
@@ -373,13 +374,18 @@ void FixSandpileFeed::check_drain()
 
 /* ---------------------------------------------------------------------- */
 
-void FixSandpileFeed::measure_top()
+void FixSandpileFeed::measure_top(bool lists_current)
 {
   // invoke the compute the way fix ave/time does: clear the invocation
   // flags, compute once, and tell computes that need it when we come back
 
   modify->clearstep_compute();
-  if (!(top->invoked_flag & Compute::INVOKED_VECTOR)) {
+  if (!lists_current) {
+    // positions have moved since the neighbor lists were built: the
+    // compute must build its own (init() checked the style)
+    static_cast<ComputeSandpileTop *>(top)->measure(false);
+    top->invoked_flag |= Compute::INVOKED_VECTOR;
+  } else if (!(top->invoked_flag & Compute::INVOKED_VECTOR)) {
     top->compute_vector();
     top->invoked_flag |= Compute::INVOKED_VECTOR;
   }
@@ -402,7 +408,7 @@ void FixSandpileFeed::pre_exchange()
     // a run that did not pass through the step before (run 0 or run N
     // pre no after an unusual schedule): measure with the ghosts of the
     // last communication, one step old
-    if (y_top_step != next_insert - 1) measure_top();
+    if (y_top_step != next_insert - 1) measure_top(false);
     insert_disc();
     next_insert += interval_steps;
   }

@@ -61,7 +61,7 @@ private:
   bigint y_top_step; // step at which y_top was measured (-1: never)
   int drain_pending; // 1: discs below the drain level, remove them at the next step
 
-  void measure_top();
+  void measure_top(bool lists_current = true);
   void insert_disc();
   void drain();
   void check_drain();

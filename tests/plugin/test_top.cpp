@@ -84,10 +84,13 @@ std::string disc_commands(const std::vector<Disc> &mobile)
 }
 
 // One LAMMPS evaluation of compute top on the configuration (no time step taken).
+// newton_on = false: the compute takes its contacts from pair granular's half list,
+// true: from an occasional full list of its own (both paths are checked).
 Expected run_compute(const std::string &name, const std::vector<Disc> &mobile, int nprocs,
-                     const std::string &compute_args = "")
+                     const std::string &compute_args = "", bool newton_on = true)
 {
-  std::string input = preamble(2, false) + disc_commands(mobile);
+  std::string input = std::string(newton_on ? "newton on\n" : "newton off\n") + preamble(2, false) +
+                      disc_commands(mobile);
   if (!compute_args.empty())
     input += "uncompute top\ncompute top mobile sandpile/top " + compute_args + "\n";
   input += "thermo_style custom step c_top[1]\n"
@@ -100,6 +103,10 @@ Expected run_compute(const std::string &name, const std::vector<Disc> &mobile, i
            "print \"RESULT top_id $(c_top[6]:%.17g)\"\n";
   auto r = run_lmp(scratch_dir(name), input, nprocs);
   EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(newton_on ? "compute sandpile/top: contacts from an occasional"
+                                    : "compute sandpile/top: contacts from the pair style"),
+            std::string::npos)
+      << r.output;
   auto res = read_results(r.output);
   Expected e;
   if (r.exit_code != 0) return e;
@@ -172,6 +179,20 @@ TEST(ComputeTop, HandBuiltConfigurationOnTwoRanks)
   auto mobile = hand_built();
   Expected want = brute_force(floor_discs(), mobile, 1.0);
   expect_matches(run_compute("top_hand_built_np2", mobile, 2), want);
+}
+
+TEST(ComputeTop, HandBuiltConfigurationFromThePairListNewtonOff)
+{
+  auto mobile = hand_built();
+  Expected want = brute_force(floor_discs(), mobile, 1.0);
+  expect_matches(run_compute("top_pair_list", mobile, 1, "", false), want);
+}
+
+TEST(ComputeTop, HandBuiltConfigurationFromThePairListOnTwoRanks)
+{
+  auto mobile = hand_built();
+  Expected want = brute_force(floor_discs(), mobile, 1.0);
+  expect_matches(run_compute("top_pair_list_np2", mobile, 2, "", false), want);
 }
 
 TEST(ComputeTop, StripKeywordSetsTheHalfWidth)
