@@ -229,6 +229,31 @@ TEST(Cli, ARunWithoutSwitchingsStillGivesItsSpectra)
   EXPECT_FALSE(fs::exists(dir + "/out/waiting_times.png"));
 }
 
+TEST(Cli, SwitchingCommandWithAndWithoutTop)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 5, 10000);
+  const Result a = run(dir, "switching '" + dir +
+                                "/run.energy.txt' --median-width 30 --no-plots "
+                                "--out '" +
+                                dir + "/a'");
+  ASSERT_EQ(a.status, 0) << a.err;
+  const auto ja = nlohmann::json::parse(slurp(dir + "/a/summary.json"));
+  EXPECT_EQ(ja["switching"]["median_filter_width"], 30.0);
+  EXPECT_EQ(ja["switching"]["median_filter_samples"], 300);
+  EXPECT_TRUE(ja["conditional"].is_null());
+  EXPECT_FALSE(ja["spectrum"].contains("x_top"));
+  EXPECT_TRUE(ja["spectrum"].contains("K_filtered"));
+  const Result b = run(dir, "switching '" + dir + "/run.energy.txt' --top '" + dir +
+                                "/run.top.txt' --x-bins 7 --out '" + dir + "/b'");
+  ASSERT_EQ(b.status, 0) << b.err;
+  const auto jb = nlohmann::json::parse(slurp(dir + "/b/summary.json"));
+  EXPECT_EQ(jb["conditional"]["bins"].size(), 7u);
+  EXPECT_EQ(jb["conditional"]["matched_samples"], 10000);
+  EXPECT_TRUE(is_png(dir + "/b/conditional.png"));
+  EXPECT_TRUE(is_png(dir + "/b/waiting_times.png"));
+}
+
 TEST(Cli, SpectrumOfOneColumnAndHdf5Input)
 {
   const std::string dir = fresh_dir();
