@@ -27,7 +27,7 @@ gtest_discover_tests(test_plugin
   TEST_PREFIX "plugin."
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;SANDPILE_VERSION=${SANDPILE_VERSION}"
-             TIMEOUT 300)
+             LABELS plugin TIMEOUT 300)
 
 # The lmp this build made must load its own liblammps.so.0, never Debian's
 # (package liblammps0 has the same soname).
@@ -35,4 +35,5 @@ if(SANDPILE_LAMMPS_LIBRARY_DIR)
   add_test(NAME plugin.LmpLoadsItsOwnLiblammps
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_own_liblammps.sh ${SANDPILE_LMP}
                    ${SANDPILE_LAMMPS_LIBRARY_DIR})
+  set_tests_properties(plugin.LmpLoadsItsOwnLiblammps PROPERTIES LABELS plugin)
 endif()

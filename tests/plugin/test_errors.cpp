@@ -14,6 +14,12 @@ struct BadInput {
   const char *message;  // must appear in the ERROR line
 };
 
+// ctest shows the case's name, not the bytes of the struct
+void PrintTo(const BadInput &bad, std::ostream *os)
+{
+  *os << bad.name;
+}
+
 const BadInput bad_inputs[] = {
     {"NegativeInterval", "fix feed mobile sandpile/feed -1 20 5 top top",
      "fix sandpile/feed: feed interval T = -1 must be > 0"},
