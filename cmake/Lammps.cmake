@@ -75,6 +75,10 @@ else()
   # The build tree's lmp keeps CMake's build RPATH (RUNPATH = ${_lmp_bin}), so it
   # loads this liblammps.so.0 and never Debian's (same soname) from liblammps0.
   # It is never installed (installing would strip that RPATH).
+  if(NOT EXISTS ${SANDPILE_LAMMPS_ROOT}/stamp/sandpile_lammps_build-build)
+    message(STATUS "LAMMPS will be built by the first build (about 5 minutes on 2 cores, quiet "
+                   "meanwhile; logs in ${SANDPILE_LAMMPS_ROOT}/stamp/sandpile_lammps_build-*.log)")
+  endif()
   ExternalProject_Add(sandpile_lammps_build
     PREFIX ${SANDPILE_LAMMPS_ROOT}
     SOURCE_DIR ${_lmp_src}/cmake
