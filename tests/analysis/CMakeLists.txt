@@ -18,3 +18,15 @@ sandpile_analysis_test(test_analysis_switching SOURCES test_switching.cpp LIBS s
 sandpile_analysis_test(test_analysis_dump SOURCES test_dump.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_cli SOURCES test_cli.cpp LIBS sandpile::analysis)
 add_dependencies(test_analysis_cli sandpile-analyze)
+
+# analysis.h5 read by h5py (Debian's python3-h5py), checked against numpy's FFT of the
+# same series and against summary.json.
+find_program(SANDPILE_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SANDPILE_SYSTEM_PYTHON)
+  add_test(NAME analysis.OutputReadByH5py
+           COMMAND ${SANDPILE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/h5py_reads_outputs.py
+                   $<TARGET_FILE:sandpile-analyze> ${CMAKE_CURRENT_BINARY_DIR}/tmp/h5py)
+  set_tests_properties(analysis.OutputReadByH5py PROPERTIES LABELS analysis TIMEOUT 120)
+else()
+  message(FATAL_ERROR "/usr/bin/python3 not found: scripts/install-deps.sh installs python3-h5py")
+endif()
