@@ -15,16 +15,9 @@ using namespace sandpile::dem::test;
 namespace {
 Parameters restart_case(Mode mode, const std::string &name)
 {
-  Parameters p;
-  p.mode = mode;
-  p.floor_discs = 6;
-  // T = 2.5: the previous disc has fallen g T^2 / 2 = 3.1 when the next one is released,
-  // more than the top can drop in this small pile: no release overlaps another disc.
-  p.feed_interval = 2.5;
-  p.drop_height = 5.0;
+  Parameters p = small_fed_pile(mode, name);
   p.duration = 80.0;
   p.transient = 2.0;
-  p.output = temp_path(name);
   p.seed = 9;
   return p;
 }

@@ -10,20 +10,13 @@ using namespace sandpile::dem;
 using namespace sandpile::dem::test;
 
 namespace {
-// A narrow floor (12 discs) fed every 0.5: discs run off the edges within a few tens of time.
+// Discs run off the edges of the 6-disc floor within a few tens of time units.
 Parameters small_pile(Mode mode, const std::string &name)
 {
-  Parameters p;
-  p.mode = mode;
+  Parameters p = small_fed_pile(mode, name);
   p.coulomb = CoulombRule::truncate;
-  p.floor_discs = 6;
-  // T = 2.5: the previous disc has fallen g T^2 / 2 = 3.1 when the next one is released,
-  // more than the top can drop in this small pile: no release overlaps another disc.
-  p.feed_interval = 2.5;
-  p.drop_height = 5.0;
   p.duration = 60.0;
   p.transient = 10.0;
-  p.output = temp_path(name);
   p.seed = 42;
   return p;
 }

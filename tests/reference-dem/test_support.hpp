@@ -26,4 +26,19 @@ inline std::string temp_path(const std::string &name)
   return std::string(::testing::TempDir()) + "/" + name;
 }
 
+// A small fed pile on a 6-disc floor writing series under temp_path(name); callers set
+// the duration, transient, seed and Coulomb rule.
+inline Parameters small_fed_pile(Mode mode, const std::string &name)
+{
+  Parameters p;
+  p.mode = mode;
+  p.floor_discs = 6;
+  // T = 2.5: the previous disc has fallen g T^2 / 2 = 3.1 when the next one is released,
+  // more than the top can drop in this small pile: no release overlaps another disc.
+  p.feed_interval = 2.5;
+  p.drop_height = 5.0;
+  p.output = temp_path(name);
+  return p;
+}
+
 } // namespace sandpile::dem::test
