@@ -13,17 +13,18 @@
 #
 #   bash scripts/crosscheck-long.sh [BUILD_DIR]
 #   env: T (2), H (20), RUN (4000 time units recorded), TRANSIENT (500), GROW (3000),
+#        GROW_SEED (1000: feed seed of the pile's growth),
 #        BLOCKS (10), SEED (1), PILE (existing pile checkpoint), ENGINES (all four),
 #        SANDPILE_DEM, SANDPILE_LMP_WRAPPER, OUT, WORK (keep the run files there),
 #        STATS_ONLY=1 (no runs: tabulate the runs already in WORK, e.g. after running the
 #        engines as separate invocations in parallel)
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=${1:-$repo/build}
+build=$(cd "${1:-$repo/build}" && pwd)
 dem=${SANDPILE_DEM:-$build/bin/sandpile-dem}
 lmp=${SANDPILE_LMP_WRAPPER:-$build/bin/lmp}
 T=${T:-2} H=${H:-20} RUN=${RUN:-4000} TRANSIENT=${TRANSIENT:-500} GROW=${GROW:-3000}
-BLOCKS=${BLOCKS:-10} SEED=${SEED:-1}
+BLOCKS=${BLOCKS:-10} SEED=${SEED:-1} GROW_SEED=${GROW_SEED:-1000}
 ENGINES=${ENGINES:-"lammps dem-lammps dem-paper-t dem-paper-f"}
 OUT=${OUT:-$PWD/crosscheck-long.md}
 for exe in "$dem" "$lmp"; do
@@ -39,7 +40,7 @@ pile=${PILE:-}
 if [ -z "$pile" ] && [ -f pile.ckpt ]; then pile=$work/pile.ckpt; fi
 if [ -z "$pile" ]; then
   echo "crosscheck-long: growing the pile ($GROW time units) ..." >&2
-  "$dem" --mode lammps --duration "$GROW" --T "$T" --H "$H" --seed 1000 --formats txt -o grow \
+  "$dem" --mode lammps --duration "$GROW" --T "$T" --H "$H" --seed "$GROW_SEED" --formats txt -o grow \
     --save-state pile.ckpt --quiet 2>grow.log
   pile=$work/pile.ckpt
 fi

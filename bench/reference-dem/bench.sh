@@ -15,7 +15,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/../.." && pwd)
-build=${1:-$repo/build}
+build=$(cd "${1:-$repo/build}" && pwd)
 dem=${SANDPILE_DEM:-$build/bin/sandpile-dem}
 lmp=${SANDPILE_LMP_WRAPPER:-$build/bin/lmp}
 runs=${RUNS:-5}

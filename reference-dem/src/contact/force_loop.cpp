@@ -87,7 +87,7 @@ void paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double 
   const std::uint32_t *first = list.first.data(), *second = list.second.data();
   const double *m_r = list.reduced_mass.data();
   double *u_t = list.h0.data(), *rate_prev = list.h1.data();
-  unsigned char *touching = list.touching.data();
+  std::uint64_t *touching = list.touching.data();
   double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
   double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
   const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();
@@ -120,7 +120,7 @@ void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, doubl
   const std::uint32_t *first = list.first.data(), *second = list.second.data();
   const double *m_eff = list.reduced_mass.data();
   double *u_t = list.h0.data();
-  unsigned char *touching = list.touching.data();
+  std::uint64_t *touching = list.touching.data();
   double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
   double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
   const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();

@@ -314,7 +314,8 @@ void Simulation::serialize_state(BinaryWriter &w, bool with_run) const
   w.put(d.radius), w.put(d.mass), w.put(d.inv_mass), w.put(d.inv_inertia);
   w.put(d.id), w.put(d.type);
   w.put(list_.first), w.put(list_.second), w.put(list_.reduced_mass);
-  w.put(list_.h0), w.put(list_.h1), w.put(list_.touching);
+  w.put(list_.h0), w.put(list_.h1);
+  w.put(std::vector<std::uint8_t>(list_.touching.begin(), list_.touching.end())); // 0 or 1
   w.put(list_.x_ref), w.put(list_.y_ref), w.put(list_.limit_sq);
   w.put<std::int64_t>(next_id_);
   w.put<std::uint8_t>(rebuild_pending_);
@@ -359,7 +360,14 @@ void Simulation::deserialize_state(BinaryReader &r, bool with_run)
     r.fail("saved state has " + std::to_string(d.n_fixed) +
            " floor discs, floor_discs = " + std::to_string(params_.floor_discs));
   r.get(list_.first), r.get(list_.second), r.get(list_.reduced_mass);
-  r.get(list_.h0), r.get(list_.h1), r.get(list_.touching);
+  r.get(list_.h0), r.get(list_.h1);
+  {
+    std::vector<std::uint8_t> touching;
+    r.get(touching);
+    for (std::uint8_t t : touching)
+      if (t > 1) r.fail("pair contact flag is not 0 or 1");
+    list_.touching.assign(touching.begin(), touching.end());
+  }
   r.get(list_.x_ref), r.get(list_.y_ref), r.get(list_.limit_sq);
   const std::size_t np = list_.first.size();
   for (std::size_t s : {list_.second.size(), list_.reduced_mass.size(), list_.h0.size(),

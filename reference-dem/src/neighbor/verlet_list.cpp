@@ -64,47 +64,66 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
   }
   for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   {
-    // counting sort, disc order kept inside a cell
+    // counting sort, disc order kept inside a cell; positions and radii copied in cell order so
+    // that the scan below reads each row of 3 cells as one contiguous run
     std::vector<std::uint32_t> &fill = candidates_;
     fill.assign(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t k = 0; k < n; ++k)
       cell_items_[fill[cell_of_[k]]++] = static_cast<std::uint32_t>(k);
+    sorted_x_.resize(n);
+    sorted_y_.resize(n);
+    sorted_r_.resize(n);
+    for (std::size_t s = 0; s < n; ++s) {
+      const std::uint32_t k = cell_items_[s];
+      sorted_x_[s] = d.x[k];
+      sorted_y_[s] = d.y[k];
+      sorted_r_[s] = d.radius[k];
+    }
   }
 
   const std::size_t n_fixed = d.n_fixed;
   const std::size_t no_disc = std::numeric_limits<std::size_t>::max();
+  const double *sx = sorted_x_.data(), *sy = sorted_y_.data(), *sr = sorted_r_.data();
+  const std::uint32_t *items = cell_items_.data(), *starts = cell_start_.data();
   for (std::size_t i = 0; i < n; ++i) {
-    candidates_.clear();
     const std::size_t cx = cell_of_[i] % ncx;
     const std::size_t cy = cell_of_[i] / ncx;
     const double xi = d.x[i], yi = d.y[i], ri = d.radius[i];
-    const bool i_fixed = i < n_fixed;
-    for (std::size_t yy = (cy > 0 ? cy - 1 : 0); yy <= std::min(cy + 1, ncy - 1); ++yy) {
-      for (std::size_t xx = (cx > 0 ? cx - 1 : 0); xx <= std::min(cx + 1, ncx - 1); ++xx) {
-        const std::size_t c = xx + ncx * yy;
-        for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
-          const std::uint32_t k = cell_items_[s];
-          if (k <= i) continue;
-          if (i_fixed && k < n_fixed) continue; // floor-floor pairs never matter
-          const double dx = xi - d.x[k], dy = yi - d.y[k];
-          const double cut = ri + d.radius[k] + skin;
-          if (dx * dx + dy * dy < cut * cut) candidates_.push_back(k);
-        }
+    // partners k > i; a floor disc has no floor partner
+    const std::uint32_t lowest =
+        static_cast<std::uint32_t>(i < n_fixed ? std::max(i + 1, n_fixed) : i + 1);
+    const std::size_t x_lo = cx > 0 ? cx - 1 : 0, x_hi = std::min(cx + 1, ncx - 1);
+    const std::size_t y_lo = cy > 0 ? cy - 1 : 0, y_hi = std::min(cy + 1, ncy - 1);
+    std::size_t scanned = 0;
+    for (std::size_t yy = y_lo; yy <= y_hi; ++yy)
+      scanned += starts[x_hi + 1 + ncx * yy] - starts[x_lo + ncx * yy];
+    if (candidates_.size() < scanned) candidates_.resize(scanned);
+    // Branch-free: every scanned disc is written, the count advances only for a partner (the
+    // test is a coin flip for the branch predictor).
+    std::uint32_t *cand = candidates_.data();
+    std::size_t nc = 0;
+    for (std::size_t yy = y_lo; yy <= y_hi; ++yy) {
+      const std::uint32_t s_end = starts[x_hi + 1 + ncx * yy];
+      for (std::uint32_t s = starts[x_lo + ncx * yy]; s < s_end; ++s) {
+        const double dx = xi - sx[s], dy = yi - sy[s];
+        const double cut = ri + sr[s] + skin;
+        cand[nc] = items[s];
+        nc += static_cast<std::size_t>((items[s] >= lowest) & (dx * dx + dy * dy < cut * cut));
       }
     }
     // insertion sort: a handful of candidates
-    for (std::size_t a = 1; a < candidates_.size(); ++a)
-      for (std::size_t b = a; b > 0 && candidates_[b - 1] > candidates_[b]; --b)
-        std::swap(candidates_[b - 1], candidates_[b]);
+    for (std::size_t a = 1; a < nc; ++a)
+      for (std::size_t b = a; b > 0 && cand[b - 1] > cand[b]; --b) std::swap(cand[b - 1], cand[b]);
     const std::size_t oi = old_of_new.empty() ? i : old_of_new[i];
-    for (std::uint32_t k : candidates_) {
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::uint32_t k = cand[c];
       first.push_back(static_cast<std::uint32_t>(i));
       second.push_back(k);
       reduced_mass.push_back(d.mass[i] * d.mass[k] / (d.mass[i] + d.mass[k]));
       radius_i.push_back(d.radius[i]);
       radius_j.push_back(d.radius[k]);
       double a = 0.0, b = 0.0;
-      unsigned char t = 0;
+      std::uint64_t t = 0;
       const std::size_t ok = old_of_new.empty() ? k : old_of_new[k];
       if (oi != no_disc && ok != no_disc && oi < n_old && ok < n_old) {
         for (std::uint32_t p = old_row_start_[oi]; p < old_row_start_[oi + 1]; ++p) {

@@ -27,7 +27,9 @@ public:
   std::vector<std::uint32_t> first, second;
   std::vector<double> reduced_mass, radius_i, radius_j;
   std::vector<double> h0, h1; // history: paper (u_t, previous rate of u_t), lammps (u_t, -)
-  std::vector<unsigned char> touching; // pair was in contact at the last evaluation
+  // pair was in contact at the last evaluation (0 or 1). 64 bits wide like the doubles: with a
+  // byte flag GCC vectorises the pair loop 64 pairs at a time and spills most of its registers.
+  std::vector<std::uint64_t> touching;
   // scratch of the force loop: each pair's force on i and torques (sized with the list)
   std::vector<double> pair_fx, pair_fy, pair_torque_i, pair_torque_j;
   // positions of the build, and each disc's allowed squared displacement
@@ -58,10 +60,11 @@ private:
   // cell list scratch (grow-only)
   std::vector<std::uint32_t> cell_start_, cell_items_, cell_of_;
   std::vector<std::uint32_t> candidates_, pair_count_;
+  std::vector<double> sorted_x_, sorted_y_, sorted_r_; // positions, radii in cell order
   // previous list, for the history carry-over
   std::vector<std::uint32_t> old_first_, old_second_, old_row_start_;
   std::vector<double> old_h0_, old_h1_;
-  std::vector<unsigned char> old_touching_;
+  std::vector<std::uint64_t> old_touching_;
 };
 
 } // namespace sandpile::dem
