@@ -6,6 +6,7 @@
 #   dem-lammps   sandpile-dem --mode lammps    (the same contact law and integrator)
 #   dem-paper-t  sandpile-dem --mode paper --coulomb truncate   (AB2, m_r law, torque arm r)
 #   dem-paper-f  sandpile-dem --mode paper --coulomb freeze     (the literal Coulomb rule)
+#   dem-paper-g  sandpile-dem --mode paper --coulomb freeze-growth (literal, growth of |u_t| only)
 # All start from one pile grown by the DEM (LAMMPS-equivalent mode) and converted to a LAMMPS
 # restart file. Means carry standard errors from block averages (BLOCKS blocks; the series
 # are strongly correlated, so these errors are what "agree within statistical errors" uses).
@@ -14,7 +15,7 @@
 #   bash scripts/crosscheck-long.sh [BUILD_DIR]
 #   env: T (2), H (20), RUN (4000 time units recorded), TRANSIENT (500), GROW (3000),
 #        GROW_SEED (1000: feed seed of the pile's growth),
-#        BLOCKS (10), SEED (1), PILE (existing pile checkpoint), ENGINES (all four),
+#        BLOCKS (10), SEED (1), PILE (existing pile checkpoint), ENGINES (all five),
 #        SANDPILE_DEM, SANDPILE_LMP_WRAPPER, OUT, WORK (keep the run files there),
 #        STATS_ONLY=1 (no runs: tabulate the runs already in WORK, e.g. after running the
 #        engines as separate invocations in parallel)
@@ -25,7 +26,7 @@ dem=${SANDPILE_DEM:-$build/bin/sandpile-dem}
 lmp=${SANDPILE_LMP_WRAPPER:-$build/bin/lmp}
 T=${T:-2} H=${H:-20} RUN=${RUN:-4000} TRANSIENT=${TRANSIENT:-500} GROW=${GROW:-3000}
 BLOCKS=${BLOCKS:-10} SEED=${SEED:-1} GROW_SEED=${GROW_SEED:-1000}
-ENGINES=${ENGINES:-"lammps dem-lammps dem-paper-t dem-paper-f"}
+ENGINES=${ENGINES:-"lammps dem-lammps dem-paper-t dem-paper-f dem-paper-g"}
 OUT=${OUT:-$PWD/crosscheck-long.md}
 for exe in "$dem" "$lmp"; do
   [ -x "$exe" ] || { echo "crosscheck-long: $exe is not an executable (build first)" >&2; exit 1; }
@@ -61,6 +62,7 @@ run_engine() {
       local mode=lammps coulomb=truncate
       [ "$e" = dem-paper-t ] && mode=paper
       [ "$e" = dem-paper-f ] && mode=paper && coulomb=freeze
+      [ "$e" = dem-paper-g ] && mode=paper && coulomb=freeze-growth
       "$dem" --mode "$mode" --coulomb "$coulomb" --initial "$pile" --T "$T" --H "$H" \
         --seed "$SEED" --transient "$TRANSIENT" --duration "$total" --formats txt -o "$e" \
         --dump "$e.dump" --dump-interval 10 --quiet 2>"$e.log" ;;

@@ -37,8 +37,9 @@ void write_all(const std::string &path, const std::string &s)
 TEST(Checkpoint, RestartGivesBitIdenticalSeries)
 {
   for (Mode mode : {Mode::paper, Mode::lammps}) {
-    for (CoulombRule rule : {CoulombRule::freeze, CoulombRule::truncate}) {
-      if (mode == Mode::lammps && rule == CoulombRule::freeze) continue;
+    for (CoulombRule rule :
+         {CoulombRule::freeze, CoulombRule::truncate, CoulombRule::freeze_growth}) {
+      if (mode == Mode::lammps && rule != CoulombRule::truncate) continue; // one law there
       Parameters p = restart_case(mode, "ckpt");
       p.coulomb = rule;
       Simulation whole(p);

@@ -56,6 +56,27 @@ TEST(ContactLaw, LiteralRuleFreezesTheSpringAtTheCoulombLimit)
   EXPECT_EQ(law.evaluate(delta, 0.0, 0.3, m_r, u_limit).u_t_rate, 0.0);
 }
 
+TEST(ContactLaw, FreezeGrowthHoldsTheSpringButLetsItRelax)
+{
+  const double m_r = 0.5, delta = 1e-3;
+  const double f_n = m_r * 1.0e4 * delta;
+  const double u_limit = 0.5 * f_n / (2.0e3 * m_r);
+  PaperContactLaw law = paper(CoulombRule::freeze_growth);
+  // below the limit: as the literal rule, du_t/dt = -slip either way
+  EXPECT_DOUBLE_EQ(law.evaluate(delta, 0.0, 0.3, m_r, 0.5 * u_limit).u_t_rate, -0.3);
+  EXPECT_DOUBLE_EQ(law.evaluate(delta, 0.0, -0.3, m_r, 0.5 * u_limit).u_t_rate, 0.3);
+  // above the limit, slip still stretching the spring (-slip has the sign of u_t): held, f_t not
+  // cut back
+  PaperContactForce held = law.evaluate(delta, 0.0, -0.3, m_r, 2.0 * u_limit);
+  EXPECT_EQ(held.u_t_rate, 0.0);
+  EXPECT_DOUBLE_EQ(held.f_t, 2.0 * 0.5 * f_n);
+  EXPECT_EQ(law.evaluate(delta, 0.0, 0.3, m_r, -2.0 * u_limit).u_t_rate, 0.0);
+  // above the limit, slip reversed: the spring relaxes (the literal rule keeps it frozen)
+  EXPECT_DOUBLE_EQ(law.evaluate(delta, 0.0, 0.3, m_r, 2.0 * u_limit).u_t_rate, -0.3);
+  EXPECT_DOUBLE_EQ(law.evaluate(delta, 0.0, -0.3, m_r, -2.0 * u_limit).u_t_rate, 0.3);
+  EXPECT_EQ(paper(CoulombRule::freeze).evaluate(delta, 0.0, 0.3, m_r, 2.0 * u_limit).u_t_rate, 0.0);
+}
+
 TEST(ContactLaw, TruncationRuleCutsTheSpringBackToTheLimit)
 {
   const double m_r = 0.5, delta = 1e-3;

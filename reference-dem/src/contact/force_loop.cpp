@@ -148,10 +148,17 @@ void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, doubl
 
 void paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
 {
-  if (law.rule == CoulombRule::freeze)
+  switch (law.rule) {
+  case CoulombRule::freeze:
     paper_pairs<CoulombRule::freeze>(d, list, law, dt);
-  else
+    break;
+  case CoulombRule::truncate:
     paper_pairs<CoulombRule::truncate>(d, list, law, dt);
+    break;
+  case CoulombRule::freeze_growth:
+    paper_pairs<CoulombRule::freeze_growth>(d, list, law, dt);
+    break;
+  }
   accumulate(d, list);
 }
 

@@ -42,9 +42,15 @@ struct PaperContactLaw {
   // mass, u_t current tangential elongation.
   PaperContactForce evaluate(double delta, double v_n, double slip, double m_r, double u_t) const
   {
-    return rule == CoulombRule::freeze
-               ? evaluate_with<CoulombRule::freeze>(delta, v_n, slip, m_r, u_t)
-               : evaluate_with<CoulombRule::truncate>(delta, v_n, slip, m_r, u_t);
+    switch (rule) {
+    case CoulombRule::freeze:
+      return evaluate_with<CoulombRule::freeze>(delta, v_n, slip, m_r, u_t);
+    case CoulombRule::freeze_growth:
+      return evaluate_with<CoulombRule::freeze_growth>(delta, v_n, slip, m_r, u_t);
+    case CoulombRule::truncate:
+      break;
+    }
+    return evaluate_with<CoulombRule::truncate>(delta, v_n, slip, m_r, u_t);
   }
 
   // The same with the rule fixed at compile time (the pair loop's form).
@@ -61,6 +67,10 @@ struct PaperContactLaw {
       // Literal: u_t integrates only while |f_t| < mu |f_n| (Theta(0) = 0), else it is frozen
       // and f_t is not cut back.
       rate = std::fabs(u_t) < u_limit ? -slip : 0.0;
+    } else if constexpr (Rule == CoulombRule::freeze_growth) {
+      // The same Theta, applied only to a change that would increase |u_t| (-slip of the sign
+      // of u_t): a spring at the limit is held, and relaxes as soon as the slip reverses.
+      rate = (std::fabs(u_t) < u_limit || u_t * slip > 0.0) ? -slip : 0.0;
     } else {
       // Cundall-Strack: the spring is cut back so that |f_t| <= mu |f_n|, and keeps sliding.
       u_t = u_t > u_limit ? u_limit : (u_t < -u_limit ? -u_limit : u_t);

@@ -73,14 +73,17 @@ const std::vector<Key> &keys()
        },
        [](const Parameters &p) { return std::string(to_string(p.mode)); }},
       {"coulomb", "", true,
-       "freeze | truncate: paper mode's Coulomb rule (default freeze, the literal one)",
+       "freeze | truncate | freeze-growth: paper mode's Coulomb rule (default freeze, the literal "
+       "one)",
        [](Parameters &p, const std::string &k, const std::string &v) {
          if (v == "freeze")
            p.coulomb = CoulombRule::freeze;
          else if (v == "truncate")
            p.coulomb = CoulombRule::truncate;
+         else if (v == "freeze-growth")
+           p.coulomb = CoulombRule::freeze_growth;
          else
-           throw ConfigError(k + ": '" + v + "' is not one of freeze, truncate");
+           throw ConfigError(k + ": '" + v + "' is not one of freeze, truncate, freeze-growth");
        },
        [](const Parameters &p) { return std::string(to_string(p.coulomb)); }},
       {"k_n", "", true, "normal spring constant per unit reduced mass (1e4)", SPD_DOUBLE(k_n)},
@@ -177,7 +180,15 @@ const char *to_string(Mode m)
 }
 const char *to_string(CoulombRule c)
 {
-  return c == CoulombRule::freeze ? "freeze" : "truncate";
+  switch (c) {
+  case CoulombRule::freeze:
+    return "freeze";
+  case CoulombRule::truncate:
+    return "truncate";
+  case CoulombRule::freeze_growth:
+    return "freeze-growth";
+  }
+  return "?";
 }
 const char *to_string(DiameterDistribution d)
 {

@@ -25,8 +25,10 @@ enum class Mode {
 };
 
 enum class CoulombRule {
-  freeze,   // paper, read literally: du_t/dt = -slip * Theta(mu|Fn| - |Ft|)
-  truncate, // Cundall-Strack: |Ft| is cut back to mu|Fn| (what LAMMPS does)
+  freeze,        // paper, read literally: du_t/dt = -slip * Theta(mu|Fn| - |Ft|)
+  truncate,      // Cundall-Strack: |Ft| is cut back to mu|Fn| (what LAMMPS does)
+  freeze_growth, // the literal Theta applied to the growth of |u_t| only: a spring at or above
+                 // the limit is held, but relaxes as soon as the slip reverses
 };
 
 enum class DiameterDistribution {
