@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "contact/pair_differences.hpp"
 #include "feed/random.hpp"
 #include "neighbor/verlet_list.hpp"
 #include "test_support.hpp"
@@ -138,4 +139,34 @@ TEST(NeighborList, FreeDiscsMayMoveHalfTheWideMarginButNoFurther)
   d.y[3] += 2e-6;
   d.x[1] += 0.5 * skin + 1e-6;
   EXPECT_TRUE(list.needs_rebuild(d));
+}
+
+// The pair loop's inputs x_i - x_j, ... for every listed pair, against the plain definition:
+// exactly equal (the same subtractions), with the AVX-512 transposes if the build has them, for
+// pair counts with and without a remainder of the 8-pair blocks.
+TEST(NeighborList, PairDifferencesAreTheStateDifferencesOfEveryPair)
+{
+  bool saw_remainder = false;
+  for (std::size_t n : {300, 333, 400, 401}) {
+    Discs d = random_discs(n, 17 + n);
+    Random rng(n);
+    for (std::size_t k = d.n_fixed; k < d.size(); ++k) {
+      d.vx[k] = rng.uniform() - 0.5;
+      d.vy[k] = 3.0 * (rng.uniform() - 0.5);
+    }
+    VerletList list;
+    list.build(d);
+    ASSERT_GT(list.pairs(), 16u);
+    saw_remainder |= list.pairs() % 8 != 0;
+    pair_differences(d, list);
+    for (std::size_t p = 0; p < list.pairs(); ++p) {
+      const std::uint32_t i = list.first[p], j = list.second[p];
+      ASSERT_EQ(list.pair_dx[p], d.x[i] - d.x[j]) << "pair " << p;
+      ASSERT_EQ(list.pair_dy[p], d.y[i] - d.y[j]) << "pair " << p;
+      ASSERT_EQ(list.pair_dvx[p], d.vx[i] - d.vx[j]) << "pair " << p;
+      ASSERT_EQ(list.pair_dvy[p], d.vy[i] - d.vy[j]) << "pair " << p;
+    }
+  }
+  EXPECT_TRUE(saw_remainder);
+  RecordProperty("avx512", pair_differences_use_avx512() ? "yes" : "no");
 }

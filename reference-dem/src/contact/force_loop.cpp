@@ -1,5 +1,7 @@
 #include "contact/force_loop.hpp"
 
+#include "contact/pair_differences.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,7 +10,8 @@ namespace sandpile::dem {
 // Two passes per evaluation (measured faster here than one fused scalar pass):
 //  1. per pair, independent of all other pairs: geometry, the law, the history update, the
 //     pair's force and torques into the list's scratch arrays. No stores to disc arrays, no
-//     branches (selects only): GCC vectorises it (gathers of the disc arrays).
+//     branches (selects only): GCC vectorises it. The differences of the disc states come from
+//     pair_differences() (the random reads of the discs, done ahead), the spins by gathers.
 //  2. accumulation of the pair forces into the discs, in pair order (i, then j), so the sums
 //     come out the same whatever the vector width.
 // A pair whose discs do not touch gets zero force and its history reset (u_t = 0).
@@ -20,30 +23,32 @@ struct PairGeometry {
   bool touch;
 };
 
-// Raw pointers to the disc arrays the pair loop reads.
-struct DiscView {
-  const double *x, *y, *vx, *vy, *omega;
-  explicit DiscView(const Discs &d)
-      : x(d.x.data()), y(d.y.data()), vx(d.vx.data()), vy(d.vy.data()), omega(d.omega.data())
+// What the pair loop reads: the per-pair differences (pair_differences.hpp) and the spins.
+struct PairInputs {
+  const double *dx, *dy, *dvx, *dvy, *omega;
+  PairInputs(const Discs &d, const VerletList &list)
+      : dx(list.pair_dx.data()), dy(list.pair_dy.data()), dvx(list.pair_dvx.data()),
+        dvy(list.pair_dvy.data()), omega(d.omega.data())
   {}
 };
 
-inline PairGeometry geometry(const DiscView &d, int i, int j, double r_i, double r_j)
+inline PairGeometry geometry(const PairInputs &in, std::size_t p, int i, int j, double r_i,
+                             double r_j)
 {
-  const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
+  const double dx = in.dx[p], dy = in.dy[p];
   const double rsq = dx * dx + dy * dy;
   const double rsum = r_i + r_j;
   const double r = std::sqrt(rsq > 1e-300 ? rsq : 1e-300); // coincident centres: n = 0
   const double inv_r = 1.0 / r;
   const double nx = dx * inv_r, ny = dy * inv_r;
-  const double dvx = d.vx[i] - d.vx[j], dvy = d.vy[i] - d.vy[j];
+  const double dvx = in.dvx[p], dvy = in.dvy[p];
   PairGeometry g;
   g.nx = nx;
   g.ny = ny;
   g.delta = rsum - r;
   g.v_n = dvx * nx + dvy * ny;
   // t = (n_y, -n_x): slip of i's contact point relative to j's
-  g.slip = dvx * ny - dvy * nx + r_i * d.omega[i] + r_j * d.omega[j];
+  g.slip = dvx * ny - dvy * nx + r_i * in.omega[i] + r_j * in.omega[j];
   g.touch = rsq < rsum * rsum;
   return g;
 }
@@ -91,12 +96,13 @@ void paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double 
   double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
   double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
   const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();
-  const DiscView dc(d);
+  pair_differences(d, list);
+  const PairInputs in(d, list);
 #pragma omp simd
   for (std::size_t p = 0; p < np; ++p) {
     // signed 32-bit indices: the vector gathers take them as they are
     const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
-    const PairGeometry g = geometry(dc, i, j, rad_i[p], rad_j[p]);
+    const PairGeometry g = geometry(in, p, i, j, rad_i[p], rad_j[p]);
     const PaperContactForce c = law.evaluate_with<Rule>(g.delta, g.v_n, g.slip, m_r[p], u_t[p]);
     // AB2 for u_t; Euler on the contact's first step (no previous rate)
     const double increment =
@@ -124,12 +130,13 @@ void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, doubl
   double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
   double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
   const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();
-  const DiscView dc(d);
+  pair_differences(d, list);
+  const PairInputs in(d, list);
 #pragma omp simd
   for (std::size_t p = 0; p < np; ++p) {
     // signed 32-bit indices: the vector gathers take them as they are
     const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
-    const PairGeometry g = geometry(dc, i, j, rad_i[p], rad_j[p]);
+    const PairGeometry g = geometry(in, p, i, j, rad_i[p], rad_j[p]);
     double u = u_t[p];
     const LammpsContactForce c = law.evaluate_with<HistoryUpdate>(g.delta, g.v_n, g.slip, m_eff[p],
                                                                   rad_i[p], rad_j[p], dt, u);

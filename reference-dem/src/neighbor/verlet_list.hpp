@@ -32,6 +32,9 @@ public:
   std::vector<std::uint64_t> touching;
   // scratch of the force loop: each pair's force on i and torques (sized with the list)
   std::vector<double> pair_fx, pair_fy, pair_torque_i, pair_torque_j;
+  // scratch of contact/pair_differences: x_i - x_j, y_i - y_j, vx_i - vx_j, vy_i - vy_j per pair,
+  // and (x, y, vx, vy) per disc
+  std::vector<double> pair_dx, pair_dy, pair_dvx, pair_dvy, packed_state;
   // positions of the build, and each disc's allowed squared displacement
   std::vector<double> x_ref, y_ref, limit_sq;
   double skin = 0.3;
@@ -50,6 +53,10 @@ public:
       pair_fy.resize(first.size());
       pair_torque_i.resize(first.size());
       pair_torque_j.resize(first.size());
+      pair_dx.resize(first.size());
+      pair_dy.resize(first.size());
+      pair_dvx.resize(first.size());
+      pair_dvy.resize(first.size());
     }
   }
 
