@@ -7,6 +7,9 @@
 # steps/s of every run, the medians and their ratio, from wall-clock time and from CPU time
 # (steps per CPU second: on a machine shared with other work this is the fair figure; LAMMPS's
 # is its loop time times its "% CPU use").
+# A third engine, stock LAMMPS with pair_style gran/hooke/history (one k for all pairs, no
+# limit_damping: not the project's contact law, but the fastest stock granular pair style), is
+# timed alongside as the speed reference the contact law does not constrain.
 #
 #   bash bench/reference-dem/bench.sh [BUILD_DIR]
 #   env: RUNS (5), STEPS (20000), PILE (a pile checkpoint; default: grown here, ~1 min),
@@ -40,7 +43,15 @@ fi
 discs=$(awk '/ atoms$/ {print $1 - 80; exit}' pile.data)
 duration=$(awk -v s="$steps" 'BEGIN {printf "%g", s * 1e-3}')
 
-dem_rates=() lmp_rates=() dem_cpus=() lmp_cpus=()
+dem_rates=() lmp_rates=() dem_cpus=() lmp_cpus=() hh_cpus=()
+# steps per CPU second of a LAMMPS run: loop time and "% CPU use" of its screen output
+lmp_cpu_rate() { # screen-file
+  local loop cpu
+  loop=$(awk '/^Loop time of/ {print $4}' "$1")
+  [ -n "$loop" ] || { echo "bench: LAMMPS failed:" >&2; tail -20 "$1" >&2; exit 1; }
+  cpu=$(awk '/% CPU use/ {sub("%", "", $1); print $1}' "$1")
+  awk -v t="$loop" -v s="$steps" -v c="$cpu" 'BEGIN {printf "%.0f", s / t * 100 / c}'
+}
 for r in $(seq 1 "$runs"); do
   out=$("$dem" --mode "$mode" --coulomb truncate --initial "$pile" --duration "$duration" --T 2 \
     --H 20 --seed "$r" --formats txt -o dem --quiet 2>&1)
@@ -51,14 +62,17 @@ for r in $(seq 1 "$runs"); do
   loop=$(awk '/^Loop time of/ {print $4}' lmp.out)
   [ -n "$loop" ] || { echo "bench: LAMMPS failed:" >&2; tail -20 lmp.out >&2; exit 1; }
   lmp_rate=$(awk -v t="$loop" -v s="$steps" 'BEGIN {printf "%.0f", s / t}')
-  cpu=$(awk '/% CPU use/ {sub("%", "", $1); print $1}' lmp.out)
-  lmp_cpu=$(awk -v r="$lmp_rate" -v c="$cpu" 'BEGIN {printf "%.0f", r * 100 / c}')
-  printf 'run %d: wall: sandpile-dem %7.0f  lammps %7.0f steps/s | CPU: sandpile-dem %7.0f  lammps %7.0f steps/s\n' \
-    "$r" "$dem_rate" "$lmp_rate" "$dem_cpu" "$lmp_cpu"
+  lmp_cpu=$(lmp_cpu_rate lmp.out)
+  "$lmp" -in "$here/lammps-pile.in" -var data pile.data -var steps "$steps" -var seed "$r" \
+    -var pair hooke/history -log none -screen hh.out >/dev/null 2>&1 || true
+  hh_cpu=$(lmp_cpu_rate hh.out)
+  printf 'run %d: wall: sandpile-dem %7.0f  lammps %7.0f steps/s | CPU: sandpile-dem %7.0f  lammps %7.0f  lammps gran/hooke/history %7.0f steps/s\n' \
+    "$r" "$dem_rate" "$lmp_rate" "$dem_cpu" "$lmp_cpu" "$hh_cpu"
   dem_rates+=("$dem_rate")
   lmp_rates+=("$lmp_rate")
   dem_cpus+=("$dem_cpu")
   lmp_cpus+=("$lmp_cpu")
+  hh_cpus+=("$hh_cpu")
 done
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 dem_med=$(median "${dem_rates[@]}")
@@ -72,3 +86,9 @@ printf 'median wall: sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS %.0f step
   "$mode" "$dem_med" "$lmp_med" "$(ratio "$dem_med" "$lmp_med")"
 printf 'median CPU:  sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS %.0f steps/s, ratio %s\n' \
   "$mode" "$dem_cmed" "$lmp_cmed" "$(ratio "$dem_cmed" "$lmp_cmed")"
+hh_cmed=$(median "${hh_cpus[@]}")
+printf 'median CPU:  sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS gran/hooke/history %.0f steps/s, ratio %s\n' \
+  "$mode" "$dem_cmed" "$hh_cmed" "$(ratio "$dem_cmed" "$hh_cmed")"
+printf 'paper-length point (1.02e8 steps) at the median CPU rate: sandpile-dem %.0f min, LAMMPS %.0f min, gran/hooke/history %.0f min\n' \
+  "$(awk -v r="$dem_cmed" 'BEGIN {print 1.02e8 / r / 60}')" "$(awk -v r="$lmp_cmed" 'BEGIN {print 1.02e8 / r / 60}')" \
+  "$(awk -v r="$hh_cmed" 'BEGIN {print 1.02e8 / r / 60}')"

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# The mean of x_top over independent runs of both engines: LAMMPS (inputs/sandpile.in) and the
+# reference DEM in LAMMPS-equivalent mode. x_top's spectrum is close to 1/f, so block errors
+# within one run are far too small; here each of SEEDS seeds gives one independent run per
+# engine (its own pile, grown by the DEM with feed seed 1000 + seed, and its own feed seed), and
+# the error of the mean is the spread of the per-run means over sqrt(runs). By the symmetry of
+# the set-up the mean is 0 for both engines. Also tabulated: the per-run standard deviation of
+# x_top and the mean of y_top, each with its error over the runs.
+# Output: a markdown table on stdout (also written to OUT, default crosscheck-xtop.md).
+#
+#   bash scripts/crosscheck-xtop.sh [BUILD_DIR]
+#   env: SEEDS ("1 2 3 4"), T (2), H (20), RUN (4000), TRANSIENT (500), GROW (3000),
+#        WORK (keep the runs there: WORK/seed-<s>), STATS_ONLY=1 (tabulate the runs in WORK)
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=$(cd "${1:-$repo/build}" && pwd)
+SEEDS=${SEEDS:-"1 2 3 4"}
+TRANSIENT=${TRANSIENT:-500}
+OUT=${OUT:-$PWD/crosscheck-xtop.md}
+work=${WORK:-$(mktemp -d "${TMPDIR:-/tmp}/sandpile-xtop.XXXXXX")}
+mkdir -p "$work"
+echo "crosscheck-xtop: working in $work" >&2
+start=$(date +%s)
+if [ "${STATS_ONLY:-0}" != 1 ]; then
+  for s in $SEEDS; do
+    echo "crosscheck-xtop: seed $s ..." >&2
+    WORK="$work/seed-$s" SEED="$s" GROW_SEED=$((1000 + s)) ENGINES="lammps dem-lammps" \
+      OUT="$work/seed-$s/crosscheck-long.md" TRANSIENT="$TRANSIENT" \
+      bash "$repo/scripts/crosscheck-long.sh" "$build" >/dev/null
+  done
+fi
+
+# mean and standard deviation of a column (by name) over samples with time > TRANSIENT
+run_stats() { # file column
+  awk -v col="$2" -v tmin="$TRANSIENT" '
+    /^#/ { header = $0; next }
+    !c { n = split(substr(header, 2), names); for (k = 1; k <= n; ++k) { if (names[k] == col) c = k; if (names[k] == "time") tc = k }
+         if (!c) { print "no column " col > "/dev/stderr"; exit 1 } }
+    $tc > tmin { m++; s += $c; ss += $c * $c }
+    END { mean = s / m; printf "%.4f %.4f\n", mean, sqrt((ss - m * mean * mean) / (m - 1)) }' "$1"
+}
+# mean and standard error of a list of numbers
+over_runs() { awk '{ n++; s += $1; ss += $1 * $1 } END { m = s / n; printf "%.3f ± %.3f", m, (n > 1 ? sqrt((ss - n * m * m) / (n - 1) / n) : 0) }'; }
+
+{
+  echo "x_top over independent runs: T = ${T:-2}, H = ${H:-20}, ${RUN:-4000} time units recorded per run"
+  echo "after a transient of $TRANSIENT; seeds $SEEDS (one run per seed and engine, each from its own pile)."
+  echo "Columns: mean over the runs ± its standard error (spread of the runs / sqrt(runs))."
+  echo
+  echo "| engine | runs | per-run x_top means | x_top mean | x_top sd | y_top mean |"
+  echo "|---|---|---|---|---|---|"
+  for e in lammps dem-lammps; do
+    xm="" xs="" ym="" list=""
+    for s in $SEEDS; do
+      f="$work/seed-$s/$e.top.txt"
+      [ -f "$f" ] || { echo "crosscheck-xtop: $f is missing" >&2; exit 1; }
+      read -r m sd < <(run_stats "$f" x_top)
+      read -r y _ < <(run_stats "$f" y_top)
+      xm+="$m"$'\n' xs+="$sd"$'\n' ym+="$y"$'\n'
+      list+="$(printf '%.2f' "$m") "
+    done
+    printf '| %s | %d | %s | %s | %s | %s |\n' "$e" "$(wc -w <<<"$SEEDS")" "${list% }" \
+      "$(printf '%s' "$xm" | over_runs)" "$(printf '%s' "$xs" | over_runs)" "$(printf '%s' "$ym" | over_runs)"
+  done
+  echo
+  echo "wall time $(( $(date +%s) - start )) s"
+} | tee "$OUT"
