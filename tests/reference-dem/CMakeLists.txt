@@ -5,6 +5,7 @@ add_executable(reference_dem_tests
   test_integrators.cpp
   test_incline.cpp
   test_neighbor_list.cpp
+  test_force_loop.cpp
   test_run.cpp
   test_checkpoint.cpp
   test_config.cpp)

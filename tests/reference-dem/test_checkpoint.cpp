@@ -102,7 +102,7 @@ TEST(Checkpoint, CorruptTruncatedOrForeignFilesAreRefused)
   std::string other_version = good;
   other_version[8] = 7;
   expect_refused(other_version, "version");
-  // mismatched physics: the checkpoint was written with T = 2.5
+  // mismatched physics: the checkpoint was written with T = 3
   Parameters pm = p;
   pm.restart = p.checkpoint;
   pm.feed_interval = 1.0;

@@ -48,13 +48,24 @@ TEST(NeighborList, ListsExactlyThePairsWithinCutoffPlusSkin)
   list.skin = 0.3;
   list.build(d);
   std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+  const auto touching = brute_force_pairs(d, 0.0);
+  std::size_t touching_part = 0;
   for (std::size_t p = 0; p < list.pairs(); ++p) {
-    listed.insert({list.first[p], list.second[p]});
-    if (p > 0) { // sorted by (first, second)
+    const std::pair<std::uint32_t, std::uint32_t> pair{list.first[p], list.second[p]};
+    listed.insert(pair);
+    // the touching pairs first, then the others; each part sorted by (first, second)
+    const bool touches = touching.count(pair) != 0;
+    if (touches) {
+      EXPECT_EQ(touching_part++, p) << "touching pair after a non-touching one";
+    }
+    if (p > 0 && (p != touching.size())) {
       EXPECT_TRUE(list.first[p - 1] < list.first[p] ||
                   (list.first[p - 1] == list.first[p] && list.second[p - 1] < list.second[p]));
     }
   }
+  EXPECT_EQ(touching_part, touching.size());
+  EXPECT_GT(touching.size(), 100u);
+  EXPECT_LT(touching.size(), list.pairs());
   EXPECT_EQ(listed, brute_force_pairs(d, 0.3));
 }
 

@@ -31,7 +31,7 @@ TEST(Run, MassBalanceInsertedEqualsPresentPlusRemoved)
     sim.run();
     const RunCounters &c = sim.counters();
     // one disc per T, the last queued one (at t = duration) is not inserted
-    EXPECT_EQ(c.fed, 59) << to_string(mode);
+    EXPECT_EQ(c.fed, 49) << to_string(mode);
     EXPECT_EQ(c.overlaps, 0) << to_string(mode);
     EXPECT_GT(c.removed, 2) << to_string(mode) << ": the test needs discs leaving";
     EXPECT_EQ(c.initial + c.fed, static_cast<long>(sim.discs().mobile()) + c.removed);
@@ -79,7 +79,7 @@ TEST(Run, SeriesFilesReadBackInTextAndHdf5)
     for (const char *key : {"engine", "T", "H", "seed", "dt", "contact_law", "version"})
       EXPECT_TRUE(top.parameter(key).has_value()) << key << ext;
     EXPECT_EQ(*top.parameter("engine"), "sandpile-dem");
-    EXPECT_EQ(*top.parameter("T"), "2.5");
+    EXPECT_EQ(*top.parameter("T"), "3");
     EXPECT_EQ(*top.parameter("coulomb"), "truncate");
     // a non-empty pile has its top above the floor discs' centres; an empty one reports 0
     for (std::size_t r = 0; r < top.rows(); ++r) {
@@ -100,11 +100,11 @@ TEST(Run, FedDiscsAreReleasedAtTheTopPlusH)
   p.floor_discs = 20;
   p.release_jitter = 0.0;
   Simulation sim(p);
-  // step to a feed time (multiple of T = 2.5) at which the pile is not empty
+  // step to a feed time (multiple of T = 3) at which the pile is not empty
   double y_top = 0.0;
   long fed_before = 0;
   for (int tick = 1; tick < 8 && !(y_top > 0.5); ++tick) {
-    while (sim.time() < 2.5 * tick) sim.step();
+    while (sim.time() < 3.0 * tick) sim.step();
     y_top = sim.observe().y_top;
     fed_before = sim.counters().fed;
   }

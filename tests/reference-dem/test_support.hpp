@@ -33,9 +33,10 @@ inline Parameters small_fed_pile(Mode mode, const std::string &name)
   Parameters p;
   p.mode = mode;
   p.floor_discs = 6;
-  // T = 2.5: the previous disc has fallen g T^2 / 2 = 3.1 when the next one is released,
-  // more than the top can drop in this small pile: no release overlaps another disc.
-  p.feed_interval = 2.5;
+  // T = 3: the previous disc has fallen g T^2 / 2 = 4.5 when the next one is released, more
+  // than the top of this small pile drops between two releases (the height of 4 to 5 discs):
+  // no release overlaps another disc.
+  p.feed_interval = 3.0;
   p.drop_height = 5.0;
   p.output = temp_path(name);
   return p;

@@ -53,41 +53,83 @@ inline PairGeometry geometry(const PairInputs &in, std::size_t p, int i, int j, 
   return g;
 }
 
+// Which blocks of the list to evaluate (block_live): those with a pair touching now (from
+// pair_differences), and those with a pair that touched at the last evaluation (their pairs'
+// history and force must be zeroed once). Sets block_touching for the next evaluation.
+void live_blocks(VerletList &list)
+{
+  const std::size_t nb = list.block_touching_now.size();
+  list.block_touching.resize(nb, 1);
+  list.block_live.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    list.block_live[b] = list.block_touching_now[b] | list.block_touching[b];
+    list.block_touching[b] = list.block_touching_now[b];
+  }
+}
+
+// body(p) for every pair of the live blocks, each run of consecutive live blocks as one loop
+// (vectorised: `body` has no branches).
+template <class Body> void for_live_pairs(const VerletList &list, const Body &body)
+{
+  constexpr std::size_t bs = VerletList::block_size;
+  const std::size_t np = list.pairs(), nb = (np + bs - 1) / bs;
+  const unsigned char *live = list.block_live.data();
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (!live[b]) continue;
+    std::size_t b_end = b + 1;
+    while (b_end < nb && live[b_end]) ++b_end;
+    const std::size_t p1 = std::min(np, b_end * bs);
+#pragma omp simd
+    for (std::size_t p = b * bs; p < p1; ++p) body(p);
+    b = b_end;
+  }
+}
+
 void accumulate(Discs &d, const VerletList &list)
 {
   std::fill(d.fx.begin(), d.fx.end(), 0.0);
   std::fill(d.fy.begin(), d.fy.end(), 0.0);
   std::fill(d.torque.begin(), d.torque.end(), 0.0);
-  const std::size_t np = list.pairs();
+  constexpr std::size_t bs = VerletList::block_size;
+  const std::size_t np = list.pairs(), nb = (np + bs - 1) / bs;
   const std::uint32_t *first = list.first.data(), *second = list.second.data();
   const double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
   const double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
+  const unsigned char *live = list.block_live.data();
   double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
   // Pairs come in runs of equal i: sum a run in registers (no store-to-load chain through
-  // fx[i]), scatter to the partners j. The additions into each disc are in pair order.
-  std::size_t p = 0;
-  while (p < np) {
-    const std::uint32_t i = first[p];
-    double sx = 0.0, sy = 0.0, st = 0.0;
-    for (; p < np && first[p] == i; ++p) {
-      const std::uint32_t j = second[p];
-      sx += pfx[p];
-      sy += pfy[p];
-      st += pti[p];
-      fx[j] -= pfx[p];
-      fy[j] -= pfy[p];
-      tq[j] += ptj[p];
+  // fx[i]), scatter to the partners j. The additions into each disc are in pair order. The
+  // pairs of a skipped block have no force.
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (!live[b]) continue;
+    // the live blocks from b on that follow each other, as one range
+    std::size_t b_end = b + 1;
+    while (b_end < nb && live[b_end]) ++b_end;
+    std::size_t p = b * bs;
+    const std::size_t end = std::min(np, b_end * bs);
+    b = b_end - 1;
+    while (p < end) {
+      const std::uint32_t i = first[p];
+      double sx = 0.0, sy = 0.0, st = 0.0;
+      for (; p < end && first[p] == i; ++p) {
+        const std::uint32_t j = second[p];
+        sx += pfx[p];
+        sy += pfy[p];
+        st += pti[p];
+        fx[j] -= pfx[p];
+        fy[j] -= pfy[p];
+        tq[j] += ptj[p];
+      }
+      fx[i] += sx;
+      fy[i] += sy;
+      tq[i] += st;
     }
-    fx[i] += sx;
-    fy[i] += sy;
-    tq[i] += st;
   }
 }
 
 template <CoulombRule Rule>
 void paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
 {
-  const std::size_t np = list.pairs();
   list.reserve_scratch();
   const std::uint32_t *first = list.first.data(), *second = list.second.data();
   const double *m_r = list.reduced_mass.data();
@@ -97,9 +139,9 @@ void paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double 
   double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
   const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();
   pair_differences(d, list);
+  live_blocks(list);
   const PairInputs in(d, list);
-#pragma omp simd
-  for (std::size_t p = 0; p < np; ++p) {
+  for_live_pairs(list, [=](std::size_t p) {
     // signed 32-bit indices: the vector gathers take them as they are
     const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
     const PairGeometry g = geometry(in, p, i, j, rad_i[p], rad_j[p]);
@@ -115,13 +157,12 @@ void paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double 
     pfy[p] = f_n * g.ny - f_t * g.nx;
     pti[p] = rad_i[p] * f_t;
     ptj[p] = rad_j[p] * f_t;
-  }
+  });
 }
 
 template <bool HistoryUpdate>
 void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt)
 {
-  const std::size_t np = list.pairs();
   list.reserve_scratch();
   const std::uint32_t *first = list.first.data(), *second = list.second.data();
   const double *m_eff = list.reduced_mass.data();
@@ -131,9 +172,9 @@ void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, doubl
   double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
   const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();
   pair_differences(d, list);
+  live_blocks(list);
   const PairInputs in(d, list);
-#pragma omp simd
-  for (std::size_t p = 0; p < np; ++p) {
+  for_live_pairs(list, [=](std::size_t p) {
     // signed 32-bit indices: the vector gathers take them as they are
     const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
     const PairGeometry g = geometry(in, p, i, j, rad_i[p], rad_j[p]);
@@ -148,7 +189,7 @@ void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, doubl
     pfy[p] = f_n * g.ny - f_t * g.nx;
     pti[p] = g.touch ? c.torque_i : 0.0;
     ptj[p] = g.touch ? c.torque_j : 0.0;
-  }
+  });
 }
 
 } // namespace

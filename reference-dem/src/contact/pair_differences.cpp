@@ -28,6 +28,10 @@ void pair_differences(const Discs &d, VerletList &list)
   double *dx = list.pair_dx.data(), *dy = list.pair_dy.data();
   double *dvx = list.pair_dvx.data(), *dvy = list.pair_dvy.data();
   const double *x = d.x.data(), *y = d.y.data(), *vx = d.vx.data(), *vy = d.vy.data();
+  const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();
+  constexpr std::size_t bs = VerletList::block_size;
+  list.block_touching_now.assign((np + bs - 1) / bs, 0);
+  unsigned char *touch_now = list.block_touching_now.data();
   std::size_t p = 0;
 #if defined(__AVX512F__)
   const std::size_t n = d.size();
@@ -64,10 +68,15 @@ void pair_differences(const Discs &d, VerletList &list)
     __m512d xi, yi, vxi, vyi, xj, yj, vxj, vyj;
     transpose(first + p, xi, yi, vxi, vyi);
     transpose(second + p, xj, yj, vxj, vyj);
-    _mm512_storeu_pd(dx + p, _mm512_sub_pd(xi, xj));
-    _mm512_storeu_pd(dy + p, _mm512_sub_pd(yi, yj));
+    const __m512d ddx = _mm512_sub_pd(xi, xj), ddy = _mm512_sub_pd(yi, yj);
+    _mm512_storeu_pd(dx + p, ddx);
+    _mm512_storeu_pd(dy + p, ddy);
     _mm512_storeu_pd(dvx + p, _mm512_sub_pd(vxi, vxj));
     _mm512_storeu_pd(dvy + p, _mm512_sub_pd(vyi, vyj));
+    // touching: dx dx + dy dy < (r_i + r_j)^2, the force loop's test
+    const __m512d rsq = _mm512_add_pd(_mm512_mul_pd(ddx, ddx), _mm512_mul_pd(ddy, ddy));
+    const __m512d rsum = _mm512_add_pd(_mm512_loadu_pd(rad_i + p), _mm512_loadu_pd(rad_j + p));
+    touch_now[p / bs] = _mm512_cmp_pd_mask(rsq, _mm512_mul_pd(rsum, rsum), _CMP_LT_OQ) != 0;
   }
 #endif
   for (; p < np; ++p) {
@@ -76,6 +85,8 @@ void pair_differences(const Discs &d, VerletList &list)
     dy[p] = y[i] - y[j];
     dvx[p] = vx[i] - vx[j];
     dvy[p] = vy[i] - vy[j];
+    const double rsum = rad_i[p] + rad_j[p];
+    touch_now[p / bs] |= dx[p] * dx[p] + dy[p] * dy[p] < rsum * rsum;
   }
 }
 

@@ -375,6 +375,7 @@ void Simulation::deserialize_state(BinaryReader &r, bool with_run)
     if (s != np) r.fail("pair arrays of unequal length");
   for (std::size_t p = 0; p < np; ++p)
     if (list_.first[p] >= n || list_.second[p] >= n) r.fail("pair index out of range");
+  list_.mark_all_blocks();
   if (list_.x_ref.size() != list_.y_ref.size() || list_.limit_sq.size() != list_.x_ref.size())
     r.fail("reference positions of unequal length");
   next_id_ = r.get<std::int64_t>();

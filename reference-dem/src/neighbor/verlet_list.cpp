@@ -18,9 +18,18 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
   old_h0_.swap(h0);
   old_h1_.swap(h1);
   old_touching_.swap(touching);
+  // old pairs by first disc (counting sort; the old list is sorted by first only within each
+  // of its two parts)
   old_row_start_.assign(n_old + 1, 0);
   for (std::uint32_t i : old_first_) ++old_row_start_[i + 1];
   for (std::size_t k = 0; k < n_old; ++k) old_row_start_[k + 1] += old_row_start_[k];
+  old_by_row_.resize(old_first_.size());
+  {
+    std::vector<std::uint32_t> &fill = pair_count_;
+    fill.assign(old_row_start_.begin(), old_row_start_.end() - 1);
+    for (std::size_t p = 0; p < old_first_.size(); ++p)
+      old_by_row_[fill[old_first_[p]]++] = static_cast<std::uint32_t>(p);
+  }
   first.clear();
   second.clear();
   reduced_mass.clear();
@@ -126,7 +135,8 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
       std::uint64_t t = 0;
       const std::size_t ok = old_of_new.empty() ? k : old_of_new[k];
       if (oi != no_disc && ok != no_disc && oi < n_old && ok < n_old) {
-        for (std::uint32_t p = old_row_start_[oi]; p < old_row_start_[oi + 1]; ++p) {
+        for (std::uint32_t q = old_row_start_[oi]; q < old_row_start_[oi + 1]; ++q) {
+          const std::uint32_t p = old_by_row_[q];
           if (old_second_[p] == ok) {
             a = old_h0_[p];
             b = old_h1_[p];
@@ -140,6 +150,7 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
       touching.push_back(t);
     }
   }
+  touching_first(d);
   reserve_scratch();
 
   // Displacement limits: skin/2, or M/2 for a mobile disc with nobody within the gap M.
@@ -170,6 +181,43 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
       }
     if (alone) limit_sq[i] = 0.25 * margin * margin;
   }
+}
+
+void VerletList::touching_first(const Discs &d)
+{
+  // stable partition of the (first, second)-ordered pairs: touching at the build positions
+  // first (the test of the force loop: rsq < (r_i + r_j)^2, bit for bit)
+  const std::size_t np = first.size();
+  std::vector<std::uint32_t> &order = pair_count_;
+  order.resize(np);
+  std::size_t n_touch = 0;
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::uint32_t i = first[p], j = second[p];
+    const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
+    const double rsum = radius_i[p] + radius_j[p];
+    n_touch += dx * dx + dy * dy < rsum * rsum;
+  }
+  std::size_t next_touch = 0, next_apart = n_touch;
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::uint32_t i = first[p], j = second[p];
+    const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
+    const double rsum = radius_i[p] + radius_j[p];
+    order[dx * dx + dy * dy < rsum * rsum ? next_touch++ : next_apart++] =
+        static_cast<std::uint32_t>(p);
+  }
+  const auto permute = [&order, np](auto &v) {
+    auto copy = v;
+    for (std::size_t q = 0; q < np; ++q) v[q] = copy[order[q]];
+  };
+  permute(first);
+  permute(second);
+  permute(reduced_mass);
+  permute(radius_i);
+  permute(radius_j);
+  permute(h0);
+  permute(h1);
+  permute(touching);
+  mark_all_blocks();
 }
 
 bool VerletList::needs_rebuild(const Discs &d) const

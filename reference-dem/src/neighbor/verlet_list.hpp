@@ -5,9 +5,14 @@
 // moved more than skin/2 since the build: `needs_rebuild` tells. A disc with no other disc
 // within a gap M = 2 r_max + 2 skin (a fed disc falling through the air) may move M/2: a pair
 // it is in can only close if the two displacements add up to more than the gap, and
-// M/2 + skin/2 < M. This keeps the falling discs from forcing a rebuild every few steps. Pairs are
-// ordered by i, then j, so the order in which forces are summed depends only on the set of listed
-// pairs.
+// M/2 + skin/2 < M. This keeps the falling discs from forcing a rebuild every few steps.
+//
+// Pairs touching at the build positions come first, the others after them; each part is ordered
+// by i, then j. The order (and so the order in which forces are summed) depends only on the
+// state at the build. Between rebuilds the list is evaluated in blocks of `block_size` pairs,
+// and a block of which no pair touches now or touched at the previous evaluation is skipped
+// (its pairs have no force and zero history): about a third of the listed pairs of a pile do
+// not touch, and most of them sit in such blocks.
 //
 // The history (h0, h1, touching) of each pair is carried over a rebuild, also across an
 // index change by stable compaction (old_of_new) or by appended discs.
@@ -35,6 +40,11 @@ public:
   // scratch of contact/pair_differences: x_i - x_j, y_i - y_j, vx_i - vx_j, vy_i - vy_j per pair,
   // and (x, y, vx, vy) per disc
   std::vector<double> pair_dx, pair_dy, pair_dvx, pair_dvy, packed_state;
+  // per block of block_size pairs: some pair touched at the last evaluation (1 after a build)
+  static constexpr std::size_t block_size = 8;
+  std::vector<unsigned char> block_touching;
+  std::vector<unsigned char> block_live;         // scratch: blocks evaluated this time
+  std::vector<unsigned char> block_touching_now; // scratch: written by pair_differences
   // positions of the build, and each disc's allowed squared displacement
   std::vector<double> x_ref, y_ref, limit_sq;
   double skin = 0.3;
@@ -60,6 +70,12 @@ public:
     }
   }
 
+  // Puts the pairs touching at the positions of `d` first (both parts keep their order) and
+  // marks every block for evaluation. Called by build().
+  void touching_first(const Discs &d);
+  // Every block is evaluated at the next evaluation (after the pairs are set directly).
+  void mark_all_blocks() { block_touching.assign((pairs() + block_size - 1) / block_size, 1); }
+
   // Largest squared displacement since the build exceeds (skin/2)^2.
   bool needs_rebuild(const Discs &d) const;
 
@@ -69,7 +85,7 @@ private:
   std::vector<std::uint32_t> candidates_, pair_count_;
   std::vector<double> sorted_x_, sorted_y_, sorted_r_; // positions, radii in cell order
   // previous list, for the history carry-over
-  std::vector<std::uint32_t> old_first_, old_second_, old_row_start_;
+  std::vector<std::uint32_t> old_first_, old_second_, old_row_start_, old_by_row_;
   std::vector<double> old_h0_, old_h1_;
   std::vector<std::uint64_t> old_touching_;
 };

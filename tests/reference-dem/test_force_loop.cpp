@@ -1,0 +1,95 @@
+// The force loop (pair differences, blocks of pairs skipped while none of their pairs touches,
+// accumulation) against a brute-force sum over all touching pairs, along a fed run in which
+// contacts open and close all the time.
+#include <cmath>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "contact/force_loop.hpp"
+#include "test_support.hpp"
+
+using namespace sandpile::dem;
+using sandpile::dem::test::small_fed_pile;
+
+namespace {
+struct Brute {
+  std::vector<double> fx, fy, torque;
+};
+
+// LAMMPS-equivalent contact forces without history update, every pair of discs tested (no
+// list, no blocks), the history of a touching pair taken from the list.
+Brute brute_force(const Discs &d, const VerletList &list, const LammpsContactLaw &law)
+{
+  std::map<std::pair<std::uint32_t, std::uint32_t>, double> history;
+  for (std::size_t p = 0; p < list.pairs(); ++p)
+    history[{list.first[p], list.second[p]}] = list.h0[p];
+  Brute b{std::vector<double>(d.size()), std::vector<double>(d.size()),
+          std::vector<double>(d.size())};
+  for (std::uint32_t i = 0; i < d.size(); ++i)
+    for (std::uint32_t j = i + 1; j < d.size(); ++j) {
+      if (i < d.n_fixed && j < d.n_fixed) continue;
+      const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
+      const double r = std::sqrt(dx * dx + dy * dy), rsum = d.radius[i] + d.radius[j];
+      if (!(r < rsum)) continue;
+      const auto h = history.find({i, j});
+      EXPECT_NE(h, history.end()) << "touching pair " << i << "," << j << " not listed";
+      double u = h == history.end() ? 0.0 : h->second;
+      const double nx = dx / r, ny = dy / r;
+      const double dvx = d.vx[i] - d.vx[j], dvy = d.vy[i] - d.vy[j];
+      const double slip = dvx * ny - dvy * nx + d.radius[i] * d.omega[i] + d.radius[j] * d.omega[j];
+      const double m_eff = d.mass[i] * d.mass[j] / (d.mass[i] + d.mass[j]);
+      const LammpsContactForce c = law.evaluate(rsum - r, dvx * nx + dvy * ny, slip, m_eff,
+                                                d.radius[i], d.radius[j], 1e-3, false, u);
+      const double fx = c.f_n * nx + c.f_t * ny, fy = c.f_n * ny - c.f_t * nx;
+      b.fx[i] += fx, b.fy[i] += fy, b.torque[i] += c.torque_i;
+      b.fx[j] -= fx, b.fy[j] -= fy, b.torque[j] += c.torque_j;
+    }
+  return b;
+}
+} // namespace
+
+TEST(ForceLoop, MatchesABruteForceSumAlongAFedRun)
+{
+  Parameters p = small_fed_pile(Mode::lammps, "forces");
+  p.coulomb = CoulombRule::truncate;
+  p.duration = 60.0;
+  p.seed = 5;
+  Simulation sim(p);
+  const LammpsContactLaw law = LammpsContactLaw::from(sim.params());
+  int checked = 0, skipped_blocks = 0;
+  while (sim.steps_done() < sim.total_steps()) {
+    sim.step();
+    if (sim.steps_done() % 97 != 0) continue;
+    // After a step of this mode the positions are those of its force evaluation: every listed
+    // pair that does not touch has zero history, also in the blocks that were skipped.
+    const Discs &d = sim.discs();
+    const VerletList &list = sim.pairs();
+    if (list.x_ref.size() != d.size()) continue; // discs removed or added since the evaluation
+    for (std::size_t q = 0; q < list.pairs(); ++q) {
+      const std::uint32_t i = list.first[q], j = list.second[q];
+      const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
+      const double rsum = list.radius_i[q] + list.radius_j[q];
+      if (!(dx * dx + dy * dy < rsum * rsum)) {
+        ASSERT_EQ(list.h0[q], 0.0)
+            << "pair " << q << " apart with history, step " << sim.steps_done();
+        ASSERT_EQ(list.touching[q], 0u);
+      }
+    }
+    for (unsigned char live : list.block_live) skipped_blocks += live == 0;
+    // the forces of the current state, loop against brute force (sums in another order:
+    // a few ulps of the largest pair force, |f| ~ k_n m_r delta ~ 10)
+    Discs dc = d;
+    VerletList lc = list;
+    lammps_forces(dc, lc, law, p.dt, false);
+    const Brute b = brute_force(d, list, law);
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      ASSERT_NEAR(dc.fx[k], b.fx[k], 1e-12) << "disc " << k;
+      ASSERT_NEAR(dc.fy[k], b.fy[k], 1e-12) << "disc " << k;
+      ASSERT_NEAR(dc.torque[k], b.torque[k], 1e-12) << "disc " << k;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 300);
+  EXPECT_GT(skipped_blocks, 0) << "the run must exercise skipped blocks";
+}
