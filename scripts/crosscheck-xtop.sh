@@ -4,8 +4,8 @@
 # within one run are far too small; here each of SEEDS seeds gives one independent run per
 # engine (its own pile, grown by the DEM with feed seed 1000 + seed, and its own feed seed), and
 # the error of the mean is the spread of the per-run means over sqrt(runs). By the symmetry of
-# the set-up the mean is 0 for both engines. Also tabulated: the per-run standard deviation of
-# x_top and the mean of y_top, each with its error over the runs.
+# the set-up the mean is 0 for both engines. Also tabulated: the per-run standard deviations of
+# x_top and y_top, the means of y_top and n_pile, each with its error over the runs.
 # Output: a markdown table on stdout (also written to OUT, default crosscheck-xtop.md).
 #
 #   bash scripts/crosscheck-xtop.sh [BUILD_DIR]
@@ -47,20 +47,22 @@ over_runs() { awk '{ n++; s += $1; ss += $1 * $1 } END { m = s / n; printf "%.3f
   echo "after a transient of $TRANSIENT; seeds $SEEDS (one run per seed and engine, each from its own pile)."
   echo "Columns: mean over the runs ± its standard error (spread of the runs / sqrt(runs))."
   echo
-  echo "| engine | runs | per-run x_top means | x_top mean | x_top sd | y_top mean |"
-  echo "|---|---|---|---|---|---|"
+  echo "| engine | runs | per-run x_top means | x_top mean | x_top sd | y_top mean | y_top sd | n_pile mean |"
+  echo "|---|---|---|---|---|---|---|---|"
   for e in lammps dem-lammps; do
-    xm="" xs="" ym="" list=""
+    xm="" xs="" ym="" ys="" nm="" list=""
     for s in $SEEDS; do
       f="$work/seed-$s/$e.top.txt"
       [ -f "$f" ] || { echo "crosscheck-xtop: $f is missing" >&2; exit 1; }
       read -r m sd < <(run_stats "$f" x_top)
-      read -r y _ < <(run_stats "$f" y_top)
-      xm+="$m"$'\n' xs+="$sd"$'\n' ym+="$y"$'\n'
+      read -r y ysd < <(run_stats "$f" y_top)
+      read -r np _ < <(run_stats "$f" n_pile)
+      xm+="$m"$'\n' xs+="$sd"$'\n' ym+="$y"$'\n' ys+="$ysd"$'\n' nm+="$np"$'\n'
       list+="$(printf '%.2f' "$m") "
     done
-    printf '| %s | %d | %s | %s | %s | %s |\n' "$e" "$(wc -w <<<"$SEEDS")" "${list% }" \
-      "$(printf '%s' "$xm" | over_runs)" "$(printf '%s' "$xs" | over_runs)" "$(printf '%s' "$ym" | over_runs)"
+    printf '| %s | %d | %s | %s | %s | %s | %s | %s |\n' "$e" "$(wc -w <<<"$SEEDS")" "${list% }" \
+      "$(printf '%s' "$xm" | over_runs)" "$(printf '%s' "$xs" | over_runs)" \
+      "$(printf '%s' "$ym" | over_runs)" "$(printf '%s' "$ys" | over_runs)" "$(printf '%s' "$nm" | over_runs)"
   done
   echo
   echo "wall time $(( $(date +%s) - start )) s"

@@ -102,8 +102,11 @@ int main(int argc, char **argv)
     if (c.overlaps > 0)
       std::fprintf(stderr,
                    "sandpile-dem: warning: %ld fed discs were released overlapping another disc "
-                   "(T too short for the previous disc to fall clear: g T^2/2 < 1?)\n",
-                   c.overlaps);
+                   "(the disc released before falls g T^2/2 = %.3g in T; the top dropped by more "
+                   "than that less a diameter between the two releases)\n",
+                   c.overlaps,
+                   0.5 * sim.params().gravity * sim.params().feed_interval *
+                       sim.params().feed_interval);
     std::fprintf(stderr,
                  "sandpile-dem: %ld steps in %.2f s (%.0f steps/s; CPU %.2f s, %.0f steps/s); "
                  "discs: %ld initial + %ld fed = %zu present + %ld removed; %zu listed pairs, "
