@@ -190,33 +190,32 @@ void VerletList::touching_first(const Discs &d)
   const std::size_t np = first.size();
   std::vector<std::uint32_t> &order = pair_count_;
   order.resize(np);
+  std::vector<unsigned char> &touches = touches_;
+  touches.resize(np);
   std::size_t n_touch = 0;
   for (std::size_t p = 0; p < np; ++p) {
     const std::uint32_t i = first[p], j = second[p];
     const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
     const double rsum = radius_i[p] + radius_j[p];
-    n_touch += dx * dx + dy * dy < rsum * rsum;
+    touches[p] = dx * dx + dy * dy < rsum * rsum;
+    n_touch += touches[p];
   }
   std::size_t next_touch = 0, next_apart = n_touch;
-  for (std::size_t p = 0; p < np; ++p) {
-    const std::uint32_t i = first[p], j = second[p];
-    const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
-    const double rsum = radius_i[p] + radius_j[p];
-    order[dx * dx + dy * dy < rsum * rsum ? next_touch++ : next_apart++] =
-        static_cast<std::uint32_t>(p);
-  }
-  const auto permute = [&order, np](auto &v) {
-    auto copy = v;
-    for (std::size_t q = 0; q < np; ++q) v[q] = copy[order[q]];
+  for (std::size_t p = 0; p < np; ++p)
+    order[touches[p] ? next_touch++ : next_apart++] = static_cast<std::uint32_t>(p);
+  const auto permute = [&order, np](auto &v, auto &scratch) {
+    scratch.swap(v);
+    v.resize(np);
+    for (std::size_t q = 0; q < np; ++q) v[q] = scratch[order[q]];
   };
-  permute(first);
-  permute(second);
-  permute(reduced_mass);
-  permute(radius_i);
-  permute(radius_j);
-  permute(h0);
-  permute(h1);
-  permute(touching);
+  permute(first, old_first_); // the old list is not needed any more
+  permute(second, old_first_);
+  permute(reduced_mass, old_h0_);
+  permute(radius_i, old_h0_);
+  permute(radius_j, old_h0_);
+  permute(h0, old_h0_);
+  permute(h1, old_h0_);
+  permute(touching, old_touching_);
   mark_all_blocks();
 }
 

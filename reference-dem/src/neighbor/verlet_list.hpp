@@ -84,6 +84,7 @@ private:
   std::vector<std::uint32_t> cell_start_, cell_items_, cell_of_;
   std::vector<std::uint32_t> candidates_, pair_count_;
   std::vector<double> sorted_x_, sorted_y_, sorted_r_; // positions, radii in cell order
+  std::vector<unsigned char> touches_;                 // touching_first's flags
   // previous list, for the history carry-over
   std::vector<std::uint32_t> old_first_, old_second_, old_row_start_, old_by_row_;
   std::vector<double> old_h0_, old_h1_;
