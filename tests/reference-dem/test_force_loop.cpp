@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sandpile/pile.hpp>
+
 #include "contact/force_loop.hpp"
 #include "test_support.hpp"
 
@@ -92,4 +94,40 @@ TEST(ForceLoop, MatchesABruteForceSumAlongAFedRun)
   }
   EXPECT_GT(checked, 300);
   EXPECT_GT(skipped_blocks, 0) << "the run must exercise skipped blocks";
+}
+
+// The engine's pile observables (membership from its pair list while the list is valid)
+// against the pile library's own cell search, along fed runs of both modes.
+TEST(ForceLoop, PileObservablesMatchThePileLibrary)
+{
+  for (Mode mode : {Mode::paper, Mode::lammps}) {
+    Parameters p = small_fed_pile(mode, "observe");
+    p.coulomb = CoulombRule::truncate;
+    p.duration = 40.0;
+    p.seed = 9;
+    Simulation sim(p);
+    int compared = 0, in_pile = 0;
+    while (sim.steps_done() < sim.total_steps()) {
+      sim.step();
+      if (sim.steps_done() % 37 != 0) continue;
+      const Discs &d = sim.discs();
+      sandpile::DiscState s;
+      s.x = d.x, s.y = d.y, s.vx = d.vx, s.vy = d.vy, s.omega = d.omega;
+      s.radius = d.radius, s.mass = d.mass, s.id = d.id;
+      s.fixed.assign(d.size(), 0);
+      for (std::size_t k = 0; k < d.n_fixed; ++k) s.fixed[k] = 1;
+      const sandpile::PileObservables want = sandpile::measure_pile(s, p.strip_half_width);
+      const sandpile::PileObservables got = sim.observe();
+      ASSERT_EQ(got.n_pile, want.n_pile) << to_string(mode) << " step " << sim.steps_done();
+      ASSERT_EQ(got.top_id, want.top_id);
+      ASSERT_EQ(got.x_top, want.x_top);
+      ASSERT_EQ(got.y_top, want.y_top);
+      ASSERT_EQ(got.K_l, want.K_l);
+      ASSERT_EQ(got.K_r, want.K_r);
+      ++compared;
+      in_pile += got.n_pile > 0;
+    }
+    EXPECT_GT(compared, 1000) << to_string(mode);
+    EXPECT_GT(in_pile, compared / 2) << to_string(mode) << ": the runs must build a pile";
+  }
 }

@@ -30,4 +30,9 @@ PileObservables measure_pile(const DiscState &s, double strip_half_width = 1.0);
 // Per-disc pile membership (same rule), for callers that need more than the summary.
 std::vector<char> pile_membership(const DiscState &s);
 
+// The observables of measure_pile from a membership found by the caller (an engine that has
+// its own list of close pairs); measure_pile(s, w) = pile_observables(s, pile_membership(s), w).
+PileObservables pile_observables(const DiscState &s, const std::vector<char> &in_pile,
+                                 double strip_half_width = 1.0);
+
 } // namespace sandpile

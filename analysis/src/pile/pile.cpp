@@ -129,7 +129,17 @@ std::vector<char> pile_membership(const DiscState &s)
 
 PileObservables measure_pile(const DiscState &s, double strip_half_width)
 {
-  const std::vector<char> in_pile = pile_membership(s);
+  return pile_observables(s, pile_membership(s), strip_half_width);
+}
+
+PileObservables pile_observables(const DiscState &s, const std::vector<char> &in_pile,
+                                 double strip_half_width)
+{
+  check_sizes(s);
+  if (in_pile.size() != s.x.size())
+    throw std::invalid_argument("pile_observables: membership of " +
+                                std::to_string(in_pile.size()) + " discs for " +
+                                std::to_string(s.x.size()) + " discs");
   PileObservables obs{0.0, 0.0, 0.0, 0.0, 0, 0};
   bool have_top = false;
   for (std::size_t i = 0; i < in_pile.size(); ++i) {

@@ -233,7 +233,29 @@ sandpile::PileObservables Simulation::observe()
   scratch_.id = discs_.id;
   scratch_.fixed.assign(n, 0);
   for (std::size_t k = 0; k < discs_.n_fixed; ++k) scratch_.fixed[k] = 1;
-  sandpile::PileObservables o = sandpile::measure_pile(scratch_, params_.strip_half_width);
+  // While the pair list is valid for the current positions it holds every touching pair, and
+  // the membership is the pile library's rule (a mobile disc overlapping any other disc,
+  // dx^2 + dy^2 < (r_i + r_j)^2) tested on the listed pairs only; otherwise the library finds
+  // it with its own cell search.
+  const bool list_valid = !rebuild_pending_ && old_of_new_.empty() && list_.x_ref.size() == n &&
+                          !list_.needs_rebuild(discs_);
+  sandpile::PileObservables o;
+  if (list_valid) {
+    std::vector<char> &in_pile = in_pile_;
+    in_pile.assign(n, 0);
+    for (std::size_t p = 0; p < list_.pairs(); ++p) {
+      const std::uint32_t i = list_.first[p], j = list_.second[p];
+      const double dx = discs_.x[i] - discs_.x[j], dy = discs_.y[i] - discs_.y[j];
+      const double reach = discs_.radius[i] + discs_.radius[j];
+      if (dx * dx + dy * dy < reach * reach) {
+        if (i >= discs_.n_fixed) in_pile[i] = 1;
+        if (j >= discs_.n_fixed) in_pile[j] = 1;
+      }
+    }
+    o = sandpile::pile_observables(scratch_, in_pile, params_.strip_half_width);
+  } else {
+    o = sandpile::measure_pile(scratch_, params_.strip_half_width);
+  }
   last_n_pile_ = o.n_pile;
   return o;
 }

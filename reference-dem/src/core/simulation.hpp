@@ -110,6 +110,7 @@ private:
   long last_n_pile_ = 0;
   sandpile::Series top_, energy_;
   sandpile::DiscState scratch_;
+  std::vector<char> in_pile_;
 };
 
 } // namespace sandpile::dem
