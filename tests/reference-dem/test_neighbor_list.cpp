@@ -91,6 +91,39 @@ TEST(NeighborList, StaysCompleteUntilItAsksForARebuild)
   EXPECT_GT(checks, 5);
 }
 
+// The two largest displacements together must stay below the skin: one disc alone may move
+// almost a whole skin, and the list still holds every touching pair.
+TEST(NeighborList, OneFastDiscMayMoveAlmostTheWholeSkin)
+{
+  Discs d = random_discs(300, 21);
+  VerletList list;
+  list.skin = 0.3;
+  list.build(d);
+  const std::size_t fast = d.n_fixed + 7, slow = d.n_fixed + 8;
+  const auto complete = [&] {
+    std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+    for (std::size_t p = 0; p < list.pairs(); ++p) listed.insert({list.first[p], list.second[p]});
+    for (const auto &pair : brute_force_pairs(d, 0.0))
+      if (!listed.count(pair)) return false;
+    return true;
+  };
+  d.x[fast] += 0.2; // beyond skin/2
+  d.y[slow] += 0.05;
+  EXPECT_FALSE(list.needs_rebuild(d));
+  EXPECT_TRUE(complete());
+  d.x[fast] += 0.04; // 0.24 + 0.05 < 0.3
+  EXPECT_FALSE(list.needs_rebuild(d));
+  d.y[slow] += 0.02; // 0.24 + 0.07 > 0.3
+  EXPECT_TRUE(list.needs_rebuild(d));
+  // the same displacement of every disc: each within the old skin/2 rule is still fine
+  Discs e = random_discs(300, 21);
+  list.build(e);
+  for (std::size_t k = e.n_fixed; k < e.size(); ++k) e.x[k] += 0.149;
+  EXPECT_FALSE(list.needs_rebuild(e));
+  for (std::size_t k = e.n_fixed; k < e.size(); ++k) e.x[k] += 0.002;
+  EXPECT_TRUE(list.needs_rebuild(e));
+}
+
 TEST(NeighborList, HistorySurvivesRebuildAndCompaction)
 {
   Discs d = random_discs(200, 5);
@@ -121,7 +154,7 @@ TEST(NeighborList, HistorySurvivesRebuildAndCompaction)
 TEST(NeighborList, FreeDiscsMayMoveHalfTheWideMarginButNoFurther)
 {
   // A disc with nobody within M = 2 r_max + 2 skin may move M/2 before a rebuild, a disc with
-  // neighbours skin/2. Two free discs M + 1e-3 apart (surface to surface) moving straight at
+  // neighbours (alone among them) almost a skin. Two free discs M + 1e-3 apart (surface to surface) moving straight at
   // each other by just less than M/2 each end up 1e-3 apart: the list (which does not hold
   // their pair) is still complete and says so; a little more and it asks for a rebuild.
   const double skin = 0.3;
@@ -146,9 +179,11 @@ TEST(NeighborList, FreeDiscsMayMoveHalfTheWideMarginButNoFurther)
   EXPECT_NEAR(d.y[3] - d.y[2] - 1.0, 1e-3 + 2e-6, 1e-9);
   d.y[3] -= 2e-6;
   EXPECT_TRUE(list.needs_rebuild(d));
-  // the disc with a neighbour may move only skin/2
+  // the disc with a neighbour may move only a skin
   d.y[3] += 2e-6;
-  d.x[1] += 0.5 * skin + 1e-6;
+  d.x[1] += skin - 1e-6;
+  EXPECT_FALSE(list.needs_rebuild(d));
+  d.x[1] += 2e-6;
   EXPECT_TRUE(list.needs_rebuild(d));
 }
 

@@ -224,14 +224,35 @@ bool VerletList::needs_rebuild(const Discs &d) const
   if (d.size() != x_ref.size() || d.size() != limit_sq.size()) return true;
   const double *x = d.x.data(), *y = d.y.data(), *xr = x_ref.data(), *yr = y_ref.data();
   const double *lim = limit_sq.data();
+  const double half_skin_sq = 0.25 * skin * skin;
   int over = 0;
+  double largest = 0.0; // largest squared displacement of a disc that is not alone
   const std::size_t n = d.size();
-#pragma omp simd reduction(| : over)
+#pragma omp simd reduction(| : over) reduction(max : largest)
   for (std::size_t k = d.n_fixed; k < n; ++k) {
     const double dx = x[k] - xr[k], dy = y[k] - yr[k];
-    over |= dx * dx + dy * dy > lim[k];
+    const double d2 = dx * dx + dy * dy;
+    const bool alone = lim[k] > half_skin_sq;
+    over |= alone & (d2 > lim[k]);
+    largest = std::max(largest, alone ? 0.0 : d2);
   }
-  return over != 0;
+  if (over) return true;
+  if (largest <= half_skin_sq) return false;
+  // One disc beyond skin/2: the list still holds every touching pair while the two largest
+  // displacements add up to less than the skin (an unlisted pair was at least skin apart).
+  std::size_t k_largest = n;
+  double runner_up = 0.0;
+  for (std::size_t k = d.n_fixed; k < n; ++k) {
+    if (lim[k] > half_skin_sq) continue;
+    const double dx = x[k] - xr[k], dy = y[k] - yr[k];
+    const double d2 = dx * dx + dy * dy;
+    if (d2 == largest && k_largest == n)
+      k_largest = k;
+    else
+      runner_up = std::max(runner_up, d2);
+  }
+  // a margin of 1e-9 skin for the rounding of the squares and roots
+  return std::sqrt(largest) + std::sqrt(runner_up) > skin * (1.0 - 1e-9);
 }
 
 } // namespace sandpile::dem

@@ -1,11 +1,13 @@
 // Verlet pair list built with a cell list, with per-pair contact history.
 //
 // A pair (i < j, not both floor discs) is listed if |x_i - x_j| < r_i + r_j + skin at the
-// build positions. The list stays valid (holds every touching pair) as long as no disc has
-// moved more than skin/2 since the build: `needs_rebuild` tells. A disc with no other disc
-// within a gap M = 2 r_max + 2 skin (a fed disc falling through the air) may move M/2: a pair
-// it is in can only close if the two displacements add up to more than the gap, and
-// M/2 + skin/2 < M. This keeps the falling discs from forcing a rebuild every few steps.
+// build positions. An unlisted pair was at least `skin` apart, so the list stays valid (holds
+// every touching pair) as long as the two largest displacements since the build add up to less
+// than the skin: `needs_rebuild` tells (one fast disc, rolling down the slope, may move almost
+// a whole skin while the rest of the pile creeps). A disc with no other disc within a gap
+// M = 2 r_max + 2 skin (a fed disc falling through the air) is left out of that sum and may
+// move M/2: a pair it is in can only close if the two displacements add up to more than the
+// gap, and M/2 + skin < M. This keeps the falling discs from forcing a rebuild every few steps.
 //
 // Pairs touching at the build positions come first, the others after them; each part is ordered
 // by i, then j. The order (and so the order in which forces are summed) depends only on the
