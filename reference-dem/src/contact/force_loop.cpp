@@ -67,22 +67,28 @@ void live_blocks(VerletList &list)
   }
 }
 
-// body(p) for every pair of the live blocks, each run of consecutive live blocks as one loop
-// (vectorised: `body` has no branches).
-template <class Body> void for_live_pairs(const VerletList &list, const Body &body)
+// range(p0, p1) for every run of consecutive live blocks, pairs [p0, p1).
+template <class Range> void for_live_ranges(const VerletList &list, const Range &range)
 {
   constexpr std::size_t bs = VerletList::block_size;
   const std::size_t np = list.pairs(), nb = (np + bs - 1) / bs;
   const unsigned char *live = list.block_live.data();
   for (std::size_t b = 0; b < nb; ++b) {
     if (!live[b]) continue;
-    std::size_t b_end = b + 1;
-    while (b_end < nb && live[b_end]) ++b_end;
-    const std::size_t p1 = std::min(np, b_end * bs);
-#pragma omp simd
-    for (std::size_t p = b * bs; p < p1; ++p) body(p);
-    b = b_end;
+    const std::size_t b0 = b;
+    while (b + 1 < nb && live[b + 1]) ++b;
+    range(b0 * bs, std::min(np, (b + 1) * bs));
   }
+}
+
+// body(p) for every pair of the live blocks, each run of them as one vectorised loop (`body`
+// has no branches).
+template <class Body> void for_live_pairs(const VerletList &list, const Body &body)
+{
+  for_live_ranges(list, [&body](std::size_t p0, std::size_t p1) {
+#pragma omp simd
+    for (std::size_t p = p0; p < p1; ++p) body(p);
+  });
 }
 
 void accumulate(Discs &d, const VerletList &list)
@@ -90,24 +96,14 @@ void accumulate(Discs &d, const VerletList &list)
   std::fill(d.fx.begin(), d.fx.end(), 0.0);
   std::fill(d.fy.begin(), d.fy.end(), 0.0);
   std::fill(d.torque.begin(), d.torque.end(), 0.0);
-  constexpr std::size_t bs = VerletList::block_size;
-  const std::size_t np = list.pairs(), nb = (np + bs - 1) / bs;
   const std::uint32_t *first = list.first.data(), *second = list.second.data();
   const double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
   const double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
-  const unsigned char *live = list.block_live.data();
   double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
   // Pairs come in runs of equal i: sum a run in registers (no store-to-load chain through
   // fx[i]), scatter to the partners j. The additions into each disc are in pair order. The
   // pairs of a skipped block have no force.
-  for (std::size_t b = 0; b < nb; ++b) {
-    if (!live[b]) continue;
-    // the live blocks from b on that follow each other, as one range
-    std::size_t b_end = b + 1;
-    while (b_end < nb && live[b_end]) ++b_end;
-    std::size_t p = b * bs;
-    const std::size_t end = std::min(np, b_end * bs);
-    b = b_end - 1;
+  for_live_ranges(list, [=](std::size_t p, std::size_t end) {
     while (p < end) {
       const std::uint32_t i = first[p];
       double sx = 0.0, sy = 0.0, st = 0.0;
@@ -124,7 +120,7 @@ void accumulate(Discs &d, const VerletList &list)
       fy[i] += sy;
       tq[i] += st;
     }
-  }
+  });
 }
 
 template <CoulombRule Rule>
