@@ -153,7 +153,8 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
   touching_first(d);
   reserve_scratch();
 
-  // Displacement limits: skin/2, or M/2 for a mobile disc with nobody within the gap M.
+  // Displacement limits: M/2 for a mobile disc with nobody within the gap M (alone), skin/2
+  // for the others (needs_rebuild holds those to the rule of the two largest displacements).
   // Cells are >= 2 r_max + skin wide, so the 5 x 5 block around a disc holds every disc
   // within r_i + r_k + M, M = 2 r_max + 2 skin.
   const double margin = 2.0 * rmax + 2.0 * skin;

@@ -47,7 +47,8 @@ public:
   std::vector<unsigned char> block_touching;
   std::vector<unsigned char> block_live;         // scratch: blocks evaluated this time
   std::vector<unsigned char> block_touching_now; // scratch: written by pair_differences
-  // positions of the build, and each disc's allowed squared displacement
+  // positions of the build; each disc's squared displacement limit: (M/2)^2 for a disc alone,
+  // (skin/2)^2 for the others (which needs_rebuild holds to the two-largest rule)
   std::vector<double> x_ref, y_ref, limit_sq;
   double skin = 0.3;
   long builds = 0;
@@ -78,7 +79,8 @@ public:
   // Every block is evaluated at the next evaluation (after the pairs are set directly).
   void mark_all_blocks() { block_touching.assign((pairs() + block_size - 1) / block_size, 1); }
 
-  // Largest squared displacement since the build exceeds (skin/2)^2.
+  // Since the build, the two largest displacements of the discs that are not alone add up to
+  // the skin, or a disc alone moved more than M/2 (or discs were added or removed).
   bool needs_rebuild(const Discs &d) const;
 
 private:
