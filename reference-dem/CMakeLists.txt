@@ -38,6 +38,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # result (errno and FP traps are never used here).
   list(APPEND _dem_flags -ffp-contract=off -fno-math-errno -fno-trapping-math)
 endif()
+set(SANDPILE_DEM_FLAGS "${_dem_flags}" CACHE INTERNAL "compile flags of the reference DEM (also for its benchmark)")
 target_compile_options(sandpile_dem PRIVATE ${_dem_flags})
 sandpile_set_warnings(sandpile_dem)
 

@@ -15,6 +15,8 @@
 #   env: RUNS (5), STEPS (20000), PILE (a pile checkpoint; default: grown here, ~1 min),
 #        SANDPILE_DEM (<build>/bin/sandpile-dem), SANDPILE_LMP_WRAPPER (<build>/bin/lmp),
 #        MODE (lammps: the DEM's LAMMPS-equivalent mode; paper: its AB2 paper mode)
+# Last, bench/reference-dem/floors.cpp (if built) times what the hardware allows for the DEM's
+# hot loops at this pile's disc and pair counts.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/../.." && pwd)
@@ -92,3 +94,7 @@ printf 'median CPU:  sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS gran/hook
 printf 'paper-length point (1.02e8 steps) at the median CPU rate: sandpile-dem %.0f min, LAMMPS %.0f min, gran/hooke/history %.0f min\n' \
   "$(awk -v r="$dem_cmed" 'BEGIN {print 1.02e8 / r / 60}')" "$(awk -v r="$lmp_cmed" 'BEGIN {print 1.02e8 / r / 60}')" \
   "$(awk -v r="$hh_cmed" 'BEGIN {print 1.02e8 / r / 60}')"
+floors=$build/bench/reference-dem/sandpile-dem-floors
+if [ -x "$floors" ]; then
+  "$floors" "$((discs + 80))" "$(awk '/listed pairs/ {for (k = 1; k <= NF; ++k) if ($k == "listed") print $(k - 1)}' <<<"$out")"
+fi
