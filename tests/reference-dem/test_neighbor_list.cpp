@@ -154,9 +154,10 @@ TEST(NeighborList, HistorySurvivesRebuildAndCompaction)
 TEST(NeighborList, FreeDiscsMayMoveHalfTheWideMarginButNoFurther)
 {
   // A disc with nobody within M = 2 r_max + 2 skin may move M/2 before a rebuild, a disc with
-  // neighbours (alone among them) almost a skin. Two free discs M + 1e-3 apart (surface to surface) moving straight at
-  // each other by just less than M/2 each end up 1e-3 apart: the list (which does not hold
-  // their pair) is still complete and says so; a little more and it asks for a rebuild.
+  // neighbours (the only one that moves) almost a skin. Two free discs M + 1e-3 apart
+  // (surface to surface) moving straight at each other by just less than M/2 each end up 1e-3
+  // apart: the list (which does not hold their pair) is still complete and says so; a little
+  // more and it asks for a rebuild.
   const double skin = 0.3;
   Discs d;
   d.add(1, 1, -20.0, 0.0, 1.0, 1.0); // a floor disc far away
