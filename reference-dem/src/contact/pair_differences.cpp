@@ -43,6 +43,7 @@ void pair_differences(const Discs &d, VerletList &list)
     s[4 * k + 2] = vx[k];
     s[4 * k + 3] = vy[k];
   }
+  static_assert(VerletList::block_size == 8, "one block of pairs per 8-lane vector");
   // 8 discs' (x, y, vx, vy) into the four vectors X, Y, VX, VY (lane l = disc idx[l])
   const __m512i even_pairs = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
   const __m512i odd_pairs = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
