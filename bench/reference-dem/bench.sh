@@ -14,7 +14,8 @@
 #   bash bench/reference-dem/bench.sh [BUILD_DIR]
 #   env: RUNS (5), STEPS (20000), PILE (a pile checkpoint; default: grown here, ~1 min),
 #        SANDPILE_DEM (<build>/bin/sandpile-dem), SANDPILE_LMP_WRAPPER (<build>/bin/lmp),
-#        MODE (lammps: the DEM's LAMMPS-equivalent mode; paper: its AB2 paper mode)
+#        MODE (lammps: the DEM's LAMMPS-equivalent mode; paper: its AB2 paper mode),
+#        COULOMB (truncate; paper mode's rule: truncate, freeze-growth or freeze)
 # Last, bench/reference-dem/floors.cpp (if built) times what the hardware allows for the DEM's
 # hot loops at this pile's disc and pair counts.
 set -euo pipefail
@@ -26,6 +27,7 @@ lmp=${SANDPILE_LMP_WRAPPER:-$build/bin/lmp}
 runs=${RUNS:-5}
 steps=${STEPS:-20000}
 mode=${MODE:-lammps}
+coulomb=${COULOMB:-truncate}
 for exe in "$dem" "$lmp"; do
   [ -x "$exe" ] || { echo "bench: $exe is not an executable (build first)" >&2; exit 1; }
 done
@@ -55,7 +57,7 @@ lmp_cpu_rate() { # screen-file
   awk -v t="$loop" -v s="$steps" -v c="$cpu" 'BEGIN {printf "%.0f", s / t * 100 / c}'
 }
 for r in $(seq 1 "$runs"); do
-  out=$("$dem" --mode "$mode" --coulomb truncate --initial "$pile" --duration "$duration" --T 2 \
+  out=$("$dem" --mode "$mode" --coulomb "$coulomb" --initial "$pile" --duration "$duration" --T 2 \
     --H 20 --seed "$r" --formats txt -o dem --quiet 2>&1)
   dem_rate=$(sed -n 's/.*steps in [0-9.]* s (\([0-9.]*\) steps\/s;.*/\1/p' <<<"$out")
   dem_cpu=$(sed -n 's/.*; CPU [0-9.]* s, \([0-9.]*\) steps\/s).*/\1/p' <<<"$out")
