@@ -70,6 +70,16 @@ struct Difference {
   double position = 0.0, velocity = 0.0, omega = 0.0, moved = 0.0;
 };
 
+// The discs moved more than `moved` (the case did something) and both engines ended within
+// `tolerance` in every position, velocity and spin.
+void expect_agreement(const Difference &diff, double moved, double tolerance)
+{
+  EXPECT_GT(diff.moved, moved);
+  EXPECT_LT(diff.position, tolerance);
+  EXPECT_LT(diff.velocity, tolerance);
+  EXPECT_LT(diff.omega, tolerance);
+}
+
 Difference run_both(Simulation &sim, const std::string &name, long steps, double gravity)
 {
   const std::string data = temp_path(name + ".data"), dump = temp_path(name + ".dump");
@@ -125,10 +135,7 @@ TEST(Crosscheck, ObliqueTwoDiscCollisionWithSpin)
   sim.add_disc(-0.45, 0.0, 0.5, 0.15, 3.0, class_diameter(3), 2 + 3);
   sim.add_disc(0.46, 0.2, -0.5, -0.15, -1.0, class_diameter(8), 2 + 8);
   const Difference diff = run_both(sim, "collision", steps, 0.0);
-  EXPECT_GT(diff.moved, 0.05);
-  EXPECT_LT(diff.position, 1e-9);
-  EXPECT_LT(diff.velocity, 1e-9);
-  EXPECT_LT(diff.omega, 1e-9);
+  expect_agreement(diff, 0.05, 1e-9);
 }
 
 TEST(Crosscheck, DiscComingToRestOnTheFloor)
@@ -139,10 +146,7 @@ TEST(Crosscheck, DiscComingToRestOnTheFloor)
   Simulation sim(case_parameters(5, 1.0, steps));
   sim.add_disc(0.07, 1.1, 0.0, 0.0, 0.0, class_diameter(5), 2 + 5);
   const Difference diff = run_both(sim, "rest", steps, 1.0);
-  EXPECT_GT(diff.moved, 0.2);
-  EXPECT_LT(diff.position, 1e-9);
-  EXPECT_LT(diff.velocity, 1e-9);
-  EXPECT_LT(diff.omega, 1e-9);
+  expect_agreement(diff, 0.2, 1e-9);
   // it rolled off the floor disc at x = 0 into the groove at x = 0.5 and rests there
   EXPECT_NEAR(sim.discs().x.back(), 0.5, 1e-3);
   EXPECT_LT(std::fabs(sim.discs().vy.back()), 1e-6);
@@ -163,10 +167,7 @@ TEST(Crosscheck, SmallHeapSettling)
       sim.add_disc(-2.6 + k * 1.05 + 0.5 * row, 1.2 + 1.05 * row, 0.0, 0.0, 0.0,
                    class_diameter(c % 10), 2 + c % 10);
   const Difference diff = run_both(sim, "heap", steps, 1.0);
-  EXPECT_GT(diff.moved, 0.2);
-  EXPECT_LT(diff.position, 1e-8);
-  EXPECT_LT(diff.velocity, 1e-8);
-  EXPECT_LT(diff.omega, 1e-8);
+  expect_agreement(diff, 0.2, 1e-8);
 }
 
 TEST(Crosscheck, PaperModeIsMeasurablyDifferentOnTheSameCase)

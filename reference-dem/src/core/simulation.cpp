@@ -144,9 +144,15 @@ void Simulation::insert_pending()
   ++counters_.fed;
 }
 
+bool Simulation::list_is_current() const
+{
+  // a removal or an insertion sets rebuild_pending_; needs_rebuild checks the displacements
+  return !rebuild_pending_ && !list_.needs_rebuild(discs_);
+}
+
 void Simulation::rebuild_if_needed()
 {
-  if (rebuild_pending_ || list_.needs_rebuild(discs_)) {
+  if (!list_is_current()) {
     list_.build(discs_, old_of_new_);
     old_of_new_.clear();
     rebuild_pending_ = false;
@@ -237,10 +243,8 @@ sandpile::PileObservables Simulation::observe()
   // the membership is the pile library's rule (a mobile disc overlapping any other disc,
   // dx^2 + dy^2 < (r_i + r_j)^2) tested on the listed pairs only; otherwise the library finds
   // it with its own cell search.
-  const bool list_valid = !rebuild_pending_ && old_of_new_.empty() && list_.x_ref.size() == n &&
-                          !list_.needs_rebuild(discs_);
   sandpile::PileObservables o;
-  if (list_valid) {
+  if (list_is_current()) {
     std::vector<char> &in_pile = in_pile_;
     in_pile.assign(n, 0);
     for (std::size_t p = 0; p < list_.pairs(); ++p) {

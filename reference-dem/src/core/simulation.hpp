@@ -85,6 +85,8 @@ private:
   void insert_pending();
   void after_step();
   void remove_fallen();
+  // The pair list holds every touching pair of the current positions and indices.
+  bool list_is_current() const;
   void rebuild_if_needed();
 
   Parameters params_;
