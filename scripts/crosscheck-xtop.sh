@@ -34,15 +34,8 @@ if [ "${STATS_ONLY:-0}" != 1 ]; then
   done
 fi
 
-# mean and standard deviation of a column (by name) over samples with time > TRANSIENT
-run_stats() { # file column
-  awk -v col="$2" -v tmin="$TRANSIENT" '
-    /^#/ { header = $0; next }
-    !c { n = split(substr(header, 2), names); for (k = 1; k <= n; ++k) { if (names[k] == col) c = k; if (names[k] == "time") tc = k }
-         if (!c) { print "no column " col > "/dev/stderr"; exit 1 } }
-    $tc > tmin { m++; s += $c; ss += $c * $c }
-    END { mean = s / m; printf "%.4f %.4f\n", mean, sqrt((ss - m * mean * mean) / (m - 1)) }' "$1"
-}
+BLOCKS=${BLOCKS:-10}
+. "$repo/scripts/series-stats.sh" # series_stats FILE COLUMN: mean sd block-error
 # standard deviation of y_top over samples with time > TRANSIENT and y_top < median + H/2
 y_sd_without_spikes() { # file
   local col med
@@ -68,9 +61,9 @@ over_runs() { awk '{ n++; s += $1; ss += $1 * $1 } END { m = s / n; printf "%.3f
     for s in $SEEDS; do
       f="$work/seed-$s/$e.top.txt"
       [ -f "$f" ] || { echo "crosscheck-xtop: $f is missing" >&2; exit 1; }
-      read -r m sd < <(run_stats "$f" x_top)
-      read -r y ysd < <(run_stats "$f" y_top)
-      read -r np _ < <(run_stats "$f" n_pile)
+      read -r m sd _ < <(series_stats "$f" x_top)
+      read -r y ysd _ < <(series_stats "$f" y_top)
+      read -r np _ _ < <(series_stats "$f" n_pile)
       read -r ycut nspk < <(y_sd_without_spikes "$f")
       yc+="$ycut"$'\n' spikes=$((spikes + nspk))
       xm+="$m"$'\n' xs+="$sd"$'\n' ym+="$y"$'\n' ys+="$ysd"$'\n' nm+="$np"$'\n'
