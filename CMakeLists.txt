@@ -21,6 +21,18 @@ include(Warnings)
 # Version string written into every output file's parameters.
 set(SANDPILE_VERSION ${PROJECT_VERSION})
 
+# The git commit the programs are built from, written into every output file's parameters
+# (engine_commit) so a result can be traced to its code. Regenerated at every build.
+set(SANDPILE_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(sandpile_git_commit ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUT=${SANDPILE_GENERATED_DIR}/sandpile_git_commit.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/GitCommit.cmake
+  BYPRODUCTS ${SANDPILE_GENERATED_DIR}/sandpile_git_commit.hpp
+  COMMENT "Recording the git commit of the build")
+add_library(sandpile_build_info INTERFACE)
+target_include_directories(sandpile_build_info INTERFACE ${SANDPILE_GENERATED_DIR})
+
 add_subdirectory(analysis)
 add_subdirectory(reference-dem)
 if(SANDPILE_WITH_LAMMPS)

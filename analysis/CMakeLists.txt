@@ -55,7 +55,9 @@ add_library(sandpile_analysis
 add_library(sandpile::analysis ALIAS sandpile_analysis)
 target_include_directories(sandpile_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sandpile_analysis
-  PUBLIC sandpile::series sandpile::pile FFTW3::fftw3 HDF5::HDF5 nlohmann_json::nlohmann_json)
+  PUBLIC sandpile::series sandpile::pile FFTW3::fftw3 HDF5::HDF5 nlohmann_json::nlohmann_json
+  PRIVATE sandpile_build_info)
+add_dependencies(sandpile_analysis sandpile_git_commit)
 target_compile_definitions(sandpile_analysis PRIVATE SANDPILE_VERSION="${SANDPILE_VERSION}")
 sandpile_set_warnings(sandpile_analysis)
 

@@ -8,6 +8,7 @@ add_library(sandpileplugin MODULE
   src/fix_sandpile_feed.cpp
   src/compute_sandpile_top.cpp)
 target_link_libraries(sandpileplugin PRIVATE sandpile_lammps_headers)
+add_dependencies(sandpileplugin sandpile_git_commit)
 target_compile_definitions(sandpileplugin PRIVATE SANDPILE_VERSION="${SANDPILE_VERSION}")
 # LAMMPS's plugin loader looks for lammpsplugin_init in <name>.so; no "lib" prefix, like
 # LAMMPS's own examples/plugins. The LAMMPS symbols come from the host lmp at load time.

@@ -1,6 +1,7 @@
 #include "report/summary_json.hpp"
 
 #include "io/atomic_output.hpp"
+#include "sandpile_git_commit.hpp"
 
 #include <cmath>
 
@@ -109,6 +110,7 @@ nlohmann::json run_summary_json(const RunResults &r, const AnalysisOptions &opti
 {
   nlohmann::json j;
   j["sandpile_analyze_version"] = SANDPILE_VERSION;
+  j["sandpile_analyze_commit"] = SANDPILE_GIT_COMMIT;
   j["inputs"] = inputs;
   nlohmann::json params = nlohmann::json::object();
   for (const auto &[k, v] : r.parameters) params[k] = v;

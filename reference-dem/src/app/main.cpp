@@ -82,9 +82,9 @@ int main(int argc, char **argv)
       return 0;
     }
     if (cl.params.mode == Mode::paper && cl.params.coulomb == CoulombRule::freeze)
-      std::fprintf(stderr, "sandpile-dem: note: the literal Coulomb rule (--coulomb freeze, paper "
-                           "mode's default) does not hold a pile together; pile runs use "
-                           "--coulomb freeze-growth or truncate (docs/reference-dem.md)\n");
+      std::fprintf(stderr, "sandpile-dem: note: the literal Coulomb rule (--coulomb freeze) does not "
+                           "hold a pile together; pile runs use --coulomb truncate (the "
+                           "default) or freeze-growth (docs/reference-dem.md)\n");
     Simulation sim(cl.params);
     const bool progress = cl.params.progress == 1 || (cl.params.progress < 0 && ::isatty(2));
     ProgressLine line;

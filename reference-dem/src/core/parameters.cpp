@@ -73,8 +73,8 @@ const std::vector<Key> &keys()
        },
        [](const Parameters &p) { return std::string(to_string(p.mode)); }},
       {"coulomb", "", true,
-       "freeze | truncate | freeze-growth: paper mode's Coulomb rule (default freeze, the literal "
-       "one)",
+       "truncate | freeze | freeze-growth: paper mode's Coulomb rule (default truncate, "
+       "Cundall-Strack; freeze is the paper's literal rule, which holds no pile together)",
        [](Parameters &p, const std::string &k, const std::string &v) {
          if (v == "freeze")
            p.coulomb = CoulombRule::freeze;

@@ -39,7 +39,7 @@ enum class DiameterDistribution {
 struct Parameters {
   // --- model ---------------------------------------------------------------------------
   Mode mode = Mode::paper;
-  CoulombRule coulomb = CoulombRule::freeze; // paper mode only; lammps mode always truncates
+  CoulombRule coulomb = CoulombRule::truncate; // paper mode only; lammps mode always truncates
   double k_n = 1.0e4; // normal spring per unit reduced mass (k_n m_r is the spring constant)
   double k_t = 2.0e3; // tangential spring per unit reduced mass
   double eta = 1.0e2; // normal damping per unit reduced mass

@@ -10,6 +10,7 @@
 #include "io/binary.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/lammps_data.hpp"
+#include "sandpile_git_commit.hpp"
 #include "io/state_text.hpp"
 
 #ifndef SANDPILE_VERSION
@@ -487,6 +488,7 @@ std::vector<std::pair<std::string, std::string>> Simulation::run_parameters() co
   std::vector<std::pair<std::string, std::string>> out = {
       {"engine", "sandpile-dem"},
       {"version", SANDPILE_VERSION},
+      {"engine_commit", SANDPILE_GIT_COMMIT},
       {"T", fmt(params_.feed_interval)},
       {"H", fmt(params_.drop_height)},
       {"seed", std::to_string(params_.seed)},
