@@ -1,0 +1,635 @@
+#!/usr/bin/env python3
+"""Write docs/reproduction.md, the paper set beside our results, from results/ alone.
+
+    report.py --config workflow/paper.yaml [--results results] [--out docs/reproduction.md]
+              [--img docs/img/reproduction]
+
+Reads the campaign's points from the config, every RESULTS/<setup>/<point>/summary.json and
+figure table that exists, and the tables RESULTS/tables/alpha_{T,H}.tsv; draws the figures
+with gnuplot into --img and writes the report. Points not analysed yet are listed as
+missing; nothing is guessed. Every number in the report comes from these files.
+"""
+
+import argparse
+import datetime
+import glob
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+
+import yaml
+
+# The paper's claims (Urabe 2005): value, its uncertainty where the paper gives one.
+PAPER_PLATEAU = (-1.43, 0.03)  # 10 < T < 60
+SIGMAS_AGREE = 2.0
+
+
+def fmt_num(v, digits=3):
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "n/a"
+    return f"{v:.{digits}f}"
+
+
+def pm(v, e, digits=3):
+    if v is None:
+        return "n/a"
+    if e is None:
+        return fmt_num(v, digits)
+    return f"{fmt_num(v, digits)} ± {fmt_num(e, digits)}"
+
+
+# --- points and their results --------------------------------------------------------------
+
+
+def fnum(v):
+    f = float(v)
+    return str(int(f)) if f.is_integer() else repr(f)
+
+
+def expand(cfg):
+    points, seen = [], set()
+    for g in cfg["groups"]:
+        for T in g["T"]:
+            for H in g["H"]:
+                for seed in g["seeds"]:
+                    setup = f"{g['engine']}_{g['coulomb']}_{g['diameters']}"
+                    pid = f"{setup}/T{fnum(T)}_H{fnum(H)}_s{seed}_M{g['segments']}"
+                    if pid in seen:
+                        continue
+                    seen.add(pid)
+                    points.append(dict(pid=pid, setup=setup, engine=g["engine"],
+                                       coulomb=g["coulomb"], T=float(T), H=float(H),
+                                       seed=seed, M=int(g["segments"]), group=g["name"]))
+    return points
+
+
+def load_results(points, results):
+    for p in points:
+        path = os.path.join(results, p["pid"], "summary.json")
+        p["dir"] = os.path.join(results, p["pid"])
+        p["summary"] = None
+        if os.path.exists(path):
+            with open(path) as f:
+                p["summary"] = json.load(f)
+        p["wall_s"] = None
+        log = os.path.join(results, p["pid"], "run.log")
+        if os.path.exists(log):
+            p["wall_s"] = wall_time(log)
+    return points
+
+
+def wall_time(log):
+    """Seconds of simulation the run's log reports (sum over resumed parts)."""
+    total = 0.0
+    found = False
+    with open(log) as f:
+        for line in f:
+            # sandpile-dem: N steps in X s (...)
+            if line.startswith("sandpile-dem:") and " steps in " in line:
+                try:
+                    total += float(line.split(" steps in ", 1)[1].split(" s", 1)[0])
+                    found = True
+                except ValueError:
+                    pass
+            # LAMMPS: Loop time of X on P procs for N steps
+            elif line.startswith("Loop time of "):
+                total += float(line.split()[3])
+                found = True
+    return total if found else None
+
+
+def spectrum(p, name="x_top"):
+    s = p["summary"]
+    if not s:
+        return None
+    return s["spectrum"].get(name)
+
+
+def alpha_err(p):
+    """alpha of x_top and the error bar used throughout: segment SD / sqrt(M)."""
+    x = spectrum(p)
+    if not x or x["alpha"] is None:
+        return None, None
+    return x["alpha"], x["alpha_segment_sd"] / math.sqrt(x["segments"])
+
+
+def find(points, **kw):
+    out = []
+    for p in points:
+        if all((float(p[k]) == float(v)) if k in ("T", "H") else p[k] == v for k, v in kw.items()):
+            out.append(p)
+    return out
+
+
+def combine(ps):
+    """Mean alpha over runs of one point; error: max(segment error / sqrt(runs), run SD /
+    sqrt(runs)); also returns the run SD (None with one run)."""
+    vals = [alpha_err(p) for p in ps if p["summary"]]
+    vals = [v for v in vals if v[0] is not None]
+    if not vals:
+        return None, None, None, 0
+    a = [v[0] for v in vals]
+    e = [v[1] for v in vals]
+    mean = statistics.mean(a)
+    err = statistics.mean(e) / math.sqrt(len(a))
+    sd = statistics.stdev(a) if len(a) > 1 else None
+    if sd is not None:
+        err = max(err, sd / math.sqrt(len(a)))
+    return mean, err, sd, len(a)
+
+
+def verdict(ours, err, paper, paper_err=0.0):
+    if ours is None:
+        return "not run yet"
+    sigma = math.hypot(err or 0.0, paper_err or 0.0)
+    d = ours - paper
+    if sigma == 0:
+        return "n/a"
+    n = abs(d) / sigma
+    if n <= SIGMAS_AGREE:
+        return f"agrees ({n:.1f} σ)"
+    return f"differs by {n:.1f} σ ({d:+.2f})"
+
+
+# --- spectra in parts ------------------------------------------------------------------------
+
+
+def read_tsv(path):
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            rows.append([float(v) for v in line.split()])
+    return rows
+
+
+def fit_slope(rows, fmin, fmax):
+    pts = [(math.log(f), math.log(s)) for f, s in rows if fmin <= f <= fmax and s > 0]
+    n = len(pts)
+    if n < 3:
+        return None, None
+    mx = sum(x for x, _ in pts) / n
+    my = sum(y for _, y in pts) / n
+    sxx = sum((x - mx) ** 2 for x, _ in pts)
+    sxy = sum((x - mx) * (y - my) for x, y in pts)
+    b = sxy / sxx
+    res = sum((y - my - b * (x - mx)) ** 2 for x, y in pts)
+    se = math.sqrt(res / (n - 2) / sxx)
+    return b, se
+
+
+# --- figures ---------------------------------------------------------------------------------
+
+
+def gnuplot(script, out_png, width=900, height=620):
+    full = (f"set terminal pngcairo size {width},{height} font 'Sans,12'\n"
+            f"set output '{out_png}.tmp'\n" + script + "\nunset output\n")
+    subprocess.run(["gnuplot"], input=full, text=True, check=True)
+    os.replace(out_png + ".tmp", out_png)
+
+
+def have(p, name):
+    return p is not None and p["summary"] and os.path.exists(os.path.join(p["dir"], name))
+
+
+def figure_xtop(pa, pb, out):
+    if not (have(pa, "xtop_excerpt.tsv") and have(pb, "xtop_excerpt.tsv")):
+        return None
+    a = os.path.join(pa["dir"], "xtop_excerpt.tsv")
+    b = os.path.join(pb["dir"], "xtop_excerpt.tsv")
+    gnuplot(f"""
+set multiplot layout 1,2 title 'Fig. 2: x_{{top}}(t) at H = {fnum(pa['H'])}, 500 fed discs each'
+set xlabel 'x_{{top}}'; set ylabel 't'; set xrange [-8:8]; set grid
+set title 'T = {fnum(pa['T'])}'
+plot '{a}' u 2:1 w l lw 1 lc rgb '#1f4e9c' notitle
+set title 'T = {fnum(pb['T'])}'
+plot '{b}' u 2:1 w l lw 1 lc rgb '#b5371f' notitle
+unset multiplot""", out, 1000, 700)
+    return out
+
+
+def figure_spectra(curves, title, out, refs=()):
+    """curves: list of (tsv path, label, colour); refs: (exponent, f0, S0, label)."""
+    curves = [c for c in curves if c[0] and os.path.exists(c[0])]
+    if not curves:
+        return None
+    plots = [f"'{path}' u 1:2 w l lw 1.5 lc rgb '{col}' t '{label}'" for path, label, col in curves]
+    for k, (e, f0, s0, label) in enumerate(refs):
+        plots.append(f"{s0}*(x/{f0})**({e}) w l dt 2 lw 1.5 lc rgb 'black' t '{label}'")
+    gnuplot(f"""
+set title '{title}'
+set logscale xy; set format y '10^{{%L}}'; set format x '10^{{%L}}'
+set xlabel 'f'; set ylabel 'S(f)'; set grid; set key top right
+plot {', '.join(plots)}""", out)
+    return out
+
+
+def figure_alpha(points, by, fixed, out, paper_lines):
+    """alpha against T or H for each setup with error bars (segment SD / sqrt(M))."""
+    other = "H" if by == "T" else "T"
+    series = {}
+    for p in points:
+        if not p["summary"] or float(p[other]) != fixed:
+            continue
+        series.setdefault((p["setup"], p["M"]), {}).setdefault(p[by], []).append(p)
+    tmpdir = os.path.dirname(out)
+    plots, files = [], []
+    styles = {"dem_truncate_continuous": ("#1f4e9c", 7, "reference DEM, truncate"),
+              "dem_freeze-growth_continuous": ("#2e8b57", 9, "reference DEM, freeze-growth"),
+              "lammps_truncate_classes": ("#b5371f", 5, "LAMMPS path")}
+    for (setup, M), vals in sorted(series.items()):
+        path = os.path.join(tmpdir, f".alpha_{by}_{setup}_{M}.dat")
+        with open(path, "w") as f:
+            for v, ps in sorted(vals.items()):
+                a, e, _, _ = combine(ps)
+                if a is not None:
+                    f.write(f"{v} {a} {e}\n")
+        files.append(path)
+        col, pt, label = styles.get(setup, ("gray", 6, setup))
+        plots.append(f"'{path}' u 1:2:3 w yerrorlp pt {pt} ps 1.3 lw 1.5 lc rgb '{col}' "
+                     f"t '{label} (M = {M})'")
+    if not plots:
+        return None
+    script = f"""
+set title 'Fig. 4({"b" if by == "T" else "a"}): alpha against {by} at {other} = {fnum(fixed)}'
+set xlabel '{by}'; set ylabel 'alpha'; set grid; set key bottom left
+{"set logscale x" if by == "T" else ""}
+{paper_lines}
+plot {', '.join(plots)}"""
+    gnuplot(script, out)
+    for f in files:
+        os.remove(f)
+    return out
+
+
+def figure_waiting(p, out):
+    if not have(p, "waiting_times.tsv"):
+        return None
+    s = p["summary"]["switching"]
+    path = os.path.join(p["dir"], "waiting_times.tsv")
+    rows = [r for r in read_tsv(path) if r[4] > 0]
+    if not rows:
+        return None
+    # reference lines through the density at the fit's lower end
+    t0 = s.get("D_lsq_tau_min") or rows[0][0]
+    r0 = min(rows, key=lambda r: abs(math.log(r[0] / t0)))
+    plots = [f"'{path}' u 1:($5>0?$5:1/0) w p pt 7 ps 1.4 lc rgb '#1f4e9c' t 'p(tau'')'"]
+    if s.get("D_lsq") is not None:
+        plots.append(f"{r0[4]}*(x/{r0[0]})**({s['D_lsq']}) w l lw 1.5 lc rgb '#b5371f' "
+                     f"t 'least squares D = {s['D_lsq']:.2f}'")
+    if s.get("D_mle") is not None and s.get("tau_min_mle"):
+        plots.append(f"{r0[4]}*(x/{r0[0]})**({s['D_mle']}) w l dt 2 lw 1.5 lc rgb 'black' "
+                     f"t 'MLE D = {s['D_mle']:.2f} (tau'' >= {s['tau_min_mle']:.0f})'")
+    plots.append(f"{r0[4]}*(x/{r0[0]})**(-2) w l dt 3 lw 1 lc rgb 'gray' t 'paper: D = -2'")
+    gnuplot(f"""
+set title "Fig. 7: waiting times of the median-filtered K(t), T = {fnum(p['T'])}, H = {fnum(p['H'])}"
+set logscale xy; set format y '10^{{%L}}'; set xlabel "tau'"; set ylabel "p(tau')"
+set grid; set key top right
+plot {', '.join(plots)}""", out)
+    return out
+
+
+def figure_conditional(p, out):
+    if not have(p, "conditional.tsv"):
+        return None
+    path = os.path.join(p["dir"], "conditional.tsv")
+    gnuplot(f"""
+set title 'P(K = -1 | x_{{top}}), T = {fnum(p['T'])}, H = {fnum(p['H'])}'
+set xlabel 'x_{{top}}'; set ylabel 'P(K = -1 | x_{{top}})'; set grid; set yrange [0:1]
+plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlp pt 7 lw 1.5 lc rgb '#1f4e9c' \\
+     t 'bins with >= 20 samples'""", out)
+    return out
+
+
+# --- the report ------------------------------------------------------------------------------
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--config", required=True)
+    ap.add_argument("--results", default="results")
+    ap.add_argument("--out", default="docs/reproduction.md")
+    ap.add_argument("--img", default=None)
+    a = ap.parse_args(argv[1:])
+    with open(a.config) as f:
+        cfg = yaml.safe_load(f)
+    img = a.img or os.path.join(os.path.dirname(a.out) or ".", "img", "reproduction")
+    os.makedirs(img, exist_ok=True)
+    rel = lambda path: os.path.relpath(path, os.path.dirname(a.out) or ".")
+    points = load_results(expand(cfg), a.results)
+    by_pid = {p["pid"]: p for p in points}
+    figs = {k: by_pid.get(v) for k, v in cfg.get("figures", {}).items()}
+    dem = "dem_truncate_continuous"
+    L = []
+    w = L.append
+    done = [p for p in points if p["summary"]]
+    missing = [p for p in points if not p["summary"]]
+    w("# Reproduction of Urabe 2005, figure by figure")
+    w("")
+    w("Generated from `results/` by `workflow/scripts/report.py`; do not edit by hand. "
+      "Regenerate with")
+    w("")
+    w("```sh")
+    w(f"snakemake --cores 2 --configfile {a.config}   # runs what is missing, then this page")
+    w(f"{os.path.basename(sys.executable)} workflow/scripts/report.py --config {a.config}"
+      "   # this page from the committed results only")
+    w("```")
+    w("")
+    w(f"{len(done)} of {len(points)} points of the campaign are analysed"
+      + (f"; missing: {', '.join('`' + p['pid'] + '`' for p in missing)}." if missing else "."))
+    walls = [p["wall_s"] for p in done if p["wall_s"]]
+    if walls:
+        w(f"Simulation time of the analysed runs: {sum(walls) / 3600:.1f} core-hours in all "
+          f"(median {statistics.median(walls) / 60:.0f} min per run, from the runs' logs).")
+    w("")
+    w("Protocol (SPEC section 3, the paper's): every run starts from a pile grown on the empty "
+      f"floor (one pile per engine and Coulomb rule, grown at T = {cfg['pile']['dem']['T']}, "
+      f"H = {cfg['pile']['dem']['H']}), discards a transient of {fnum(cfg['transient'])} time "
+      f"units, then records M segments of T_s = {fnum(cfg['segment_length'])} (x_top every "
+      "time unit, K_l and K_r every 0.1). alpha is the least-squares slope of log S against "
+      "log f over 5/T_s <= f <= 1/(2T). **Error bars** are the SD of the M single-segment "
+      "alphas divided by sqrt(M) (the error of the mean over segments); where a point has "
+      "several seeds, the larger of that and the SD over seeds divided by sqrt(seeds). A "
+      f"verdict *agrees* when ours and the paper's differ by at most {SIGMAS_AGREE:g} σ "
+      "(σ: ours and the paper's error in quadrature; the paper gives an error only for the "
+      "plateau, so elsewhere σ is ours alone).")
+    w("")
+
+    # ---- the table of claims
+    def point_alpha(setup, T, H, M=None):
+        ps = [p for p in find(points, setup=setup, T=T, H=H) if M is None or p["M"] == M]
+        return combine(ps)
+
+    rows = []
+
+    def claim(text, paper, ours_by_setup):
+        rows.append((text, paper, ours_by_setup))
+
+    engines = [(dem, "reference DEM (paper mode, truncate)"),
+               ("lammps_truncate_classes", "LAMMPS path (inputs/sandpile.in)")]
+
+    def alpha_claim(T, H, paper, paper_err=0.0):
+        cells = []
+        for setup, _ in engines:
+            m, e, sd, n = point_alpha(setup, T, H)
+            if m is None:
+                cells.append(("not run yet", "—"))
+                continue
+            runs = f", {n} seeds, SD {sd:.3f}" if n > 1 else ""
+            cells.append((pm(m, e) + runs, verdict(m, e, paper, paper_err)))
+        return cells
+
+    claim("alpha at T = 2, H = 20 (close to -1)", "≈ -1", alpha_claim(2, 20, -1.0))
+    for T in (20, 40):
+        claim(f"alpha at T = {T}, H = 20 (plateau, 10 < T < 60)", "-1.43 ± 0.03",
+              alpha_claim(T, 20, *PAPER_PLATEAU))
+    # decrease beyond 60
+    cells = []
+    for setup, _ in engines:
+        m60, e60, _, _ = point_alpha(setup, 60, 20)
+        m80, e80, _, _ = point_alpha(setup, 80, 20)
+        if m60 is None or m80 is None:
+            cells.append(("not run yet", "—"))
+            continue
+        d, s = m80 - m60, math.hypot(e60, e80)
+        cells.append((f"alpha(80) - alpha(60) = {pm(d, s)}",
+                      "agrees" if d < -SIGMAS_AGREE * s else
+                      f"differs (decrease {(-d / s):.1f} σ)" if d < 0 else "differs (no decrease)"))
+    claim("alpha decreases beyond T = 60 (H = 20)", "decreases", cells)
+    # insensitive to H
+    cells = []
+    for setup, _ in engines:
+        vals = []
+        for H in (20, 40, 60, 80, 110):
+            m, e, _, _ = point_alpha(setup, 2, H)
+            if m is not None:
+                vals.append((H, m, e))
+        if len(vals) < 2:
+            cells.append(("not run yet", "—"))
+            continue
+        wsum = sum(1 / e ** 2 for _, _, e in vals)
+        mean = sum(m / e ** 2 for _, m, e in vals) / wsum
+        chi2 = sum((m - mean) ** 2 / e ** 2 for _, m, e in vals)
+        dof = len(vals) - 1
+        lo, hi = min(vals, key=lambda v: v[1]), max(vals, key=lambda v: v[1])
+        cells.append((f"{len(vals)} H values: alpha from {lo[1]:.3f} (H = {lo[0]}) to "
+                      f"{hi[1]:.3f} (H = {hi[0]}); chi2/dof = {chi2:.1f}/{dof}",
+                      "agrees" if chi2 <= dof + 2 * math.sqrt(2 * dof) else
+                      "differs (alpha depends on H)"))
+    claim("alpha insensitive to H, 20 <= H <= 110 (T = 2)", "insensitive", cells)
+
+    def t2h(setup, H=20, M=None):
+        ps = [p for p in find(points, setup=setup, T=2, H=H) if p["summary"]]
+        if M is not None:
+            ps = [p for p in ps if p["M"] == M]
+        return sorted(ps, key=lambda p: str(p["seed"]))
+
+    # Lorentzian K_l, K_r
+    cells = []
+    for setup, _ in engines:
+        ps = t2h(setup)
+        if not ps:
+            cells.append(("not run yet", "—"))
+            continue
+        s = ps[0]["summary"]["spectrum"]
+        lz = [s[k].get("lorentzian") for k in ("K_l", "K_r")]
+        if not all(lz):
+            cells.append(("no fit", "—"))
+            continue
+        txt = "; ".join(f"{k}: f_c = {z['f_c']:.4f}, log-rms {z['log_residual_rms']:.2f}"
+                        for k, z in zip(("K_l", "K_r"), lz))
+        ok = all(z["log_residual_rms"] < 0.35 and not z["f_c_at_search_edge"] for z in lz)
+        cells.append((txt, "Lorentzian-like (log-rms < 0.35)" if ok else
+                      "differs (log-rms >= 0.35)"))
+    claim("S(f) of K_l, K_r Lorentzian-like (T = 2, H = 20)", "Lorentzian-like", cells)
+
+    def switching_claim(H, key, err_key, paper, label_fmt="{}"):
+        cells = []
+        for setup, _ in engines:
+            ps = t2h(setup, H)
+            if not ps or ps[0]["summary"].get("switching") is None:
+                cells.append(("not run yet", "—"))
+                continue
+            sw = ps[0]["summary"]["switching"]
+            v, e = sw.get(key), sw.get(err_key) if err_key else None
+            cells.append((pm(v, e), verdict(v, e, paper) if v is not None else "n/a"))
+        return cells
+
+    claim("alpha_K of K(t), T = 2, H = 20 (close to -1)", "≈ -1",
+          switching_claim(20, "alpha_K", "alpha_K_stderr", -1.0))
+    # P(K=-1|x_top) increasing
+    cells = []
+    for setup, _ in engines:
+        ps = t2h(setup)
+        if not ps or not ps[0]["summary"].get("conditional"):
+            cells.append(("not run yet", "—"))
+            continue
+        bins = [b for b in ps[0]["summary"]["conditional"]["bins"]
+                if b["count"] >= 20 and b["stderr"] and b["stderr"] > 0]
+        if len(bins) < 3:
+            cells.append(("too few bins", "—"))
+            continue
+        wts = [1 / b["stderr"] ** 2 for b in bins]
+        xs = [b["x_top"] for b in bins]
+        ys = [b["P"] for b in bins]
+        sw_ = sum(wts)
+        mx = sum(wi * x for wi, x in zip(wts, xs)) / sw_
+        my = sum(wi * y for wi, y in zip(wts, ys)) / sw_
+        sxx = sum(wi * (x - mx) ** 2 for wi, x in zip(wts, xs))
+        slope = sum(wi * (x - mx) * (y - my) for wi, x, y in zip(wts, xs, ys)) / sxx
+        se = 1 / math.sqrt(sxx)
+        cells.append((f"slope dP/dx_top = {pm(slope, se, 4)} over {len(bins)} bins",
+                      "agrees" if slope > SIGMAS_AGREE * se else "differs"))
+    claim("P(K = -1 | x_top) increases with x_top (T = 2, H = 20)", "increases", cells)
+    claim("D of p(tau'), median filter 60, T = 2, H = 40, least squares", "≈ -2",
+          switching_claim(40, "D_lsq", "D_lsq_stderr", -2.0))
+    claim("D of p(tau'), T = 2, H = 40, maximum likelihood (KS x_min)", "≈ -2",
+          switching_claim(40, "D_mle", "D_mle_stderr", -2.0))
+    # alpha + D
+    cells = []
+    for setup, _ in engines:
+        ps = t2h(setup, 40)
+        if not ps or ps[0]["summary"].get("switching") is None:
+            cells.append(("not run yet", "—"))
+            continue
+        sw = ps[0]["summary"]["switching"]
+        parts = []
+        verdicts = []
+        for label, a_key, d_key in (("alpha_K + D_lsq", "alpha_K", "D_lsq"),
+                                    ("alpha_K + D_mle", "alpha_K", "D_mle")):
+            av, dv = sw.get(a_key), sw.get(d_key)
+            if av is None or dv is None:
+                continue
+            e = math.hypot(sw.get(a_key + "_stderr") or 0, sw.get(d_key + "_stderr") or 0)
+            parts.append(f"{label} = {pm(av + dv, e)}")
+            verdicts.append(verdict(av + dv, e, -3.0))
+        cells.append(("; ".join(parts) or "n/a", "; ".join(verdicts) or "—"))
+    claim("alpha + D = -3 (T = 2, H = 40; alpha of K(t))", "-3", cells)
+
+    w("## The paper's claims beside ours")
+    w("")
+    hdr = "| claim | paper |" + "".join(f" {name} | verdict |" for _, name in engines)
+    w(hdr)
+    w("|" + "---|" * (2 + 2 * len(engines)))
+    for text, paper, cells in rows:
+        w(f"| {text} | {paper} |" + "".join(f" {c[0]} | {c[1]} |" for c in cells))
+    w("")
+    lam = [p for p in done if p["engine"] == "lammps"]
+    if lam:
+        w("The LAMMPS path runs the paper's contact law with LAMMPS's velocity Verlet and "
+          "K = 10 diameter classes (docs/lammps.md); its points have "
+          f"M = {lam[0]['M']} segments, so their errors are larger.")
+        w("")
+
+    # ---- all points
+    w("## Every point")
+    w("")
+    w("| point | alpha of x_top (± segment SD/sqrt(M)) | fit stderr | alpha_K | alpha_K "
+      "filtered | D lsq | D MLE | waiting times | n_pile | engine commit | wall |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|")
+    for p in points:
+        if not p["summary"]:
+            w(f"| `{p['pid']}` | not run yet | | | | | | | | | |")
+            continue
+        s = p["summary"]
+        a_, e_ = alpha_err(p)
+        x = s["spectrum"]["x_top"]
+        sw = s.get("switching") or {}
+        par = s["parameters"]
+        commit = par.get("engine_commit", "")[:10] or "n/a"
+        wall = f"{p['wall_s'] / 60:.0f} min" if p["wall_s"] else ""
+        npile = par.get("n_pile_mean", "")
+        w(f"| `{p['pid']}` | {pm(a_, e_)} | {fmt_num(x['alpha_stderr'])} | "
+          f"{fmt_num(sw.get('alpha_K'))} | {fmt_num(sw.get('alpha_K_filtered'))} | "
+          f"{pm(sw.get('D_lsq'), sw.get('D_lsq_stderr'), 2)} | "
+          f"{pm(sw.get('D_mle'), sw.get('D_mle_stderr'), 2)} | "
+          f"{sw.get('n_waiting_times', '')} | {npile} | `{commit}` | {wall} |")
+    w("")
+
+    # ---- figures
+    w("## Figures")
+    w("")
+    f2 = figure_xtop(figs.get("fig2_T2"), figs.get("fig2_T80"), os.path.join(img, "fig2.png"))
+    if f2:
+        w(f"![Fig. 2]({rel(f2)})")
+    else:
+        w("Fig. 2 (x_top(t) at H = 110, T = 2 and 80): not run yet.")
+    w("")
+    pa, pb = figs.get("fig2_T2"), figs.get("fig2_T80")
+    f3 = figure_spectra(
+        [(os.path.join(pa["dir"], "spectrum_x_top.tsv") if have(pa, "spectrum_x_top.tsv") else None,
+          "T = 2", "#1f4e9c"),
+         (os.path.join(pb["dir"], "spectrum_x_top.tsv") if have(pb, "spectrum_x_top.tsv") else None,
+          "T = 80", "#b5371f")],
+        "Fig. 3: S(f) of x_top at H = 110", os.path.join(img, "fig3.png"),
+        refs=((-1, 1e-3, 3e3, "f^{-1}"), (-2, 1e-2, 3e2, "f^{-2}")))
+    w(f"![Fig. 3]({rel(f3)})" if f3 else "Fig. 3 (S(f) at H = 110): not run yet.")
+    w("")
+    f4a = figure_alpha(points, "H", 2, os.path.join(img, "fig4a.png"),
+                       "set arrow from graph 0, first -1 to graph 1, first -1 nohead dt 2 lc rgb 'black'\n"
+                       "set label 'paper: alpha near -1 at T = 2, insensitive to H' at graph 0.02, first -0.97")
+    w(f"![Fig. 4(a)]({rel(f4a)})" if f4a else "Fig. 4(a): not run yet.")
+    w("")
+    f4b = figure_alpha(points, "T", 20, os.path.join(img, "fig4b.png"),
+                       "set object 1 rect from 10, first -1.46 to 60, first -1.40 fc rgb '#dddddd' fs solid 0.6 noborder behind\n"
+                       "set label 'paper: plateau -1.43 ± 0.03' at 11, first -1.50\n"
+                       "set arrow from 2, first -1 to 3, first -1 nohead lw 2 lc rgb 'black'\n"
+                       "set label 'paper: -1' at 2, first -0.95")
+    w(f"![Fig. 4(b)]({rel(f4b)})" if f4b else "Fig. 4(b): not run yet.")
+    w("")
+    p5 = figs.get("fig5")
+    if have(p5, "spectrum_x_top.tsv"):
+        f5 = figure_spectra([(os.path.join(p5["dir"], "spectrum_x_top.tsv"), "x_{top}", "#1f4e9c"),
+                             (os.path.join(p5["dir"], "spectrum_K_l.tsv"), "K_l (log-binned)", "#b5371f")],
+                            "Fig. 5: S(f) of x_top and K_l, T = 2, H = 20",
+                            os.path.join(img, "fig5.png"), refs=((-1, 1e-3, 3e3, "f^{-1}"),))
+        w(f"![Fig. 5]({rel(f5)})")
+        w("")
+        f6 = figure_spectra([(os.path.join(p5["dir"], "spectrum_x_top.tsv"), "x_{top}", "#1f4e9c"),
+                             (os.path.join(p5["dir"], "spectrum_K.tsv"), "K(t) (log-binned)", "#2e8b57")],
+                            "Fig. 6: S(f) of x_top and K(t), T = 2, H = 20",
+                            os.path.join(img, "fig6.png"), refs=((-1, 1e-3, 3e3, "f^{-1}"),))
+        w(f"![Fig. 6]({rel(f6)})")
+        w("")
+        fc = figure_conditional(p5, os.path.join(img, "conditional.png"))
+        if fc:
+            w(f"![P(K = -1 | x_top)]({rel(fc)})")
+            w("")
+    else:
+        w("Figs. 5, 6 and P(K = -1 | x_top) (T = 2, H = 20): not run yet.")
+        w("")
+    f7 = figure_waiting(figs.get("fig7"), os.path.join(img, "fig7.png"))
+    w(f"![Fig. 7]({rel(f7)})" if f7 else "Fig. 7 (p(tau') at T = 2, H = 40): not run yet.")
+    w("")
+
+    # ---- alpha of x_top in parts of the fit range (the H dependence)
+    w("## The shape of S(f) over the fit range")
+    w("")
+    w("alpha fitted on the lower and the upper part of the fit range separately "
+      "(least squares on every frequency, as the main fit), for the points at T = 2:")
+    w("")
+    w("| point | 5/T_s..0.01 | 0.01..0.05 | 0.05..1/(2T) | whole range |")
+    w("|---|---|---|---|---|")
+    for p in points:
+        if not have(p, "spectrum_x_top.tsv") or float(p["T"]) != 2:
+            continue
+        rows_ = read_tsv(os.path.join(p["dir"], "spectrum_x_top.tsv"))
+        fmin = 5.0 / float(cfg["segment_length"])
+        parts = [fit_slope(rows_, lo, hi) for lo, hi in
+                 ((fmin, 0.01), (0.01, 0.05), (0.05, 0.25), (fmin, 0.25))]
+        w(f"| `{p['pid']}` | " + " | ".join(pm(b, e) for b, e in parts) + " |")
+    w("")
+    text = "\n".join(L) + "\n"
+    tmp = a.out + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, a.out)
+    print(f"report: wrote {a.out} ({len(done)}/{len(points)} points)")
+
+
+if __name__ == "__main__":
+    main(sys.argv)
