@@ -25,6 +25,7 @@ import yaml
 # The paper's claims (Urabe 2005): value, its uncertainty where the paper gives one.
 PAPER_PLATEAU = (-1.43, 0.03)  # 10 < T < 60
 SIGMAS_AGREE = 2.0
+REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
 
 def fmt_num(v, digits=3):
@@ -168,7 +169,9 @@ def read_tsv(path):
 
 
 def fit_slope(rows, fmin, fmax):
-    pts = [(math.log(f), math.log(s)) for f, s in rows if fmin <= f <= fmax and s > 0]
+    # the tables hold f to 10 digits: widen the bounds by a relative 1e-8
+    lo, hi = fmin * (1 - 1e-8), fmax * (1 + 1e-8)
+    pts = [(math.log(f), math.log(s)) for f, s in rows if lo <= f <= hi and s > 0]
     n = len(pts)
     if n < 3:
         return None, None
@@ -213,17 +216,23 @@ unset multiplot""", out, 1000, 700)
 
 
 def figure_spectra(curves, title, out, refs=()):
-    """curves: list of (tsv path, label, colour); refs: (exponent, f0, S0, label)."""
+    """curves: list of (tsv path, label, colour); refs: (exponent, f0, label): a line
+    f^exponent through 3 times the first curve's S near f0 (drawn above the data)."""
     curves = [c for c in curves if c[0] and os.path.exists(c[0])]
     if not curves:
         return None
+    first = read_tsv(curves[0][0])
     plots = [f"'{path}' u 1:2 w l lw 1.5 lc rgb '{col}' t '{label}'" for path, label, col in curves]
-    for k, (e, f0, s0, label) in enumerate(refs):
+    for e, f0, label in refs:
+        near = sorted(s_ for f_, s_ in first if f0 / 1.5 <= f_ <= f0 * 1.5 and s_ > 0)
+        if not near:
+            continue
+        s0 = 3 * near[len(near) // 2]
         plots.append(f"{s0}*(x/{f0})**({e}) w l dt 2 lw 1.5 lc rgb 'black' t '{label}'")
     gnuplot(f"""
 set title '{title}'
 set logscale xy; set format y '10^{{%L}}'; set format x '10^{{%L}}'
-set xlabel 'f'; set ylabel 'S(f)'; set grid; set key top right
+set xlabel 'f'; set ylabel 'S(f)'; set grid; set key bottom left
 plot {', '.join(plots)}""", out)
     return out
 
@@ -250,7 +259,7 @@ def figure_alpha(points, by, fixed, out, paper_lines):
                     f.write(f"{v} {a} {e}\n")
         files.append(path)
         col, pt, label = styles.get(setup, ("gray", 6, setup))
-        plots.append(f"'{path}' u 1:2:3 w yerrorlp pt {pt} ps 1.3 lw 1.5 lc rgb '{col}' "
+        plots.append(f"'{path}' u 1:2:3 w yerrorlines pt {pt} ps 1.3 lw 1.5 lc rgb '{col}' "
                      f"t '{label} (M = {M})'")
     if not plots:
         return None
@@ -300,7 +309,7 @@ def figure_conditional(p, out):
     gnuplot(f"""
 set title 'P(K = -1 | x_{{top}}), T = {fnum(p['T'])}, H = {fnum(p['H'])}'
 set xlabel 'x_{{top}}'; set ylabel 'P(K = -1 | x_{{top}})'; set grid; set yrange [0:1]
-plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlp pt 7 lw 1.5 lc rgb '#1f4e9c' \\
+plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlines pt 7 lw 1.5 lc rgb '#1f4e9c' \\
      t 'bins with >= 20 samples'""", out)
     return out
 
@@ -334,8 +343,9 @@ def main(argv):
       "Regenerate with")
     w("")
     w("```sh")
-    w(f"snakemake --cores 2 --configfile {a.config}   # runs what is missing, then this page")
-    w(f"{os.path.basename(sys.executable)} workflow/scripts/report.py --config {a.config}"
+    cfg_rel = os.path.relpath(os.path.abspath(a.config), REPO)
+    w(f"snakemake --cores 2 --configfile {cfg_rel}   # runs what is missing, then this page")
+    w(f"python3 workflow/scripts/report.py --config {cfg_rel}"
       "   # this page from the committed results only")
     w("```")
     w("")
@@ -484,7 +494,7 @@ def main(argv):
         se = 1 / math.sqrt(sxx)
         cells.append((f"slope dP/dx_top = {pm(slope, se, 4)} over {len(bins)} bins",
                       "agrees" if slope > SIGMAS_AGREE * se else "differs"))
-    claim("P(K = -1 | x_top) increases with x_top (T = 2, H = 20)", "increases", cells)
+    claim("P(K = -1 given x_top) increases with x_top (T = 2, H = 20)", "increases", cells)
     claim("D of p(tau'), median filter 60, T = 2, H = 40, least squares", "≈ -2",
           switching_claim(40, "D_lsq", "D_lsq_stderr", -2.0))
     claim("D of p(tau'), T = 2, H = 40, maximum likelihood (KS x_min)", "≈ -2",
@@ -541,7 +551,8 @@ def main(argv):
         sw = s.get("switching") or {}
         par = s["parameters"]
         commit = par.get("engine_commit", "")[:10] or "n/a"
-        wall = f"{p['wall_s'] / 60:.0f} min" if p["wall_s"] else ""
+        wall = (f"{p['wall_s'] / 60:.0f} min" if p["wall_s"] >= 60 else f"{p['wall_s']:.0f} s") \
+            if p["wall_s"] else ""
         npile = par.get("n_pile_mean", "")
         w(f"| `{p['pid']}` | {pm(a_, e_)} | {fmt_num(x['alpha_stderr'])} | "
           f"{fmt_num(sw.get('alpha_K'))} | {fmt_num(sw.get('alpha_K_filtered'))} | "
@@ -565,8 +576,8 @@ def main(argv):
           "T = 2", "#1f4e9c"),
          (os.path.join(pb["dir"], "spectrum_x_top.tsv") if have(pb, "spectrum_x_top.tsv") else None,
           "T = 80", "#b5371f")],
-        "Fig. 3: S(f) of x_top at H = 110", os.path.join(img, "fig3.png"),
-        refs=((-1, 1e-3, 3e3, "f^{-1}"), (-2, 1e-2, 3e2, "f^{-2}")))
+        "Fig. 3: S(f) of x_{top} at H = 110", os.path.join(img, "fig3.png"),
+        refs=((-1, 2e-3, "f^{-1}"), (-2, 3e-2, "f^{-2}")))
     w(f"![Fig. 3]({rel(f3)})" if f3 else "Fig. 3 (S(f) at H = 110): not run yet.")
     w("")
     f4a = figure_alpha(points, "H", 2, os.path.join(img, "fig4a.png"),
@@ -585,14 +596,14 @@ def main(argv):
     if have(p5, "spectrum_x_top.tsv"):
         f5 = figure_spectra([(os.path.join(p5["dir"], "spectrum_x_top.tsv"), "x_{top}", "#1f4e9c"),
                              (os.path.join(p5["dir"], "spectrum_K_l.tsv"), "K_l (log-binned)", "#b5371f")],
-                            "Fig. 5: S(f) of x_top and K_l, T = 2, H = 20",
-                            os.path.join(img, "fig5.png"), refs=((-1, 1e-3, 3e3, "f^{-1}"),))
+                            f"Fig. 5: S(f) of x_{{top}} and K_l, T = {fnum(p5['T'])}, H = {fnum(p5['H'])}",
+                            os.path.join(img, "fig5.png"), refs=((-1, 2e-3, "f^{-1}"),))
         w(f"![Fig. 5]({rel(f5)})")
         w("")
         f6 = figure_spectra([(os.path.join(p5["dir"], "spectrum_x_top.tsv"), "x_{top}", "#1f4e9c"),
                              (os.path.join(p5["dir"], "spectrum_K.tsv"), "K(t) (log-binned)", "#2e8b57")],
-                            "Fig. 6: S(f) of x_top and K(t), T = 2, H = 20",
-                            os.path.join(img, "fig6.png"), refs=((-1, 1e-3, 3e3, "f^{-1}"),))
+                            f"Fig. 6: S(f) of x_{{top}} and K(t), T = {fnum(p5['T'])}, H = {fnum(p5['H'])}",
+                            os.path.join(img, "fig6.png"), refs=((-1, 2e-3, "f^{-1}"),))
         w(f"![Fig. 6]({rel(f6)})")
         w("")
         fc = figure_conditional(p5, os.path.join(img, "conditional.png"))
