@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # One folder per part of the project; each adds its own test executables and
 # registers them with gtest_discover_tests so every test shows up in ctest by name.
-foreach(part analysis reference-dem plugin crosscheck)
+foreach(part analysis reference-dem plugin crosscheck workflow)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

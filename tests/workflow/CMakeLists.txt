@@ -1,0 +1,38 @@
+# The sweep workflow (workflow/Snakefile) end to end on its two-point config: a ctest fixture
+# runs it once from scratch, the Google Tests below check what it wrote. Needs the LAMMPS
+# part (one of the two points runs inputs/sandpile.in) and Debian's snakemake.
+if(NOT SANDPILE_WITH_LAMMPS)
+  return()
+endif()
+find_program(SANDPILE_SNAKEMAKE snakemake)
+set(_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+if(NOT SANDPILE_SNAKEMAKE)
+  # a failing test, not a silent skip: the workflow is part of the package
+  add_test(NAME workflow.SnakemakeIsInstalled
+           COMMAND ${CMAKE_COMMAND} -E echo "snakemake not found: run scripts/install-deps.sh")
+  set_tests_properties(workflow.SnakemakeIsInstalled PROPERTIES WILL_FAIL TRUE LABELS workflow)
+  return()
+endif()
+
+set(_dir ${CMAKE_CURRENT_BINARY_DIR}/tiny)
+add_test(NAME workflow.TinyCampaignRuns
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_tiny.sh ${SANDPILE_SNAKEMAKE}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${_dir})
+set_tests_properties(workflow.TinyCampaignRuns PROPERTIES
+  FIXTURES_SETUP workflow_tiny LABELS workflow TIMEOUT 900 ENVIRONMENT "${_env}"
+  RESOURCE_LOCK workflow_tiny)
+
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(test_workflow test_workflow.cpp)
+target_link_libraries(test_workflow PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(test_workflow PRIVATE
+  SANDPILE_TEST_SNAKEMAKE="${SANDPILE_SNAKEMAKE}"
+  SANDPILE_TEST_REPO="${PROJECT_SOURCE_DIR}"
+  SANDPILE_TEST_BUILD="${CMAKE_BINARY_DIR}"
+  SANDPILE_TEST_DIR="${_dir}")
+sandpile_set_warnings(test_workflow)
+gtest_discover_tests(test_workflow
+  TEST_PREFIX "workflow."
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES FIXTURES_REQUIRED workflow_tiny LABELS workflow TIMEOUT 300
+             ENVIRONMENT "${_env}")

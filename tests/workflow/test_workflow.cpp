@@ -1,0 +1,189 @@
+// The sweep workflow end to end: workflow.TinyCampaignRuns (run_tiny.sh, a ctest fixture)
+// ran workflow/tiny.yaml from scratch in SANDPILE_TEST_DIR; these tests check what it wrote
+// and how Snakemake sees the result afterwards.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path dir = SANDPILE_TEST_DIR;
+const std::string dem_point = "dem_truncate_continuous/T2_H20_s1_M2";
+const std::string lammps_point = "lammps_truncate_classes/T2_H20_s1_M2";
+
+std::string slurp(const fs::path &p)
+{
+  std::ifstream in(p);
+  if (!in) throw std::runtime_error(p.string() + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+nlohmann::json summary(const std::string &point)
+{
+  return nlohmann::json::parse(slurp(dir / "results" / point / "summary.json"));
+}
+
+// stdout and stderr of a shell command, and its exit status
+std::pair<int, std::string> run(const std::string &command)
+{
+  std::string out;
+  FILE *p = ::popen((command + " 2>&1").c_str(), "r");
+  if (!p) throw std::runtime_error("popen failed: " + command);
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = ::pclose(p);
+  return {status, out};
+}
+
+std::string snakemake_dry_run(const std::string &configfile, const fs::path &workdir)
+{
+  const std::string cmd = std::string("cd ") + SANDPILE_TEST_REPO + " && " +
+                          SANDPILE_TEST_SNAKEMAKE + " -n --configfile " + configfile +
+                          " --directory " + workdir.string() +
+                          " --config build=" + SANDPILE_TEST_BUILD;
+  auto [status, out] = run(cmd);
+  EXPECT_EQ(status, 0) << out;
+  return out;
+}
+
+std::vector<std::vector<double>> tsv_rows(const fs::path &p)
+{
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(slurp(p));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::vector<double> row;
+    double v;
+    while (fields >> v) row.push_back(v);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+} // namespace
+
+TEST(TinyCampaign, BothPointsHaveASummaryNamingTheirEngineAndCommit)
+{
+  for (const auto &[point, engine] : {std::pair{dem_point, "sandpile-dem"},
+                                      std::pair{lammps_point, "lammps+sandpile-plugin"}}) {
+    SCOPED_TRACE(point);
+    const auto s = summary(point);
+    EXPECT_EQ(s["parameters"]["engine"], engine);
+    const std::string commit = s["parameters"]["engine_commit"];
+    // a 40-digit hash, "-dirty" when built from a modified tree
+    ASSERT_GE(commit.size(), 40U) << commit;
+    EXPECT_EQ(commit.substr(0, 40).find_first_not_of("0123456789abcdef"), std::string::npos)
+        << commit;
+    EXPECT_EQ(s["T"], 2.0);
+    EXPECT_EQ(s["H"], 20.0);
+    EXPECT_EQ(s["spectrum"]["x_top"]["segments"], 2);
+    EXPECT_TRUE(s["spectrum"]["x_top"]["alpha"].is_number());
+  }
+}
+
+TEST(TinyCampaign, LammpsChunksJoinToTheSampleCountOfOneUninterruptedRun)
+{
+  // The LAMMPS point ran as two chunks (lammps_chunk 200 of 300 recorded time units), each
+  // repeating the split-time sample; the joined series must hold exactly as many samples
+  // as the DEM's single run of the same protocol.
+  const auto d = summary(dem_point)["spectrum"];
+  const auto l = summary(lammps_point)["spectrum"];
+  EXPECT_EQ(l["x_top"]["samples_used"], d["x_top"]["samples_used"]);
+  EXPECT_EQ(l["K_l"]["samples_used"], d["K_l"]["samples_used"]);
+  EXPECT_EQ(d["x_top"]["samples_used"], 300); // 2 segments of 150 time units, 1 per unit
+}
+
+TEST(TinyCampaign, FigureTablesHoldTheSpectrumAndTheTopSeries)
+{
+  for (const auto &point : {dem_point, lammps_point}) {
+    SCOPED_TRACE(point);
+    const auto s = summary(point);
+    const int n = s["spectrum"]["x_top"]["samples_per_segment"];
+    const auto spec = tsv_rows(dir / "results" / point / "spectrum_x_top.tsv");
+    ASSERT_EQ(spec.size(), static_cast<std::size_t>(n / 2)); // f_j, j = 1..N/2
+    const double ts = s["spectrum"]["x_top"]["segment_length"];
+    EXPECT_NEAR(spec.front()[0], 1.0 / ts, 1e-9);
+    EXPECT_NEAR(spec.back()[0], 0.5, 1e-9); // Nyquist of 1 sample per time unit
+    for (const auto &r : spec) EXPECT_GE(r[1], 0.0);
+    const auto top = tsv_rows(dir / "results" / point / "xtop_excerpt.tsv");
+    ASSERT_FALSE(top.empty());
+    for (std::size_t k = 1; k < top.size(); ++k) EXPECT_GT(top[k][0], top[k - 1][0]);
+  }
+}
+
+TEST(TinyCampaign, TablesAndReportCoverBothPoints)
+{
+  const std::string report = slurp(dir / "reproduction.md");
+  EXPECT_NE(report.find(dem_point), std::string::npos);
+  EXPECT_NE(report.find(lammps_point), std::string::npos);
+  EXPECT_NE(report.find("2 of 2 points of the campaign are analysed"), std::string::npos);
+  EXPECT_NE(report.find("## The paper's claims beside ours"), std::string::npos);
+  for (const char *t : {"alpha_T.tsv", "alpha_H.tsv"})
+    EXPECT_TRUE(fs::exists(dir / "results" / "tables" / t)) << t;
+}
+
+TEST(TinyCampaign, ReportRefitsTheSpectrumToTheSummarysAlpha)
+{
+  // report.py fits alpha again from the committed spectrum table (its "shape of S(f)"
+  // table); over the whole fit range it must give the analysis tool's alpha, which it
+  // computed from the full-precision spectrum.
+  const std::string report = slurp(dir / "reproduction.md");
+  const auto row = report.find("| `" + dem_point + "` | ", report.find("## The shape of S(f)"));
+  ASSERT_NE(row, std::string::npos) << report;
+  const std::string line = report.substr(row, report.find('\n', row) - row);
+  // last cell: "alpha ± stderr |"
+  const auto last = line.rfind("| ", line.size() - 3);
+  const double refit = std::stod(line.substr(last + 2));
+  const double alpha = summary(dem_point)["spectrum"]["x_top"]["alpha"];
+  EXPECT_NEAR(refit, alpha, 1.5e-3) << line; // the report prints 3 decimals
+}
+
+TEST(TinyCampaign, NothingRerunsOnceTheRawSeriesAreGone)
+{
+  // The raw series are temporary outputs, removed once analysed (as on a fresh clone that
+  // holds only results/): Snakemake must not rerun the campaign to rebuild them.
+  EXPECT_FALSE(fs::exists(dir / "runs" / dem_point / "run.top.txt"));
+  EXPECT_FALSE(fs::exists(dir / "runs" / lammps_point / "run.top.txt"));
+  const auto out = snakemake_dry_run("workflow/tiny.yaml", dir);
+  EXPECT_NE(out.find("Nothing to be done"), std::string::npos) << out;
+}
+
+TEST(PaperCampaign, DryRunListsEveryPointOfTheIssue)
+{
+  const fs::path empty = dir.parent_path() / "paper-dry-run";
+  fs::remove_all(empty);
+  fs::create_directories(empty);
+  const auto out = snakemake_dry_run("workflow/paper.yaml", empty);
+  for (const char *T : {"2", "3", "5", "10", "20", "40", "60", "80"})
+    EXPECT_NE(out.find(std::string("dem_truncate_continuous/T") + T + "_H20_s1_M10/summary.json"),
+              std::string::npos)
+        << "T = " << T;
+  for (const char *H : {"40", "60", "80", "110"})
+    EXPECT_NE(out.find(std::string("dem_truncate_continuous/T2_H") + H + "_s1_M10/summary.json"),
+              std::string::npos)
+        << "H = " << H;
+  for (const char *p : {"dem_truncate_continuous/T80_H110_s1_M10",
+                        "dem_truncate_continuous/T2_H20_s2_M10",
+                        "dem_truncate_continuous/T20_H20_s2_M10",
+                        "dem_freeze-growth_continuous/T2_H20_s1_M2",
+                        "dem_freeze-growth_continuous/T20_H20_s1_M2",
+                        "lammps_truncate_classes/T2_H20_s1_M2",
+                        "lammps_truncate_classes/T20_H20_s1_M2"})
+    EXPECT_NE(out.find(p), std::string::npos) << p;
+  fs::remove_all(empty);
+}
