@@ -9,7 +9,8 @@ packages=(
   libfftw3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev
   libopenmpi-dev openmpi-bin
   googletest libgtest-dev
-  gnuplot-nox time python3-h5py
+  gnuplot-nox time python3-h5py python3-yaml
+  snakemake
   clang-format
 )
 
