@@ -42,6 +42,8 @@ add_library(sandpile_analysis
   src/fit/spectrum_fit.cpp
   src/fit/lorentzian_fit.cpp
   src/fit/power_law_mle.cpp
+  src/fit/power_law_bootstrap.cpp
+  src/fit/tail_likelihood_ratio.cpp
   src/switching/binary_series.cpp
   src/switching/waiting_time_density.cpp
   src/switching/conditional_probability.cpp

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config git ca-certificates dpkg-dev
   libfftw3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev
   libopenmpi-dev openmpi-bin
-  googletest libgtest-dev
+  googletest libgtest-dev libplfit-dev
   gnuplot-nox time python3-h5py python3-yaml
   snakemake
   clang-format

@@ -15,9 +15,26 @@ sandpile_analysis_test(test_analysis_series SOURCES test_series.cpp LIBS sandpil
 sandpile_analysis_test(test_analysis_pile SOURCES test_pile.cpp LIBS sandpile::pile)
 sandpile_analysis_test(test_analysis_spectrum SOURCES test_spectrum.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_switching SOURCES test_switching.cpp LIBS sandpile::analysis)
+sandpile_analysis_test(test_analysis_goodness_of_fit SOURCES test_goodness_of_fit.cpp
+                       LIBS sandpile::analysis)
+sandpile_analysis_test(test_analysis_sampling SOURCES test_sampling.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_dump SOURCES test_dump.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_cli SOURCES test_cli.cpp LIBS sandpile::analysis)
 add_dependencies(test_analysis_cli sandpile-analyze)
+
+# The power-law fit and its bootstrap p-value against an independent implementation, plfit
+# (Debian's libplfit-dev); only this test links it (docs/analysis.md: why it is not used by
+# sandpile-analyze itself).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLFIT QUIET IMPORTED_TARGET libplfit)
+if(NOT PLFIT_FOUND)
+  message(FATAL_ERROR "libplfit not found (pkg-config module 'libplfit'): the analysis tests "
+                      "compare the power-law fit with plfit. Install it with "
+                      "scripts/install-deps.sh (Debian package libplfit-dev), or configure "
+                      "with -DSANDPILE_BUILD_TESTS=OFF")
+endif()
+sandpile_analysis_test(test_analysis_plfit SOURCES test_plfit.cpp
+                       LIBS sandpile::analysis PkgConfig::PLFIT)
 
 # analysis.h5 read by h5py (Debian's python3-h5py), checked against numpy's FFT of the
 # same series and against summary.json.

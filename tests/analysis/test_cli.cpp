@@ -113,6 +113,44 @@ void expect_no_output(const std::string &out_dir)
     ADD_FAILURE() << "left behind: " << e.path();
 }
 
+// The series with its first `rows` rows removed (same values, same times).
+Series without_first_rows(Series s, std::size_t rows)
+{
+  for (auto &c : s.columns) c.erase(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(rows));
+  return s;
+}
+
+// A run recorded with its transient: `transient` time units in which x_top climbs steeply and
+// K_l dominates (K = -1 throughout), then the steady run of write_run. Times continue
+// uniformly (top every 1, energy every 0.1 time units from 0).
+void write_run_with_transient(const std::string &prefix, double transient, std::uint64_t seed,
+                              std::size_t n_top)
+{
+  write_run(prefix + ".steady", 2.0, seed, n_top);
+  const Series top = sandpile::read_series(prefix + ".steady.top.txt");
+  const Series energy = sandpile::read_series(prefix + ".steady.energy.txt");
+  const auto n_top_transient = static_cast<std::size_t>(transient);
+  const std::size_t n_energy_transient = 10 * n_top_transient;
+  Series t = top, e = energy;
+  for (auto &c : t.columns) c.clear();
+  for (auto &c : e.columns) c.clear();
+  for (std::size_t i = 0; i < n_top_transient + top.rows(); ++i) {
+    const bool steady = i >= n_top_transient;
+    t.columns[0].push_back(static_cast<double>(i));
+    for (std::size_t c = 1; c < t.columns.size(); ++c)
+      t.columns[c].push_back(steady ? top.columns[c][i - n_top_transient]
+                                    : (c == 1 ? 100.0 + 0.5 * static_cast<double>(i) : 10.0));
+  }
+  for (std::size_t i = 0; i < n_energy_transient + energy.rows(); ++i) {
+    const bool steady = i >= n_energy_transient;
+    e.columns[0].push_back(0.1 * static_cast<double>(i));
+    e.columns[1].push_back(steady ? energy.columns[1][i - n_energy_transient] : 5.0);
+    e.columns[2].push_back(steady ? energy.columns[2][i - n_energy_transient] : 0.01);
+  }
+  write_series_text(prefix + ".top.txt", t);
+  write_series_text(prefix + ".energy.txt", e);
+}
+
 } // namespace
 
 TEST(Cli, HelpListsTheCommands)
@@ -124,7 +162,10 @@ TEST(Cli, HelpListsTheCommands)
                           "sweep RUN", "Exit status"});
   const Result a = run(dir, "all --help");
   EXPECT_EQ(a.status, 0);
-  expect_contains(a.out, {"--segments", "--median-width", "--no-plots", "summary.json"});
+  expect_contains(a.out, {"--segments", "--median-width", "--no-plots", "summary.json", "--skip",
+                          "--bootstrap", "--bootstrap-seed"});
+  for (const char *command : {"spectrum", "switching", "sweep"})
+    expect_contains(run(dir, std::string(command) + " --help").out, {"--skip TIME"});
   EXPECT_EQ(run(dir, "").status, 2);
   const Result bad = run(dir, "all x --frobnicate 3");
   EXPECT_EQ(bad.status, 2);
@@ -161,6 +202,21 @@ TEST(Cli, AllWritesJsonHdf5AndPlots)
   EXPECT_GT(w.at("D_mle").get<double>(), -3.5);
   EXPECT_LT(w.at("D_mle").get<double>(), -1.5);
   EXPECT_GT(w.at("n_waiting_times").get<int>(), 20);
+  // Goodness of fit: the default bootstrap (500 sets, seed 1) and both likelihood ratios.
+  EXPECT_EQ(w.at("D_mle_bootstrap_sets"), 500);
+  EXPECT_EQ(w.at("D_mle_bootstrap_seed"), 1);
+  const double p = w.at("D_mle_ks_p_value").get<double>();
+  EXPECT_GE(p, 0.0);
+  EXPECT_LE(p, 1.0);
+  EXPECT_DOUBLE_EQ(p * 500, std::round(p * 500)); // a fraction of the 500 sets
+  for (const char *key : {"lr_exponential_R", "lr_exponential_p", "lr_exponential_rate",
+                          "lr_lognormal_R", "lr_lognormal_p"})
+    EXPECT_TRUE(w.at(key).is_number()) << key;
+  EXPECT_TRUE(w.at("lr_lognormal_power_law_limit").is_boolean());
+  EXPECT_LE(w.at("lr_lognormal_R").get<double>(), 1e-9); // the power law is a log-normal limit
+  EXPECT_EQ(j.at("inputs").at("skip"), 0.0);
+  EXPECT_EQ(j.at("inputs").at("skipped_samples").at("top"), 0);
+  EXPECT_EQ(j.at("inputs").at("skipped_samples").at("energy"), 0);
   EXPECT_GT(j.at("spectrum").at("K_l").at("lorentzian").at("f_c").get<double>(), 0.0);
   // P(K=-1 | x_top) increases with x_top (x_top drifts away from the avalanching side).
   const auto &bins = j.at("conditional").at("bins");
@@ -192,10 +248,28 @@ TEST(Cli, AllWritesJsonHdf5AndPlots)
   EXPECT_EQ(alpha, x.at("alpha").get<double>());
   H5Aclose(a);
   H5Gclose(g);
-  for (const char *path : {"/switching/K", "/switching/waiting_times", "/switching/density/density",
-                           "/conditional/probability", "/spectrum/K_l/frequency"})
+  for (const char *path :
+       {"/switching/K", "/switching/waiting_times", "/switching/density/density",
+        "/conditional/probability", "/spectrum/K_l/frequency", "/switching/bootstrap_ks_distance"})
     EXPECT_GT(H5Lexists(f, path, H5P_DEFAULT), 0) << path;
   EXPECT_GT(H5Aexists(f, "seed"), 0);
+  EXPECT_GT(H5Aexists(f, "skip"), 0);
+  {
+    const hid_t ks = H5Dopen2(f, "/switching/bootstrap_ks_distance", H5P_DEFAULT);
+    const hid_t ks_space = H5Dget_space(ks);
+    hsize_t sets = 0;
+    H5Sget_simple_extent_dims(ks_space, &sets, nullptr);
+    EXPECT_EQ(sets, 500u);
+    H5Sclose(ks_space);
+    H5Dclose(ks);
+    const hid_t sw = H5Gopen2(f, "/switching", H5P_DEFAULT);
+    const hid_t pa = H5Aopen(sw, "D_mle_ks_p_value", H5P_DEFAULT);
+    double p_h5 = -1;
+    H5Aread(pa, H5T_NATIVE_DOUBLE, &p_h5);
+    EXPECT_EQ(p_h5, p);
+    H5Aclose(pa);
+    H5Gclose(sw);
+  }
   H5Fclose(f);
   // h5dump (hdf5-tools) reads it too.
   EXPECT_EQ(std::system(("h5dump -H '" + h5 + "' > /dev/null").c_str()), 0);
@@ -223,6 +297,10 @@ TEST(Cli, ARunWithoutSwitchingsStillGivesItsSpectra)
   EXPECT_TRUE(j["switching"]["D_mle"].is_null());
   EXPECT_TRUE(j["switching"]["D_lsq"].is_null());
   EXPECT_TRUE(j["switching"]["alpha_K"].is_null());
+  for (const char *key : {"D_mle_ks_p_value", "lr_exponential_R", "lr_exponential_p",
+                          "lr_lognormal_R", "lr_lognormal_p", "lr_lognormal_power_law_limit"})
+    EXPECT_TRUE(j["switching"][key].is_null()) << key;
+  EXPECT_EQ(j["switching"]["D_mle_bootstrap_sets"], 0);
   EXPECT_EQ(j["switching"]["fraction_K_minus"], 1.0);
   EXPECT_TRUE(j["spectrum"]["x_top"]["alpha"].is_number());
   EXPECT_TRUE(is_png(dir + "/out/spectrum_x_top.png"));
@@ -244,6 +322,7 @@ TEST(Cli, SwitchingCommandWithAndWithoutTop)
   EXPECT_TRUE(ja["conditional"].is_null());
   EXPECT_FALSE(ja["spectrum"].contains("x_top"));
   EXPECT_TRUE(ja["spectrum"].contains("K_filtered"));
+  EXPECT_FALSE(ja["inputs"]["skipped_samples"].contains("top"));
   const Result b = run(dir, "switching '" + dir + "/run.energy.txt' --top '" + dir +
                                 "/run.top.txt' --x-bins 7 --out '" + dir + "/b'");
   ASSERT_EQ(b.status, 0) << b.err;
@@ -328,6 +407,115 @@ TEST(Cli, RecomputeFromDumpsWritesSeries)
   EXPECT_EQ(en.column("K_l"), (std::vector<double>(5, 0.0)));
   EXPECT_EQ(en.column("K_r"), (std::vector<double>(5, 0.0))); // x = 0.5 is inside the strip
   EXPECT_EQ(*top.parameter("T"), "2");
+}
+
+TEST(Cli, BootstrapSetsAndSeedAreOptions)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 5, 10000);
+  const std::string energy = "switching '" + dir + "/run.energy.txt' --no-plots ";
+  const auto summary = [&](const std::string &args, const std::string &out) {
+    const Result r = run(dir, energy + args + " --out '" + dir + "/" + out + "'");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return nlohmann::json::parse(slurp(dir + "/" + out + "/summary.json")).at("switching");
+  };
+  const auto off = summary("--bootstrap 0", "off");
+  EXPECT_TRUE(off.at("D_mle_ks_p_value").is_null());
+  EXPECT_EQ(off.at("D_mle_bootstrap_sets"), 0);
+  EXPECT_TRUE(off.at("lr_exponential_R").is_number()); // the likelihood ratios need no sets
+  const auto a = summary("--bootstrap 40 --bootstrap-seed 7", "a");
+  const auto b = summary("--bootstrap 40 --bootstrap-seed 7", "b");
+  EXPECT_EQ(a.at("D_mle_bootstrap_sets"), 40);
+  EXPECT_EQ(a.at("D_mle_bootstrap_seed"), 7);
+  EXPECT_EQ(a.at("D_mle_ks_p_value"), b.at("D_mle_ks_p_value")); // same seed, same p
+  const std::string h5dump = "h5dump -d /switching/bootstrap_ks_distance -H '" + dir +
+                             "/a/analysis.h5' | grep -q 'SIMPLE { ( 40 )'";
+  EXPECT_EQ(std::system(h5dump.c_str()), 0);
+}
+
+TEST(Cli, SkipDropsTheTransientOfEverySeries)
+{
+  // A run recorded with a 1000 t.u. transient (1000 top rows, 10000 energy rows). `all --skip
+  // 1000` must give exactly the summary of the same files with those rows deleted: one row
+  // more or less would change N = rows / M or start the segments on a transient sample.
+  const std::string dir = fresh_dir();
+  write_run_with_transient(dir + "/run", 1000.0, 21, 10000);
+  const Series top = sandpile::read_series(dir + "/run.top.txt");
+  const Series energy = sandpile::read_series(dir + "/run.energy.txt");
+  write_series_text(dir + "/cut.top.txt", without_first_rows(top, 1000));
+  write_series_text(dir + "/cut.energy.txt", without_first_rows(energy, 10000));
+  const Result s = run(dir, "all '" + dir + "/run' --skip 1000 --no-plots --out '" + dir + "/s'");
+  ASSERT_EQ(s.status, 0) << s.err;
+  const Result c = run(dir, "all '" + dir + "/cut' --no-plots --out '" + dir + "/c'");
+  ASSERT_EQ(c.status, 0) << c.err;
+  const Result n = run(dir, "all '" + dir + "/run' --no-plots --out '" + dir + "/n'");
+  ASSERT_EQ(n.status, 0) << n.err;
+  auto js = nlohmann::json::parse(slurp(dir + "/s/summary.json"));
+  auto jc = nlohmann::json::parse(slurp(dir + "/c/summary.json"));
+  const auto jn = nlohmann::json::parse(slurp(dir + "/n/summary.json"));
+  EXPECT_EQ(js["inputs"]["skip"], 1000.0);
+  EXPECT_EQ(js["inputs"]["skipped_samples"]["top"], 1000);
+  EXPECT_EQ(js["inputs"]["skipped_samples"]["energy"], 10000);
+  EXPECT_EQ(js["spectrum"]["x_top"]["samples_per_segment"], 1000);
+  EXPECT_EQ(js["spectrum"]["K_l"]["samples_per_segment"], 10000);
+  // Everything but the input record is identical to the analysis of the cut files...
+  for (auto *j : {&js, &jc}) {
+    j->erase("inputs");
+    j->erase("sandpile_analyze_commit");
+  }
+  EXPECT_EQ(js.dump(), jc.dump());
+  // ...and differs from the analysis with the transient.
+  EXPECT_NE(js["spectrum"]["x_top"]["alpha"], jn["spectrum"]["x_top"]["alpha"]);
+  EXPECT_NE(js["spectrum"]["K_l"]["alpha"], jn["spectrum"]["K_l"]["alpha"]);
+  EXPECT_NE(js["switching"]["fraction_K_minus"], jn["switching"]["fraction_K_minus"]);
+
+  // The same for `switching`, `spectrum` and `sweep`.
+  const Result sw = run(dir, "switching '" + dir + "/run.energy.txt' --top '" + dir +
+                                 "/run.top.txt' --skip 1000 --no-plots --out '" + dir + "/sw'");
+  ASSERT_EQ(sw.status, 0) << sw.err;
+  auto jsw = nlohmann::json::parse(slurp(dir + "/sw/summary.json"));
+  EXPECT_EQ(jsw["switching"], jc["switching"]);
+  EXPECT_EQ(jsw["conditional"], jc["conditional"]);
+  EXPECT_EQ(jsw["inputs"]["skipped_samples"]["energy"], 10000);
+  const Result sp =
+      run(dir, "spectrum '" + dir + "/run.top.txt' --skip 1000 --no-plots --out '" + dir + "/sp'");
+  ASSERT_EQ(sp.status, 0) << sp.err;
+  const auto jsp = nlohmann::json::parse(slurp(dir + "/sp/summary.json"));
+  EXPECT_EQ(jsp["spectrum"]["x_top"], jc["spectrum"]["x_top"]);
+  EXPECT_EQ(jsp["inputs"]["skipped_samples"]["series"], 1000);
+  const Result sweep =
+      run(dir, "sweep '" + dir + "/run' --by T --skip 1000 --no-plots --out '" + dir + "/sweep'");
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  const auto jsweep = nlohmann::json::parse(slurp(dir + "/sweep/sweep.json"));
+  EXPECT_EQ(jsweep["skip"], 1000.0);
+  EXPECT_EQ(jsweep["runs"][0]["skipped_samples"], 1000);
+  EXPECT_EQ(jsweep["runs"][0]["alpha"], jc["spectrum"]["x_top"]["alpha"]);
+}
+
+TEST(Cli, BadGoodnessOfFitAndSkipOptions)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 6, 3000);
+  struct Case {
+    std::string args;
+    int status;
+    std::vector<std::string> message;
+  };
+  const std::vector<Case> cases = {
+      {"--skip -5", 2, {"--skip must be >= 0", "-5"}},
+      {"--skip soon", 2, {"--skip", "'soon' is not a number"}},
+      {"--bootstrap -1", 2, {"--bootstrap", "not a non-negative integer"}},
+      {"--bootstrap-seed x", 2, {"--bootstrap-seed", "not a non-negative integer"}},
+      {"--skip 1e9", 1, {"run.top.txt", "leaves 0 of 3000 samples"}},
+  };
+  for (const auto &c : cases) {
+    SCOPED_TRACE(c.args);
+    const std::string out = dir + "/out";
+    const Result r = run(dir, "all '" + dir + "/run' " + c.args + " --out '" + out + "'");
+    EXPECT_EQ(r.status, c.status);
+    expect_contains(r.err, c.message);
+    expect_no_output(out);
+  }
 }
 
 TEST(Cli, BadInputsFailCleanly)

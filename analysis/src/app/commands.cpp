@@ -19,7 +19,8 @@ namespace sandpile {
 
 namespace {
 
-const std::vector<std::string> common_valued = {"segments",
+const std::vector<std::string> common_valued = {"skip",
+                                                "segments",
                                                 "segment-samples",
                                                 "energy-segment-samples",
                                                 "T",
@@ -32,6 +33,8 @@ const std::vector<std::string> common_valued = {"segments",
                                                 "tau-fit-min",
                                                 "tau-min",
                                                 "mle-min-tail",
+                                                "bootstrap",
+                                                "bootstrap-seed",
                                                 "x-bins",
                                                 "lorentz-fmin",
                                                 "lorentz-fmax",
@@ -51,6 +54,11 @@ cli::Spec spec_with(std::vector<std::string> valued, std::vector<std::string> fl
 AnalysisOptions options_from(const cli::Args &a)
 {
   AnalysisOptions o;
+  if (auto v = a.number("skip")) {
+    if (!(*v >= 0))
+      throw cli::UsageError("--skip must be >= 0 (time units to drop), got " + *a.value("skip"));
+    o.skip = *v;
+  }
   if (auto v = a.count("segments")) {
     if (*v == 0) throw cli::UsageError("--segments must be >= 1");
     o.spectrum.segments = *v;
@@ -78,6 +86,8 @@ AnalysisOptions options_from(const cli::Args &a)
   if (auto v = a.number("tau-fit-min")) o.d_lsq_tau_min = *v;
   if (auto v = a.number("tau-min")) o.mle.fixed_x_min = *v;
   if (auto v = a.count("mle-min-tail")) o.mle.min_tail = *v;
+  if (auto v = a.count("bootstrap")) o.mle_bootstrap.sets = *v;
+  if (auto v = a.count("bootstrap-seed")) o.mle_bootstrap.seed = *v;
   if (auto v = a.count("x-bins")) {
     if (*v == 0) throw cli::UsageError("--x-bins must be >= 1");
     o.x_top_bins = *v;
@@ -125,6 +135,22 @@ private:
   bool done_ = false;
 };
 
+// The summary's "inputs": the files read (role -> path), the --skip time and how many leading
+// samples it dropped from each file.
+nlohmann::json inputs_json(const std::vector<std::pair<std::string, std::string>> &files,
+                           const std::vector<std::size_t> &skipped, const AnalysisOptions &o)
+{
+  nlohmann::json j = nlohmann::json::object();
+  nlohmann::json dropped = nlohmann::json::object();
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    j[files[i].first] = files[i].second;
+    dropped[files[i].first] = skipped[i];
+  }
+  j["skip"] = o.skip;
+  j["skipped_samples"] = dropped;
+  return j;
+}
+
 void write_run_outputs(OutputSet &out, const RunInput &in, const RunResults &r,
                        const AnalysisOptions &o, const nlohmann::json &inputs, bool plots,
                        bool single_spectrum)
@@ -161,6 +187,14 @@ void print_run_summary(const RunResults &r)
     if (w.mle)
       std::printf(", D_mle = %.3f +- %.3f (tau_min = %g, %zu in tail)", -w.mle->exponent,
                   w.mle->exponent_stderr, w.mle->x_min, w.mle->n_tail);
+    if (w.mle_bootstrap)
+      std::printf(", KS p = %.3f (%zu sets)", w.mle_bootstrap->p_value, w.mle_bootstrap->sets);
+    if (w.likelihood_ratios)
+      std::printf("\n            LR power law vs exponential R = %+.2f (p = %.3g), vs log-normal "
+                  "R = %+.2f (p = %.3g)",
+                  w.likelihood_ratios->vs_exponential.R,
+                  w.likelihood_ratios->vs_exponential.p_value, w.likelihood_ratios->vs_lognormal.R,
+                  w.likelihood_ratios->vs_lognormal.p_value);
     std::printf("\n");
   }
   std::fflush(stdout);
@@ -182,7 +216,10 @@ int command_all(const std::vector<std::string> &argv)
   const RunInput in = load_run(top, energy, o);
   const RunResults r = analyze_run(in, o);
   OutputSet out(a.value("out").value_or((prefix.empty() ? top : prefix) + ".analysis"));
-  write_run_outputs(out, in, r, o, {{"top", top}, {"energy", energy}}, !a.flag("no-plots"), false);
+  write_run_outputs(
+      out, in, r, o,
+      inputs_json({{"top", top}, {"energy", energy}}, {in.top_skipped, in.energy_skipped}, o),
+      !a.flag("no-plots"), false);
   print_run_summary(r);
   out.finish();
   return 0;
@@ -194,13 +231,15 @@ int command_spectrum(const std::vector<std::string> &argv)
   if (a.positional().size() != 1) throw cli::UsageError("spectrum takes one series FILE");
   const std::string file = a.positional().front();
   const AnalysisOptions o = options_from(a);
-  const Series s = read_series(file);
+  Series s = read_series(file);
   s.column("time");
   const std::string column = o.x_column;
   s.column(column);
   RunInput in;
-  in.top = s;
   in.top_dt = uniform_sample_interval(s);
+  in.top_skipped = skip_leading_time(s, o.skip);
+  if (in.top_skipped > 0) in.top_dt = sample_interval(s);
+  in.top = s;
   RunResults r;
   r.parameters = s.parameters;
   r.feed_interval = o.feed_interval ? o.feed_interval : numeric_parameter(s, "T");
@@ -211,7 +250,8 @@ int command_spectrum(const std::vector<std::string> &argv)
   r.spectra.push_back(analyze_spectrum(column, s.column(column), in.top_dt, n, o, r.feed_interval,
                                        a.flag("lorentzian"), file + " column " + column));
   OutputSet out(a.value("out").value_or(file + ".analysis"));
-  write_run_outputs(out, in, r, o, {{"series", file}}, !a.flag("no-plots"), true);
+  write_run_outputs(out, in, r, o, inputs_json({{"series", file}}, {in.top_skipped}, o),
+                    !a.flag("no-plots"), true);
   print_run_summary(r);
   out.finish();
   return 0;
@@ -227,9 +267,13 @@ int command_switching(const std::vector<std::string> &argv)
   RunResults r = analyze_run(in, o);
   // Without --top there is no x_top spectrum; with it, keep x_top for P(K=-1|x_top) only.
   OutputSet out(a.value("out").value_or(energy + ".analysis"));
-  nlohmann::json inputs = {{"energy", energy}};
-  if (a.value("top")) inputs["top"] = *a.value("top");
-  write_run_outputs(out, in, r, o, inputs, !a.flag("no-plots"), false);
+  std::vector<std::pair<std::string, std::string>> files = {{"energy", energy}};
+  std::vector<std::size_t> skipped = {in.energy_skipped};
+  if (a.value("top")) {
+    files.emplace_back("top", *a.value("top"));
+    skipped.push_back(in.top_skipped);
+  }
+  write_run_outputs(out, in, r, o, inputs_json(files, skipped, o), !a.flag("no-plots"), false);
   print_run_summary(r);
   out.finish();
   return 0;
@@ -300,6 +344,7 @@ int command_sweep(const std::vector<std::string> &argv)
                     by + " runs alpha_mean alpha_run_sd alpha_stderr_mean alpha_segment_sd\n";
   nlohmann::json j;
   j["by"] = by;
+  j["skip"] = o.skip;
   j["rows"] = nlohmann::json::array();
   j["runs"] = nlohmann::json::array();
   char line[256];
@@ -317,6 +362,7 @@ int command_sweep(const std::vector<std::string> &argv)
   for (const auto &r : runs) {
     nlohmann::json rj = spectrum_json(r.x_top, o);
     rj["top"] = r.top_path;
+    rj["skipped_samples"] = r.skipped_samples;
     rj[by] = r.value;
     j["runs"].push_back(rj);
   }

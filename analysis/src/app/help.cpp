@@ -5,7 +5,11 @@ namespace sandpile {
 namespace {
 
 const char *common_options =
-    R"(Spectrum options (S(f) of SPEC section 4, eqs. Sm and S of the paper):
+    R"(Input:
+  --skip TIME                  drop the samples with time < (first time + TIME) of every
+                               series read, before segmenting: for series recorded without
+                               discarding the transient                           [0]
+Spectrum options (S(f) of SPEC section 4, eqs. Sm and S of the paper):
   --segments M                 number of segments M                      [10]
   --segment-samples N          samples per segment N of x_top            [rows / M]
   --energy-segment-samples N   samples per segment of K_l, K_r, K        [rows / M]
@@ -21,6 +25,10 @@ Switching options:
   --tau-fit-min TAU            least-squares D on bins with tau' >= TAU [median width]
   --tau-min TAU                fix x_min of the MLE instead of the KS scan
   --mle-min-tail N             smallest tail the KS scan may choose          [10]
+  --bootstrap N                synthetic sets for the KS p-value of the MLE power law
+                               (semi-parametric bootstrap, x_min rescanned per set;
+                               p resolution 1/N, MC error <= 0.5/sqrt(N); 0 = off)   [500]
+  --bootstrap-seed S           seed of the bootstrap (same seed, same p-value)    [1]
   --x-bins B                   bins of x_top for P(K=-1|x_top)               [20]
   --lorentz-fmin F, --lorentz-fmax F   Lorentzian fit range   [first f, Nyquist]
 Output:
@@ -73,8 +81,9 @@ std::string command_help(const std::string &command)
        sandpile-analyze all --top TOPFILE --energy ENERGYFILE [options]
 
 Full analysis of one run: spectrum and alpha of x_top; spectra of K_l and K_r with
-Lorentzian fits; K(t), its median filter, waiting times, p(tau'), D_lsq, D_mle, alpha_K
-(before and after the filter), alpha + D; P(K = -1 | x_top).
+Lorentzian fits; K(t), its median filter, waiting times, p(tau'), D_lsq, D_mle with its KS
+p-value and likelihood-ratio tests, alpha_K (before and after the filter), alpha + D;
+P(K = -1 | x_top).
 Writes DIR/analysis.h5, DIR/summary.json, DIR/spectrum_x_top.png, spectrum_energy.png,
 spectrum_K.png, timeseries.png, waiting_times.png, conditional.png  (DIR = --out,
 default PREFIX.analysis).
@@ -105,8 +114,9 @@ K(t) = +1 if K_l < K_r else -1; median filter of --median-width time units (odd 
 centred; even window of w samples: i-w/2 .. i+w/2-1; edges: window cut to the samples
 that exist; tie: keep the previous filtered value); waiting times between successive
 switchings (incomplete first and last dropped); p(tau') on log bins; D by least squares
-and by MLE with x_min from the KS distance; spectra of K, filtered K, K_l, K_r; alpha + D.
-With --top also P(K = -1 | x_top).
+and by MLE with x_min from the KS distance, the KS p-value of the MLE fit (--bootstrap),
+likelihood-ratio tests of the power-law tail against exponential and log-normal tails;
+spectra of K, filtered K, K_l, K_r; alpha + D. With --top also P(K = -1 | x_top).
 Writes DIR/analysis.h5, DIR/summary.json and the plots (DIR = --out, default
 ENERGYFILE.analysis).
 )"

@@ -10,13 +10,16 @@ namespace sandpile {
 
 namespace {
 
-// Fit on the sorted tail x[start..n): returns a_hat and the KS distance.
-void fit_tail(const std::vector<double> &x, std::size_t start, double &a, double &ks)
+// Fit on the sorted tail x[start..n) (log_x[i] = ln x[i]): returns a_hat and the KS distance.
+// The scan only needs the candidate with the smallest distance, so the distance is computed
+// only until it reaches `bound` (then ks >= bound is returned and the candidate loses).
+void fit_tail(const std::vector<double> &x, const std::vector<double> &log_x, std::size_t start,
+              double bound, double &a, double &ks)
 {
   const std::size_t n = x.size() - start;
-  const double xmin = x[start];
+  const double log_xmin = log_x[start];
   double sum_log = 0;
-  for (std::size_t i = start; i < x.size(); ++i) sum_log += std::log(x[i] / xmin);
+  for (std::size_t i = start; i < x.size(); ++i) sum_log += log_x[i] - log_xmin;
   if (!(sum_log > 0)) {
     a = std::numeric_limits<double>::infinity();
     ks = 1.0;
@@ -29,10 +32,11 @@ void fit_tail(const std::vector<double> &x, std::size_t start, double &a, double
   for (std::size_t i = start; i < x.size();) {
     std::size_t k = i;
     while (k + 1 < x.size() && x[k + 1] == x[i]) ++k;
-    const double model = 1.0 - std::pow(x[i] / xmin, 1.0 - a);
+    const double model = -std::expm1((1.0 - a) * (log_x[i] - log_xmin));
     const double below = static_cast<double>(i - start) / static_cast<double>(n);
     const double above = static_cast<double>(k + 1 - start) / static_cast<double>(n);
     ks = std::max(ks, std::max(std::abs(model - below), std::abs(above - model)));
+    if (ks >= bound) return;
     i = k + 1;
   }
 }
@@ -70,9 +74,12 @@ PowerLawMle fit_power_law_mle(std::vector<double> values, const PowerLawMleOptio
       starts.swap(thinned);
     }
   }
+  std::vector<double> log_values(values.size());
+  std::transform(values.begin(), values.end(), log_values.begin(),
+                 [](double v) { return std::log(v); });
   for (const std::size_t start : starts) {
     double a = 0, ks = 0;
-    fit_tail(values, start, a, ks);
+    fit_tail(values, log_values, start, best.ks_distance, a, ks);
     if (std::isfinite(a) && ks < best.ks_distance) {
       best.ks_distance = ks;
       best.exponent = a;

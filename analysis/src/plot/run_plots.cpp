@@ -199,9 +199,11 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
       const double hi = c.empty() ? xm * 10 : c.back();
       job.data.push_back(
           {{xm, hi}, {frac * (a - 1) / xm, frac * (a - 1) / xm * std::pow(hi / xm, -a)}});
+      std::string label = "MLE: D = " + fmt(-a, 2) + ", tau_{min} = " + fmt(xm, 1);
+      if (w.mle_bootstrap && std::isfinite(w.mle_bootstrap->p_value))
+        label += ", KS p = " + fmt(w.mle_bootstrap->p_value, 3);
       plots += ", $DATA" + std::to_string(job.data.size() - 1) +
-               " using 1:2 with lines lw 2 dt 2 lc rgb '#2ca02c' title " +
-               gnuplot_quote("MLE: D = " + fmt(-a, 2) + ", tau_{min} = " + fmt(xm, 1));
+               " using 1:2 with lines lw 2 dt 2 lc rgb '#2ca02c' title " + gnuplot_quote(label);
     }
     job.script = "set logscale xy\nset format y '10^{%L}'\nset grid\nset xlabel \"tau' (filtered "
                  "K, median width " +

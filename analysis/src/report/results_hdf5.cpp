@@ -35,8 +35,8 @@ void write_results_hdf5(const std::string &path, const RunResults &r, const nloh
   try {
     const hdf5::Location file = hdf5::create_file(out.temporary_path());
     // Run parameters; a key repeated in the input keeps its first value (attribute names are
-    // unique in HDF5), T and H are written as numbers below.
-    std::vector<std::string> seen = {"T", "H", "sandpile_analyze_version"};
+    // unique in HDF5), T and H are written as numbers below, and so is the analysis' --skip.
+    std::vector<std::string> seen = {"T", "H", "sandpile_analyze_version", "skip"};
     for (const auto &[k, v] : r.parameters)
       if (std::find(seen.begin(), seen.end(), k) == seen.end()) {
         file.write_attribute(k, v);
@@ -46,6 +46,8 @@ void write_results_hdf5(const std::string &path, const RunResults &r, const nloh
     if (r.drop_height) file.write_attribute("H", *r.drop_height);
     file.write_attribute("sandpile_analyze_version",
                          summary.value("sandpile_analyze_version", std::string("unknown")));
+    if (summary.contains("inputs") && summary["inputs"].contains("skip"))
+      file.write_attribute("skip", summary["inputs"]["skip"].get<double>());
     if (!r.spectra.empty()) {
       const auto group = file.create_group("spectrum");
       for (const auto &s : r.spectra) {
@@ -76,6 +78,7 @@ void write_results_hdf5(const std::string &path, const RunResults &r, const nloh
       g.write("K_filtered", w.K_filtered);
       g.write("waiting_times", w.waiting_times);
       g.write("waiting_times_unfiltered", w.waiting_times_raw);
+      if (w.mle_bootstrap) g.write("bootstrap_ks_distance", w.mle_bootstrap->ks_distances);
       const auto d = g.create_group("density");
       d.write("bin_lower", w.density.bin_lower);
       d.write("bin_upper", w.density.bin_upper);

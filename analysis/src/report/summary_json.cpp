@@ -89,6 +89,28 @@ nlohmann::json switching_json(const RunResults &r, const AnalysisOptions &option
     for (const char *k : {"D_mle", "D_mle_stderr", "tau_min_mle", "ks_distance", "n_tail_mle"})
       j[k] = nullptr;
   }
+  // Goodness of fit of the MLE power law (null without an MLE or with --bootstrap 0).
+  j["D_mle_ks_p_value"] =
+      w.mle_bootstrap ? number_or_null(w.mle_bootstrap->p_value) : nlohmann::json(nullptr);
+  j["D_mle_bootstrap_sets"] = w.mle_bootstrap ? w.mle_bootstrap->sets : 0;
+  j["D_mle_bootstrap_seed"] = options.mle_bootstrap.seed;
+  // Likelihood ratios of the power-law tail against exponential and log-normal tails.
+  if (w.likelihood_ratios) {
+    const auto &lr = *w.likelihood_ratios;
+    j["lr_exponential_R"] = number_or_null(lr.vs_exponential.R);
+    j["lr_exponential_p"] = number_or_null(lr.vs_exponential.p_value);
+    j["lr_exponential_rate"] = number_or_null(lr.exponential.rate);
+    j["lr_lognormal_R"] = number_or_null(lr.vs_lognormal.R);
+    j["lr_lognormal_p"] = number_or_null(lr.vs_lognormal.p_value);
+    j["lr_lognormal_mu"] = number_or_null(lr.lognormal.mu);
+    j["lr_lognormal_sigma"] = number_or_null(lr.lognormal.sigma);
+    j["lr_lognormal_power_law_limit"] = lr.lognormal.power_law_limit;
+  } else {
+    for (const char *k : {"lr_exponential_R", "lr_exponential_p", "lr_exponential_rate",
+                          "lr_lognormal_R", "lr_lognormal_p", "lr_lognormal_mu",
+                          "lr_lognormal_sigma", "lr_lognormal_power_law_limit"})
+      j[k] = nullptr;
+  }
   const SpectrumResult *k = r.find("K");
   const SpectrumResult *kf = r.find("K_filtered");
   const double alpha_K = k ? k->fit.alpha : std::nan("");

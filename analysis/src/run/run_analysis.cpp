@@ -50,6 +50,10 @@ RunInput load_run(const std::string &top_path, const std::string &energy_path,
     in.top.column("time");
     in.top.column(options.x_column);
     in.top_dt = uniform_sample_interval(in.top);
+    // The sampling is checked on the whole file (so errors name its lines), the interval is
+    // that of the samples analysed.
+    in.top_skipped = skip_leading_time(in.top, options.skip);
+    if (in.top_skipped > 0) in.top_dt = sample_interval(in.top);
   }
   if (!energy_path.empty()) {
     in.energy = read_series(energy_path);
@@ -57,6 +61,8 @@ RunInput load_run(const std::string &top_path, const std::string &energy_path,
     in.energy.column("K_l");
     in.energy.column("K_r");
     in.energy_dt = uniform_sample_interval(in.energy);
+    in.energy_skipped = skip_leading_time(in.energy, options.skip);
+    if (in.energy_skipped > 0) in.energy_dt = sample_interval(in.energy);
   }
   in.feed_interval = pick(options.feed_interval, in.top, in.energy, "T");
   in.drop_height = pick(options.drop_height, in.top, in.energy, "H");
@@ -133,8 +139,14 @@ SwitchingResult analyze_switching(const Series &energy, double dt, const Analysi
   try {
     r.mle = fit_power_law_mle(r.waiting_times, options.mle);
   } catch (const std::invalid_argument &) {
-    // Too few waiting times for the MLE: reported as absent (null in the JSON summary).
+    // Too few waiting times for the MLE: reported as absent (null in the JSON summary), and so
+    // are its goodness of fit and the likelihood ratios.
+    return r;
   }
+  if (options.mle_bootstrap.sets > 0)
+    r.mle_bootstrap =
+        power_law_ks_bootstrap(r.waiting_times, *r.mle, options.mle, options.mle_bootstrap);
+  r.likelihood_ratios = power_law_likelihood_ratios(r.waiting_times, *r.mle);
   return r;
 }
 

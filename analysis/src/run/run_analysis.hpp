@@ -4,8 +4,10 @@
 #pragma once
 
 #include "fit/lorentzian_fit.hpp"
+#include "fit/power_law_bootstrap.hpp"
 #include "fit/power_law_mle.hpp"
 #include "fit/spectrum_fit.hpp"
+#include "fit/tail_likelihood_ratio.hpp"
 #include "spectrum/spectrum.hpp"
 #include "switching/conditional_probability.hpp"
 #include "switching/waiting_time_density.hpp"
@@ -30,9 +32,11 @@ struct AnalysisOptions {
   std::size_t density_bins_per_decade = 5;
   double d_lsq_tau_min = -1; // fit D_lsq on bins with tau >= this (< 0: median_width)
   PowerLawMleOptions mle;
-  std::size_t x_top_bins = 20; // P(K=-1|x_top)
+  PowerLawBootstrapOptions mle_bootstrap; // KS p-value of the MLE fit (sets = 0: none)
+  std::size_t x_top_bins = 20;            // P(K=-1|x_top)
   double lorentz_f_min = 0, lorentz_f_max = 0;
   std::string x_column = "x_top";
+  double skip = 0; // drop the samples with time < first time + skip of every series read
 };
 
 struct SpectrumResult {
@@ -52,12 +56,15 @@ struct SwitchingResult {
   std::vector<double> waiting_times, waiting_times_raw; // filtered / unfiltered K
   WaitingTimeDensity density;                           // of the filtered waiting times
   std::optional<PowerLawMle> mle;
+  std::optional<PowerLawBootstrap> mle_bootstrap;        // KS p-value of the MLE fit
+  std::optional<TailLikelihoodRatios> likelihood_ratios; // power law against alternatives
   double fraction_K_minus = 0;
 };
 
 struct RunInput {
   Series top, energy; // either may be empty (rows() == 0) for a partial analysis
   double top_dt = 0, energy_dt = 0;
+  std::size_t top_skipped = 0, energy_skipped = 0; // leading samples dropped by options.skip
   std::optional<double> feed_interval, drop_height;
 };
 
@@ -71,7 +78,8 @@ struct RunResults {
 };
 
 // Reads and checks `<prefix>.top.txt|.h5` and `<prefix>.energy.txt|.h5` (explicit paths win;
-// an empty path skips that series). Throws SeriesError on any bad input.
+// an empty path skips that series), then drops each series' first options.skip time units.
+// Throws SeriesError on any bad input.
 RunInput load_run(const std::string &top_path, const std::string &energy_path,
                   const AnalysisOptions &options);
 // The series file for a prefix and a kind ("top" / "energy"): .txt, .h5 or .hdf5, whichever

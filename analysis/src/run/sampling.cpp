@@ -2,6 +2,7 @@
 
 #include "io/read_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -58,8 +59,38 @@ double uniform_sample_interval(const Series &s, const std::string &time_column)
                         std::to_string(step) + " (from " + std::to_string(t[i - 1]) + " to " +
                         std::to_string(t[i]) + "), the first step is " + std::to_string(first));
   }
-  const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
-  return dt;
+  return sample_interval(s, time_column);
+}
+
+double sample_interval(const Series &s, const std::string &time_column)
+{
+  const auto &t = s.column(time_column);
+  if (t.size() < 2)
+    throw SeriesError(s.source + ": " + std::to_string(t.size()) +
+                      " sample(s); at least 2 are needed to know the sampling interval");
+  return (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+}
+
+std::size_t skip_leading_time(Series &s, double skip, const std::string &time_column)
+{
+  if (!(skip >= 0) || !std::isfinite(skip))
+    throw SeriesError(s.source + ": the time to skip must be >= 0, got " + std::to_string(skip));
+  const auto &t = s.column(time_column);
+  if (skip == 0 || t.empty()) return 0;
+  const double step = t.size() > 1 ? std::abs(t[1] - t[0]) : 0.0;
+  const double start = t.front() + skip;
+  const double tolerance = 1e-6 * step + 1e-9 * std::abs(start);
+  const auto first_kept = static_cast<std::size_t>(
+      std::find_if(t.begin(), t.end(), [&](double v) { return v >= start - tolerance; }) -
+      t.begin());
+  if (t.size() - first_kept < 2)
+    throw SeriesError(s.source + ": skipping " + std::to_string(skip) + " time units (to time " +
+                      std::to_string(start) + ") leaves " + std::to_string(t.size() - first_kept) +
+                      " of " + std::to_string(t.size()) + " samples (time " +
+                      std::to_string(t.front()) + " to " + std::to_string(t.back()) +
+                      "); at least 2 are needed");
+  for (auto &c : s.columns) c.erase(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(first_kept));
+  return first_kept;
 }
 
 std::optional<double> numeric_parameter(const Series &s, const std::string &key)

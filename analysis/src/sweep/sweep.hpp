@@ -13,7 +13,8 @@ namespace sandpile {
 
 struct SweepRun {
   std::string top_path;
-  double value = 0; // T or H of the run
+  double value = 0;                // T or H of the run
+  std::size_t skipped_samples = 0; // leading samples dropped by options.skip
   SpectrumResult x_top;
 };
 
