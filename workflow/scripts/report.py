@@ -499,6 +499,29 @@ def main(argv):
           switching_claim(40, "D_lsq", "D_lsq_stderr", -2.0))
     claim("D of p(tau'), T = 2, H = 40, maximum likelihood (KS x_min)", "≈ -2",
           switching_claim(40, "D_mle", "D_mle_stderr", -2.0))
+    # goodness of fit of the power law (Clauset, Shalizi and Newman 2009)
+    cells = []
+    for setup, _ in engines:
+        ps = t2h(setup, 40)
+        sw = ps[0]["summary"].get("switching") if ps else None
+        if not sw or sw.get("D_mle_ks_p_value") is None:
+            cells.append(("not run yet" if not ps else "n/a", "—"))
+            continue
+        txt = (f"KS p = {sw['D_mle_ks_p_value']:.2f} ({sw['D_mle_bootstrap_sets']} bootstrap "
+               f"sets; tail {sw.get('n_tail_mle')} of {sw.get('n_waiting_times')}, "
+               f"tau' >= {fmt_num(sw.get('tau_min_mle'), 0)})")
+        lr = []
+        for alt in ("exponential", "lognormal"):
+            R, pv = sw.get(f"lr_{alt}_R"), sw.get(f"lr_{alt}_p")
+            if R is not None:
+                lr.append(f"vs {alt.replace('lognormal', 'log-normal')}: R = {R:+.2f}, "
+                          f"p = {pv:.3f}")
+        txt += "; LR " + "; ".join(lr) if lr else ""
+        ok = sw["D_mle_ks_p_value"] > 0.1
+        cells.append((txt, "power law not rejected (p > 0.1)" if ok else
+                      "power law rejected (p <= 0.1)"))
+    claim("p(tau') is a power law (T = 2, H = 40): KS bootstrap p-value, likelihood ratios "
+          "(R > 0 favours the power law)", "power law", cells)
     # alpha + D
     cells = []
     for setup, _ in engines:
