@@ -6,7 +6,8 @@ include(Lammps)
 add_library(sandpileplugin MODULE
   src/sandpile_plugin.cpp
   src/fix_sandpile_feed.cpp
-  src/compute_sandpile_top.cpp)
+  src/compute_sandpile_top.cpp
+  src/sandpile_utils.cpp)
 target_link_libraries(sandpileplugin PRIVATE sandpile_lammps_headers)
 add_dependencies(sandpileplugin sandpile_git_commit)
 target_compile_definitions(sandpileplugin PRIVATE SANDPILE_VERSION="${SANDPILE_VERSION}")

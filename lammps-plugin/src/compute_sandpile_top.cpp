@@ -11,7 +11,8 @@
    A disc of the compute group is in the pile if it touches another disc
    of any group (floor included): |x_i - x_j| < r_i + r_j, strictly. A
    disc in free flight touches nothing and is not in the pile. An empty
-   pile gives 0 for every entry.
+   pile gives 0 for every entry. The entries' indices are public in the
+   header (ComputeSandpileTop::X_TOP ...).
 ------------------------------------------------------------------------- */
 
 #include "compute_sandpile_top.h"
@@ -26,20 +27,15 @@
 #include "neigh_request.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "sandpile_lammps_api.h"
+#include "sandpile_utils.h"
 #include "update.h"
 
 #include <cmath>
 #include <cstring>
 #include <vector>
 
-// LAMMPS's version as YYYYMMDD (set by the plugin's CMake from src/version.h)
-#ifndef SANDPILE_LAMMPS_VERSION_ID
-#define SANDPILE_LAMMPS_VERSION_ID 20210929
-#endif
-
 using namespace LAMMPS_NS;
-
-enum { TOP_X, TOP_Y, TOP_KL, TOP_KR, TOP_NPILE, TOP_ID, TOP_SIZE };
 
 static constexpr double BIG = 1.0e300;
 
@@ -47,14 +43,9 @@ static constexpr double BIG = 1.0e300;
 
 ComputeSandpileTop::ComputeSandpileTop(LAMMPS *_lmp, int narg, char **arg)
     : Compute(_lmp, narg, arg), list(nullptr), in_contact(nullptr), maxlocal(0), pair_list_ok(0),
-      first_init(1)
+      setup_pending(1), first_init(1)
 {
-  if (domain->dimension != 2)
-    error->all(FLERR, "compute sandpile/top: the sandpile is two-dimensional; use dimension 2");
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
-    error->all(FLERR, "compute sandpile/top: requires atom_style sphere (radius, rmass, omega)");
-  if (!atom->tag_enable)
-    error->all(FLERR, "compute sandpile/top: requires atom IDs (atom_modify id yes)");
+  SandpileUtils::check_disc_system(lmp, "compute sandpile/top");
 
   strip_half_width = 1.0;
 
@@ -72,10 +63,10 @@ ComputeSandpileTop::ComputeSandpileTop(LAMMPS *_lmp, int narg, char **arg)
   }
 
   vector_flag = 1;
-  size_vector = TOP_SIZE;
+  size_vector = VECTOR_LENGTH;
   extvector = 0;
-  vector = new double[TOP_SIZE];
-  for (int k = 0; k < TOP_SIZE; k++) vector[k] = 0.0;
+  vector = new double[VECTOR_LENGTH];
+  for (int k = 0; k < VECTOR_LENGTH; k++) vector[k] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -113,7 +104,7 @@ void ComputeSandpileTop::init()
   // an occasional full list: every owned disc sees all its neighbours,
   // owned and ghost, so membership is decided without reverse communication
 
-#if SANDPILE_LAMMPS_VERSION_ID >= 20220324
+#if SANDPILE_LAMMPS_VERSION >= 20220324
   neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
 #else
   int irequest = neighbor->request(this, instance_me);
@@ -135,10 +126,7 @@ void ComputeSandpileTop::check_cutoff()
   double **cutsq = force->pair->cutsq;
   if (!cutsq) return;
   int ntypes = atom->ntypes;
-  std::vector<double> rlocal(ntypes + 1, 0.0), rmax(ntypes + 1, 0.0);
-  for (int i = 0; i < atom->nlocal; i++)
-    rlocal[atom->type[i]] = MAX(rlocal[atom->type[i]], atom->radius[i]);
-  MPI_Allreduce(rlocal.data(), rmax.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  std::vector<double> rmax = SandpileUtils::largest_radius_per_type(lmp);
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
       if (rmax[i] <= 0.0 || rmax[j] <= 0.0) continue;
@@ -159,11 +147,15 @@ void ComputeSandpileTop::init_list(int /*id*/, NeighList *ptr)
   list = ptr;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   a run was set up: the atoms were exchanged and re-sorted and the
+   perpetual lists rebuilt, so the occasional list is out of date even if
+   it was built on this very step (see mark_contacts())
+------------------------------------------------------------------------- */
 
-void ComputeSandpileTop::compute_vector()
+void ComputeSandpileTop::setup()
 {
-  measure(true);
+  setup_pending = 1;
 }
 
 /* ----------------------------------------------------------------------
@@ -173,14 +165,15 @@ void ComputeSandpileTop::compute_vector()
      holds every pair closer than r_i + r_j + skin, and with newton off a
      pair with a ghost is stored on both ranks, so each rank sees all the
      contacts of its owned discs. No list build at all.
-   - otherwise an occasional full list built now: every owned disc sees
-     all its owned and ghost neighbors.
-   The pair list is valid whenever the neighbor lists are current, i.e.
-   not between the position update and the reneighboring of a step (fix
-   sandpile/feed asks for the occasional list in that case).
+   - otherwise an occasional full list: every owned disc sees all its
+     owned and ghost neighbors. LAMMPS builds it only if it is not current;
+     after a setup it is forced (SandpileLammpsApi::build_occasional()).
+   Both are valid whenever the neighbor lists are current, i.e. not
+   between the position update and the reneighboring of a step: the
+   compute is invoked at the end of a step or at the setup of a run.
 ------------------------------------------------------------------------- */
 
-void ComputeSandpileTop::mark_contacts(bool allow_pair_list)
+void ComputeSandpileTop::mark_contacts()
 {
   int nlocal = atom->nlocal;
   if (atom->nmax > maxlocal) {
@@ -195,11 +188,12 @@ void ComputeSandpileTop::mark_contacts(bool allow_pair_list)
 
   NeighList *contacts;
   bool half;
-  if (allow_pair_list && pair_list_usable()) {
+  if (pair_list_usable()) {
     contacts = force->pair->list;
     half = true;
   } else {
-    neighbor->build_one(list);
+    SandpileLammpsApi::build_occasional(neighbor, list, setup_pending != 0);
+    setup_pending = 0;
     contacts = list;
     half = false;
   }
@@ -238,11 +232,11 @@ bool ComputeSandpileTop::pair_list_usable() const
 
 /* ---------------------------------------------------------------------- */
 
-void ComputeSandpileTop::measure(bool allow_pair_list)
+void ComputeSandpileTop::compute_vector()
 {
   invoked_vector = update->ntimestep;
 
-  mark_contacts(allow_pair_list);
+  mark_contacts();
 
   double **x = atom->x;
   double **v = atom->v;
@@ -297,13 +291,32 @@ void ComputeSandpileTop::measure(bool allow_pair_list)
   MPI_Allreduce(&xmine, &xtop, 1, MPI_DOUBLE, MPI_MAX, world);
 
   if (sums_all[0] == 0.0) {
-    for (int k = 0; k < TOP_SIZE; k++) vector[k] = 0.0;
+    for (int k = 0; k < VECTOR_LENGTH; k++) vector[k] = 0.0;
     return;
   }
-  vector[TOP_X] = xtop;
-  vector[TOP_Y] = ytop;
-  vector[TOP_KL] = sums_all[1];
-  vector[TOP_KR] = sums_all[2];
-  vector[TOP_NPILE] = sums_all[0];
+  vector[X_TOP] = xtop;
+  vector[Y_TOP] = ytop;
+  vector[K_LEFT] = sums_all[1];
+  vector[K_RIGHT] = sums_all[2];
+  vector[N_PILE] = sums_all[0];
   vector[TOP_ID] = static_cast<double>(tagtop);
+}
+
+/* ----------------------------------------------------------------------
+   for fix sandpile/feed: the vector computed at this step, marked as
+   invoked the way LAMMPS's own callers do (fix ave/time), and its y_top
+------------------------------------------------------------------------- */
+
+double ComputeSandpileTop::measure_y_top()
+{
+  compute_vector();
+  invoked_flag |= Compute::INVOKED_VECTOR;
+  return vector[Y_TOP];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double ComputeSandpileTop::memory_usage()
+{
+  return static_cast<double>(maxlocal) * sizeof(int);
 }

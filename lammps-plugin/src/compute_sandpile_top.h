@@ -17,26 +17,31 @@ namespace LAMMPS_NS {
 
 class ComputeSandpileTop : public Compute {
 public:
+  // the entries of the global vector, in order (c_ID[1] ... c_ID[6] in input scripts)
+  enum { X_TOP, Y_TOP, K_LEFT, K_RIGHT, N_PILE, TOP_ID, VECTOR_LENGTH };
+
   ComputeSandpileTop(class LAMMPS *, int, char **);
   ~ComputeSandpileTop() override;
   void init() override;
   void init_list(int, class NeighList *) override;
+  void setup() override;
   void compute_vector() override;
+  double memory_usage() override;
 
-  // compute_vector() with a choice: allow_pair_list = false forces the occasional list
-  // (for callers between the position update and the reneighboring of a step)
-  void measure(bool allow_pair_list);
+  // y_top now, for fix sandpile/feed: computes the whole vector at this step
+  double measure_y_top();
 
 private:
   double strip_half_width; // w: K_l sums pile discs with x < -w, K_r those with x > w
   class NeighList *list;   // occasional full list
   int *in_contact;         // per owned disc: touches another disc
   int maxlocal;
-  int pair_list_ok; // 1: the pair style is granular (its list covers contacts)
+  int pair_list_ok;  // 1: the pair style is granular (its list covers contacts)
+  int setup_pending; // 1: a run was set up since the occasional list was last built
   int first_init;
 
   void check_cutoff();
-  void mark_contacts(bool allow_pair_list);
+  void mark_contacts();
   bool pair_list_usable() const;
 };
 

@@ -12,6 +12,7 @@
 
 #include "fix.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -29,6 +30,7 @@ public:
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  double memory_usage() override;
 
 private:
   // parameters (constructor)
@@ -49,25 +51,51 @@ private:
 
   // state (goes into restart files)
   class RanPark *random;
-  bigint next_insert; // step of the next insertion
+  bigint next_insert; // step of the next insertion (-1: before the first run)
+  bigint last_step;   // step at the end of the last run of this fix (-1: none yet)
+  tagint maxtag_all;  // largest atom ID present or given to a fed disc so far
   bigint ninserted, nremoved, noverlap;
   double mass_inserted, mass_removed;
   double last_x, last_y, last_diameter, last_ytop;
 
   // per run
-  int interval_steps; // T / dt
-  class Compute *top;
+  int interval_steps;         // T / dt
+  int restart_interval_steps; // T / dt of the feed in the restart file (0: none to compare)
+  class ComputeSandpileTop *top;
   double y_top;      // top of the pile measured at the end of step next_insert-1
   bigint y_top_step; // step at which y_top was measured (-1: never)
   int drain_pending; // 1: discs below the drain level, remove them at the next step
 
-  void measure_top(bool lists_current = true);
-  void insert_disc();
-  void drain();
-  void check_drain();
-  void schedule();
+  // one fed disc, from the random numbers to the atom
+  struct Disc {
+    int type;
+    double diameter, radius, mass;
+    double x[3];
+    imageint image;
+  };
+
+  void options(int, char **);
   void check_cutoff();
   int feed_type_count() const;
+
+  void anchor_schedule();
+  void schedule();
+  void measure_top();
+  void check_drain();
+
+  // insert_disc() does these, in this order
+  void insert_disc();
+  Disc draw_disc();
+  void place_in_box(Disc &);
+  void check_overlap(const Disc &);
+  bool owns_release_point(const Disc &);
+  void find_maxid();
+  void create_disc(const Disc &, tagint);
+
+  void drain();
+
+  std::vector<double> settings() const;
+  void compare_settings(const double *);
 };
 
 } // namespace LAMMPS_NS

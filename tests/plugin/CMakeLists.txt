@@ -10,6 +10,7 @@ add_executable(test_plugin
   test_feed.cpp
   test_top.cpp
   test_parallel_restart.cpp
+  test_restart.cpp
   test_errors.cpp)
 target_link_libraries(test_plugin PRIVATE GTest::gtest_main)
 target_compile_definitions(test_plugin PRIVATE
@@ -17,6 +18,7 @@ target_compile_definitions(test_plugin PRIVATE
   SANDPILE_TEST_PLUGIN="${SANDPILE_PLUGIN}"
   SANDPILE_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}"
   SANDPILE_TEST_INPUTS="${PROJECT_SOURCE_DIR}/inputs"
+  SANDPILE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SANDPILE_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work")
 add_dependencies(test_plugin ${SANDPILE_PLUGIN_TARGET})
 sandpile_set_warnings(test_plugin)

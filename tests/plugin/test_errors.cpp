@@ -57,6 +57,10 @@ const BadInput bad_inputs[] = {
      "fix feed mobile sandpile/feed 5 20 5 top top\nrun 1",
      "fix sandpile/feed: pair cutoff 0.9 for atom types 2 1 is shorter than the contact distance "
      "1"},
+    {"ComputeOnAnotherGroup",
+     "compute top2 all sandpile/top\nfix feed mobile sandpile/feed 5 20 5 top top2\nrun 1",
+     "fix sandpile/feed: group mobile of the fix differs from group all of compute top2 (keyword "
+     "top)"},
     {"StripNegative", "compute top2 mobile sandpile/top strip -1",
      "compute sandpile/top: strip half-width = -1 must be >= 0"},
     {"ComputeUnknownKeyword", "compute top2 mobile sandpile/top width 2",

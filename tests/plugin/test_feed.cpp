@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 using namespace plugin_test;
 
@@ -229,4 +230,61 @@ TEST(FeedClasses, ClassesMapToTypesWithEqualProbability)
   }
   // binomial(300, 1/3): mean 100, sd 8.2; 60 is ~5 sd below
   for (int t = 2; t <= 4; t++) EXPECT_GT(count[t], 60) << "type " << t;
+}
+
+// A disc that drained takes its atom ID with it; the next disc must not get it again
+// (top_id and ID-sorted dumps would confuse two discs). Off the floor, every disc falls
+// below the drain level before the next one is released, so the highest ID is gone at
+// every insertion.
+TEST(FeedIds, IdsAreNotReusedWhenTheNewestDiscDrained)
+{
+  std::string dir = scratch_dir("feed_ids");
+  std::string input = preamble() +
+                      // from y = 3 to y = -2 takes sqrt(10) = 3.2 < T = 5 time units
+                      "fix feed mobile sandpile/feed 5.0 3.0 11 top top x0 60.0\n"
+                      "dump d mobile custom 5000 discs.dump id type x y\n"
+                      "run 50000\n"
+                      "print \"RESULT inserted $(f_feed[1])\"\n"
+                      "print \"RESULT removed $(f_feed[2])\"\n";
+  auto r = run_lmp(dir, input);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto res = read_results(r.output);
+  EXPECT_EQ(res.at("inserted"), 10.0);
+  EXPECT_EQ(res.at("removed"), 9.0); // all but the disc released at the last step
+  // each snapshot (one per release) holds the new disc: 10 discs, 10 IDs
+  auto atoms = read_dump_union(dir + "/discs.dump");
+  std::vector<long> ids;
+  for (const auto &[id, a] : atoms) ids.push_back(id);
+  EXPECT_EQ(ids, (std::vector<long>{81, 82, 83, 84, 85, 86, 87, 88, 89, 90}));
+}
+
+// minimize advances the step without this fix (it does not run during a minimization).
+// The next run shifts the schedule by the steps the minimizer took, so the feed keeps
+// its phase: the next disc comes as many steps after the start of the run as it was due
+// after the end of the previous one.
+TEST(FeedSchedule, MinimizeBetweenRunsShiftsTheSchedule)
+{
+  std::string dir = scratch_dir("feed_minimize");
+  std::string input = preamble(2, false) + hand_built_pile +
+                      "fix feed mobile sandpile/feed 0.5 3.0 4242 top top x0 20.0\n"
+                      // a force that does not vanish, so the minimizer takes every iteration
+                      "fix push mobile addforce 0.0 -1.0 0.0\n"
+                      "run 200\n"
+                      "min_style quickmin\n"
+                      "minimize 0.0 0.0 300 1000\n"
+                      "print \"RESULT step_after_minimize $(step)\"\n"
+                      "run 1000\n"
+                      "print \"RESULT inserted $(f_feed[1])\"\n"
+                      "print \"RESULT next $(f_feed[4])\"\n";
+  auto r = run_lmp(dir, input);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto res = read_results(r.output);
+  ASSERT_EQ(res.at("step_after_minimize"), 500.0);
+  // due 300 steps after step 200, i.e. at 800 after the minimizer's 300 steps; then 1300
+  EXPECT_EQ(res.at("inserted"), 2.0);
+  EXPECT_EQ(res.at("next"), 1800.0);
+  EXPECT_NE(r.output.find("fix sandpile/feed: the step moved from 200 to 500 while this fix did "
+                          "not run; the next insertion moves from step 500 to 800"),
+            std::string::npos)
+      << r.output;
 }

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -148,6 +151,38 @@ std::vector<Disc> hand_built()
   return m;
 }
 
+// The same brute force over the atoms of a dump with the columns
+// id type x y vx vy omegaz radius mass: the discs of `mobile_type` can be in the pile,
+// every atom counts as a contact partner.
+Expected brute_force_dump(const std::map<long, DumpAtom> &atoms, int mobile_type, double w)
+{
+  Expected e;
+  bool any = false;
+  for (const auto &[id, a] : atoms) {
+    if (a.type != mobile_type) continue;
+    double x = a.values[0], y = a.values[1], r = a.values[5], m = a.values[6];
+    bool touches = false;
+    for (const auto &[jd, b] : atoms) {
+      if (jd == id) continue;
+      double dx = x - b.values[0], dy = y - b.values[1], rs = r + b.values[5];
+      if (dx * dx + dy * dy < rs * rs) touches = true;
+    }
+    if (!touches) continue;
+    double vx = a.values[2], vy = a.values[3], wz = a.values[4];
+    double kin = 0.5 * m * (vx * vx + vy * vy) + 0.5 * (0.5 * m * r * r) * wz * wz;
+    e.n_pile++;
+    if (x < -w) e.K_l += kin;
+    if (x > w) e.K_r += kin;
+    if (!any || y > e.y_top || (y == e.y_top && id < e.top_id)) {
+      e.x_top = x;
+      e.y_top = y;
+      e.top_id = id;
+      any = true;
+    }
+  }
+  return e;
+}
+
 void expect_matches(const Expected &got, const Expected &want)
 {
   // positions are stored exactly: equal to the last bit (DOUBLE_EQ: 4 ulps)
@@ -226,3 +261,81 @@ TEST(ComputeTop, DiscInFreeFlightIsNotInThePile)
   EXPECT_EQ(got.top_id, 81);
   EXPECT_DOUBLE_EQ(got.y_top, 0.94);
 }
+
+// With newton on the compute builds an occasional list of its own. LAMMPS re-sorts and
+// re-exchanges the atoms at the setup of every run; a list built on the last step of the
+// previous run (thermo output always invokes the compute there) holds the old indices
+// and must be rebuilt. The compute at the setup of the second run (the first sample of
+// a fix print, and the y_top of the feed's release one step later) is checked against
+// the brute force on a dump of that state. Run 1 ends one step before an insertion (the
+// feed measures the top at the setup of run 2), long after the last sort of the atoms:
+// the setup's sort reorders them, and an old list would give another pile.
+class SecondRun : public ::testing::TestWithParam<int> {};
+
+TEST_P(SecondRun, ComputeAtTheSetupOfTheNextRunSeesTheCurrentPile)
+{
+  const int nprocs = GetParam();
+  std::string dir = scratch_dir("top_second_run_np" + std::to_string(nprocs));
+  const char *values = "$(c_top[1]:%.17g) $(c_top[2]:%.17g) $(c_top[3]:%.17g) "
+                       "$(c_top[4]:%.17g) $(c_top[5]:%.17g) $(c_top[6]:%.17g)";
+  std::string input =
+      "newton on\n" + preamble() +
+      "fix feed mobile sandpile/feed 1.5 3.0 77 top top\n"
+      "thermo_style custom step c_top[5] c_top[2]\n"
+      "thermo 1000\n"
+      "run 46499\n"
+      "write_dump all custom state.dump id type x y vx vy omegaz radius mass modify "
+      "format float %.17g sort id\n"
+      "print \"RESULT_END " +
+      std::string(values) +
+      "\"\n"
+      "fix setup_sample all print 1 \"" +
+      values +
+      "\" file setup.txt screen no\n"
+      "run 10\n"
+      "print \"RESULT ytop_used $(f_feed[8]:%.17g)\"\n"
+      "print \"RESULT release_step $(f_feed[4]-1500)\"\n";
+  auto r = run_lmp(dir, input, nprocs);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("compute sandpile/top: contacts from an occasional"), std::string::npos)
+      << r.output;
+
+  Expected want = brute_force_dump(read_last_dump(dir + "/state.dump"), 2, 1.0);
+  ASSERT_GE(want.n_pile, 3); // a pile, not a few free discs
+
+  auto parse = [](const std::string &line) {
+    std::istringstream words(line);
+    Expected e;
+    double n_pile = 0, top_id = 0;
+    words >> e.x_top >> e.y_top >> e.K_l >> e.K_r >> n_pile >> top_id;
+    e.n_pile = static_cast<long>(n_pile);
+    e.top_id = static_cast<long>(top_id);
+    return e;
+  };
+  // the compute on the last step of run 1: the state the dump holds
+  auto end_at = r.output.find("RESULT_END ");
+  ASSERT_NE(end_at, std::string::npos) << r.output;
+  std::string end_line = r.output.substr(end_at + 11, r.output.find('\n', end_at) - end_at - 11);
+  {
+    SCOPED_TRACE("compute at the end of run 1");
+    expect_matches(parse(end_line), want);
+  }
+  // the first sample of the fix print: written at the setup of run 2, same step
+  std::ifstream setup(dir + "/setup.txt");
+  std::string line;
+  std::getline(setup, line); // title
+  ASSERT_TRUE(std::getline(setup, line));
+  {
+    SCOPED_TRACE("compute at the setup of run 2");
+    expect_matches(parse(line), want);
+  }
+  // the feed measured the top at that setup (the release is at the next step)
+  auto res = read_results(r.output);
+  EXPECT_EQ(res.at("release_step"), 46500.0);
+  EXPECT_DOUBLE_EQ(res.at("ytop_used"), want.y_top);
+}
+
+INSTANTIATE_TEST_SUITE_P(ComputeTop, SecondRun, ::testing::Values(1, 2),
+                         [](const ::testing::TestParamInfo<int> &param) {
+                           return "np" + std::to_string(param.param);
+                         });
