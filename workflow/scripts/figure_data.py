@@ -15,10 +15,14 @@ can be rebuilt from results/ alone (the raw series are too large for git):
   conditional.tsv          x_top bin centre, count, P(K = -1 | x_top), its standard error
   xtop_excerpt.tsv         time, x_top over the first FED discs fed after the transient
                            (at most MAX_ROWS rows, evenly strided), for Fig. 2
+  observables.json         mean and SD of x_top, y_top and n_pile over the recorded run,
+                           the number of samples, and the fraction of consecutive samples
+                           whose x_top differ by more than 2 diameters
 
 Every file is written under a temporary name and renamed when complete.
 """
 
+import json
 import math
 import os
 import sys
@@ -107,6 +111,19 @@ def main(argv):
     if math.isfinite(T) and T > 0:
         keep = t < t[0] + FED * T
         t, xt = t[keep], xt[keep]
+    obs = {"samples": int(len(cols["time"]))}
+    for name in ("x_top", "y_top", "n_pile"):
+        if name in cols:
+            obs[name] = {"mean": float(np.mean(cols[name])), "sd": float(np.std(cols[name]))}
+    # how often the top jumps by more than two diameters between samples (the highest disc
+    # moves to another place of the summit)
+    dx = np.abs(np.diff(cols["x_top"]))
+    obs["x_top_jump_fraction"] = float(np.mean(dx > 2.0)) if len(dx) else None
+    tmp = os.path.join(out, "observables.json.tmp")
+    with open(tmp, "w") as f:
+        json.dump(obs, f, indent=1)
+        f.write("\n")
+    os.replace(tmp, os.path.join(out, "observables.json"))
     stride = max(1, math.ceil(len(t) / MAX_ROWS))
     write_tsv(os.path.join(out, "xtop_excerpt.tsv"), ["time", "x_top"],
               [t[::stride], xt[::stride]])

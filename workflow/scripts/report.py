@@ -76,9 +76,12 @@ def load_results(points, results):
             with open(path) as f:
                 p["summary"] = json.load(f)
         p["wall_s"] = None
+        p["resumed"] = False
         log = os.path.join(results, p["pid"], "run.log")
         if os.path.exists(log):
             p["wall_s"] = wall_time(log)
+            with open(log) as f:
+                p["resumed"] = "resuming from" in f.read()
     return points
 
 
@@ -265,8 +268,9 @@ def figure_alpha(points, by, fixed, out, paper_lines):
         return None
     script = f"""
 set title 'Fig. 4({"b" if by == "T" else "a"}): alpha against {by} at {other} = {fnum(fixed)}'
-set xlabel '{by}'; set ylabel 'alpha'; set grid; set key bottom left
-{"set logscale x" if by == "T" else ""}
+set xlabel '{by}'; set ylabel 'alpha'; set grid; set key top right
+set yrange [-2.4:-0.6]
+{"set logscale x; set xrange [1.5:120]" if by == "T" else "set xrange [0:130]"}
 {paper_lines}
 plot {', '.join(plots)}"""
     gnuplot(script, out)
@@ -438,7 +442,7 @@ def main(argv):
             ps = [p for p in ps if p["M"] == M]
         return sorted(ps, key=lambda p: str(p["seed"]))
 
-    # Lorentzian K_l, K_r
+    # Lorentzian K_l, K_r: flat below f_c, f^-2 above
     cells = []
     for setup, _ in engines:
         ps = t2h(setup)
@@ -446,16 +450,25 @@ def main(argv):
             cells.append(("not run yet", "—"))
             continue
         s = ps[0]["summary"]["spectrum"]
-        lz = [s[k].get("lorentzian") for k in ("K_l", "K_r")]
-        if not all(lz):
-            cells.append(("no fit", "—"))
-            continue
-        txt = "; ".join(f"{k}: f_c = {z['f_c']:.4f}, log-rms {z['log_residual_rms']:.2f}"
-                        for k, z in zip(("K_l", "K_r"), lz))
-        ok = all(z["log_residual_rms"] < 0.35 and not z["f_c_at_search_edge"] for z in lz)
-        cells.append((txt, "Lorentzian-like (log-rms < 0.35)" if ok else
-                      "differs (log-rms >= 0.35)"))
-    claim("S(f) of K_l, K_r Lorentzian-like (T = 2, H = 20)", "Lorentzian-like", cells)
+        parts, ok = [], True
+        for k in ("K_l", "K_r"):
+            z = s[k].get("lorentzian")
+            path = os.path.join(ps[0]["dir"], f"spectrum_{k}.tsv")
+            if not z or not os.path.exists(path):
+                parts.append(f"{k}: no fit")
+                ok = False
+                continue
+            rows_k = read_tsv(path)
+            fc = z["f_c"]
+            lo, _ = fit_slope(rows_k, 5.0 / float(cfg["segment_length"]), fc / 3)
+            hi, _ = fit_slope(rows_k, 3 * fc, 1.0)
+            parts.append(f"{k}: f_c = {fc:.4f}; slope {fmt_num(lo, 2)} below f_c/3, "
+                         f"{fmt_num(hi, 2)} over 3 f_c..1")
+            ok = ok and lo is not None and hi is not None and lo > -0.5 and -2.5 < hi < -1.5
+        cells.append(("; ".join(parts), "Lorentzian-like" if ok else "differs"))
+    claim("S(f) of K_l, K_r Lorentzian-like (T = 2, H = 20): slopes below and above the "
+          "fitted f_c (a Lorentzian: 0 and -2; criterion: > -0.5 and -2.5..-1.5, "
+          "log-binned spectra)", "Lorentzian-like", cells)
 
     def switching_claim(H, key, err_key, paper, label_fmt="{}"):
         cells = []
@@ -469,8 +482,27 @@ def main(argv):
             cells.append((pm(v, e), verdict(v, e, paper) if v is not None else "n/a"))
         return cells
 
-    claim("alpha_K of K(t), T = 2, H = 20 (close to -1)", "≈ -1",
-          switching_claim(20, "alpha_K", "alpha_K_stderr", -1.0))
+    cells = []
+    for setup, _ in engines:
+        ps = t2h(setup)
+        if not ps:
+            cells.append(("not run yet", "—"))
+            continue
+        k = ps[0]["summary"]["spectrum"]["K"]
+        e = k["alpha_segment_sd"] / math.sqrt(k["segments"])
+        cells.append((pm(k["alpha"], e), verdict(k["alpha"], e, -1.0)))
+    claim("alpha_K of K(t), T = 2, H = 20, over 5/T_s..1/(2T) (close to -1)", "≈ -1", cells)
+    cells = []
+    for setup, _ in engines:
+        ps = t2h(setup)
+        path = os.path.join(ps[0]["dir"], "spectrum_K.tsv") if ps else None
+        if not path or not os.path.exists(path):
+            cells.append(("not run yet", "—"))
+            continue
+        b_, e_ = fit_slope(read_tsv(path), 5.0 / float(cfg["segment_length"]), 0.01)
+        cells.append((pm(b_, e_), verdict(b_, e_, -1.0) if b_ is not None else "n/a"))
+    claim("alpha_K of K(t) at long times, T = 2, H = 20: 5/T_s..0.01 (log-binned spectrum; "
+          "\"-1 in the long time scale\")", "≈ -1", cells)
     # P(K=-1|x_top) increasing
     cells = []
     for setup, _ in engines:
@@ -562,11 +594,12 @@ def main(argv):
     w("## Every point")
     w("")
     w("| point | alpha of x_top (± segment SD/sqrt(M)) | fit stderr | alpha_K | alpha_K "
-      "filtered | D lsq | D MLE | waiting times | n_pile | engine commit | wall |")
-    w("|---|---|---|---|---|---|---|---|---|---|---|")
+      "filtered | D lsq | D MLE | waiting times | x_top sd | y_top | n_pile | engine commit "
+      "| wall |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for p in points:
         if not p["summary"]:
-            w(f"| `{p['pid']}` | not run yet | | | | | | | | | |")
+            w(f"| `{p['pid']}` | not run yet | | | | | | | | | | | |")
             continue
         s = p["summary"]
         a_, e_ = alpha_err(p)
@@ -576,12 +609,20 @@ def main(argv):
         commit = par.get("engine_commit", "")[:10] or "n/a"
         wall = (f"{p['wall_s'] / 60:.0f} min" if p["wall_s"] >= 60 else f"{p['wall_s']:.0f} s") \
             if p["wall_s"] else ""
-        npile = par.get("n_pile_mean", "")
+        obs = {}
+        if os.path.exists(os.path.join(p["dir"], "observables.json")):
+            with open(os.path.join(p["dir"], "observables.json")) as f:
+                obs = json.load(f)
+        get = lambda k, d: fmt_num(obs[k]["mean"] if k != "x_top" else obs[k]["sd"], d) \
+            if k in obs else ""
+        if p["resumed"]:
+            wall += " (resumed: last part)"
         w(f"| `{p['pid']}` | {pm(a_, e_)} | {fmt_num(x['alpha_stderr'])} | "
           f"{fmt_num(sw.get('alpha_K'))} | {fmt_num(sw.get('alpha_K_filtered'))} | "
           f"{pm(sw.get('D_lsq'), sw.get('D_lsq_stderr'), 2)} | "
           f"{pm(sw.get('D_mle'), sw.get('D_mle_stderr'), 2)} | "
-          f"{sw.get('n_waiting_times', '')} | {npile} | `{commit}` | {wall} |")
+          f"{sw.get('n_waiting_times', '')} | {get('x_top', 2)} | {get('y_top', 2)} | "
+          f"{get('n_pile', 0)} | `{commit}` | {wall} |")
     w("")
 
     # ---- figures
@@ -605,14 +646,14 @@ def main(argv):
     w("")
     f4a = figure_alpha(points, "H", 2, os.path.join(img, "fig4a.png"),
                        "set arrow from graph 0, first -1 to graph 1, first -1 nohead dt 2 lc rgb 'black'\n"
-                       "set label 'paper: alpha near -1 at T = 2, insensitive to H' at graph 0.02, first -0.97")
+                       "set label 'paper: alpha near -1 at T = 2, insensitive to H' at graph 0.02, first -0.95")
     w(f"![Fig. 4(a)]({rel(f4a)})" if f4a else "Fig. 4(a): not run yet.")
     w("")
     f4b = figure_alpha(points, "T", 20, os.path.join(img, "fig4b.png"),
                        "set object 1 rect from 10, first -1.46 to 60, first -1.40 fc rgb '#dddddd' fs solid 0.6 noborder behind\n"
-                       "set label 'paper: plateau -1.43 ± 0.03' at 11, first -1.50\n"
+                       "set label 'paper: plateau -1.43 ± 0.03 (10 < T < 60)' at 11, first -1.52\n"
                        "set arrow from 2, first -1 to 3, first -1 nohead lw 2 lc rgb 'black'\n"
-                       "set label 'paper: -1' at 2, first -0.95")
+                       "set label 'paper: -1' at 1.6, first -0.93")
     w(f"![Fig. 4(b)]({rel(f4b)})" if f4b else "Fig. 4(b): not run yet.")
     w("")
     p5 = figs.get("fig5")
@@ -644,10 +685,13 @@ def main(argv):
     w("## The shape of S(f) over the fit range")
     w("")
     w("alpha fitted on the lower and the upper part of the fit range separately "
-      "(least squares on every frequency, as the main fit), for the points at T = 2:")
+      "(least squares on every frequency, as the main fit), for the points at T = 2, with "
+      "the height of the top, the spread of x_top and the fraction of consecutive samples "
+      "(1 time unit apart) whose x_top differ by more than 2 diameters:")
     w("")
-    w("| point | 5/T_s..0.01 | 0.01..0.05 | 0.05..1/(2T) | whole range |")
-    w("|---|---|---|---|---|")
+    w("| point | 5/T_s..0.01 | 0.01..0.05 | 0.05..1/(2T) | whole range | y_top | x_top sd | "
+      "jumps of x_top > 2 d |")
+    w("|---|---|---|---|---|---|---|---|")
     for p in points:
         if not have(p, "spectrum_x_top.tsv") or float(p["T"]) != 2:
             continue
@@ -655,7 +699,15 @@ def main(argv):
         fmin = 5.0 / float(cfg["segment_length"])
         parts = [fit_slope(rows_, lo, hi) for lo, hi in
                  ((fmin, 0.01), (0.01, 0.05), (0.05, 0.25), (fmin, 0.25))]
-        w(f"| `{p['pid']}` | " + " | ".join(pm(b, e) for b, e in parts) + " |")
+        obs = {}
+        if os.path.exists(os.path.join(p["dir"], "observables.json")):
+            with open(os.path.join(p["dir"], "observables.json")) as f:
+                obs = json.load(f)
+        extra = [fmt_num(obs["y_top"]["mean"], 2) if "y_top" in obs else "",
+                 fmt_num(obs["x_top"]["sd"], 2) if "x_top" in obs else "",
+                 fmt_num(obs.get("x_top_jump_fraction"), 3) if obs else ""]
+        w(f"| `{p['pid']}` | " + " | ".join(pm(b, e) for b, e in parts) + " | "
+          + " | ".join(extra) + " |")
     w("")
     text = "\n".join(L) + "\n"
     tmp = a.out + ".tmp"
