@@ -16,8 +16,9 @@ can be rebuilt from results/ alone (the raw series are too large for git):
   xtop_excerpt.tsv         time, x_top over the first FED discs fed after the transient
                            (at most MAX_ROWS rows, evenly strided), for Fig. 2
   observables.json         mean and SD of x_top, y_top and n_pile over the recorded run,
-                           the number of samples, and the fraction of consecutive samples
-                           whose x_top differ by more than 2 diameters
+                           their means over each tenth of the record (stationarity), the
+                           number of samples, and the fraction of consecutive samples whose
+                           x_top differ by more than 2 diameters
 
 Every file is written under a temporary name and renamed when complete.
 """
@@ -115,6 +116,10 @@ def main(argv):
     for name in ("x_top", "y_top", "n_pile"):
         if name in cols:
             obs[name] = {"mean": float(np.mean(cols[name])), "sd": float(np.std(cols[name]))}
+    # stationarity: the means of y_top and n_pile over each tenth of the record
+    for name in ("y_top", "n_pile"):
+        if name in cols:
+            obs[name]["tenths"] = [float(np.mean(c)) for c in np.array_split(cols[name], 10)]
     # how often the top jumps by more than two diameters between samples (the highest disc
     # moves to another place of the summit)
     dx = np.abs(np.diff(cols["x_top"]))

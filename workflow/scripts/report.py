@@ -318,6 +318,114 @@ plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlines pt 7 lw 1.5 lc r
     return out
 
 
+# --- what differs, and why ------------------------------------------------------------------
+
+
+def parts_of(p, cfg):
+    """alpha of x_top over 5/T_s..0.01 and 0.05..1/(2T), from the committed spectrum."""
+    path = os.path.join(p["dir"], "spectrum_x_top.tsv")
+    if not p["summary"] or not os.path.exists(path):
+        return None
+    rows = read_tsv(path)
+    fmin = 5.0 / float(cfg["segment_length"])
+    return fit_slope(rows, fmin, 0.01), fit_slope(rows, 0.05, 1 / (2 * float(p["T"])))
+
+
+def observables(p):
+    path = os.path.join(p["dir"], "observables.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def discussion(w, cfg, points, find_, fit_slope_, read_tsv_):
+    """Where ours differs from the paper: what the committed results say about it. The text
+    is written around numbers read from results/; a paragraph is left out while its points
+    are missing."""
+    dem = "dem_truncate_continuous"
+    w("## Where ours differs, and what we checked")
+    w("")
+    base = [p for p in find_(points, setup=dem, T=2, H=20) if p["summary"] and p["M"] == 10]
+    if base:
+        p = base[0]
+        a, e = alpha_err(p)
+        parts = parts_of(p, cfg)
+        if parts:
+            (lo, lo_e), (hi, hi_e) = parts
+            w(f"**alpha at T = 2, H = 20.** Over the paper's fit range alpha = {pm(a, e)}, "
+              f"{abs(a + 1):.2f} from the paper's 1/f. The least squares run over every "
+              "frequency of that range, so most of the weight sits at its upper end. Fitted "
+              f"apart, the long times (5/T_s <= f <= 0.01) give {pm(lo, lo_e)} and the short "
+              f"times (0.05 <= f <= 1/(2T)) {pm(hi, hi_e)}: at time scales longer than 100 time "
+              "units (50 fed discs) the spectrum is 1/f as the paper says; it flattens "
+              "below about 20 time units, where single feeds move the top (a disc landing on "
+              "the summit is the highest disc of the pile for a moment), and the sharp line at "
+              "f = 1/T is the feed itself. The paper's own wording, S(f) \"approximately\" "
+              "1/f at T = 2, gives no error to compare with.")
+            w("")
+        k = p["summary"]["spectrum"].get("K")
+        kpath = os.path.join(p["dir"], "spectrum_K.tsv")
+        if k and os.path.exists(kpath):
+            lo_k, lo_ke = fit_slope_(read_tsv_(kpath), 5.0 / float(cfg["segment_length"]), 0.01)
+            w(f"**The spectrum of K(t).** Over the whole fit range alpha_K = {k['alpha']:.2f}, "
+              f"steeper than -1; at long times (5/T_s..0.01) {pm(lo_k, lo_ke)}. The paper says "
+              "\"-1 in the long time scale\" without a range; ours comes near -1 only there. "
+              "Between 0.01 and 0.25 the binarised series falls faster: single avalanches "
+              "switch K(t) back and forth within a few time units (the unfiltered series has "
+              f"{p['summary']['switching'].get('n_waiting_times_unfiltered')} switchings, the "
+              "median-filtered one "
+              f"{p['summary']['switching'].get('n_waiting_times')}).")
+            w("")
+    hs = sorted((p for p in points if p["setup"] == dem and float(p["T"]) == 2 and p["M"] == 10
+                 and p["summary"] and str(p["seed"]) == "1"), key=lambda p: float(p["H"]))
+    if len(hs) >= 2:
+        w("**alpha against H.** The paper finds alpha insensitive to H over 20..110. Ours, at "
+          "T = 2 (alpha over the paper's range, over the long times alone, the top's height, "
+          "its spread, the fraction of 1-time-unit steps in which it jumps by more than two "
+          "diameters):")
+        w("")
+        w("| H | alpha | alpha, 5/T_s..0.01 | alpha, 0.05..1/(2T) | y_top | x_top sd | jumps |")
+        w("|---|---|---|---|---|---|---|")
+        for p in hs:
+            a, e = alpha_err(p)
+            parts = parts_of(p, cfg) or ((None, None), (None, None))
+            o = observables(p) or {}
+            w(f"| {fnum(p['H'])} | {pm(a, e)} | {pm(*parts[0])} | {pm(*parts[1])} | "
+              f"{fmt_num(o.get('y_top', {}).get('mean'), 2)} | "
+              f"{fmt_num(o.get('x_top', {}).get('sd'), 2)} | "
+              f"{fmt_num(o.get('x_top_jump_fraction'), 3)} |")
+        w("")
+        first, last = hs[0], hs[-1]
+        a0, e0 = alpha_err(first)
+        a1, e1 = alpha_err(last)
+        o0, o1 = observables(first) or {}, observables(last) or {}
+        n = abs(a1 - a0) / math.hypot(e0, e1)
+        if n > SIGMAS_AGREE and o0 and o1:
+            w(f"alpha at H = {fnum(last['H'])} differs from H = {fnum(first['H'])} by "
+              f"{n:.1f} σ. A disc dropped from H = {fnum(last['H'])} lands with speed "
+              f"{math.sqrt(2 * float(last['H'])):.0f} (against "
+              f"{math.sqrt(2 * float(first['H'])):.0f}): the summit is lower "
+              f"(y_top {o1['y_top']['mean']:.2f} against {o0['y_top']['mean']:.2f}) and "
+              f"flatter, the top wanders further (x_top sd {o1['x_top']['sd']:.2f} against "
+              f"{o0['x_top']['sd']:.2f}) and jumps between distant discs of a flat summit "
+              f"more often ({o1['x_top_jump_fraction']:.3f} of the steps against "
+              f"{o0['x_top_jump_fraction']:.3f}). Those jumps are a short-time, white-noise "
+              "part of x_top: compare the two columns of fitted parts above. This is the "
+              "flattening of the top the paper warns of beyond its range of H (its caldera "
+              "reference); in our runs it already matters at the upper end of that range.")
+        else:
+            w(f"alpha at H = {fnum(last['H'])} and H = {fnum(first['H'])} agree within "
+              f"{n:.1f} σ.")
+        w("")
+    w("**What the runs share.** Every point starts from the same grown pile per rule (grown "
+      "at T = 2, H = 20) and discards 2000 time units; at T = 80 that is 25 fed discs, so "
+      "a pile grown at T = 2 may still be relaxing at the start of the record; the released "
+      "disc's x is 0 plus a uniform offset of ±0.01 (SPEC section 2), the paper's \"just "
+      "above the center\".")
+    w("")
+
+
 # --- the report ------------------------------------------------------------------------------
 
 
@@ -594,8 +702,8 @@ def main(argv):
     w("## Every point")
     w("")
     w("| point | alpha of x_top (± segment SD/sqrt(M)) | fit stderr | alpha_K | alpha_K "
-      "filtered | D lsq | D MLE | waiting times | x_top sd | y_top | n_pile | engine commit "
-      "| wall |")
+      "filtered | D lsq | D MLE | waiting times | x_top sd | y_top (tenths: min..max) | n_pile "
+      "| engine commit | wall |")
     w("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for p in points:
         if not p["summary"]:
@@ -617,11 +725,14 @@ def main(argv):
             if k in obs else ""
         if p["resumed"]:
             wall += " (resumed: last part)"
+        tenths = ""
+        if "y_top" in obs and "tenths" in obs["y_top"]:
+            tenths = f" ({min(obs['y_top']['tenths']):.2f}..{max(obs['y_top']['tenths']):.2f})"
         w(f"| `{p['pid']}` | {pm(a_, e_)} | {fmt_num(x['alpha_stderr'])} | "
           f"{fmt_num(sw.get('alpha_K'))} | {fmt_num(sw.get('alpha_K_filtered'))} | "
           f"{pm(sw.get('D_lsq'), sw.get('D_lsq_stderr'), 2)} | "
           f"{pm(sw.get('D_mle'), sw.get('D_mle_stderr'), 2)} | "
-          f"{sw.get('n_waiting_times', '')} | {get('x_top', 2)} | {get('y_top', 2)} | "
+          f"{sw.get('n_waiting_times', '')} | {get('x_top', 2)} | {get('y_top', 2)}{tenths} | "
           f"{get('n_pile', 0)} | `{commit}` | {wall} |")
     w("")
 
@@ -709,6 +820,7 @@ def main(argv):
         w(f"| `{p['pid']}` | " + " | ".join(pm(b, e) for b, e in parts) + " | "
           + " | ".join(extra) + " |")
     w("")
+    discussion(w, cfg, points, find, fit_slope, read_tsv)
     text = "\n".join(L) + "\n"
     tmp = a.out + ".tmp"
     with open(tmp, "w") as f:
