@@ -318,6 +318,46 @@ plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlines pt 7 lw 1.5 lc r
     return out
 
 
+# --- which code produced the results ---------------------------------------------------------
+
+ENGINE_SOURCES = {"dem": ["reference-dem", "analysis/include", "analysis/src/io",
+                          "analysis/src/pile"],
+                  "lammps": ["lammps-plugin", "inputs", "cmake"]}
+
+
+def engine_commits(w, done):
+    """The engine commits of the analysed runs, and whether the engine's sources differ
+    between them (git diff of the engine's folders)."""
+    for engine, paths in ENGINE_SOURCES.items():
+        commits = {}
+        for p in done:
+            if p["engine"] != engine:
+                continue
+            c = p["summary"]["parameters"].get("engine_commit", "unknown")
+            commits.setdefault(c, []).append(p)
+        if not commits:
+            continue
+        names = ", ".join(f"`{c[:10]}` ({len(ps)} runs)" for c, ps in sorted(commits.items()))
+        clean = [c.replace("-dirty", "") for c in commits]
+        same = None
+        if len(set(clean)) > 1 and "unknown" not in clean:
+            try:
+                same = all(subprocess.run(["git", "-C", REPO, "diff", "--quiet", clean[0], c,
+                                           "--", *paths]).returncode == 0 for c in clean[1:])
+            except OSError:
+                same = None
+        note = ""
+        if same is True:
+            note = f"; the engine's sources ({', '.join(paths)}) are the same in all of them"
+        elif same is False:
+            note = f"; the engine's sources ({', '.join(paths)}) differ between them"
+        if any(c.endswith("-dirty") for c in commits):
+            note += "; `-dirty`: built from a tree with uncommitted changes"
+        w(f"{'Reference DEM' if engine == 'dem' else 'LAMMPS path'} runs built from {names}"
+          f"{note}.")
+    w("")
+
+
 # --- what differs, and why ------------------------------------------------------------------
 
 
@@ -468,6 +508,7 @@ def main(argv):
         w(f"Simulation time of the analysed runs: {sum(walls) / 3600:.1f} core-hours in all "
           f"(median {statistics.median(walls) / 60:.0f} min per run, from the runs' logs).")
     w("")
+    engine_commits(w, done)
     w("Protocol (SPEC section 3, the paper's): every run starts from a pile grown on the empty "
       f"floor (one pile per engine and Coulomb rule, grown at T = {cfg['pile']['dem']['T']}, "
       f"H = {cfg['pile']['dem']['H']}), discards a transient of {fnum(cfg['transient'])} time "
