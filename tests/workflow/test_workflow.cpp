@@ -146,9 +146,12 @@ TEST(TinyCampaign, ReportRefitsTheSpectrumToTheSummarysAlpha)
   const auto row = report.find("| `" + dem_point + "` | ", report.find("## The shape of S(f)"));
   ASSERT_NE(row, std::string::npos) << report;
   const std::string line = report.substr(row, report.find('\n', row) - row);
-  // last cell: "alpha ± stderr |"
-  const auto last = line.rfind("| ", line.size() - 3);
-  const double refit = std::stod(line.substr(last + 2));
+  // | point | 5/T_s..0.01 | 0.01..0.05 | 0.05..1/(2T) | whole range | ...: the fifth cell
+  std::vector<std::string> cells;
+  std::istringstream in(line);
+  for (std::string cell; std::getline(in, cell, '|');) cells.push_back(cell);
+  ASSERT_GT(cells.size(), 5U) << line;
+  const double refit = std::stod(cells[5]); // "alpha ± stderr"
   const double alpha = summary(dem_point)["spectrum"]["x_top"]["alpha"];
   EXPECT_NEAR(refit, alpha, 1.5e-3) << line; // the report prints 3 decimals
 }
