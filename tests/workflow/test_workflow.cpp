@@ -79,8 +79,8 @@ std::vector<std::vector<double>> tsv_rows(const fs::path &p)
 
 TEST(TinyCampaign, BothPointsHaveASummaryNamingTheirEngineAndCommit)
 {
-  for (const auto &[point, engine] : {std::pair{dem_point, "sandpile-dem"},
-                                      std::pair{lammps_point, "lammps+sandpile-plugin"}}) {
+  for (const auto &[point, engine] :
+       {std::pair{dem_point, "sandpile-dem"}, std::pair{lammps_point, "lammps+sandpile-plugin"}}) {
     SCOPED_TRACE(point);
     const auto s = summary(point);
     EXPECT_EQ(s["parameters"]["engine"], engine);
@@ -180,13 +180,11 @@ TEST(PaperCampaign, DryRunListsEveryPointOfTheIssue)
     EXPECT_NE(out.find(std::string("dem_truncate_continuous/T2_H") + H + "_s1_M10/summary.json"),
               std::string::npos)
         << "H = " << H;
-  for (const char *p : {"dem_truncate_continuous/T80_H110_s1_M10",
-                        "dem_truncate_continuous/T2_H20_s2_M10",
-                        "dem_truncate_continuous/T20_H20_s2_M10",
-                        "dem_freeze-growth_continuous/T2_H20_s1_M2",
-                        "dem_freeze-growth_continuous/T20_H20_s1_M2",
-                        "lammps_truncate_classes/T2_H20_s1_M2",
-                        "lammps_truncate_classes/T20_H20_s1_M2"})
+  for (const char *p :
+       {"dem_truncate_continuous/T80_H110_s1_M10", "dem_truncate_continuous/T2_H20_s2_M10",
+        "dem_truncate_continuous/T20_H20_s2_M10", "dem_freeze-growth_continuous/T2_H20_s1_M2",
+        "dem_freeze-growth_continuous/T20_H20_s1_M2", "lammps_truncate_classes/T2_H20_s1_M2",
+        "lammps_truncate_classes/T20_H20_s1_M2"})
     EXPECT_NE(out.find(p), std::string::npos) << p;
   fs::remove_all(empty);
 }
