@@ -32,8 +32,13 @@ sandpile_set_warnings(sandpile_pile)
 find_package(FFTW3 REQUIRED)
 set_target_properties(FFTW3::fftw3 PROPERTIES IMPORTED_GLOBAL TRUE)
 find_package(nlohmann_json 3 REQUIRED)
+# gzip-compressed dumps (LAMMPS's dump custom/gz) are read through zlib (Debian zlib1g-dev).
+find_package(ZLIB REQUIRED)
+set_target_properties(ZLIB::ZLIB PROPERTIES IMPORTED_GLOBAL TRUE) # also used by the tests
 
 add_library(sandpile_analysis
+  src/io/gzip_file.cpp
+  src/io/line_reader.cpp
   src/io/lammps_dump.cpp
   src/spectrum/fftw_plan.cpp
   src/spectrum/spectrum.cpp
@@ -58,7 +63,7 @@ add_library(sandpile::analysis ALIAS sandpile_analysis)
 target_include_directories(sandpile_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sandpile_analysis
   PUBLIC sandpile::series sandpile::pile FFTW3::fftw3 HDF5::HDF5 nlohmann_json::nlohmann_json
-  PRIVATE sandpile_build_info)
+  PRIVATE sandpile_build_info ZLIB::ZLIB)
 add_dependencies(sandpile_analysis sandpile_git_commit)
 target_compile_definitions(sandpile_analysis PRIVATE SANDPILE_VERSION="${SANDPILE_VERSION}")
 sandpile_set_warnings(sandpile_analysis)

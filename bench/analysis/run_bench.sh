@@ -3,7 +3,9 @@
 #  1. the full analysis (`sandpile-analyze all`) of one paper-length synthetic run:
 #     1e5 samples of x_top and 1e6 samples of K_l, K_r; with and without the PNG plots;
 #  2. the LAMMPS dump parser's throughput (`sandpile-analyze recompute`, which parses every
-#     snapshot and recomputes the pile observables) on a synthetic dump of ~2000 discs.
+#     snapshot and recomputes the pile observables) on a synthetic dump of ~2000 discs, plain
+#     and gzip-compressed (gzip -6, what LAMMPS's gzip pipe writes), beside the time gzip
+#     itself takes to decompress it.
 # Each is run REPEAT times (default 5); the median wall time and the median peak resident
 # memory (from /usr/bin/time -v) are printed.
 #   usage: bash bench/analysis/run_bench.sh [BUILD_DIR]   (default: build-analysis)
@@ -54,3 +56,15 @@ bytes=$(stat -c %s "$work/pile.dump")
 read -r t c m < <(measure "$analyze" recompute "$work/pile.dump" --prefix "$work/dumped")
 echo "dump: $((bytes / 1000000)) MB, 300 snapshots of 2080 discs"
 awk -v b="$bytes" -v t="$t" -v c="$c" -v m="$m" 'BEGIN {printf "dump recompute: %.3f s wall = %.0f MB/s, %.2f s cpu = %.0f MB/s, peak RSS %s MB\n", t, b / 1e6 / t, c, b / 1e6 / c, m}'
+
+# The same dump gzip-compressed: parsed while zlib decompresses it (MB/s of dump text, as above).
+gzip -6 -c "$work/pile.dump" > "$work/pile.dump.gz"
+gz_bytes=$(stat -c %s "$work/pile.dump.gz")
+read -r t c m < <(measure "$analyze" recompute "$work/pile.dump.gz" --prefix "$work/dumped_gz")
+for s in top energy; do # the same series but for the dump_files parameter
+  diff <(grep -v '^# dump_files' "$work/dumped.$s.txt") <(grep -v '^# dump_files' "$work/dumped_gz.$s.txt") > /dev/null ||
+    { echo "the gzipped dump gave other $s series than the plain one" >&2; exit 1; }
+done
+awk -v b="$bytes" -v z="$gz_bytes" -v t="$t" -v c="$c" -v m="$m" 'BEGIN {printf "gzipped dump recompute (%.1f MB on disk, ratio %.2f): %.3f s wall = %.0f MB/s of dump text, %.2f s cpu = %.0f MB/s, peak RSS %s MB\n", z / 1e6, b / z, t, b / 1e6 / t, c, b / 1e6 / c, m}'
+read -r t c m < <(measure gzip -dc "$work/pile.dump.gz")
+awk -v b="$bytes" -v t="$t" -v c="$c" 'BEGIN {printf "gzip -dc alone (for reference): %.3f s wall = %.0f MB/s, %.2f s cpu = %.0f MB/s\n", t, b / 1e6 / t, c, b / 1e6 / c}'

@@ -21,6 +21,10 @@ sandpile_analysis_test(test_analysis_sampling SOURCES test_sampling.cpp LIBS san
 sandpile_analysis_test(test_analysis_dump SOURCES test_dump.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_cli SOURCES test_cli.cpp LIBS sandpile::analysis)
 add_dependencies(test_analysis_cli sandpile-analyze)
+sandpile_analysis_test(test_analysis_dump_gzip SOURCES test_dump_gzip.cpp
+                       LIBS sandpile::analysis ZLIB::ZLIB)
+add_dependencies(test_analysis_dump_gzip sandpile-analyze)
+
 
 # The power-law fit and its bootstrap p-value against an independent implementation, plfit
 # (Debian's libplfit-dev); only this test links it (docs/analysis.md: why it is not used by

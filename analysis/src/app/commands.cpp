@@ -319,10 +319,18 @@ int command_recompute(const std::vector<std::string> &argv)
     std::remove(top.c_str());
     throw;
   }
-  std::printf("read %zu snapshots (%zu duplicate timesteps skipped, %.1f MB)\nwrote %s (%zu rows)\n"
+  char mb[96];
+  std::snprintf(mb, sizeof mb, "%.1f MB", static_cast<double>(rs.bytes) / 1e6);
+  std::string size = mb;
+  if (rs.text_bytes != rs.bytes) {
+    std::snprintf(mb, sizeof mb, ", %.1f MB of dump text",
+                  static_cast<double>(rs.text_bytes) / 1e6);
+    size += mb;
+  }
+  std::printf("read %zu snapshots (%zu duplicate timesteps skipped, %s)\nwrote %s (%zu rows)\n"
               "wrote %s (%zu rows)\n",
-              rs.snapshots, rs.skipped_duplicates, static_cast<double>(rs.bytes) / 1e6, top.c_str(),
-              rs.top.rows(), energy.c_str(), rs.energy.rows());
+              rs.snapshots, rs.skipped_duplicates, size.c_str(), top.c_str(), rs.top.rows(),
+              energy.c_str(), rs.energy.rows());
   return 0;
 }
 

@@ -1,11 +1,13 @@
 #include "io/lammps_dump.hpp"
 
 #include "io/fast_number.hpp"
-#include "io/mapped_file.hpp"
+#include "io/line_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <optional>
 #include <string_view>
@@ -26,28 +28,15 @@ inline bool is_blank(char c)
 struct DumpReader::Impl {
   std::string path;
   int floor_type = 1;
-  std::optional<MappedFile> file;
-  const char *cur = nullptr, *end = nullptr;
-  std::size_t size = 0;
-  std::size_t line = 0; // number of the line last returned by next_line()
+  std::optional<LineReader> lines;
 
   [[noreturn]] void fail(const std::string &problem) const
   {
-    throw DumpError(path + ":" + std::to_string(line) + ": " + problem);
+    throw DumpError(path + ":" + std::to_string(lines->line_number()) + ": " + problem);
   }
 
   // Next line without its newline; false at end of file.
-  bool next_line(std::string_view &out)
-  {
-    if (cur >= end) return false;
-    const char *eol =
-        static_cast<const char *>(std::memchr(cur, '\n', static_cast<std::size_t>(end - cur)));
-    if (!eol) eol = end;
-    out = std::string_view(cur, static_cast<std::size_t>(eol - cur));
-    cur = eol < end ? eol + 1 : end;
-    ++line;
-    return true;
-  }
+  bool next_line(std::string_view &out) { return lines->next(out); }
 
   void require_line(std::string_view &out, const std::string &what)
   {
@@ -81,24 +70,40 @@ DumpReader::DumpReader(const std::string &path, int floor_type) : impl_(std::mak
   impl_->path = path;
   impl_->floor_type = floor_type;
   try {
-    impl_->file.emplace(path);
-  } catch (const std::runtime_error &e) {
+    impl_->lines.emplace(path);
+    if (impl_->lines->empty()) throw DumpError(path + ": empty file (no snapshot)");
+  } catch (const TextReadError &e) {
     throw DumpError(e.what());
   }
-  impl_->size = impl_->file->size();
-  if (impl_->size == 0) throw DumpError(path + ": empty file (no snapshot)");
-  impl_->cur = impl_->file->view().data();
-  impl_->end = impl_->cur + impl_->size;
 }
 
 DumpReader::~DumpReader() = default;
 
 std::size_t DumpReader::bytes() const
 {
-  return impl_->size;
+  return impl_->lines->file_bytes();
+}
+
+std::size_t DumpReader::text_bytes() const
+{
+  return impl_->lines->text_bytes();
+}
+
+bool DumpReader::compressed() const
+{
+  return impl_->lines->compressed();
 }
 
 bool DumpReader::next(DumpSnapshot &snap)
+{
+  try {
+    return read_snapshot(snap);
+  } catch (const TextReadError &e) {
+    throw DumpError(e.what());
+  }
+}
+
+bool DumpReader::read_snapshot(DumpSnapshot &snap)
 {
   Impl &d = *impl_;
   std::string_view line;
@@ -271,6 +276,136 @@ bool DumpReader::next(DumpSnapshot &snap)
   return true;
 }
 
+double snapshot_time(const DumpSnapshot &snap, double timestep_size)
+{
+  return snap.has_time ? snap.time : static_cast<double>(snap.timestep) * timestep_size;
+}
+
+DumpSequence::DumpSequence(std::vector<std::string> paths, int floor_type)
+    : paths_(std::move(paths)), floor_type_(floor_type)
+{
+  if (paths_.empty()) throw DumpError("no dump files given");
+}
+
+bool DumpSequence::next(DumpSnapshot &snap)
+{
+  while (file_ < paths_.size()) {
+    if (!reader_) {
+      reader_ = std::make_unique<DumpReader>(paths_[file_], floor_type_);
+      in_file_ = 0;
+    }
+    if (!reader_->next(snap)) {
+      if (in_file_ == 0) throw DumpError(paths_[file_] + ": no snapshot in the file");
+      bytes_done_ += reader_->bytes();
+      text_bytes_done_ += reader_->text_bytes();
+      reader_.reset();
+      ++file_;
+      continue;
+    }
+    ++in_file_;
+    if (have_previous_ && snap.timestep == previous_) {
+      ++skipped_duplicates_;
+      continue;
+    }
+    if (have_previous_ && snap.timestep < previous_)
+      throw DumpError(paths_[file_] + ": snapshot " + std::to_string(in_file_) + " has timestep " +
+                      std::to_string(snap.timestep) + ", smaller than the previous " +
+                      std::to_string(previous_) + " (give the files in time order)");
+    previous_ = snap.timestep;
+    have_previous_ = true;
+    ++snapshots_;
+    return true;
+  }
+  return false;
+}
+
+const std::string &DumpSequence::path() const
+{
+  return paths_[std::min(file_, paths_.size() - 1)];
+}
+
+std::size_t DumpSequence::bytes() const
+{
+  return bytes_done_ + (reader_ ? reader_->bytes() : 0);
+}
+
+std::size_t DumpSequence::text_bytes() const
+{
+  return text_bytes_done_ + (reader_ ? reader_->text_bytes() : 0);
+}
+
+std::string DumpSequence::describe() const
+{
+  std::string s;
+  for (const auto &p : paths_) s += (s.empty() ? "" : ", ") + p;
+  return s;
+}
+
+ChosenSnapshot choose_snapshot(const std::vector<std::string> &paths, const SnapshotChoice &choice)
+{
+  DumpSequence sequence(paths, choice.floor_type);
+  ChosenSnapshot out;
+  DumpSnapshot snap;
+  bool found = false;
+  long first_step = 0, last_step = 0;
+  double first_time = 0, last_time = 0;
+  while (sequence.next(snap)) {
+    const double t = snapshot_time(snap, choice.timestep_size);
+    if (sequence.snapshots() == 1) first_step = snap.timestep, first_time = t;
+    last_step = snap.timestep;
+    last_time = t;
+    const bool match =
+        choice.timestep ? snap.timestep == *choice.timestep
+        : choice.time   ? std::abs(t - *choice.time) <= 1e-6 * std::max(1.0, std::abs(*choice.time))
+                        : true;
+    if (!match) continue;
+    std::swap(out.snapshot, snap); // keeps the arrays of both for the next read
+    out.time = t;
+    out.path = sequence.path();
+    out.index = sequence.snapshots() - 1;
+    found = true;
+    if (choice.timestep || choice.time) break;
+  }
+  out.snapshots = sequence.snapshots();
+  if (!found) {
+    char range[160];
+    std::snprintf(range, sizeof range, "%zu snapshots: timesteps %ld to %ld, times %g to %g",
+                  sequence.snapshots(), first_step, last_step, first_time, last_time);
+    char wanted[64];
+    if (choice.timestep)
+      std::snprintf(wanted, sizeof wanted, "at timestep %ld", *choice.timestep);
+    else
+      std::snprintf(wanted, sizeof wanted, "at time %.10g", *choice.time);
+    throw DumpError(sequence.describe() + ": no snapshot " + wanted + " (" + range + ")");
+  }
+  return out;
+}
+
+std::string neighbour_series_path(const std::string &dump_path)
+{
+  std::string prefix = dump_path;
+  auto strip_suffix = [&prefix](const std::string &suffix) {
+    if (prefix.size() > suffix.size() &&
+        prefix.compare(prefix.size() - suffix.size(), suffix.size(), suffix) == 0)
+      prefix.erase(prefix.size() - suffix.size());
+  };
+  strip_suffix(".gz");
+  const auto slash = prefix.find_last_of('/');
+  const auto dot = prefix.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot == 0 ||
+      dot == slash + 1)
+    return "";
+  prefix.erase(dot);
+  for (const char *suffix : {".top.txt", ".top.h5", ".energy.txt", ".energy.h5"}) {
+    std::FILE *f = std::fopen((prefix + suffix).c_str(), "rb");
+    if (f) {
+      std::fclose(f);
+      return prefix + suffix;
+    }
+  }
+  return "";
+}
+
 RecomputedSeries recompute_from_dumps(const std::vector<std::string> &paths,
                                       const RecomputeOptions &options)
 {
@@ -285,44 +420,28 @@ RecomputedSeries recompute_from_dumps(const std::vector<std::string> &paths,
     const double r = t / interval;
     return std::abs(r - std::round(r)) < 1e-6;
   };
-  bool have_previous = false;
-  long previous = 0;
+  DumpSequence sequence(paths, options.floor_type);
   DumpSnapshot snap;
-  for (const auto &path : paths) {
-    DumpReader reader(path, options.floor_type);
-    out.bytes += reader.bytes();
-    std::size_t in_file = 0;
-    while (reader.next(snap)) {
-      ++in_file;
-      if (have_previous && snap.timestep == previous) {
-        ++out.skipped_duplicates;
-        continue;
-      }
-      if (have_previous && snap.timestep < previous)
-        throw DumpError(path + ": snapshot " + std::to_string(in_file) + " has timestep " +
-                        std::to_string(snap.timestep) + ", smaller than the previous " +
-                        std::to_string(previous) + " (give the files in time order)");
-      previous = snap.timestep;
-      have_previous = true;
-      ++out.snapshots;
-      const double t =
-          snap.has_time ? snap.time : static_cast<double>(snap.timestep) * options.timestep_size;
-      const PileObservables obs = measure_pile(snap.discs, options.strip_half_width);
-      if (keep(t, options.top_interval)) {
-        out.top.columns[0].push_back(t);
-        out.top.columns[1].push_back(obs.x_top);
-        out.top.columns[2].push_back(obs.y_top);
-        out.top.columns[3].push_back(static_cast<double>(obs.n_pile));
-        out.top.columns[4].push_back(static_cast<double>(obs.top_id));
-      }
-      if (keep(t, options.energy_interval)) {
-        out.energy.columns[0].push_back(t);
-        out.energy.columns[1].push_back(obs.K_l);
-        out.energy.columns[2].push_back(obs.K_r);
-      }
+  while (sequence.next(snap)) {
+    const double t = snapshot_time(snap, options.timestep_size);
+    const PileObservables obs = measure_pile(snap.discs, options.strip_half_width);
+    if (keep(t, options.top_interval)) {
+      out.top.columns[0].push_back(t);
+      out.top.columns[1].push_back(obs.x_top);
+      out.top.columns[2].push_back(obs.y_top);
+      out.top.columns[3].push_back(static_cast<double>(obs.n_pile));
+      out.top.columns[4].push_back(static_cast<double>(obs.top_id));
     }
-    if (in_file == 0) throw DumpError(path + ": no snapshot in the file");
+    if (keep(t, options.energy_interval)) {
+      out.energy.columns[0].push_back(t);
+      out.energy.columns[1].push_back(obs.K_l);
+      out.energy.columns[2].push_back(obs.K_r);
+    }
   }
+  out.snapshots = sequence.snapshots();
+  out.skipped_duplicates = sequence.skipped_duplicates();
+  out.bytes = sequence.bytes();
+  out.text_bytes = sequence.text_bytes();
   std::string sources;
   for (const auto &p : paths) sources += (sources.empty() ? "" : " ") + p;
   for (Series *s : {&out.top, &out.energy}) {

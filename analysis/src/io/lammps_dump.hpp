@@ -9,14 +9,17 @@
 // Time of a snapshot: ITEM: TIME if present, else timestep * timestep_size.
 // Several files are read in order as one sequence; a snapshot with the same timestep as the one
 // before is skipped (LAMMPS writes the last step of a run again at the start of the next run);
-// a smaller timestep is an error. The file is memory-mapped; numbers are parsed with
-// std::from_chars.
+// a smaller timestep is an error. A plain file is memory-mapped; a gzip-compressed one (by its
+// magic bytes: LAMMPS's `dump custom/gz`, or gzip) is decompressed through zlib as it is read,
+// with the same errors and line numbers. Numbers are parsed with the fast path of
+// io/fast_number.hpp (bit-identical to std::from_chars).
 #pragma once
 
 #include <sandpile/pile.hpp>
 #include <sandpile/series.hpp>
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -44,12 +47,68 @@ public:
   DumpReader &operator=(const DumpReader &) = delete;
   // Reads the next snapshot into `snap`; false at the end of the file.
   bool next(DumpSnapshot &snap);
-  std::size_t bytes() const;
+  std::size_t bytes() const;      // size of the file on disk
+  std::size_t text_bytes() const; // dump text read so far (decompressed, for a gzip file)
+  bool compressed() const;
 
 private:
+  bool read_snapshot(DumpSnapshot &snap);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Time of a snapshot: ITEM: TIME if the dump has it, else timestep * timestep_size.
+double snapshot_time(const DumpSnapshot &snap, double timestep_size);
+
+// The snapshots of several dump files read in order as one sequence: a snapshot with the same
+// timestep as the one before is skipped (LAMMPS writes the last step of a run again at the
+// start of the next run); a smaller timestep, and a file without a snapshot, are errors.
+class DumpSequence {
+public:
+  explicit DumpSequence(std::vector<std::string> paths, int floor_type = 1);
+  // The next snapshot of the sequence into `snap`; false after the last file.
+  bool next(DumpSnapshot &snap);
+  const std::string &path() const; // the file of the snapshot next() returned last
+  std::size_t snapshots() const { return snapshots_; }
+  std::size_t skipped_duplicates() const { return skipped_duplicates_; }
+  std::size_t bytes() const;      // on disk, of the files opened so far
+  std::size_t text_bytes() const; // of dump text, likewise
+  // The file names joined by ", " (for messages).
+  std::string describe() const;
+
+private:
+  std::vector<std::string> paths_;
+  int floor_type_;
+  std::size_t file_ = 0, in_file_ = 0, snapshots_ = 0, skipped_duplicates_ = 0;
+  std::size_t bytes_done_ = 0, text_bytes_done_ = 0;
+  std::unique_ptr<DumpReader> reader_;
+  bool have_previous_ = false;
+  long previous_ = 0;
+};
+
+// Which snapshot `snapshot` and `movie` draw: a timestep, a time, or (neither) the last one.
+struct SnapshotChoice {
+  std::optional<long> timestep;
+  std::optional<double> time; // matched within 1e-6 max(1, |time|)
+  double timestep_size = 1e-3;
+  int floor_type = 1;
+};
+
+struct ChosenSnapshot {
+  DumpSnapshot snapshot;
+  double time = 0;
+  std::string path;          // the file it is in
+  std::size_t index = 0;     // 0-based position in the sequence
+  std::size_t snapshots = 0; // snapshots read to find it (all of them for the last one)
+};
+
+// Throws DumpError naming the files and the snapshots they hold if there is no such snapshot.
+ChosenSnapshot choose_snapshot(const std::vector<std::string> &paths, const SnapshotChoice &choice);
+
+// The time series written beside a dump by the same run, to take its parameters (T, H) from:
+// for "<prefix>.<ext>" or "<prefix>.<ext>.gz" (e.g. run.dump, run.dump.gz), the first of
+// <prefix>.top.txt, .top.h5, .energy.txt, .energy.h5 that exists; empty if none does.
+std::string neighbour_series_path(const std::string &dump_path);
 
 struct RecomputeOptions {
   int floor_type = 1;
@@ -63,7 +122,9 @@ struct RecomputeOptions {
 struct RecomputedSeries {
   Series top;    // time x_top y_top n_pile top_id
   Series energy; // time K_l K_r
-  std::size_t snapshots = 0, skipped_duplicates = 0, bytes = 0;
+  std::size_t snapshots = 0, skipped_duplicates = 0;
+  std::size_t bytes = 0;      // of the files on disk
+  std::size_t text_bytes = 0; // of dump text (more than bytes for gzip files)
 };
 
 RecomputedSeries recompute_from_dumps(const std::vector<std::string> &paths,
