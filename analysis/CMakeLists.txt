@@ -57,7 +57,10 @@ add_library(sandpile_analysis
   src/sweep/sweep.cpp
   src/report/summary_json.cpp
   src/report/results_hdf5.cpp
+  src/plot/external_program.cpp
   src/plot/gnuplot.cpp
+  src/plot/pile_frame.cpp
+  src/plot/pile_movie.cpp
   src/plot/run_plots.cpp)
 add_library(sandpile::analysis ALIAS sandpile_analysis)
 target_include_directories(sandpile_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

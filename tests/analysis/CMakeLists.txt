@@ -25,6 +25,19 @@ sandpile_analysis_test(test_analysis_dump_gzip SOURCES test_dump_gzip.cpp
                        LIBS sandpile::analysis ZLIB::ZLIB)
 add_dependencies(test_analysis_dump_gzip sandpile-analyze)
 
+# The snapshot pictures are decoded with libpng (Debian libpng-dev; only this test links it);
+# the movie's frames are counted by ffprobe (Debian ffmpeg; the movie test is skipped without).
+find_package(PNG REQUIRED)
+find_program(SANDPILE_FFPROBE ffprobe)
+if(NOT SANDPILE_FFPROBE)
+  message(STATUS "ffprobe not found: the movie test will be skipped (install ffmpeg with "
+                 "scripts/install-deps.sh)")
+  set(SANDPILE_FFPROBE "")
+endif()
+sandpile_analysis_test(test_analysis_snapshot SOURCES test_snapshot.cpp
+                       LIBS sandpile::analysis PNG::PNG)
+target_compile_definitions(test_analysis_snapshot PRIVATE SANDPILE_FFPROBE="${SANDPILE_FFPROBE}")
+add_dependencies(test_analysis_snapshot sandpile-analyze)
 
 # The power-law fit and its bootstrap p-value against an independent implementation, plfit
 # (Debian's libplfit-dev); only this test links it (docs/analysis.md: why it is not used by

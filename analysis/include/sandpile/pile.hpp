@@ -7,6 +7,7 @@
 // x < -w (x > w), strict. An empty pile gives x_top = y_top = 0, n_pile = 0, top_id = 0.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 namespace sandpile {
@@ -26,6 +27,15 @@ struct PileObservables {
 // O(N) cell-list contact test. Throws std::invalid_argument if array sizes disagree or a
 // position or radius is not finite (radius must be > 0).
 PileObservables measure_pile(const DiscState &s, double strip_half_width = 1.0);
+
+// Kinetic energy of disc i, translational m v^2/2 plus rotational I w^2/2 with I = m r^2/2:
+// the per-disc term of K_l and K_r.
+inline double kinetic_energy(const DiscState &s, std::size_t i)
+{
+  const double m = s.mass[i], r = s.radius[i];
+  return 0.5 * m * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]) +
+         0.25 * m * r * r * s.omega[i] * s.omega[i];
+}
 
 // Per-disc pile membership (same rule), for callers that need more than the summary.
 std::vector<char> pile_membership(const DiscState &s);

@@ -4,6 +4,8 @@
 #include "io/atomic_output.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/lammps_dump.hpp"
+#include "plot/pile_frame.hpp"
+#include "plot/pile_movie.hpp"
 #include "plot/run_plots.hpp"
 #include "report/results_hdf5.hpp"
 #include "report/summary_json.hpp"
@@ -14,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <unistd.h>
 
 namespace sandpile {
 
@@ -408,6 +411,211 @@ int command_sweep(const std::vector<std::string> &argv)
     std::printf("%s = %-8g runs = %zu  alpha = %+.4f  SD over runs = %.4f  mean stderr = %.4f\n",
                 by.c_str(), r.value, r.runs, r.alpha_mean, r.alpha_run_sd, r.alpha_stderr_mean);
   out.finish();
+  return 0;
+}
+
+namespace {
+
+// --param KEY=VALUE pairs, in order.
+std::vector<std::pair<std::string, std::string>> parameters_from(const cli::Args &a)
+{
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto &kv : a.values("param")) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw cli::UsageError("--param wants KEY=VALUE, got '" + kv + "'");
+    out.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  return out;
+}
+
+// The options of `snapshot` and `movie` that say what a frame looks like.
+const std::vector<std::string> frame_valued = {
+    "out", "dt", "floor-type", "strip-half-width", "colour", "colour-max", "size", "ymax"};
+
+PileFrameOptions frame_options_from(const cli::Args &a)
+{
+  PileFrameOptions o;
+  if (auto v = a.value("colour")) {
+    const auto c = parse_disc_colouring(*v);
+    if (!c) throw cli::UsageError("--colour must be none, speed or energy, got '" + *v + "'");
+    o.colouring = *c;
+  }
+  if (auto v = a.number("colour-max")) {
+    if (!(*v > 0)) throw cli::UsageError("--colour-max must be > 0");
+    o.colour_max = *v;
+  }
+  if (auto v = a.number("strip-half-width")) {
+    if (!(*v >= 0)) throw cli::UsageError("--strip-half-width must be >= 0");
+    o.strip_half_width = *v;
+  }
+  if (auto v = a.number("ymax")) {
+    if (!(*v > -1)) throw cli::UsageError("--ymax must be > -1 (the picture starts at y = -1)");
+    o.y_max = *v;
+  }
+  return o;
+}
+
+double timestep_size_from(const cli::Args &a)
+{
+  const auto v = a.number("dt");
+  if (v && !(*v > 0)) throw cli::UsageError("--dt must be > 0");
+  return v ? *v : 1e-3;
+}
+
+int floor_type_from(const cli::Args &a)
+{
+  const auto v = a.count("floor-type");
+  return v ? static_cast<int>(*v) : 1;
+}
+
+// --size WIDTHxHEIGHT in pixels.
+std::pair<int, int> size_from(const cli::Args &a, std::pair<int, int> fallback)
+{
+  const auto v = a.value("size");
+  if (!v) return fallback;
+  int w = 0, h = 0;
+  char extra = 0;
+  if (std::sscanf(v->c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 64 || h < 64 || w > 10000 ||
+      h > 10000)
+    throw cli::UsageError("--size wants WIDTHxHEIGHT in pixels (64 to 10000 each), got '" + *v +
+                          "'");
+  return {w, h};
+}
+
+// T and H for the title: --param T=... / H=..., else the parameters of the series written
+// beside the dump by the same run; absent if neither has them.
+PileFrameLabel label_from(const cli::Args &a, const std::string &dump)
+{
+  PileFrameLabel label;
+  Series params;
+  params.parameters = parameters_from(a);
+  std::string source = "--param";
+  auto take = [&](const char *key, std::optional<double> &slot) {
+    if (slot) return;
+    try {
+      slot = numeric_parameter(params, key);
+    } catch (const SeriesError &) {
+      throw cli::UsageError(std::string("--param ") + key + " must be a number");
+    }
+  };
+  take("T", label.feed_interval);
+  take("H", label.drop_height);
+  if (label.feed_interval && label.drop_height) return label;
+  const std::string neighbour = neighbour_series_path(dump);
+  if (neighbour.empty()) return label;
+  try {
+    params = read_series(neighbour);
+    if (!label.feed_interval) label.feed_interval = numeric_parameter(params, "T");
+    if (!label.drop_height) label.drop_height = numeric_parameter(params, "H");
+  } catch (const std::exception &e) {
+    std::cerr << "sandpile-analyze: note: T and H not taken from " << neighbour << " (" << e.what()
+              << ")\n";
+  }
+  return label;
+}
+
+// Creates the directory of an output file if it is missing, before the work that fills it.
+void prepare_output_file(const std::string &path)
+{
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (dir.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw std::runtime_error(path + ": cannot create its directory " + dir.string() + " (" +
+                             (ec ? ec.message() : "not a directory") + ")");
+}
+
+std::string default_output(const std::string &dump, const std::string &extension)
+{
+  std::string base = dump;
+  if (base.size() > 3 && base.compare(base.size() - 3, 3, ".gz") == 0) base.erase(base.size() - 3);
+  return base + extension;
+}
+
+} // namespace
+
+int command_snapshot(const std::vector<std::string> &argv)
+{
+  cli::Spec spec;
+  spec.valued = frame_valued;
+  spec.valued.insert(spec.valued.end(), {"step", "time"});
+  spec.repeated = {"param"};
+  const cli::Args a(argv, spec);
+  if (a.positional().empty()) throw cli::UsageError("snapshot needs a DUMP file");
+  if (a.value("step") && a.value("time")) throw cli::UsageError("give --step or --time, not both");
+  SnapshotChoice choice;
+  if (auto v = a.count("step")) choice.timestep = static_cast<long>(*v);
+  if (auto v = a.number("time")) choice.time = *v;
+  choice.timestep_size = timestep_size_from(a);
+  choice.floor_type = floor_type_from(a);
+  const PileFrameOptions frame = frame_options_from(a);
+  const auto [width, height] = size_from(a, {1600, 600});
+  PileFrameLabel label = label_from(a, a.positional().front());
+  const std::string out = a.value("out").value_or(default_output(a.positional().front(), ".png"));
+
+  const ChosenSnapshot chosen = choose_snapshot(a.positional(), choice);
+  prepare_output_file(out);
+  label.time = chosen.time;
+  label.timestep = chosen.snapshot.timestep;
+  const PileFrameDiscs d = classify_discs(chosen.snapshot.discs);
+  PlotJob job;
+  job.output_png = out;
+  job.width = width;
+  job.height = height;
+  add_pile_plot(job, chosen.snapshot.discs, d, label, frame);
+  render_plot(job);
+  std::printf("snapshot %zu of %s: timestep %ld, t = %g; %zu floor, %zu pile, %zu in flight "
+              "discs",
+              chosen.index + 1, chosen.path.c_str(), chosen.snapshot.timestep, chosen.time,
+              d.floor.size(), d.pile.size(), d.in_flight.size());
+  if (d.top) std::printf("; top at x = %g, y = %g", d.x_top, d.y_top);
+  std::printf("\nwrote %s (%dx%d)\n", out.c_str(), width, height);
+  return 0;
+}
+
+int command_movie(const std::vector<std::string> &argv)
+{
+  cli::Spec spec;
+  spec.valued = frame_valued;
+  spec.valued.insert(spec.valued.end(), {"every", "fps", "energy", "median-width"});
+  spec.flags = {"progress"};
+  spec.repeated = {"param"};
+  const cli::Args a(argv, spec);
+  if (a.positional().empty()) throw cli::UsageError("movie needs at least one DUMP file");
+  MovieOptions o;
+  o.frame = frame_options_from(a);
+  o.timestep_size = timestep_size_from(a);
+  o.floor_type = floor_type_from(a);
+  if (auto v = a.count("every")) {
+    if (*v == 0) throw cli::UsageError("--every must be >= 1");
+    o.every = *v;
+  }
+  if (auto v = a.number("fps")) {
+    if (!(*v > 0 && *v <= 240)) throw cli::UsageError("--fps must be in (0, 240]");
+    o.fps = *v;
+  }
+  std::tie(o.width, o.height) = size_from(a, {1600, 800});
+  if (o.width % 2 || o.height % 2)
+    throw cli::UsageError("--size: width and height must be even for the movie's yuv420p");
+  if (auto v = a.value("energy")) o.energy_path = *v;
+  if (auto v = a.number("median-width")) {
+    if (!(*v >= 0)) throw cli::UsageError("--median-width must be >= 0");
+    o.median_width = *v;
+  }
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  o.progress = a.flag("progress") || terminal;
+  o.progress_on_terminal = terminal;
+  o.label = label_from(a, a.positional().front());
+  const std::string out = a.value("out").value_or(default_output(a.positional().front(), ".mp4"));
+  prepare_output_file(out);
+  const MovieSummary m = make_pile_movie(a.positional(), out, o);
+  std::printf("%zu snapshots (t = %g to %g), %zu frames at %g fps = %.1f s\nwrote %s (%dx%d, "
+              "%.1f MB)\n",
+              m.snapshots, m.first_time, m.last_time, m.frames, o.fps,
+              static_cast<double>(m.frames) / o.fps, out.c_str(), o.width, o.height,
+              static_cast<double>(m.bytes) / 1e6);
   return 0;
 }
 

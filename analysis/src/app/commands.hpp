@@ -12,5 +12,7 @@ int command_spectrum(const std::vector<std::string> &args);
 int command_switching(const std::vector<std::string> &args);
 int command_recompute(const std::vector<std::string> &args);
 int command_sweep(const std::vector<std::string> &args);
+int command_snapshot(const std::vector<std::string> &args);
+int command_movie(const std::vector<std::string> &args);
 
 } // namespace sandpile

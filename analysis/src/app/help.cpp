@@ -36,6 +36,24 @@ Output:
   --no-plots                   skip the PNG plots (gnuplot is then not needed)
 )";
 
+const char *frame_options =
+    R"(
+Picture options (snapshot and movie):
+  --colour none|speed|energy   colour of the pile discs: one colour, the speed |v|, or the
+                               kinetic energy m v^2/2 + I w^2/2, with a colour bar  [speed]
+  --colour-max V               top of the colour bar (larger values get its last colour)
+                                                         [0.5 for speed, 0.1 for energy]
+  --strip-half-width W         the shaded strip |x| <= W that K_l and K_r leave out   [1]
+  --ymax Y                     top of the picture  [highest disc centre + 2, at most
+                               y_top + H + 2 (H = 20 if unknown); movie: the largest of
+                               its frames]
+  --floor-type TYPE            atom type of the fixed floor discs                   [1]
+  --dt DT                      time per timestep, if the dump has no ITEM: TIME [0.001]
+  --param KEY=VALUE            run parameter for the title (repeatable): T=2, H=20; without
+                               them T and H come from the series beside the dump
+                               (PREFIX.top.txt for PREFIX.dump), else they are left out
+)";
+
 } // namespace
 
 std::string main_help()
@@ -57,6 +75,10 @@ Commands:
                      x_top, y_top, n_pile, K_l, K_r recomputed with the SPEC section 2 rules
   sweep RUN...       several runs (prefixes or top files): table alpha(T) or alpha(H) with the
                      spread over runs (--by T|H)
+  snapshot DUMP...   one snapshot of a dump as a PNG: discs to scale, pile / in flight /
+                     floor told apart, the top marked, coloured by speed or kinetic energy
+  movie DUMP...      an MP4 of the dump's snapshots (ffmpeg), with x_top(t) (and the filtered
+                     K(t) with --energy) in a strip under the pile
   help [COMMAND]     this text, or a command's options
 
 Runs come from either engine: sandpile-dem -o PREFIX, or LAMMPS with inputs/sandpile.in
@@ -71,6 +93,11 @@ Example:
   sandpile-analyze all runs/T2_H20 --out results/T2_H20
   sandpile-analyze recompute dump.*.txt --prefix runs/from_dump --param T=2 --param H=20
   sandpile-analyze sweep runs/T*_H20 --by T --out results/sweep_T
+  sandpile-analyze snapshot runs/T2_H20.dump.gz --time 1500 --out pile.png
+  sandpile-analyze movie runs/T2_H20.dump --every 2 --energy runs/T2_H20.energy.txt
+
+Dumps may be gzip-compressed (LAMMPS 'dump custom/gz', or gzip): recognised by their first
+bytes, read through zlib as they are parsed.
 )";
 }
 
@@ -125,9 +152,9 @@ ENERGYFILE.analysis).
   if (command == "recompute")
     return R"(Usage: sandpile-analyze recompute DUMP... --prefix PREFIX [options]
 
-Reads LAMMPS 'dump custom' text files (several snapshots per file, several files in time
-order; columns from the ITEM: ATOMS header: id type x y vx vy omegaz radius|diameter
-[mass]) and recomputes for every snapshot, with the rules of SPEC section 2 (the same
+Reads LAMMPS 'dump custom' text files, plain or gzip-compressed (several snapshots per
+file, several files in time order; columns from the ITEM: ATOMS header: id type x y vx vy
+omegaz radius|diameter [mass]) and recomputes for every snapshot, with the rules of SPEC section 2 (the same
 code as the engines), x_top y_top n_pile top_id and K_l K_r. Writes PREFIX.top.txt and
 PREFIX.energy.txt (or .h5 with --format h5).
 
@@ -140,6 +167,50 @@ PREFIX.energy.txt (or .h5 with --format h5).
   --format txt|h5              output format                                      [txt]
   --param KEY=VALUE            add a run parameter to both series (repeatable), e.g. T=2
 )";
+  if (command == "snapshot")
+    return std::string(R"(Usage: sandpile-analyze snapshot DUMP... [--step N | --time T] [options]
+
+Draws one snapshot of LAMMPS 'dump custom' files (either engine writes them; plain or
+gzip; several files in time order; columns by name: id type x y vx vy omegaz
+radius|diameter [mass]) as a PNG. Every disc is drawn to scale with equal axes; with the
+pile rule of SPEC section 2 (the engines' code) floor discs (grey), pile discs (touching
+another disc, floor included), discs in flight (blue) and the top (ringed, marked by a
+triangle) are told apart; the central strip |x| <= W is shaded. The title gives t, the
+timestep, T, H, x_top and the disc counts. The picture shows x in [-42, 42] and y from -1
+to the highest disc + 2, at most y_top + H + 2 (a disc shot higher is counted in the title).
+
+  --step N                     the snapshot at timestep N
+  --time T                     the snapshot at time T (within 1e-6 max(1, |T|))
+                               (neither: the last snapshot)
+  --out FILE                   the PNG (its directory is created if missing)
+                                                                [DUMP without .gz + .png]
+  --size WxH                   picture size in pixels                         [1600x600]
+)") + frame_options;
+  if (command == "movie")
+    return std::string(R"(Usage: sandpile-analyze movie DUMP... [options]
+
+Makes an MP4 (H.264, yuv420p) of the snapshots of LAMMPS dump files (plain or gzip,
+several files in time order): every K-th snapshot becomes a frame drawn like 'snapshot',
+with a strip under the pile that shows x_top(t) up to the frame's time, recomputed from the
+dump with the rules 'recompute' uses, and with --energy the median-filtered K(t) (K = +1 if
+K_l < K_r, else -1; the switching analysis' filter), so the switching between the left and
+right modes can be followed. Frames are rendered by gnuplot into a temporary directory
+($TMPDIR or /tmp; removed afterwards) and encoded by ffmpeg (Debian package ffmpeg; or the
+SANDPILE_FFMPEG environment variable); the movie is written under a temporary name and
+renamed when complete.
+
+  --every K                    one frame per K snapshots (snapshots 1, K+1, 2K+1, ...)  [1]
+  --fps F                      frames per second of the movie                      [25]
+  --energy FILE                energy series of the run (time K_l K_r): filtered K(t) in
+                               the strip
+  --median-width W             filter width of K(t), time units                     [60]
+  --progress                   progress on stderr also when it is not a terminal (one
+                               line per 5% of the frames) [a line updated in place, only
+                               if stderr is a terminal]
+  --out FILE                   the MP4 (its directory is created if missing)
+                                                                [DUMP without .gz + .mp4]
+  --size WxH                   frame size in pixels, both even               [1600x800]
+)") + frame_options;
   if (command == "sweep")
     return std::string(R"(Usage: sandpile-analyze sweep RUN... --by T|H [options]
 

@@ -35,7 +35,9 @@ int main(int argc, char **argv)
       {"spectrum", command_spectrum},
       {"switching", command_switching},
       {"recompute", command_recompute},
-      {"sweep", command_sweep}};
+      {"sweep", command_sweep},
+      {"snapshot", command_snapshot},
+      {"movie", command_movie}};
   const auto it = commands.find(command);
   if (it == commands.end()) {
     std::cerr << "sandpile-analyze: unknown command '" << command

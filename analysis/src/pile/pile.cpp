@@ -152,10 +152,7 @@ PileObservables pile_observables(const DiscState &s, const std::vector<char> &in
       obs.top_id = id;
       have_top = true;
     }
-    // Translational m v^2/2 plus rotational I w^2/2 with I = m r^2/2 (a disc).
-    const double m = s.mass[i], r = s.radius[i];
-    const double kinetic = 0.5 * m * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]) +
-                           0.25 * m * r * r * s.omega[i] * s.omega[i];
+    const double kinetic = kinetic_energy(s, i);
     if (s.x[i] < -strip_half_width) obs.K_l += kinetic;
     if (s.x[i] > strip_half_width) obs.K_r += kinetic;
   }
