@@ -6,10 +6,10 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git ca-certificates dpkg-dev
-  libfftw3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev
+  libfftw3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev zlib1g-dev
   libopenmpi-dev openmpi-bin
-  googletest libgtest-dev libplfit-dev
-  gnuplot-nox time python3-h5py python3-yaml
+  googletest libgtest-dev libplfit-dev libpng-dev
+  gnuplot-nox ffmpeg time python3-h5py python3-yaml
   snakemake
   clang-format
 )
