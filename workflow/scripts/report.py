@@ -209,7 +209,7 @@ def figure_xtop(pa, pb, out):
     b = os.path.join(pb["dir"], "xtop_excerpt.tsv")
     gnuplot(f"""
 set multiplot layout 1,2 title 'Fig. 2: x_{{top}}(t) at H = {fnum(pa['H'])}, 500 fed discs each'
-set xlabel 'x_{{top}}'; set ylabel 't'; set xrange [-8:8]; set grid
+set xlabel 'x_{{top}}'; set ylabel 't'; set xrange [-12:12]; set grid
 set title 'T = {fnum(pa['T'])}'
 plot '{a}' u 2:1 w l lw 1 lc rgb '#1f4e9c' notitle
 set title 'T = {fnum(pb['T'])}'
@@ -219,15 +219,18 @@ unset multiplot""", out, 1000, 700)
 
 
 def figure_spectra(curves, title, out, refs=()):
-    """curves: list of (tsv path, label, colour); refs: (exponent, f0, label): a line
-    f^exponent through 3 times the first curve's S near f0 (drawn above the data)."""
+    """curves: list of (tsv path, label, colour); refs: (exponent, f0, label[, curve]): a line
+    f^exponent through 3 times that curve's S near f0 (default the first; drawn above the
+    data)."""
     curves = [c for c in curves if c[0] and os.path.exists(c[0])]
     if not curves:
         return None
-    first = read_tsv(curves[0][0])
+    data = [read_tsv(c[0]) for c in curves]
     plots = [f"'{path}' u 1:2 w l lw 1.5 lc rgb '{col}' t '{label}'" for path, label, col in curves]
-    for e, f0, label in refs:
-        near = sorted(s_ for f_, s_ in first if f0 / 1.5 <= f_ <= f0 * 1.5 and s_ > 0)
+    for ref in refs:
+        e, f0, label = ref[:3]
+        on = data[min(ref[3], len(data) - 1)] if len(ref) > 3 else data[0]
+        near = sorted(s_ for f_, s_ in on if f0 / 1.5 <= f_ <= f0 * 1.5 and s_ > 0)
         if not near:
             continue
         s0 = 3 * near[len(near) // 2]
@@ -446,14 +449,35 @@ def discussion(w, cfg, points, find_, fit_slope_, read_tsv_):
               f"{n:.1f} σ. A disc dropped from H = {fnum(last['H'])} lands with speed "
               f"{math.sqrt(2 * float(last['H'])):.0f} (against "
               f"{math.sqrt(2 * float(first['H'])):.0f}): the summit is lower "
-              f"(y_top {o1['y_top']['mean']:.2f} against {o0['y_top']['mean']:.2f}) and "
-              f"flatter, the top wanders further (x_top sd {o1['x_top']['sd']:.2f} against "
-              f"{o0['x_top']['sd']:.2f}) and jumps between distant discs of a flat summit "
-              f"more often ({o1['x_top_jump_fraction']:.3f} of the steps against "
+              f"(y_top {o1['y_top']['mean']:.2f} against {o0['y_top']['mean']:.2f}), the top "
+              f"wanders further (x_top sd {o1['x_top']['sd']:.2f} against "
+              f"{o0['x_top']['sd']:.2f}) and jumps between distant discs more often "
+              f"({o1['x_top_jump_fraction']:.3f} of the steps against "
               f"{o0['x_top_jump_fraction']:.3f}). Those jumps are a short-time, white-noise "
-              "part of x_top: compare the two columns of fitted parts above. This is the "
-              "flattening of the top the paper warns of beyond its range of H (its caldera "
-              "reference); in our runs it already matters at the upper end of that range.")
+              "part of x_top, and the least squares over every frequency weigh short times "
+              "most.")
+            p0, p1 = parts_of(first, cfg), parts_of(last, cfg)
+            if p0 and p1 and p0[0][0] is not None and p1[0][0] is not None:
+                (l0, le0), (h0, he0) = p0
+                (l1, le1), (h1, he1) = p1
+                nl = abs(l1 - l0) / math.hypot(le0, le1)
+                nh = abs(h1 - h0) / math.hypot(he0, he1)
+                w("")
+                if nl <= SIGMAS_AGREE:
+                    w(f"Over the long times alone the exponent does not depend on H: "
+                      f"{pm(l0, le0)} at H = {fnum(first['H'])} and {pm(l1, le1)} at "
+                      f"H = {fnum(last['H'])} ({nl:.1f} σ apart)"
+                      f"{', both the paper’s 1/f' if max(abs(l0 + 1) / le0, abs(l1 + 1) / le1) <= SIGMAS_AGREE else ''}, while "
+                      f"the short times differ by {nh:.1f} σ ({pm(h0, he0)} against "
+                      f"{pm(h1, he1)}). So the paper's claim holds for the long-time "
+                      "exponent, and the H dependence of the fit over the paper's range comes "
+                      "from the short-time motion of the top: a disc falling from high up "
+                      "lowers the summit and makes its highest disc change place often. The "
+                      "paper warns of the summit collapsing into a caldera beyond its range of "
+                      "H; in our runs the impacts already show at the upper end of that range.")
+                else:
+                    w(f"The long-time exponent differs too ({pm(l0, le0)} against "
+                      f"{pm(l1, le1)}, {nl:.1f} σ).")
         else:
             w(f"alpha at H = {fnum(last['H'])} and H = {fnum(first['H'])} agree within "
               f"{n:.1f} σ.")
@@ -793,7 +817,7 @@ def main(argv):
          (os.path.join(pb["dir"], "spectrum_x_top.tsv") if have(pb, "spectrum_x_top.tsv") else None,
           "T = 80", "#b5371f")],
         "Fig. 3: S(f) of x_{top} at H = 110", os.path.join(img, "fig3.png"),
-        refs=((-1, 2e-3, "f^{-1}"), (-2, 3e-2, "f^{-2}")))
+        refs=((-1, 2e-3, "f^{-1}", 0), (-2, 3e-3, "f^{-2}", 1)))
     w(f"![Fig. 3]({rel(f3)})" if f3 else "Fig. 3 (S(f) at H = 110): not run yet.")
     w("")
     f4a = figure_alpha(points, "H", 2, os.path.join(img, "fig4a.png"),
