@@ -482,6 +482,23 @@ def discussion(w, cfg, points, find_, fit_slope_, read_tsv_):
             w(f"alpha at H = {fnum(last['H'])} and H = {fnum(first['H'])} agree within "
               f"{n:.1f} σ.")
         w("")
+    fr = [p for p in points if p["setup"] == "dem_freeze-growth_continuous"]
+    if fr:
+        w("**The friction rule.** The paper's literal rule holds no pile together (SPEC "
+          "section 2); `freeze-growth`, the literal Theta applied to the growth of |u_t| only, "
+          "is the closest rule that does. alpha of x_top under it, beside the truncation "
+          "(error: segment SD / sqrt(M)):")
+        w("")
+        w("| T, H | freeze-growth | M | truncate | M |")
+        w("|---|---|---|---|---|")
+        for p in fr:
+            a_, e_ = alpha_err(p)
+            tr = [q for q in find_(points, setup=dem, T=p["T"], H=p["H"]) if q["summary"]]
+            ta, te = alpha_err(tr[0]) if tr else (None, None)
+            w(f"| {fnum(p['T'])}, {fnum(p['H'])} | "
+              f"{pm(a_, e_) if p['summary'] else 'not run yet'} | {p['M']} | "
+              f"{pm(ta, te) if tr else 'not run yet'} | {tr[0]['M'] if tr else ''} |")
+        w("")
     w("**What the runs share.** Every point starts from the same grown pile per rule (grown "
       "at T = 2, H = 20) and discards 2000 time units; at T = 80 that is 25 fed discs, so "
       "a pile grown at T = 2 may still be relaxing at the start of the record; the released "
