@@ -625,6 +625,28 @@ def main(argv):
                       "agrees" if chi2 <= dof + 2 * math.sqrt(2 * dof) else
                       "differs (alpha depends on H)"))
     claim("alpha insensitive to H, 20 <= H <= 110 (T = 2)", "insensitive", cells)
+    cells = []
+    for setup, _ in engines:
+        vals = []
+        for H in (20, 40, 60, 80, 110):
+            ps = [p for p in find(points, setup=setup, T=2, H=H)
+                  if p["summary"] and str(p["seed"]) == "1"]
+            parts = parts_of(ps[0], cfg) if ps else None
+            if parts and parts[0][0] is not None:
+                vals.append((H, parts[0][0], parts[0][1]))
+        if len(vals) < 2:
+            cells.append(("not run yet", "—"))
+            continue
+        wsum = sum(1 / e ** 2 for _, _, e in vals)
+        mean = sum(m / e ** 2 for _, m, e in vals) / wsum
+        chi2 = sum((m - mean) ** 2 / e ** 2 for _, m, e in vals)
+        dof = len(vals) - 1
+        cells.append((", ".join(f"H = {H}: {pm(m, e)}" for H, m, e in vals)
+                      + f"; chi2/dof = {chi2:.1f}/{dof}",
+                      "agrees" if chi2 <= dof + 2 * math.sqrt(2 * dof) else
+                      "differs (depends on H)"))
+    claim("... at long times: alpha over 5/T_s..0.01 insensitive to H (T = 2)", "insensitive",
+          cells)
 
     def t2h(setup, H=20, M=None):
         ps = [p for p in find(points, setup=setup, T=2, H=H) if p["summary"]]
@@ -878,7 +900,8 @@ def main(argv):
     w("## The shape of S(f) over the fit range")
     w("")
     w("alpha fitted on the lower and the upper part of the fit range separately "
-      "(least squares on every frequency, as the main fit), for the points at T = 2, with "
+      "(least squares on every frequency, as the main fit; ± the least-squares standard error, "
+      "which is what the parts in this page carry), for the points at T = 2, with "
       "the height of the top, the spread of x_top and the fraction of consecutive samples "
       "(1 time unit apart) whose x_top differ by more than 2 diameters:")
     w("")
