@@ -228,3 +228,56 @@ TEST(FastNumber, AgreesBitForBitWithFromChars)
   for (const char *bad : {"", "-", "1.2.3", "abc", "1e", "--1", "1x"})
     EXPECT_FALSE(sandpile::parse_decimal(bad, bad + std::strlen(bad), x)) << bad;
 }
+
+// The dump-precision trap: a disc resting on another with an overlap of 3e-5 (the size of the
+// overlaps that hold a lightly loaded top disc) at y ~ 17, where LAMMPS's default %g keeps 4
+// decimals. Written with %.10g the contact and the pile are right; written with %g the rounded
+// centres are exactly one diameter apart, the contact is lost and the top is another disc.
+// The reader must warn about the second file, and only about it.
+TEST(Dump, DefaultPrecisionDumpsGetAWarningNamingTheFix)
+{
+  const std::string dir = fresh_dir();
+  auto write = [&](const std::string &name, const char *fmt) {
+    std::string s = "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n22\n"
+                    "ITEM: BOX BOUNDS pp fm pp\n-40 40\n-5 100\n-0.5 0.5\n"
+                    "ITEM: ATOMS id type x y vx vy omegaz radius mass\n";
+    char line[256];
+    for (int k = 0; k < 20; ++k) { // floor discs, far from the two below
+      std::snprintf(line, sizeof line, "%d 1 %d 0 0 0 0 0.5 1\n", k + 1, k - 30);
+      s += line;
+    }
+    const double xs[2] = {5.0, 5.0}, ys[2] = {16.12344, 17.12341};
+    const long types[2] = {1, 2};
+    for (int k = 0; k < 2; ++k) {
+      std::string f = "%d %ld ";
+      f += fmt;
+      f += " ";
+      f += fmt;
+      f += " 0 0 0 0.5 1\n";
+      std::snprintf(line, sizeof line, f.c_str(), 21 + k, types[k], xs[k], ys[k]);
+      s += line;
+    }
+    write_text(dir + "/" + name, s);
+  };
+  write("exact.dump", "%.10g");
+  write("rounded.dump", "%g");
+
+  const RecomputedSeries exact = recompute_from_dumps({dir + "/exact.dump"}, RecomputeOptions{});
+  EXPECT_TRUE(exact.warnings.empty());
+  EXPECT_EQ(exact.top.columns[3].at(0), 1.0);               // disc 22 touches the fixed disc 21
+  EXPECT_NEAR(exact.top.columns[2].at(0), 17.12341, 1e-12); // and is the top
+
+  const RecomputedSeries rounded =
+      recompute_from_dumps({dir + "/rounded.dump"}, RecomputeOptions{});
+  EXPECT_EQ(rounded.top.columns[3].at(0), 0.0); // the contact is lost in the rounding
+  ASSERT_EQ(rounded.warnings.size(), 1U);
+  const std::string &w = rounded.warnings[0];
+  for (const char *f : {"rounded.dump", "at most 6 significant digits", "%.10g", "dump_modify"})
+    EXPECT_NE(w.find(f), std::string::npos) << w;
+
+  // both files in one sequence: one warning, for the rounded one
+  const RecomputedSeries both =
+      recompute_from_dumps({dir + "/exact.dump", dir + "/rounded.dump"}, RecomputeOptions{});
+  ASSERT_EQ(both.warnings.size(), 1U);
+  EXPECT_NE(both.warnings[0].find("rounded.dump"), std::string::npos);
+}

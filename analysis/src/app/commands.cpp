@@ -310,6 +310,8 @@ int command_recompute(const std::vector<std::string> &argv)
   }
   o.parameters.emplace_back("dt", std::to_string(o.timestep_size));
   const RecomputedSeries rs = recompute_from_dumps(a.positional(), o);
+  for (const auto &w : rs.warnings)
+    std::fprintf(stderr, "sandpile-analyze: warning: %s\n", w.c_str());
   if (rs.top.rows() == 0 || rs.energy.rows() == 0)
     throw std::runtime_error("recompute: no snapshot time is a multiple of --top-interval or "
                              "--energy-interval");
@@ -556,6 +558,8 @@ int command_snapshot(const std::vector<std::string> &argv)
   const std::string out = a.value("out").value_or(default_output(a.positional().front(), ".png"));
 
   const ChosenSnapshot chosen = choose_snapshot(a.positional(), choice);
+  for (const auto &w : chosen.warnings)
+    std::fprintf(stderr, "sandpile-analyze: warning: %s\n", w.c_str());
   prepare_output_file(out);
   label.time = chosen.time;
   label.timestep = chosen.snapshot.timestep;

@@ -25,10 +25,28 @@ inline bool is_blank(char c)
 
 } // namespace
 
+// Significant digits of a number as written ("17.1234" 6, "0.00125" 3, "1.5e-3" 2): the
+// mantissa's digits from the first non-zero one on.
+static int significant_digits(const char *b, const char *e)
+{
+  int n = 0;
+  bool started = false;
+  for (const char *c = b; c < e && *c != 'e' && *c != 'E'; ++c) {
+    if (*c < '0' || *c > '9') continue;
+    started = started || *c != '0';
+    if (started) ++n;
+  }
+  return n;
+}
+
 struct DumpReader::Impl {
   std::string path;
   int floor_type = 1;
   std::optional<LineReader> lines;
+  // Precision of the coordinates as written, from the file's first snapshot.
+  bool first_snapshot_read = false;
+  int coordinate_digits = 0;
+  std::size_t first_snapshot_atoms = 0;
 
   [[noreturn]] void fail(const std::string &problem) const
   {
@@ -92,6 +110,26 @@ std::size_t DumpReader::text_bytes() const
 bool DumpReader::compressed() const
 {
   return impl_->lines->compressed();
+}
+
+int DumpReader::coordinate_digits() const
+{
+  return impl_->coordinate_digits;
+}
+
+bool DumpReader::low_precision() const
+{
+  return impl_->first_snapshot_read && impl_->first_snapshot_atoms >= low_precision_min_atoms &&
+         impl_->coordinate_digits <= low_precision_digits;
+}
+
+std::string low_precision_warning(const std::string &path, int digits)
+{
+  return path + ": the coordinates have at most " + std::to_string(digits) +
+         " significant digits (LAMMPS's default dump format %g): a resting contact overlaps by "
+         "about 1e-4, the size of that rounding, so contacts, the pile and its top computed "
+         "from this dump can be wrong; write dumps with 'dump_modify <dump-ID> format float "
+         "%.10g' (as inputs/sandpile.in does)";
 }
 
 bool DumpReader::next(DumpSnapshot &snap)
@@ -243,9 +281,13 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
         break;
       case F_X:
         s.x[i] = d.parse_double(b, p, field_name[F_X]);
+        if (!d.first_snapshot_read)
+          d.coordinate_digits = std::max(d.coordinate_digits, significant_digits(b, p));
         break;
       case F_Y:
         s.y[i] = d.parse_double(b, p, field_name[F_Y]);
+        if (!d.first_snapshot_read)
+          d.coordinate_digits = std::max(d.coordinate_digits, significant_digits(b, p));
         break;
       case F_VX:
         s.vx[i] = d.parse_double(b, p, field_name[F_VX]);
@@ -273,6 +315,8 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
     if (scaled_x) s.x[i] = box[0][0] + s.x[i] * (box[0][1] - box[0][0]);
     if (scaled_y) s.y[i] = box[1][0] + s.y[i] * (box[1][1] - box[1][0]);
   }
+  if (!d.first_snapshot_read) d.first_snapshot_atoms = static_cast<std::size_t>(n);
+  d.first_snapshot_read = true;
   return true;
 }
 
@@ -303,6 +347,8 @@ bool DumpSequence::next(DumpSnapshot &snap)
       continue;
     }
     ++in_file_;
+    if (in_file_ == 1 && reader_->low_precision())
+      warnings_.push_back(low_precision_warning(paths_[file_], reader_->coordinate_digits()));
     if (have_previous_ && snap.timestep == previous_) {
       ++skipped_duplicates_;
       continue;
@@ -367,6 +413,7 @@ ChosenSnapshot choose_snapshot(const std::vector<std::string> &paths, const Snap
     if (choice.timestep || choice.time) break;
   }
   out.snapshots = sequence.snapshots();
+  out.warnings = sequence.warnings();
   if (!found) {
     char range[160];
     std::snprintf(range, sizeof range, "%zu snapshots: timesteps %ld to %ld, times %g to %g",
@@ -439,6 +486,7 @@ RecomputedSeries recompute_from_dumps(const std::vector<std::string> &paths,
     }
   }
   out.snapshots = sequence.snapshots();
+  out.warnings = sequence.warnings();
   out.skipped_duplicates = sequence.skipped_duplicates();
   out.bytes = sequence.bytes();
   out.text_bytes = sequence.text_bytes();

@@ -50,6 +50,13 @@ public:
   std::size_t bytes() const;      // size of the file on disk
   std::size_t text_bytes() const; // dump text read so far (decompressed, for a gzip file)
   bool compressed() const;
+  // Most significant digits of an x or y value in the file's first snapshot (0 before it).
+  int coordinate_digits() const;
+  // The first snapshot holds at least low_precision_min_atoms atoms and no coordinate with
+  // more than low_precision_digits significant digits: written with LAMMPS's default %g.
+  bool low_precision() const;
+  static constexpr int low_precision_digits = 6;
+  static constexpr std::size_t low_precision_min_atoms = 20;
 
 private:
   bool read_snapshot(DumpSnapshot &snap);
@@ -75,6 +82,9 @@ public:
   std::size_t text_bytes() const; // of dump text, likewise
   // The file names joined by ", " (for messages).
   std::string describe() const;
+  // One warning per file whose coordinates were written with too few digits (see
+  // DumpReader::low_precision), for the caller to print.
+  const std::vector<std::string> &warnings() const { return warnings_; }
 
 private:
   std::vector<std::string> paths_;
@@ -84,7 +94,11 @@ private:
   std::unique_ptr<DumpReader> reader_;
   bool have_previous_ = false;
   long previous_ = 0;
+  std::vector<std::string> warnings_;
 };
+
+// The warning for a dump whose coordinates have at most `digits` significant digits.
+std::string low_precision_warning(const std::string &path, int digits);
 
 // Which snapshot `snapshot` and `movie` draw: a timestep, a time, or (neither) the last one.
 struct SnapshotChoice {
@@ -97,9 +111,10 @@ struct SnapshotChoice {
 struct ChosenSnapshot {
   DumpSnapshot snapshot;
   double time = 0;
-  std::string path;          // the file it is in
-  std::size_t index = 0;     // 0-based position in the sequence
-  std::size_t snapshots = 0; // snapshots read to find it (all of them for the last one)
+  std::string path;                  // the file it is in
+  std::size_t index = 0;             // 0-based position in the sequence
+  std::size_t snapshots = 0;         // snapshots read to find it (all of them for the last one)
+  std::vector<std::string> warnings; // dumps written with too few digits (DumpSequence)
 };
 
 // Throws DumpError naming the files and the snapshots they hold if there is no such snapshot.
@@ -123,8 +138,9 @@ struct RecomputedSeries {
   Series top;    // time x_top y_top n_pile top_id
   Series energy; // time K_l K_r
   std::size_t snapshots = 0, skipped_duplicates = 0;
-  std::size_t bytes = 0;      // of the files on disk
-  std::size_t text_bytes = 0; // of dump text (more than bytes for gzip files)
+  std::size_t bytes = 0;             // of the files on disk
+  std::size_t text_bytes = 0;        // of dump text (more than bytes for gzip files)
+  std::vector<std::string> warnings; // dumps written with too few digits (DumpSequence)
 };
 
 RecomputedSeries recompute_from_dumps(const std::vector<std::string> &paths,

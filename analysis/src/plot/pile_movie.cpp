@@ -127,6 +127,8 @@ void read_timeline(const std::vector<std::string> &dumps, const MovieOptions &o,
     tl.x_top.push_back(d.x_top); // the x_top of measure_pile, as `recompute` writes it
     tl.y_max = std::max(tl.y_max, frame_y_max(d, o.frame, o.label.drop_height));
   }
+  for (const auto &w : sequence.warnings())
+    std::fprintf(stderr, "sandpile-analyze: warning: %s\n", w.c_str());
   // The x_top axis: 1.1 times the 99th percentile of |x_top| (at least 1), so that the top's
   // jumps while the pile is still small do not flatten the rest; larger values leave the strip.
   std::vector<double> magnitude(tl.x_top.size());
