@@ -499,11 +499,16 @@ def discussion(w, cfg, points, find_, fit_slope_, read_tsv_):
               f"{pm(a_, e_) if p['summary'] else 'not run yet'} | {p['M']} | "
               f"{pm(ta, te) if tr else 'not run yet'} | {tr[0]['M'] if tr else ''} |")
         w("")
-    w("**What the runs share.** Every point starts from the same grown pile per rule (grown "
-      "at T = 2, H = 20) and discards 2000 time units; at T = 80 that is 25 fed discs, so "
-      "a pile grown at T = 2 may still be relaxing at the start of the record; the released "
-      "disc's x is 0 plus a uniform offset of ±0.01 (SPEC section 2), the paper's \"just "
-      "above the center\".")
+    tr = float(cfg["transient"])
+    t_max = max(float(p["T"]) for p in points)
+    pd = cfg["pile"]["dem"]
+    w(f"**What the runs share.** Every point starts from the same grown pile per rule (grown "
+      f"at T = {fnum(pd['T'])}, H = {fnum(pd['H'])}) and discards {fnum(tr)} time units; at "
+      f"T = {fnum(t_max)} that is {tr / t_max:.0f} fed discs, so a pile grown at "
+      f"T = {fnum(pd['T'])} may still be relaxing at the start of the record (the means of "
+      "y_top over tenths of each run, in the table of every point, show how much); the "
+      "released disc's x is 0 plus a uniform offset of ±0.01 (SPEC section 2), the paper's "
+      "\"just above the center\".")
     w("")
 
 
