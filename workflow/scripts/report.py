@@ -596,6 +596,16 @@ def main(argv):
     for T in (20, 40):
         claim(f"alpha at T = {T}, H = 20 (plateau, 10 < T < 60)", "-1.43 ± 0.03",
               alpha_claim(T, 20, *PAPER_PLATEAU))
+    # Fig. 3: at T = 80 (H = 110) the exponent is below -1
+    cells = []
+    for setup, _ in engines:
+        m, e, _, _ = point_alpha(setup, 80, 110)
+        if m is None:
+            cells.append(("not run yet", "—"))
+            continue
+        cells.append((pm(m, e), "agrees" if m + 1 < -SIGMAS_AGREE * e else
+                      f"differs ({(m + 1) / e:+.1f} σ from -1)"))
+    claim("alpha at T = 80, H = 110 below -1 (Fig. 3)", "< -1", cells)
     # decrease beyond 60
     cells = []
     for setup, _ in engines:
