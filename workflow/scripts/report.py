@@ -295,16 +295,17 @@ def figure_waiting(p, out):
     r0 = min(rows, key=lambda r: abs(math.log(r[0] / t0)))
     plots = [f"'{path}' u 1:($5>0?$5:1/0) w p pt 7 ps 1.4 lc rgb '#1f4e9c' t 'p(tau'')'"]
     if s.get("D_lsq") is not None:
-        plots.append(f"{r0[4]}*(x/{r0[0]})**({s['D_lsq']}) w l lw 1.5 lc rgb '#b5371f' "
+        plots.append(f"(x >= {t0} ? {r0[4]}*(x/{r0[0]})**({s['D_lsq']}) : 1/0) w l lw 1.5 lc rgb '#b5371f' "
                      f"t 'least squares D = {s['D_lsq']:.2f}'")
     if s.get("D_mle") is not None and s.get("tau_min_mle"):
-        plots.append(f"{r0[4]}*(x/{r0[0]})**({s['D_mle']}) w l dt 2 lw 1.5 lc rgb 'black' "
+        plots.append(f"(x >= {s['tau_min_mle']} ? {r0[4]}*(x/{r0[0]})**({s['D_mle']}) : 1/0) w l dt 2 lw 1.5 lc rgb 'black' "
                      f"t 'MLE D = {s['D_mle']:.2f} (tau'' >= {s['tau_min_mle']:.0f})'")
-    plots.append(f"{r0[4]}*(x/{r0[0]})**(-2) w l dt 3 lw 1 lc rgb 'gray' t 'paper: D = -2'")
+    plots.append(f"(x >= {t0} ? {r0[4]}*(x/{r0[0]})**(-2) : 1/0) w l dt 3 lw 1.5 lc rgb 'gray' "
+                 "t 'paper: D = -2'")
     gnuplot(f"""
 set title "Fig. 7: waiting times of the median-filtered K(t), T = {fnum(p['T'])}, H = {fnum(p['H'])}"
 set logscale xy; set format y '10^{{%L}}'; set xlabel "tau'"; set ylabel "p(tau')"
-set grid; set key top right
+set grid; set key top right; set samples 400
 plot {', '.join(plots)}""", out)
     return out
 
