@@ -145,6 +145,16 @@ def combine(ps):
     return mean, err, sd, len(a)
 
 
+def constancy(vals):
+    """chi2 of (x, value, error) triples about their weighted mean, its degrees of freedom, and
+    whether that is consistent with one constant (chi2 within dof + 2 sqrt(2 dof))."""
+    wsum = sum(1 / e ** 2 for _, _, e in vals)
+    mean = sum(m / e ** 2 for _, m, e in vals) / wsum
+    chi2 = sum((m - mean) ** 2 / e ** 2 for _, m, e in vals)
+    dof = len(vals) - 1
+    return chi2, dof, chi2 <= dof + 2 * math.sqrt(2 * dof)
+
+
 def verdict(ours, err, paper, paper_err=0.0):
     if ours is None:
         return "not run yet"
@@ -631,15 +641,11 @@ def main(argv):
         if len(vals) < 2:
             cells.append(("not run yet", "—"))
             continue
-        wsum = sum(1 / e ** 2 for _, _, e in vals)
-        mean = sum(m / e ** 2 for _, m, e in vals) / wsum
-        chi2 = sum((m - mean) ** 2 / e ** 2 for _, m, e in vals)
-        dof = len(vals) - 1
+        chi2, dof, constant = constancy(vals)
         lo, hi = min(vals, key=lambda v: v[1]), max(vals, key=lambda v: v[1])
         cells.append((f"{len(vals)} H values: alpha from {lo[1]:.3f} (H = {lo[0]}) to "
                       f"{hi[1]:.3f} (H = {hi[0]}); chi2/dof = {chi2:.1f}/{dof}",
-                      "agrees" if chi2 <= dof + 2 * math.sqrt(2 * dof) else
-                      "differs (alpha depends on H)"))
+                      "agrees" if constant else "differs (alpha depends on H)"))
     claim("alpha insensitive to H, 20 <= H <= 110 (T = 2)", "insensitive", cells)
     cells = []
     for setup, _ in engines:
@@ -653,14 +659,10 @@ def main(argv):
         if len(vals) < 2:
             cells.append(("not run yet", "—"))
             continue
-        wsum = sum(1 / e ** 2 for _, _, e in vals)
-        mean = sum(m / e ** 2 for _, m, e in vals) / wsum
-        chi2 = sum((m - mean) ** 2 / e ** 2 for _, m, e in vals)
-        dof = len(vals) - 1
+        chi2, dof, constant = constancy(vals)
         cells.append((", ".join(f"H = {H}: {pm(m, e)}" for H, m, e in vals)
                       + f"; chi2/dof = {chi2:.1f}/{dof}",
-                      "agrees" if chi2 <= dof + 2 * math.sqrt(2 * dof) else
-                      "differs (depends on H)"))
+                      "agrees" if constant else "differs (depends on H)"))
     claim("... at long times: alpha over 5/T_s..0.01 insensitive to H (T = 2)", "insensitive",
           cells)
 
