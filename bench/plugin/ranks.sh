@@ -23,13 +23,8 @@ mkdir -p "$work"
 cd "$work"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
-if [ ! -f bench-pile.restart ]; then
-  echo "ranks: growing the benchmark pile (once; a few minutes)"
-  "$lmp" -in "$repo/inputs/sandpile.in" -var start grow -var T 3 -var H 20 -var chunk 300 \
-    -var grow_max 3000 -var balance 0.8 -var pile bench-pile.tmp.restart -var prefix grow \
-    -log grow.log -screen none
-  mv bench-pile.tmp.restart bench-pile.restart
-fi
+# shellcheck source=bench/plugin/bench-pile.sh
+source "$repo/bench/plugin/bench-pile.sh"
 
 steps_per_second() {  # "Loop time of X on P procs for N steps"
   awk '/^Loop time of/ {t=$4; n=$9} END {if (t > 0) printf "%.1f\n", n / t}' "$1"

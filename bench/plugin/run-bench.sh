@@ -24,14 +24,8 @@ work=$build/bench/plugin
 mkdir -p "$work"
 cd "$work"
 
-if [ ! -f bench-pile.restart ]; then
-  echo "run-bench: growing the benchmark pile (once; a few minutes)"
-  "$lmp" -in "$repo/inputs/sandpile.in" -var start grow -var T 3 -var H 20 -var chunk 300 \
-    -var grow_max 3000 -var balance 0.8 -var pile bench-pile.tmp.restart -var prefix grow \
-    -log grow.log -screen none
-  mv bench-pile.tmp.restart bench-pile.restart
-  grep "sandpile grow:" grow.log | tail -n 2
-fi
+# shellcheck source=bench/plugin/bench-pile.sh
+source "$repo/bench/plugin/bench-pile.sh"
 
 steps_per_second() {  # wall clock: "Loop time of X on 1 procs for N steps"
   awk '/^Loop time of/ {t=$4; n=$9} END {if (t > 0) printf "%.1f\n", n / t}' "$1"

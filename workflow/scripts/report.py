@@ -839,10 +839,7 @@ def main(argv):
         commit = par.get("engine_commit", "")[:10] or "n/a"
         wall = (f"{p['wall_s'] / 60:.0f} min" if p["wall_s"] >= 60 else f"{p['wall_s']:.0f} s") \
             if p["wall_s"] else ""
-        obs = {}
-        if os.path.exists(os.path.join(p["dir"], "observables.json")):
-            with open(os.path.join(p["dir"], "observables.json")) as f:
-                obs = json.load(f)
+        obs = observables(p) or {}
         get = lambda k, d: fmt_num(obs[k]["mean"] if k != "x_top" else obs[k]["sd"], d) \
             if k in obs else ""
         if p["resumed"]:
@@ -933,10 +930,7 @@ def main(argv):
         fmin = 5.0 / float(cfg["segment_length"])
         parts = [fit_slope(rows_, lo, hi) for lo, hi in
                  ((fmin, 0.01), (0.01, 0.05), (0.05, 0.25), (fmin, 0.25))]
-        obs = {}
-        if os.path.exists(os.path.join(p["dir"], "observables.json")):
-            with open(os.path.join(p["dir"], "observables.json")) as f:
-                obs = json.load(f)
+        obs = observables(p) or {}
         extra = [fmt_num(obs["y_top"]["mean"], 2) if "y_top" in obs else "",
                  fmt_num(obs["x_top"]["sd"], 2) if "x_top" in obs else "",
                  fmt_num(obs.get("x_top_jump_fraction"), 3) if obs else ""]
