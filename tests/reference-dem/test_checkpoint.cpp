@@ -69,6 +69,46 @@ TEST(Checkpoint, RestartGivesBitIdenticalSeries)
   }
 }
 
+// Found by fuzzing (tests/fuzz/fuzz_checkpoint.cpp, from a real checkpoint): the pairs' radii
+// were not restored, so a run resumed from a checkpoint whose pair list was still current (no
+// rebuild on its first step) read them from an empty array, a segmentation fault. The
+// checkpoints above fall on feeds (t = 15, 30, 45 with T = 3), whose insertion rebuilds the
+// list; these fall between feeds (t = 10, 20).
+TEST(Checkpoint, RestartBetweenFeedsWithTheListStillCurrent)
+{
+  for (Mode mode : {Mode::paper, Mode::lammps}) {
+    Parameters p = restart_case(mode, "between-feeds");
+    p.duration = 30.0;
+    Simulation whole(p);
+    whole.run();
+
+    Parameters pk = p;
+    pk.checkpoint = temp_path("between-feeds.ckpt");
+    pk.checkpoint_interval = 10.0;
+    std::remove(pk.checkpoint.c_str());
+    {
+      Simulation killed(pk);
+      while (killed.time() < 25.0) killed.step();
+    }
+    Parameters pr = pk;
+    pr.restart = pk.checkpoint;
+    Simulation resumed(pr);
+    ASSERT_EQ(resumed.steps_done(), 20000);
+    const VerletList &list = resumed.pairs();
+    ASSERT_GT(list.pairs(), 0u);
+    ASSERT_EQ(list.radius_i.size(), list.pairs()) << to_string(mode);
+    ASSERT_EQ(list.radius_j.size(), list.pairs()) << to_string(mode);
+    for (std::size_t q = 0; q < list.pairs(); ++q) {
+      EXPECT_EQ(list.radius_i[q], resumed.discs().radius[list.first[q]]);
+      EXPECT_EQ(list.radius_j[q], resumed.discs().radius[list.second[q]]);
+    }
+    resumed.run();
+    EXPECT_EQ(resumed.top_series().columns, whole.top_series().columns) << to_string(mode);
+    EXPECT_EQ(resumed.energy_series().columns, whole.energy_series().columns);
+    EXPECT_EQ(resumed.discs().x, whole.discs().x);
+  }
+}
+
 TEST(Checkpoint, CorruptTruncatedOrForeignFilesAreRefused)
 {
   Parameters p = restart_case(Mode::paper, "bad");

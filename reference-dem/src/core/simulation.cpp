@@ -402,6 +402,15 @@ void Simulation::deserialize_state(BinaryReader &r, bool with_run)
     if (s != np) r.fail("pair arrays of unequal length");
   for (std::size_t p = 0; p < np; ++p)
     if (list_.first[p] >= n || list_.second[p] >= n) r.fail("pair index out of range");
+  // The radii of each pair are not stored (they are the discs' radii, which never change): set
+  // them as build() does, so a run resumed with a current list (no rebuild on its first step)
+  // evaluates the listed pairs.
+  list_.radius_i.resize(np);
+  list_.radius_j.resize(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    list_.radius_i[p] = d.radius[list_.first[p]];
+    list_.radius_j[p] = d.radius[list_.second[p]];
+  }
   list_.mark_all_blocks();
   if (list_.x_ref.size() != list_.y_ref.size() || list_.limit_sq.size() != list_.x_ref.size())
     r.fail("reference positions of unequal length");
