@@ -4,6 +4,7 @@ if(NOT SANDPILE_WITH_LAMMPS)
   return()
 endif()
 find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(PNG REQUIRED)
 
 add_executable(test_plugin
   lmp_run.cpp
@@ -11,8 +12,9 @@ add_executable(test_plugin
   test_top.cpp
   test_parallel_restart.cpp
   test_restart.cpp
-  test_errors.cpp)
-target_link_libraries(test_plugin PRIVATE GTest::gtest_main)
+  test_errors.cpp
+  test_image.cpp)
+target_link_libraries(test_plugin PRIVATE GTest::gtest_main PNG::PNG)
 target_compile_definitions(test_plugin PRIVATE
   SANDPILE_TEST_LMP="${SANDPILE_LMP}"
   SANDPILE_TEST_PLUGIN="${SANDPILE_PLUGIN}"
