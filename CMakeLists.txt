@@ -15,8 +15,11 @@ option(SANDPILE_WITH_LAMMPS "Build the LAMMPS plugin, the inputs' demo and their
 option(SANDPILE_BUILD_TESTS "Build the Google Test suite (run with ctest)" ON)
 option(SANDPILE_BUILD_BENCH "Build the benchmarks under bench/" ON)
 option(SANDPILE_WERROR "Treat compiler warnings as errors" OFF)
+set(SANDPILE_SANITIZE "" CACHE STRING "Build everything with these sanitizers, e.g. \
+address,undefined (a tree of its own: scripts/sanitize.sh, docs/hardening.md#sanitizers)")
 
 include(Warnings)
+include(Sanitizers)
 
 # Version string written into every output file's parameters.
 set(SANDPILE_VERSION ${PROJECT_VERSION})

@@ -20,6 +20,19 @@ set_target_properties(sandpileplugin PROPERTIES
 add_dependencies(sandpileplugin sandpile_lammps_build)
 sandpile_set_warnings(sandpileplugin)
 
+# The lmp the tests, the demo and bin/lmp run; in a sanitizer tree (SANDPILE_SANITIZE) the same
+# LAMMPS, not instrumented, with the sanitizer runtimes preloaded (cmake/Sanitizers.cmake). The
+# plugin then stays loaded until exit (-z nodelete), so that a leak report can name its frames
+# after LAMMPS has closed it.
+set(SANDPILE_LMP_BINARY ${SANDPILE_LMP} CACHE INTERNAL
+    "The lmp executable itself (SANDPILE_LMP may be a launcher)")
+if(SANDPILE_SANITIZE)
+  sandpile_sanitized_host(${SANDPILE_LMP_BINARY} ${CMAKE_BINARY_DIR}/bin/lmp-sanitized)
+  set(SANDPILE_LMP ${CMAKE_BINARY_DIR}/bin/lmp-sanitized CACHE FILEPATH
+      "The lmp the plugin tests and the demo run" FORCE)
+  target_link_options(sandpileplugin PRIVATE LINKER:-z,nodelete)
+endif()
+
 set(SANDPILE_PLUGIN_TARGET sandpileplugin CACHE STRING "The sandpile LAMMPS plugin target" FORCE)
 set(SANDPILE_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/lammps-plugins CACHE PATH
     "Directory holding sandpileplugin.so" FORCE)

@@ -37,7 +37,7 @@ gtest_discover_tests(test_plugin
 # (package liblammps0 has the same soname).
 if(SANDPILE_LAMMPS_LIBRARY_DIR)
   add_test(NAME plugin.LmpLoadsItsOwnLiblammps
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_own_liblammps.sh ${SANDPILE_LMP}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_own_liblammps.sh ${SANDPILE_LMP_BINARY}
                    ${SANDPILE_LAMMPS_LIBRARY_DIR})
   set_tests_properties(plugin.LmpLoadsItsOwnLiblammps PROPERTIES LABELS plugin)
 endif()
