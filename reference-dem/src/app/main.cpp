@@ -27,7 +27,8 @@ std::string hms(double seconds)
   return buf;
 }
 
-// "\r t=... (..%)  ... steps/s  ETA hh:mm:ss  discs ... pile ..." at most twice a second.
+// "\r t=... (..%)  ... steps/s  ETA hh:mm:ss  discs N = initial + fed - removed  pile ..." at
+// most twice a second (the disc balance as it stands, for long runs to be watched).
 class ProgressLine {
 public:
   void operator()(const sandpile::dem::Simulation &sim)
@@ -47,10 +48,12 @@ public:
     const double rate = elapsed > 0 ? (step - start_step_) / elapsed : 0.0;
     const double eta = rate > 0 ? (sim.total_steps() - step) / rate : -1.0;
     const double pct = sim.total_steps() > 0 ? 100.0 * step / sim.total_steps() : 100.0;
+    const auto &c = sim.counters();
     std::fprintf(stderr,
-                 "\rt = %.1f / %.1f (%5.1f%%)  %.0f steps/s  ETA %s  discs %zu  pile %ld   ",
+                 "\rt = %.1f / %.1f (%5.1f%%)  %.0f steps/s  ETA %s  discs %zu = %ld + %ld fed - "
+                 "%ld removed  pile %ld   ",
                  sim.time(), sim.total_steps() * sim.params().dt, pct, rate, hms(eta).c_str(),
-                 sim.discs().mobile(), sim.last_pile_size());
+                 sim.discs().mobile(), c.initial, c.fed, c.removed, sim.last_pile_size());
     if (done) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }
@@ -82,9 +85,10 @@ int main(int argc, char **argv)
       return 0;
     }
     if (cl.params.mode == Mode::paper && cl.params.coulomb == CoulombRule::freeze)
-      std::fprintf(stderr, "sandpile-dem: note: the literal Coulomb rule (--coulomb freeze) does not "
-                           "hold a pile together; pile runs use --coulomb truncate (the "
-                           "default) or freeze-growth (docs/reference-dem.md)\n");
+      std::fprintf(stderr,
+                   "sandpile-dem: note: the literal Coulomb rule (--coulomb freeze) does not "
+                   "hold a pile together; pile runs use --coulomb truncate (the "
+                   "default) or freeze-growth (docs/reference-dem.md)\n");
     Simulation sim(cl.params);
     const bool progress = cl.params.progress == 1 || (cl.params.progress < 0 && ::isatty(2));
     ProgressLine line;
