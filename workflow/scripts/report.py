@@ -353,18 +353,25 @@ def engine_commits(w, done):
             continue
         names = ", ".join(f"`{c[:10]}` ({len(ps)} runs)" for c, ps in sorted(commits.items()))
         clean = [c.replace("-dirty", "") for c in commits]
-        same = None
+        same, changed = None, set()
         if len(set(clean)) > 1 and "unknown" not in clean:
             try:
-                same = all(subprocess.run(["git", "-C", REPO, "diff", "--quiet", clean[0], c,
-                                           "--", *paths]).returncode == 0 for c in clean[1:])
+                for c in clean[1:]:
+                    r = subprocess.run(["git", "-C", REPO, "diff", "--name-only", clean[0], c,
+                                        "--", *paths], capture_output=True, text=True)
+                    if r.returncode != 0:
+                        raise OSError(r.stderr)
+                    changed.update(r.stdout.split())
+                same = not changed
             except OSError:
                 same = None
         note = ""
         if same is True:
             note = f"; the engine's sources ({', '.join(paths)}) are the same in all of them"
         elif same is False:
-            note = f"; the engine's sources ({', '.join(paths)}) differ between them"
+            files = ", ".join(f"`{f}`" for f in sorted(changed))
+            note = (f"; the engine's sources ({', '.join(paths)}) differ between them in "
+                    f"{len(changed)} files: {files}")
         if any(c.endswith("-dirty") for c in commits):
             note += "; `-dirty`: built from a tree with uncommitted changes"
         w(f"{'Reference DEM' if engine == 'dem' else 'LAMMPS path'} runs built from {names}"
