@@ -69,6 +69,38 @@ TEST(Checkpoint, RestartGivesBitIdenticalSeries)
   }
 }
 
+// A checkpoint between two feed times (T = 3, checkpoints every 10): no insertion follows the
+// restart, so the first steps run on the pair list as restored, not on a rebuilt one.
+TEST(Checkpoint, RestartBetweenFeedTimesRunsOnTheRestoredPairList)
+{
+  for (Mode mode : {Mode::paper, Mode::lammps}) {
+    Parameters p = restart_case(mode, "between");
+    p.coulomb = CoulombRule::truncate;
+    p.duration = 60.0;
+    Simulation whole(p);
+    whole.run();
+    Parameters pk = p;
+    pk.checkpoint = temp_path("between.ckpt");
+    pk.checkpoint_interval = 10.0;
+    std::remove(pk.checkpoint.c_str());
+    {
+      Simulation killed(pk);
+      while (killed.time() < 56.0) killed.step();
+    }
+    Parameters pr = pk;
+    pr.restart = pk.checkpoint;
+    Simulation resumed(pr);
+    EXPECT_EQ(resumed.steps_done(), 50000);
+    const long builds = resumed.pairs().builds;
+    resumed.step();
+    EXPECT_EQ(resumed.pairs().builds, builds) << to_string(mode) << ": the list was rebuilt";
+    resumed.run();
+    EXPECT_EQ(resumed.top_series().columns, whole.top_series().columns) << to_string(mode);
+    EXPECT_EQ(resumed.energy_series().columns, whole.energy_series().columns);
+    EXPECT_EQ(resumed.discs().x, whole.discs().x);
+  }
+}
+
 TEST(Checkpoint, CorruptTruncatedOrForeignFilesAreRefused)
 {
   Parameters p = restart_case(Mode::paper, "bad");

@@ -10,8 +10,8 @@
 #include "io/binary.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/lammps_data.hpp"
-#include "sandpile_git_commit.hpp"
 #include "io/state_text.hpp"
+#include "sandpile_git_commit.hpp"
 
 #ifndef SANDPILE_VERSION
 #define SANDPILE_VERSION "unknown"
@@ -402,6 +402,13 @@ void Simulation::deserialize_state(BinaryReader &r, bool with_run)
     if (s != np) r.fail("pair arrays of unequal length");
   for (std::size_t p = 0; p < np; ++p)
     if (list_.first[p] >= n || list_.second[p] >= n) r.fail("pair index out of range");
+  // the per-pair radii are not saved: they are the discs' (as build() copies them)
+  list_.radius_i.resize(np);
+  list_.radius_j.resize(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    list_.radius_i[p] = d.radius[list_.first[p]];
+    list_.radius_j[p] = d.radius[list_.second[p]];
+  }
   list_.mark_all_blocks();
   if (list_.x_ref.size() != list_.y_ref.size() || list_.limit_sq.size() != list_.x_ref.size())
     r.fail("reference positions of unequal length");
