@@ -6,6 +6,7 @@ add_library(sandpile_dem
   src/core/discs.cpp
   src/core/simulation.cpp
   src/contact/force_loop.cpp
+  src/contact/spring_dashpot.cpp
   src/contact/pair_differences.cpp
   src/neighbor/verlet_list.cpp
   src/feed/feeder.cpp

@@ -1,5 +1,5 @@
-// Every parameter of a reference-DEM run in one struct, with the physics helpers that belong
-// to them (restitution <-> damping, collision time -> time step) next to it.
+// Every parameter of a reference-DEM run in one struct. The physics helpers of the contact
+// (restitution <-> damping, collision time -> time step) are in contact/spring_dashpot.hpp.
 //
 // Units (SPEC section 1): largest diameter d = 1, mass of a disc of diameter d m = 1, g = 1.
 // A disc of diameter D has mass D^2 (rho0 = 4/pi) and moment of inertia I = m r^2 / 2.
@@ -109,31 +109,6 @@ struct Parameters {
 const char *to_string(Mode m);
 const char *to_string(CoulombRule c);
 const char *to_string(DiameterDistribution d);
-
-// --- physics helpers of the linear spring-dashpot ------------------------------------------
-// Per unit reduced mass the normal relative motion obeys  delta'' = -k_n delta - eta delta',
-// so everything below depends on k_n and eta only (the m_r scaling cancels).
-struct SpringDashpot {
-  double k_n, eta;
-
-  double natural_frequency() const; // omega_0 = sqrt(k_n)
-  double damping_ratio() const;     // zeta = eta / (2 sqrt(k_n))
-  double damped_frequency() const;  // omega_d = omega_0 sqrt(1 - zeta^2)
-  // Restitution of the full linear contact (force allowed to pull at the end):
-  // e = exp(-pi zeta / sqrt(1 - zeta^2)); duration pi / omega_d.
-  double restitution_linear() const;
-  double collision_time_linear() const;
-  // With the paper's Theta (no attractive force) the contact ends when the total force
-  // k_n delta + eta delta' first vanishes, at omega_d t* = pi - atan(2 zeta sqrt(1-zeta^2) /
-  // (1 - 2 zeta^2)) (zeta < 1/sqrt 2), and e = |delta'(t*)| / v0.
-  double restitution_with_cut() const;
-  double collision_time_with_cut() const;
-  // Damping that gives restitution e for the full linear contact (inverse of
-  // restitution_linear): zeta = -ln e / sqrt(pi^2 + ln^2 e), eta = 2 zeta sqrt(k_n).
-  static double damping_for_restitution(double e, double k_n);
-  // A time step resolving the collision with `steps_per_collision` steps.
-  double time_step(double steps_per_collision) const;
-};
 
 // Mass and moment of inertia of a disc of diameter D (rho0 = 4/pi).
 inline double disc_mass(double diameter)
