@@ -91,9 +91,9 @@ TEST(Checkpoint, RestartBetweenFeedTimesRunsOnTheRestoredPairList)
     pr.restart = pk.checkpoint;
     Simulation resumed(pr);
     EXPECT_EQ(resumed.steps_done(), 50000);
-    const long builds = resumed.pairs().builds;
+    const long builds = resumed.pairs().builds();
     resumed.step();
-    EXPECT_EQ(resumed.pairs().builds, builds) << to_string(mode) << ": the list was rebuilt";
+    EXPECT_EQ(resumed.pairs().builds(), builds) << to_string(mode) << ": the list was rebuilt";
     resumed.run();
     EXPECT_EQ(resumed.top_series().columns, whole.top_series().columns) << to_string(mode);
     EXPECT_EQ(resumed.energy_series().columns, whole.energy_series().columns);

@@ -25,7 +25,7 @@ Brute brute_force(const Discs &d, const VerletList &list, const LammpsContactLaw
 {
   std::map<std::pair<std::uint32_t, std::uint32_t>, double> history;
   for (std::size_t p = 0; p < list.pairs(); ++p)
-    history[{list.first[p], list.second[p]}] = list.h0[p];
+    history[{list.first()[p], list.second()[p]}] = list.h0()[p];
   Brute b{std::vector<double>(d.size()), std::vector<double>(d.size()),
           std::vector<double>(d.size())};
   for (std::uint32_t i = 0; i < d.size(); ++i)
@@ -67,23 +67,24 @@ TEST(ForceLoop, MatchesABruteForceSumAlongAFedRun)
     // pair that does not touch has zero history, also in the blocks that were skipped.
     const Discs &d = sim.discs();
     const VerletList &list = sim.pairs();
-    if (list.x_ref.size() != d.size()) continue; // discs removed or added since the evaluation
+    if (list.discs_at_build() != d.size()) continue; // discs removed or added since the evaluation
     for (std::size_t q = 0; q < list.pairs(); ++q) {
-      const std::uint32_t i = list.first[q], j = list.second[q];
+      const std::uint32_t i = list.first()[q], j = list.second()[q];
       const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
-      const double rsum = list.radius_i[q] + list.radius_j[q];
+      const double rsum = list.radius_i()[q] + list.radius_j()[q];
       if (!(dx * dx + dy * dy < rsum * rsum)) {
-        ASSERT_EQ(list.h0[q], 0.0)
+        ASSERT_EQ(list.h0()[q], 0.0)
             << "pair " << q << " apart with history, step " << sim.steps_done();
-        ASSERT_EQ(list.touching[q], 0u);
+        ASSERT_EQ(list.touching()[q], 0u);
       }
     }
-    for (unsigned char live : list.block_live) skipped_blocks += live == 0;
+    for (unsigned char live : sim.forces().block_live()) skipped_blocks += live == 0;
     // the forces of the current state, loop against brute force (sums in another order:
     // a few ulps of the largest pair force, |f| ~ k_n m_r delta ~ 10)
     Discs dc = d;
     VerletList lc = list;
-    lammps_forces(dc, lc, law, p.dt, false);
+    ForceLoop loop;
+    loop.lammps_forces(dc, lc, law, p.dt, LammpsEvaluation::setup);
     const Brute b = brute_force(d, list, law);
     for (std::size_t k = 0; k < d.size(); ++k) {
       ASSERT_NEAR(dc.fx[k], b.fx[k], 1e-12) << "disc " << k;

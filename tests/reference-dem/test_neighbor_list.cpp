@@ -44,14 +44,13 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Discs 
 TEST(NeighborList, ListsExactlyThePairsWithinCutoffPlusSkin)
 {
   Discs d = random_discs(400, 7);
-  VerletList list;
-  list.skin = 0.3;
+  VerletList list(0.3);
   list.build(d);
   std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
   const auto touching = brute_force_pairs(d, 0.0);
   std::size_t touching_part = 0;
   for (std::size_t p = 0; p < list.pairs(); ++p) {
-    const std::pair<std::uint32_t, std::uint32_t> pair{list.first[p], list.second[p]};
+    const std::pair<std::uint32_t, std::uint32_t> pair{list.first()[p], list.second()[p]};
     listed.insert(pair);
     // the touching pairs first, then the others; each part sorted by (first, second)
     const bool touches = touching.count(pair) != 0;
@@ -59,8 +58,9 @@ TEST(NeighborList, ListsExactlyThePairsWithinCutoffPlusSkin)
       EXPECT_EQ(touching_part++, p) << "touching pair after a non-touching one";
     }
     if (p > 0 && (p != touching.size())) {
-      EXPECT_TRUE(list.first[p - 1] < list.first[p] ||
-                  (list.first[p - 1] == list.first[p] && list.second[p - 1] < list.second[p]));
+      EXPECT_TRUE(
+          list.first()[p - 1] < list.first()[p] ||
+          (list.first()[p - 1] == list.first()[p] && list.second()[p - 1] < list.second()[p]));
     }
   }
   EXPECT_EQ(touching_part, touching.size());
@@ -72,8 +72,7 @@ TEST(NeighborList, ListsExactlyThePairsWithinCutoffPlusSkin)
 TEST(NeighborList, StaysCompleteUntilItAsksForARebuild)
 {
   Discs d = random_discs(300, 11);
-  VerletList list;
-  list.skin = 0.2;
+  VerletList list(0.2);
   list.build(d);
   Random rng(3);
   int checks = 0;
@@ -84,7 +83,8 @@ TEST(NeighborList, StaysCompleteUntilItAsksForARebuild)
     }
     if (list.needs_rebuild(d)) break;
     std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
-    for (std::size_t p = 0; p < list.pairs(); ++p) listed.insert({list.first[p], list.second[p]});
+    for (std::size_t p = 0; p < list.pairs(); ++p)
+      listed.insert({list.first()[p], list.second()[p]});
     for (const auto &pair : brute_force_pairs(d, 0.0)) EXPECT_TRUE(listed.count(pair));
     ++checks;
   }
@@ -96,13 +96,13 @@ TEST(NeighborList, StaysCompleteUntilItAsksForARebuild)
 TEST(NeighborList, OneFastDiscMayMoveAlmostTheWholeSkin)
 {
   Discs d = random_discs(300, 21);
-  VerletList list;
-  list.skin = 0.3;
+  VerletList list(0.3);
   list.build(d);
   const std::size_t fast = d.n_fixed + 7, slow = d.n_fixed + 8;
   const auto complete = [&] {
     std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
-    for (std::size_t p = 0; p < list.pairs(); ++p) listed.insert({list.first[p], list.second[p]});
+    for (std::size_t p = 0; p < list.pairs(); ++p)
+      listed.insert({list.first()[p], list.second()[p]});
     for (const auto &pair : brute_force_pairs(d, 0.0))
       if (!listed.count(pair)) return false;
     return true;
@@ -129,9 +129,10 @@ TEST(NeighborList, HistorySurvivesRebuildAndCompaction)
   Discs d = random_discs(200, 5);
   VerletList list;
   list.build(d);
+  const VerletList::History history = list.history();
   for (std::size_t p = 0; p < list.pairs(); ++p) {
-    list.h0[p] = 1000.0 * d.id[list.first[p]] + d.id[list.second[p]];
-    list.touching[p] = 1;
+    history.h0[p] = 1000.0 * d.id[list.first()[p]] + d.id[list.second()[p]];
+    history.touching[p] = 1;
   }
   // remove every third mobile disc, keep order
   std::vector<char> keep(d.size(), 1);
@@ -139,15 +140,15 @@ TEST(NeighborList, HistorySurvivesRebuildAndCompaction)
   std::vector<std::size_t> old_of_new = d.compact(keep);
   list.build(d, old_of_new);
   for (std::size_t p = 0; p < list.pairs(); ++p) {
-    EXPECT_EQ(list.h0[p], 1000.0 * d.id[list.first[p]] + d.id[list.second[p]]);
-    EXPECT_EQ(list.touching[p], 1);
+    EXPECT_EQ(list.h0()[p], 1000.0 * d.id[list.first()[p]] + d.id[list.second()[p]]);
+    EXPECT_EQ(list.touching()[p], 1);
   }
   // an appended disc starts without history
   d.add(9999, 2, 0.0, 0.9, 0.9, 0.81);
   list.build(d);
   for (std::size_t p = 0; p < list.pairs(); ++p)
-    if (list.second[p] == d.size() - 1) {
-      EXPECT_EQ(list.h0[p], 0.0);
+    if (list.second()[p] == d.size() - 1) {
+      EXPECT_EQ(list.h0()[p], 0.0);
     }
 }
 
@@ -166,13 +167,12 @@ TEST(NeighborList, FreeDiscsMayMoveHalfTheWideMarginButNoFurther)
   const double margin = 2.0 * 0.5 + 2.0 * skin;
   d.add(3, 2, 0.0, 10.0, 1.0, 1.0);
   d.add(4, 2, 0.0, 10.0 + 1.0 + margin + 1e-3, 1.0, 1.0);
-  VerletList list;
-  list.skin = skin;
+  VerletList list(skin);
   list.build(d);
   ASSERT_EQ(list.pairs(), 1u); // floor disc - disc 2 only
-  EXPECT_DOUBLE_EQ(list.limit_sq[1], 0.25 * skin * skin);
-  EXPECT_DOUBLE_EQ(list.limit_sq[2], 0.25 * margin * margin);
-  EXPECT_DOUBLE_EQ(list.limit_sq[3], 0.25 * margin * margin);
+  EXPECT_DOUBLE_EQ(list.limit_sq()[1], 0.25 * skin * skin);
+  EXPECT_DOUBLE_EQ(list.limit_sq()[2], 0.25 * margin * margin);
+  EXPECT_DOUBLE_EQ(list.limit_sq()[3], 0.25 * margin * margin);
   d.y[2] += 0.5 * margin - 1e-6;
   d.y[3] -= 0.5 * margin - 1e-6;
   EXPECT_FALSE(list.needs_rebuild(d));
@@ -205,13 +205,14 @@ TEST(NeighborList, PairDifferencesAreTheStateDifferencesOfEveryPair)
     list.build(d);
     ASSERT_GT(list.pairs(), 16u);
     saw_remainder |= list.pairs() % 8 != 0;
-    pair_differences(d, list);
+    PairDifferences diff;
+    pair_differences(d, list, diff);
     for (std::size_t p = 0; p < list.pairs(); ++p) {
-      const std::uint32_t i = list.first[p], j = list.second[p];
-      ASSERT_EQ(list.pair_dx[p], d.x[i] - d.x[j]) << "pair " << p;
-      ASSERT_EQ(list.pair_dy[p], d.y[i] - d.y[j]) << "pair " << p;
-      ASSERT_EQ(list.pair_dvx[p], d.vx[i] - d.vx[j]) << "pair " << p;
-      ASSERT_EQ(list.pair_dvy[p], d.vy[i] - d.vy[j]) << "pair " << p;
+      const std::uint32_t i = list.first()[p], j = list.second()[p];
+      ASSERT_EQ(diff.dx[p], d.x[i] - d.x[j]) << "pair " << p;
+      ASSERT_EQ(diff.dy[p], d.y[i] - d.y[j]) << "pair " << p;
+      ASSERT_EQ(diff.dvx[p], d.vx[i] - d.vx[j]) << "pair " << p;
+      ASSERT_EQ(diff.dvy[p], d.vy[i] - d.vy[j]) << "pair " << p;
     }
   }
   EXPECT_TRUE(saw_remainder);

@@ -82,9 +82,10 @@ int main(int argc, char **argv)
       return 0;
     }
     if (cl.params.mode == Mode::paper && cl.params.coulomb == CoulombRule::freeze)
-      std::fprintf(stderr, "sandpile-dem: note: the literal Coulomb rule (--coulomb freeze) does not "
-                           "hold a pile together; pile runs use --coulomb truncate (the "
-                           "default) or freeze-growth (docs/reference-dem.md)\n");
+      std::fprintf(stderr,
+                   "sandpile-dem: note: the literal Coulomb rule (--coulomb freeze) does not "
+                   "hold a pile together; pile runs use --coulomb truncate (the "
+                   "default) or freeze-growth (docs/reference-dem.md)\n");
     Simulation sim(cl.params);
     const bool progress = cl.params.progress == 1 || (cl.params.progress < 0 && ::isatty(2));
     ProgressLine line;
@@ -114,7 +115,7 @@ int main(int argc, char **argv)
                  sim.steps_done() - step0, seconds,
                  seconds > 0 ? (sim.steps_done() - step0) / seconds : 0.0, cpu_seconds,
                  cpu_seconds > 0 ? (sim.steps_done() - step0) / cpu_seconds : 0.0, c.initial, c.fed,
-                 sim.discs().mobile(), c.removed, sim.pairs().pairs(), sim.pairs().builds);
+                 sim.discs().mobile(), c.removed, sim.pairs().pairs(), sim.pairs().builds());
     return 0;
   } catch (const ConfigError &e) {
     std::fprintf(stderr, "sandpile-dem: configuration error: %s\n", e.what());

@@ -1,7 +1,5 @@
 #include "contact/force_loop.hpp"
 
-#include "contact/pair_differences.hpp"
-
 #include <algorithm>
 #include <cmath>
 
@@ -26,9 +24,9 @@ struct PairGeometry {
 // What the pair loop reads: the per-pair differences (pair_differences.hpp) and the spins.
 struct PairInputs {
   const double *dx, *dy, *dvx, *dvy, *omega;
-  PairInputs(const Discs &d, const VerletList &list)
-      : dx(list.pair_dx.data()), dy(list.pair_dy.data()), dvx(list.pair_dvx.data()),
-        dvy(list.pair_dvy.data()), omega(d.omega.data())
+  PairInputs(const Discs &d, const PairDifferences &diff)
+      : dx(diff.dx.data()), dy(diff.dy.data()), dvx(diff.dvx.data()), dvy(diff.dvy.data()),
+        omega(d.omega.data())
   {}
 };
 
@@ -53,26 +51,14 @@ inline PairGeometry geometry(const PairInputs &in, std::size_t p, int i, int j, 
   return g;
 }
 
-// Which blocks of the list to evaluate (block_live): those with a pair touching now (from
-// pair_differences), and those with a pair that touched at the last evaluation (their pairs'
-// history and force must be zeroed once). Sets block_touching for the next evaluation.
-void live_blocks(VerletList &list)
+// range(p0, p1) for every run of consecutive live blocks, pairs [p0, p1) of np.
+template <class Range>
+void for_live_ranges(const std::vector<unsigned char> &block_live, std::size_t np,
+                     const Range &range)
 {
-  const std::size_t nb = list.block_touching_now.size();
-  list.block_touching.resize(nb, 1);
-  list.block_live.resize(nb);
-  for (std::size_t b = 0; b < nb; ++b) {
-    list.block_live[b] = list.block_touching_now[b] | list.block_touching[b];
-    list.block_touching[b] = list.block_touching_now[b];
-  }
-}
-
-// range(p0, p1) for every run of consecutive live blocks, pairs [p0, p1).
-template <class Range> void for_live_ranges(const VerletList &list, const Range &range)
-{
-  constexpr std::size_t bs = VerletList::block_size;
-  const std::size_t np = list.pairs(), nb = (np + bs - 1) / bs;
-  const unsigned char *live = list.block_live.data();
+  constexpr std::size_t bs = pair_block_size;
+  const std::size_t nb = (np + bs - 1) / bs;
+  const unsigned char *live = block_live.data();
   for (std::size_t b = 0; b < nb; ++b) {
     if (!live[b]) continue;
     const std::size_t b0 = b;
@@ -83,27 +69,56 @@ template <class Range> void for_live_ranges(const VerletList &list, const Range 
 
 // body(p) for every pair of the live blocks, each run of them as one vectorised loop (`body`
 // has no branches).
-template <class Body> void for_live_pairs(const VerletList &list, const Body &body)
+template <class Body>
+void for_live_pairs(const std::vector<unsigned char> &block_live, std::size_t np, const Body &body)
 {
-  for_live_ranges(list, [&body](std::size_t p0, std::size_t p1) {
+  for_live_ranges(block_live, np, [&body](std::size_t p0, std::size_t p1) {
 #pragma omp simd
     for (std::size_t p = p0; p < p1; ++p) body(p);
   });
 }
 
-void accumulate(Discs &d, const VerletList &list)
+} // namespace
+
+// The pair differences (pair_differences.hpp), the scratch sized with the list, and which blocks
+// of the list to evaluate (block_live_): those with a pair touching now, and those with a pair
+// that touched at the last evaluation (their pairs' history and force must be zeroed once).
+void ForceLoop::prepare(const Discs &d, VerletList &list)
+{
+  const std::size_t np = list.pairs();
+  pair_fx_.resize(np);
+  pair_fy_.resize(np);
+  pair_torque_i_.resize(np);
+  pair_torque_j_.resize(np);
+  pair_differences(d, list, differences_);
+  const std::vector<unsigned char> &now = differences_.block_touching_now;
+  const std::size_t nb = now.size();
+  if (list.generation() != list_generation_) {
+    // a new pair order: every block is evaluated once
+    block_touching_.assign(nb, 1);
+    list_generation_ = list.generation();
+  }
+  block_touching_.resize(nb, 1);
+  block_live_.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    block_live_[b] = now[b] | block_touching_[b];
+    block_touching_[b] = now[b];
+  }
+}
+
+void ForceLoop::accumulate(Discs &d, const VerletList &list) const
 {
   std::fill(d.fx.begin(), d.fx.end(), 0.0);
   std::fill(d.fy.begin(), d.fy.end(), 0.0);
   std::fill(d.torque.begin(), d.torque.end(), 0.0);
-  const std::uint32_t *first = list.first.data(), *second = list.second.data();
-  const double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
-  const double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
+  const std::uint32_t *first = list.first().data(), *second = list.second().data();
+  const double *pfx = pair_fx_.data(), *pfy = pair_fy_.data();
+  const double *pti = pair_torque_i_.data(), *ptj = pair_torque_j_.data();
   double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
   // Pairs come in runs of equal i: sum a run in registers (no store-to-load chain through
   // fx[i]), scatter to the partners j. The additions into each disc are in pair order. The
   // pairs of a skipped block have no force.
-  for_live_ranges(list, [=](std::size_t p, std::size_t end) {
+  for_live_ranges(block_live_, list.pairs(), [=](std::size_t p, std::size_t end) {
     while (p < end) {
       const std::uint32_t i = first[p];
       double sx = 0.0, sy = 0.0, st = 0.0;
@@ -124,20 +139,19 @@ void accumulate(Discs &d, const VerletList &list)
 }
 
 template <CoulombRule Rule>
-void paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
+void ForceLoop::paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
 {
-  list.reserve_scratch();
-  const std::uint32_t *first = list.first.data(), *second = list.second.data();
-  const double *m_r = list.reduced_mass.data();
-  double *u_t = list.h0.data(), *rate_prev = list.h1.data();
-  std::uint64_t *touching = list.touching.data();
-  double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
-  double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
-  const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();
-  pair_differences(d, list);
-  live_blocks(list);
-  const PairInputs in(d, list);
-  for_live_pairs(list, [=](std::size_t p) {
+  prepare(d, list);
+  const std::uint32_t *first = list.first().data(), *second = list.second().data();
+  const double *m_r = list.reduced_mass().data();
+  const VerletList::History history = list.history();
+  double *u_t = history.h0, *rate_prev = history.h1;
+  std::uint64_t *touching = history.touching;
+  double *pfx = pair_fx_.data(), *pfy = pair_fy_.data();
+  double *pti = pair_torque_i_.data(), *ptj = pair_torque_j_.data();
+  const double *rad_i = list.radius_i().data(), *rad_j = list.radius_j().data();
+  const PairInputs in(d, differences_);
+  for_live_pairs(block_live_, list.pairs(), [=](std::size_t p) {
     // signed 32-bit indices: the vector gathers take them as they are
     const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
     const PairGeometry g = geometry(in, p, i, j, rad_i[p], rad_j[p]);
@@ -157,20 +171,19 @@ void paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double 
 }
 
 template <bool HistoryUpdate>
-void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt)
+void ForceLoop::lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt)
 {
-  list.reserve_scratch();
-  const std::uint32_t *first = list.first.data(), *second = list.second.data();
-  const double *m_eff = list.reduced_mass.data();
-  double *u_t = list.h0.data();
-  std::uint64_t *touching = list.touching.data();
-  double *pfx = list.pair_fx.data(), *pfy = list.pair_fy.data();
-  double *pti = list.pair_torque_i.data(), *ptj = list.pair_torque_j.data();
-  const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();
-  pair_differences(d, list);
-  live_blocks(list);
-  const PairInputs in(d, list);
-  for_live_pairs(list, [=](std::size_t p) {
+  prepare(d, list);
+  const std::uint32_t *first = list.first().data(), *second = list.second().data();
+  const double *m_eff = list.reduced_mass().data();
+  const VerletList::History history = list.history();
+  double *u_t = history.h0;
+  std::uint64_t *touching = history.touching;
+  double *pfx = pair_fx_.data(), *pfy = pair_fy_.data();
+  double *pti = pair_torque_i_.data(), *ptj = pair_torque_j_.data();
+  const double *rad_i = list.radius_i().data(), *rad_j = list.radius_j().data();
+  const PairInputs in(d, differences_);
+  for_live_pairs(block_live_, list.pairs(), [=](std::size_t p) {
     // signed 32-bit indices: the vector gathers take them as they are
     const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
     const PairGeometry g = geometry(in, p, i, j, rad_i[p], rad_j[p]);
@@ -188,9 +201,7 @@ void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, doubl
   });
 }
 
-} // namespace
-
-void paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
+void ForceLoop::paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
 {
   switch (law.rule) {
   case CoulombRule::freeze:
@@ -206,10 +217,10 @@ void paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double
   accumulate(d, list);
 }
 
-void lammps_forces(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
-                   bool history_update)
+void ForceLoop::lammps_forces(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
+                              LammpsEvaluation evaluation)
 {
-  if (history_update)
+  if (evaluation == LammpsEvaluation::step)
     lammps_pairs<true>(d, list, law, dt);
   else
     lammps_pairs<false>(d, list, law, dt);

@@ -1,22 +1,53 @@
 // Contact forces of all listed pairs: geometry per pair, the law's evaluator, accumulation
-// into the discs' fx, fy, torque (contact forces only; gravity is the integrator's).
+// into the discs' fx, fy, torque (contact forces only; gravity is the integrator's). The loop
+// owns its scratch: the per-pair state differences and forces, and the per-block flags by
+// which it skips the blocks of pairs none of which touches.
 #pragma once
 
+#include <cstdint>
+#include <limits>
+#include <vector>
+
 #include "contact/lammps_law.hpp"
+#include "contact/pair_differences.hpp"
 #include "contact/paper_law.hpp"
 #include "core/discs.hpp"
 #include "neighbor/verlet_list.hpp"
 
 namespace sandpile::dem {
 
-// Paper mode. Also advances each pair's u_t by one step of Adams-Bashforth 2 from its rate at
-// this instant (h0 = u_t, h1 = previous rate); a contact's first step (no previous rate) is an
-// Euler step; a pair not touching has u_t = 0.
-void paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double dt);
+// LAMMPS's setup() evaluates the forces of the initial state without updating the history;
+// every step after it does.
+enum class LammpsEvaluation { setup, step };
 
-// LAMMPS-equivalent mode (h0 = tangential history u_t, see lammps_law.hpp). history_update = false
-// reproduces LAMMPS's setup() evaluation.
-void lammps_forces(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
-                   bool history_update);
+class ForceLoop {
+public:
+  // Paper mode. Also advances each pair's u_t by one step of Adams-Bashforth 2 from its rate at
+  // this instant (h0 = u_t, h1 = previous rate); a contact's first step (no previous rate) is an
+  // Euler step; a pair not touching has u_t = 0.
+  void paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double dt);
+  // LAMMPS-equivalent mode (h0 = tangential history u_t, see lammps_law.hpp).
+  void lammps_forces(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
+                     LammpsEvaluation evaluation);
+
+  // Per block of pair_block_size pairs: evaluated (1) or skipped (0) at the last evaluation.
+  const std::vector<unsigned char> &block_live() const { return block_live_; }
+
+private:
+  template <CoulombRule Rule>
+  void paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double dt);
+  template <bool HistoryUpdate>
+  void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt);
+  void prepare(const Discs &d, VerletList &list);
+  void accumulate(Discs &d, const VerletList &list) const;
+
+  PairDifferences differences_;
+  // each pair's force on i and torques on i and j
+  std::vector<double> pair_fx_, pair_fy_, pair_torque_i_, pair_torque_j_;
+  // per block: some pair touched at the last evaluation (all 1 for a new pair order)
+  std::vector<unsigned char> block_touching_;
+  std::vector<unsigned char> block_live_; // blocks evaluated this time
+  std::uint64_t list_generation_ = std::numeric_limits<std::uint64_t>::max();
+};
 
 } // namespace sandpile::dem

@@ -20,30 +20,33 @@ bool pair_differences_use_avx512()
 #endif
 }
 
-void pair_differences(const Discs &d, VerletList &list)
+void pair_differences(const Discs &d, const VerletList &list, PairDifferences &out)
 {
-  list.reserve_scratch();
   const std::size_t np = list.pairs();
-  const std::uint32_t *first = list.first.data(), *second = list.second.data();
-  double *dx = list.pair_dx.data(), *dy = list.pair_dy.data();
-  double *dvx = list.pair_dvx.data(), *dvy = list.pair_dvy.data();
+  out.dx.resize(np);
+  out.dy.resize(np);
+  out.dvx.resize(np);
+  out.dvy.resize(np);
+  const std::uint32_t *first = list.first().data(), *second = list.second().data();
+  double *dx = out.dx.data(), *dy = out.dy.data();
+  double *dvx = out.dvx.data(), *dvy = out.dvy.data();
   const double *x = d.x.data(), *y = d.y.data(), *vx = d.vx.data(), *vy = d.vy.data();
-  const double *rad_i = list.radius_i.data(), *rad_j = list.radius_j.data();
-  constexpr std::size_t bs = VerletList::block_size;
-  list.block_touching_now.assign((np + bs - 1) / bs, 0);
-  unsigned char *touch_now = list.block_touching_now.data();
+  const double *rad_i = list.radius_i().data(), *rad_j = list.radius_j().data();
+  constexpr std::size_t bs = pair_block_size;
+  out.block_touching_now.assign((np + bs - 1) / bs, 0);
+  unsigned char *touch_now = out.block_touching_now.data();
   std::size_t p = 0;
 #if defined(__AVX512F__)
   const std::size_t n = d.size();
-  list.packed_state.resize(4 * n);
-  double *s = list.packed_state.data();
+  out.packed_state.resize(4 * n);
+  double *s = out.packed_state.data();
   for (std::size_t k = 0; k < n; ++k) {
     s[4 * k] = x[k];
     s[4 * k + 1] = y[k];
     s[4 * k + 2] = vx[k];
     s[4 * k + 3] = vy[k];
   }
-  static_assert(VerletList::block_size == 8, "one block of pairs per 8-lane vector");
+  static_assert(pair_block_size == 8, "one block of pairs per 8-lane vector");
   // 8 discs' (x, y, vx, vy) into the four vectors X, Y, VX, VY (lane l = disc idx[l])
   const __m512i even_pairs = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
   const __m512i odd_pairs = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);

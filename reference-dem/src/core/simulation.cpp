@@ -40,10 +40,10 @@ void get_series(BinaryReader &r, sandpile::Series &s)
 }
 } // namespace
 
-Simulation::Simulation(const Parameters &params) : params_(params), feeder_(params)
+Simulation::Simulation(const Parameters &params)
+    : params_(params), list_(params.skin), feeder_(params)
 {
   params_.validate();
-  list_.skin = params_.skin;
   energy_steps_ = params_.steps_in(params_.energy_interval, "energy_interval");
   top_steps_ = params_.steps_in(params_.top_interval, "top_interval");
   feed_steps_ = params_.feed_interval > 0.0 ? params_.steps_in(params_.feed_interval, "T") : 0;
@@ -168,7 +168,7 @@ void Simulation::step()
   if (params_.mode == Mode::paper) {
     insert_pending();
     rebuild_if_needed();
-    paper_forces(discs_, list_, PaperContactLaw::from(params_), dt);
+    forces_.paper_forces(discs_, list_, PaperContactLaw::from(params_), dt);
     if (all_fresh_) {
       for (std::size_t k = discs_.n_fixed; k < discs_.size(); ++k) ab2_start(discs_, k, gx, gy);
       all_fresh_ = false;
@@ -182,7 +182,7 @@ void Simulation::step()
     if (!setup_done_) {
       // LAMMPS setup(): forces of the initial state without a history update
       rebuild_if_needed();
-      lammps_forces(discs_, list_, law, dt, false);
+      forces_.lammps_forces(discs_, list_, law, dt, LammpsEvaluation::setup);
       setup_done_ = true;
     }
     verlet_initial(discs_, dt, gx, gy);
@@ -191,7 +191,7 @@ void Simulation::step()
       setup_done_ = true; // the new disc is at rest: its first kick uses the forces below
     }
     rebuild_if_needed();
-    lammps_forces(discs_, list_, law, dt, true);
+    forces_.lammps_forces(discs_, list_, law, dt, LammpsEvaluation::step);
     verlet_final(discs_, dt, gx, gy);
     fresh_.clear();
     all_fresh_ = false;
@@ -249,7 +249,7 @@ sandpile::PileObservables Simulation::observe()
     std::vector<char> &in_pile = in_pile_;
     in_pile.assign(n, 0);
     for (std::size_t p = 0; p < list_.pairs(); ++p) {
-      const std::uint32_t i = list_.first[p], j = list_.second[p];
+      const std::uint32_t i = list_.first()[p], j = list_.second()[p];
       const double dx = discs_.x[i] - discs_.x[j], dy = discs_.y[i] - discs_.y[j];
       const double reach = discs_.radius[i] + discs_.radius[j];
       if (dx * dx + dy * dy < reach * reach) {
@@ -340,10 +340,11 @@ void Simulation::serialize_state(BinaryWriter &w, bool with_run) const
   w.put(d.vx_prev), w.put(d.vy_prev), w.put(d.ax_prev), w.put(d.ay_prev), w.put(d.alpha_prev);
   w.put(d.radius), w.put(d.mass), w.put(d.inv_mass), w.put(d.inv_inertia);
   w.put(d.id), w.put(d.type);
-  w.put(list_.first), w.put(list_.second), w.put(list_.reduced_mass);
-  w.put(list_.h0), w.put(list_.h1);
-  w.put(std::vector<std::uint8_t>(list_.touching.begin(), list_.touching.end())); // 0 or 1
-  w.put(list_.x_ref), w.put(list_.y_ref), w.put(list_.limit_sq);
+  const VerletList::Saved l = list_.saved();
+  w.put(l.first), w.put(l.second), w.put(l.reduced_mass);
+  w.put(l.h0), w.put(l.h1);
+  w.put(std::vector<std::uint8_t>(l.touching.begin(), l.touching.end())); // 0 or 1
+  w.put(l.x_ref), w.put(l.y_ref), w.put(l.limit_sq);
   w.put<std::int64_t>(next_id_);
   w.put<std::uint8_t>(rebuild_pending_);
   w.put(old_of_new_);
@@ -357,7 +358,7 @@ void Simulation::serialize_state(BinaryWriter &w, bool with_run) const
   w.put<std::int64_t>(counters_.fed);
   w.put<std::int64_t>(counters_.removed);
   w.put<std::int64_t>(counters_.overlaps);
-  w.put<std::int64_t>(list_.builds);
+  w.put<std::int64_t>(list_.builds());
   for (std::uint64_t s : feeder_.random().state) w.put(s);
   w.put<std::uint8_t>(insert_pending_);
   w.put(pending_);
@@ -386,32 +387,31 @@ void Simulation::deserialize_state(BinaryReader &r, bool with_run)
   if (static_cast<long>(d.n_fixed) != params_.floor_discs)
     r.fail("saved state has " + std::to_string(d.n_fixed) +
            " floor discs, floor_discs = " + std::to_string(params_.floor_discs));
-  r.get(list_.first), r.get(list_.second), r.get(list_.reduced_mass);
-  r.get(list_.h0), r.get(list_.h1);
+  VerletList::Saved l;
+  r.get(l.first), r.get(l.second), r.get(l.reduced_mass);
+  r.get(l.h0), r.get(l.h1);
   {
     std::vector<std::uint8_t> touching;
     r.get(touching);
     for (std::uint8_t t : touching)
       if (t > 1) r.fail("pair contact flag is not 0 or 1");
-    list_.touching.assign(touching.begin(), touching.end());
+    l.touching.assign(touching.begin(), touching.end());
   }
-  r.get(list_.x_ref), r.get(list_.y_ref), r.get(list_.limit_sq);
-  const std::size_t np = list_.first.size();
-  for (std::size_t s : {list_.second.size(), list_.reduced_mass.size(), list_.h0.size(),
-                        list_.h1.size(), list_.touching.size()})
+  r.get(l.x_ref), r.get(l.y_ref), r.get(l.limit_sq);
+  const std::size_t np = l.first.size();
+  for (std::size_t s :
+       {l.second.size(), l.reduced_mass.size(), l.h0.size(), l.h1.size(), l.touching.size()})
     if (s != np) r.fail("pair arrays of unequal length");
   for (std::size_t p = 0; p < np; ++p)
-    if (list_.first[p] >= n || list_.second[p] >= n) r.fail("pair index out of range");
-  // the per-pair radii are not saved: they are the discs' (as build() copies them)
-  list_.radius_i.resize(np);
-  list_.radius_j.resize(np);
-  for (std::size_t p = 0; p < np; ++p) {
-    list_.radius_i[p] = d.radius[list_.first[p]];
-    list_.radius_j[p] = d.radius[list_.second[p]];
-  }
-  list_.mark_all_blocks();
-  if (list_.x_ref.size() != list_.y_ref.size() || list_.limit_sq.size() != list_.x_ref.size())
+    if (l.first[p] >= n || l.second[p] >= n) r.fail("pair index out of range");
+  if (l.x_ref.size() != l.y_ref.size() || l.limit_sq.size() != l.x_ref.size())
     r.fail("reference positions of unequal length");
+  if (!with_run) {
+    // a saved pile used as a new start: its list is rebuilt on the first step
+    if (l.x_ref.size() != n) l.x_ref.assign(d.x.begin(), d.x.end());
+    if (l.y_ref.size() != n) l.y_ref.assign(d.y.begin(), d.y.end());
+  }
+  list_.restore(std::move(l), d);
   next_id_ = r.get<std::int64_t>();
   rebuild_pending_ = r.get<std::uint8_t>() != 0;
   r.get(old_of_new_);
@@ -421,10 +421,7 @@ void Simulation::deserialize_state(BinaryReader &r, bool with_run)
   all_fresh_ = r.get<std::uint8_t>() != 0;
   setup_done_ = r.get<std::uint8_t>() != 0;
   if (!with_run) {
-    // a saved pile used as a new start: its list is rebuilt on the first step
-    rebuild_pending_ = true;
-    if (list_.x_ref.size() != n) list_.x_ref.assign(d.x.begin(), d.x.end());
-    if (list_.y_ref.size() != n) list_.y_ref.assign(d.y.begin(), d.y.end());
+    rebuild_pending_ = true; // a saved pile used as a new start
     return;
   }
   if (r.get<std::uint64_t>() != payload_tag_run) r.fail("run block missing");
@@ -433,7 +430,7 @@ void Simulation::deserialize_state(BinaryReader &r, bool with_run)
   counters_.fed = r.get<std::int64_t>();
   counters_.removed = r.get<std::int64_t>();
   counters_.overlaps = r.get<std::int64_t>();
-  list_.builds = r.get<std::int64_t>();
+  list_.set_builds(r.get<std::int64_t>());
   for (std::uint64_t &s : feeder_.random().state) s = r.get<std::uint64_t>();
   insert_pending_ = r.get<std::uint8_t>() != 0;
   pending_ = r.get<FedDisc>();

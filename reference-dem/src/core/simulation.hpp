@@ -21,6 +21,7 @@
 #include <sandpile/pile.hpp>
 #include <sandpile/series.hpp>
 
+#include "contact/force_loop.hpp"
 #include "core/discs.hpp"
 #include "core/parameters.hpp"
 #include "feed/feeder.hpp"
@@ -64,6 +65,7 @@ public:
   const Discs &discs() const { return discs_; }
   Discs &discs() { return discs_; }
   const VerletList &pairs() const { return list_; }
+  const ForceLoop &forces() const { return forces_; }
   const RunCounters &counters() const { return counters_; }
   long steps_done() const { return step_; }
   long total_steps() const { return total_steps_; }
@@ -92,6 +94,7 @@ private:
   Parameters params_;
   Discs discs_;
   VerletList list_;
+  ForceLoop forces_;
   Feeder feeder_;
   RunCounters counters_;
   long step_ = 0;

@@ -8,90 +8,104 @@ namespace sandpile::dem {
 
 void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_new)
 {
-  const std::size_t n = d.size();
-  const std::size_t n_old = x_ref.size();
-  ++builds;
+  ++builds_;
+  ++generation_;
+  keep_previous_list();
+  x_ref_.assign(d.x.begin(), d.x.end());
+  y_ref_.assign(d.y.begin(), d.y.end());
+  if (d.size() == 0) {
+    limit_sq_.clear();
+    return;
+  }
+  bin_discs(d);
+  find_pairs(d, old_of_new);
+  touching_first(d);
+  set_displacement_limits(d);
+}
 
-  // Keep the previous list for the history carry-over.
-  old_first_.swap(first);
-  old_second_.swap(second);
-  old_h0_.swap(h0);
-  old_h1_.swap(h1);
-  old_touching_.swap(touching);
-  // old pairs by first disc (counting sort; the old list is sorted by first only within each
-  // of its two parts)
-  old_row_start_.assign(n_old + 1, 0);
+void VerletList::keep_previous_list()
+{
+  // The previous list, for the history carry-over, indexed by first disc (counting sort; it is
+  // sorted by first only within each of its two parts).
+  n_old_ = x_ref_.size();
+  old_first_.swap(first_);
+  old_second_.swap(second_);
+  old_h0_.swap(h0_);
+  old_h1_.swap(h1_);
+  old_touching_.swap(touching_);
+  old_row_start_.assign(n_old_ + 1, 0);
   for (std::uint32_t i : old_first_) ++old_row_start_[i + 1];
-  for (std::size_t k = 0; k < n_old; ++k) old_row_start_[k + 1] += old_row_start_[k];
+  for (std::size_t k = 0; k < n_old_; ++k) old_row_start_[k + 1] += old_row_start_[k];
   old_by_row_.resize(old_first_.size());
-  {
-    std::vector<std::uint32_t> &fill = pair_count_;
-    fill.assign(old_row_start_.begin(), old_row_start_.end() - 1);
-    for (std::size_t p = 0; p < old_first_.size(); ++p)
-      old_by_row_[fill[old_first_[p]]++] = static_cast<std::uint32_t>(p);
-  }
-  first.clear();
-  second.clear();
-  reduced_mass.clear();
-  radius_i.clear();
-  radius_j.clear();
-  h0.clear();
-  h1.clear();
-  touching.clear();
+  std::vector<std::uint32_t> &fill = pair_count_;
+  fill.assign(old_row_start_.begin(), old_row_start_.end() - 1);
+  for (std::size_t p = 0; p < old_first_.size(); ++p)
+    old_by_row_[fill[old_first_[p]]++] = static_cast<std::uint32_t>(p);
+  first_.clear();
+  second_.clear();
+  reduced_mass_.clear();
+  radius_i_.clear();
+  radius_j_.clear();
+  h0_.clear();
+  h1_.clear();
+  touching_.clear();
+}
 
-  x_ref.assign(d.x.begin(), d.x.end());
-  y_ref.assign(d.y.begin(), d.y.end());
-  if (n == 0) return;
-
-  // Cell list over the bounding box; a cell is at least one cutoff wide so that all partners
-  // of a disc lie in its own and the 8 surrounding cells.
-  double xmin = d.x[0], xmax = d.x[0], ymin = d.y[0], ymax = d.y[0], rmax = 0.0;
+void VerletList::bin_discs(const Discs &d)
+{
+  const std::size_t n = d.size();
+  Grid &g = grid_;
+  g.xmin = d.x[0];
+  g.ymin = d.y[0];
+  double xmax = d.x[0], ymax = d.y[0];
+  g.rmax = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    xmin = std::min(xmin, d.x[k]);
+    g.xmin = std::min(g.xmin, d.x[k]);
     xmax = std::max(xmax, d.x[k]);
-    ymin = std::min(ymin, d.y[k]);
+    g.ymin = std::min(g.ymin, d.y[k]);
     ymax = std::max(ymax, d.y[k]);
-    rmax = std::max(rmax, d.radius[k]);
+    g.rmax = std::max(g.rmax, d.radius[k]);
   }
-  double cell = 2.0 * rmax + skin;
+  g.cell = 2.0 * g.rmax + skin_;
   // A few far-flung discs must not blow up the grid: cap the cell count at ~16 per disc.
   const double max_cells = std::max<double>(16.0 * static_cast<double>(n), 4096.0);
-  while (((xmax - xmin) / cell + 1.0) * ((ymax - ymin) / cell + 1.0) > max_cells) cell *= 2.0;
-  const std::size_t ncx = static_cast<std::size_t>((xmax - xmin) / cell) + 1;
-  const std::size_t ncy = static_cast<std::size_t>((ymax - ymin) / cell) + 1;
-  const std::size_t ncell = ncx * ncy;
-  const double inv_cell = 1.0 / cell;
+  while (((xmax - g.xmin) / g.cell + 1.0) * ((ymax - g.ymin) / g.cell + 1.0) > max_cells)
+    g.cell *= 2.0;
+  g.ncx = static_cast<std::size_t>((xmax - g.xmin) / g.cell) + 1;
+  g.ncy = static_cast<std::size_t>((ymax - g.ymin) / g.cell) + 1;
+  const std::size_t ncell = g.ncx * g.ncy;
+  g.inv_cell = 1.0 / g.cell;
 
   cell_of_.resize(n);
   cell_start_.assign(ncell + 1, 0);
   cell_items_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    std::size_t cx = std::min(ncx - 1, static_cast<std::size_t>((d.x[k] - xmin) * inv_cell));
-    std::size_t cy = std::min(ncy - 1, static_cast<std::size_t>((d.y[k] - ymin) * inv_cell));
-    cell_of_[k] = static_cast<std::uint32_t>(cx + ncx * cy);
+    std::size_t cx = std::min(g.ncx - 1, static_cast<std::size_t>((d.x[k] - g.xmin) * g.inv_cell));
+    std::size_t cy = std::min(g.ncy - 1, static_cast<std::size_t>((d.y[k] - g.ymin) * g.inv_cell));
+    cell_of_[k] = static_cast<std::uint32_t>(cx + g.ncx * cy);
     ++cell_start_[cell_of_[k] + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
-  {
-    // counting sort, disc order kept inside a cell; positions and radii copied in cell order so
-    // that the scan below reads each row of 3 cells as one contiguous run
-    std::vector<std::uint32_t> &fill = candidates_;
-    fill.assign(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t k = 0; k < n; ++k)
-      cell_items_[fill[cell_of_[k]]++] = static_cast<std::uint32_t>(k);
-    sorted_x_.resize(n);
-    sorted_y_.resize(n);
-    sorted_r_.resize(n);
-    for (std::size_t s = 0; s < n; ++s) {
-      const std::uint32_t k = cell_items_[s];
-      sorted_x_[s] = d.x[k];
-      sorted_y_[s] = d.y[k];
-      sorted_r_[s] = d.radius[k];
-    }
+  // counting sort, disc order kept inside a cell; positions and radii copied in cell order so
+  // that the pair search reads each row of 3 cells as one contiguous run
+  std::vector<std::uint32_t> &fill = candidates_;
+  fill.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t k = 0; k < n; ++k)
+    cell_items_[fill[cell_of_[k]]++] = static_cast<std::uint32_t>(k);
+  sorted_x_.resize(n);
+  sorted_y_.resize(n);
+  sorted_r_.resize(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::uint32_t k = cell_items_[s];
+    sorted_x_[s] = d.x[k];
+    sorted_y_[s] = d.y[k];
+    sorted_r_[s] = d.radius[k];
   }
+}
 
-  const std::size_t n_fixed = d.n_fixed;
-  const std::size_t no_disc = std::numeric_limits<std::size_t>::max();
+void VerletList::find_pairs(const Discs &d, const std::vector<std::size_t> &old_of_new)
+{
+  const std::size_t n = d.size(), n_fixed = d.n_fixed, ncx = grid_.ncx, ncy = grid_.ncy;
   const double *sx = sorted_x_.data(), *sy = sorted_y_.data(), *sr = sorted_r_.data();
   const std::uint32_t *items = cell_items_.data(), *starts = cell_start_.data();
   for (std::size_t i = 0; i < n; ++i) {
@@ -115,7 +129,7 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
       const std::uint32_t s_end = starts[x_hi + 1 + ncx * yy];
       for (std::uint32_t s = starts[x_lo + ncx * yy]; s < s_end; ++s) {
         const double dx = xi - sx[s], dy = yi - sy[s];
-        const double cut = ri + sr[s] + skin;
+        const double cut = ri + sr[s] + skin_;
         cand[nc] = items[s];
         nc += static_cast<std::size_t>((items[s] >= lowest) & (dx * dx + dy * dy < cut * cut));
       }
@@ -126,43 +140,53 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
     const std::size_t oi = old_of_new.empty() ? i : old_of_new[i];
     for (std::size_t c = 0; c < nc; ++c) {
       const std::uint32_t k = cand[c];
-      first.push_back(static_cast<std::uint32_t>(i));
-      second.push_back(k);
-      reduced_mass.push_back(d.mass[i] * d.mass[k] / (d.mass[i] + d.mass[k]));
-      radius_i.push_back(d.radius[i]);
-      radius_j.push_back(d.radius[k]);
-      double a = 0.0, b = 0.0;
-      std::uint64_t t = 0;
-      const std::size_t ok = old_of_new.empty() ? k : old_of_new[k];
-      if (oi != no_disc && ok != no_disc && oi < n_old && ok < n_old) {
-        for (std::uint32_t q = old_row_start_[oi]; q < old_row_start_[oi + 1]; ++q) {
-          const std::uint32_t p = old_by_row_[q];
-          if (old_second_[p] == ok) {
-            a = old_h0_[p];
-            b = old_h1_[p];
-            t = old_touching_[p];
-            break;
-          }
-        }
-      }
-      h0.push_back(a);
-      h1.push_back(b);
-      touching.push_back(t);
+      first_.push_back(static_cast<std::uint32_t>(i));
+      second_.push_back(k);
+      reduced_mass_.push_back(d.mass[i] * d.mass[k] / (d.mass[i] + d.mass[k]));
+      radius_i_.push_back(d.radius[i]);
+      radius_j_.push_back(d.radius[k]);
+      carry_history(oi, old_of_new.empty() ? k : old_of_new[k]);
     }
   }
-  touching_first(d);
-  reserve_scratch();
+}
 
-  // Displacement limits: M/2 for a mobile disc with nobody within the gap M (alone), skin/2
-  // for the others (needs_rebuild holds those to the rule of the two largest displacements).
-  // Cells are >= 2 r_max + skin wide, so the 5 x 5 block around a disc holds every disc
-  // within r_i + r_k + M, M = 2 r_max + 2 skin.
-  const double margin = 2.0 * rmax + 2.0 * skin;
+void VerletList::carry_history(std::size_t old_i, std::size_t old_j)
+{
+  // the history of the pair (old_i, old_j) of the previous list, or none (a new disc has the
+  // old index SIZE_MAX)
+  double a = 0.0, b = 0.0;
+  std::uint64_t t = 0;
+  if (old_i < n_old_ && old_j < n_old_) {
+    for (std::uint32_t q = old_row_start_[old_i]; q < old_row_start_[old_i + 1]; ++q) {
+      const std::uint32_t p = old_by_row_[q];
+      if (old_second_[p] == old_j) {
+        a = old_h0_[p];
+        b = old_h1_[p];
+        t = old_touching_[p];
+        break;
+      }
+    }
+  }
+  h0_.push_back(a);
+  h1_.push_back(b);
+  touching_.push_back(t);
+}
+
+void VerletList::set_displacement_limits(const Discs &d)
+{
+  // M/2 for a mobile disc with nobody within the gap M (alone), skin/2 for the others
+  // (needs_rebuild holds those to the rule of the two largest displacements). Cells are
+  // >= 2 r_max + skin wide, so the 5 x 5 block around a disc holds every disc within
+  // r_i + r_k + M, M = 2 r_max + 2 skin.
+  const std::size_t n = d.size(), ncx = grid_.ncx, ncy = grid_.ncy;
+  const double rmax = grid_.rmax;
+  const double margin = 2.0 * rmax + 2.0 * skin_;
   pair_count_.assign(n, 0);
-  for (std::size_t p = 0; p < first.size(); ++p) ++pair_count_[first[p]], ++pair_count_[second[p]];
-  limit_sq.assign(n, 0.25 * skin * skin);
-  for (std::size_t i = n_fixed; i < n; ++i) {
-    if (pair_count_[i] != 0 || cell < 2.0 * rmax + skin) continue;
+  for (std::size_t p = 0; p < first_.size(); ++p)
+    ++pair_count_[first_[p]], ++pair_count_[second_[p]];
+  limit_sq_.assign(n, 0.25 * skin_ * skin_);
+  for (std::size_t i = d.n_fixed; i < n; ++i) {
+    if (pair_count_[i] != 0 || grid_.cell < 2.0 * rmax + skin_) continue;
     const std::size_t cx = cell_of_[i] % ncx;
     const std::size_t cy = cell_of_[i] / ncx;
     bool alone = true;
@@ -180,7 +204,7 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
           }
         }
       }
-    if (alone) limit_sq[i] = 0.25 * margin * margin;
+    if (alone) limit_sq_[i] = 0.25 * margin * margin;
   }
 }
 
@@ -188,16 +212,16 @@ void VerletList::touching_first(const Discs &d)
 {
   // stable partition of the (first, second)-ordered pairs: touching at the build positions
   // first (the test of the force loop: rsq < (r_i + r_j)^2, bit for bit)
-  const std::size_t np = first.size();
+  const std::size_t np = first_.size();
   std::vector<std::uint32_t> &order = pair_count_;
   order.resize(np);
   std::vector<unsigned char> &touches = touches_;
   touches.resize(np);
   std::size_t n_touch = 0;
   for (std::size_t p = 0; p < np; ++p) {
-    const std::uint32_t i = first[p], j = second[p];
+    const std::uint32_t i = first_[p], j = second_[p];
     const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
-    const double rsum = radius_i[p] + radius_j[p];
+    const double rsum = radius_i_[p] + radius_j_[p];
     touches[p] = dx * dx + dy * dy < rsum * rsum;
     n_touch += touches[p];
   }
@@ -209,23 +233,22 @@ void VerletList::touching_first(const Discs &d)
     v.resize(np);
     for (std::size_t q = 0; q < np; ++q) v[q] = scratch[order[q]];
   };
-  permute(first, old_first_); // the old list is not needed any more
-  permute(second, old_first_);
-  permute(reduced_mass, old_h0_);
-  permute(radius_i, old_h0_);
-  permute(radius_j, old_h0_);
-  permute(h0, old_h0_);
-  permute(h1, old_h0_);
-  permute(touching, old_touching_);
-  mark_all_blocks();
+  permute(first_, old_first_); // the old list is not needed any more
+  permute(second_, old_first_);
+  permute(reduced_mass_, old_h0_);
+  permute(radius_i_, old_h0_);
+  permute(radius_j_, old_h0_);
+  permute(h0_, old_h0_);
+  permute(h1_, old_h0_);
+  permute(touching_, old_touching_);
 }
 
 bool VerletList::needs_rebuild(const Discs &d) const
 {
-  if (d.size() != x_ref.size() || d.size() != limit_sq.size()) return true;
-  const double *x = d.x.data(), *y = d.y.data(), *xr = x_ref.data(), *yr = y_ref.data();
-  const double *lim = limit_sq.data();
-  const double half_skin_sq = 0.25 * skin * skin;
+  if (d.size() != x_ref_.size() || d.size() != limit_sq_.size()) return true;
+  const double *x = d.x.data(), *y = d.y.data(), *xr = x_ref_.data(), *yr = y_ref_.data();
+  const double *lim = limit_sq_.data();
+  const double half_skin_sq = 0.25 * skin_ * skin_;
   int over = 0;
   double largest = 0.0; // largest squared displacement of a disc that is not alone
   const std::size_t n = d.size();
@@ -253,7 +276,33 @@ bool VerletList::needs_rebuild(const Discs &d) const
       runner_up = std::max(runner_up, d2);
   }
   // a margin of 1e-9 skin for the rounding of the squares and roots
-  return std::sqrt(largest) + std::sqrt(runner_up) > skin * (1.0 - 1e-9);
+  return std::sqrt(largest) + std::sqrt(runner_up) > skin_ * (1.0 - 1e-9);
+}
+
+VerletList::Saved VerletList::saved() const
+{
+  return {first_, second_, reduced_mass_, h0_, h1_, touching_, x_ref_, y_ref_, limit_sq_};
+}
+
+void VerletList::restore(Saved s, const Discs &d)
+{
+  ++generation_;
+  first_ = std::move(s.first);
+  second_ = std::move(s.second);
+  reduced_mass_ = std::move(s.reduced_mass);
+  h0_ = std::move(s.h0);
+  h1_ = std::move(s.h1);
+  touching_ = std::move(s.touching);
+  x_ref_ = std::move(s.x_ref);
+  y_ref_ = std::move(s.y_ref);
+  limit_sq_ = std::move(s.limit_sq);
+  // the radii as build() copies them
+  radius_i_.resize(first_.size());
+  radius_j_.resize(first_.size());
+  for (std::size_t p = 0; p < first_.size(); ++p) {
+    radius_i_[p] = d.radius[first_[p]];
+    radius_j_[p] = d.radius[second_[p]];
+  }
 }
 
 } // namespace sandpile::dem

@@ -11,10 +11,8 @@
 //
 // Pairs touching at the build positions come first, the others after them; each part is ordered
 // by i, then j. The order (and so the order in which forces are summed) depends only on the
-// state at the build. Between rebuilds the list is evaluated in blocks of `block_size` pairs,
-// and a block of which no pair touches now or touched at the previous evaluation is skipped
-// (its pairs have no force and zero history): about a third of the listed pairs of a pile do
-// not touch, and most of them sit in such blocks.
+// state at the build. The force loop (contact/force_loop.hpp) skips blocks of pairs none of which
+// touches; it learns of a new pair order from `generation()`.
 //
 // The history (h0, h1, touching) of each pair is carried over a rebuild, also across an
 // index change by stable compaction (old_of_new) or by appended discs.
@@ -30,66 +28,96 @@ namespace sandpile::dem {
 
 class VerletList {
 public:
-  // pair arrays (structure of arrays)
-  std::vector<std::uint32_t> first, second;
-  std::vector<double> reduced_mass, radius_i, radius_j;
-  std::vector<double> h0, h1; // history: paper (u_t, previous rate of u_t), lammps (u_t, -)
-  // pair was in contact at the last evaluation (0 or 1). 64 bits wide like the doubles: with a
-  // byte flag GCC vectorises the pair loop 64 pairs at a time and spills most of its registers.
-  std::vector<std::uint64_t> touching;
-  // scratch of the force loop: each pair's force on i and torques (sized with the list)
-  std::vector<double> pair_fx, pair_fy, pair_torque_i, pair_torque_j;
-  // scratch of contact/pair_differences: x_i - x_j, y_i - y_j, vx_i - vx_j, vy_i - vy_j per pair,
-  // and (x, y, vx, vy) per disc
-  std::vector<double> pair_dx, pair_dy, pair_dvx, pair_dvy, packed_state;
-  // per block of block_size pairs: some pair touched at the last evaluation (1 after a build)
-  static constexpr std::size_t block_size = 8;
-  std::vector<unsigned char> block_touching;
-  std::vector<unsigned char> block_live;         // scratch: blocks evaluated this time
-  std::vector<unsigned char> block_touching_now; // scratch: written by pair_differences
-  // positions of the build; each disc's squared displacement limit: (M/2)^2 for a disc alone,
-  // (skin/2)^2 for the others (which needs_rebuild holds to the two-largest rule)
-  std::vector<double> x_ref, y_ref, limit_sq;
-  double skin = 0.3;
-  long builds = 0;
+  // The contact history of every pair, as the force loop updates it: h0, h1 (paper mode: u_t and
+  // the previous rate of u_t; LAMMPS-equivalent mode: u_t and unused) and whether the pair
+  // touched at the last evaluation (0 or 1; 64 bits wide like the doubles: with a byte flag GCC
+  // vectorises the pair loop 64 pairs at a time and spills most of its registers).
+  struct History {
+    double *h0, *h1;
+    std::uint64_t *touching;
+  };
+  // What a checkpoint holds of the list: the pairs, their history and the build positions with
+  // each disc's squared displacement limit (the per-pair radii come from the discs).
+  struct Saved {
+    std::vector<std::uint32_t> first, second;
+    std::vector<double> reduced_mass, h0, h1;
+    std::vector<std::uint64_t> touching;
+    std::vector<double> x_ref, y_ref, limit_sq;
+  };
 
-  std::size_t pairs() const { return first.size(); }
+  explicit VerletList(double skin = 0.3) : skin_(skin) {}
 
   // Build from the current positions. `old_of_new[k]` = index disc k had when the current
   // list was built (SIZE_MAX for a new disc); empty = same indices (appended discs are new).
   void build(const Discs &d, const std::vector<std::size_t> &old_of_new = {});
 
-  void reserve_scratch()
-  {
-    if (pair_fx.size() != first.size()) {
-      pair_fx.resize(first.size());
-      pair_fy.resize(first.size());
-      pair_torque_i.resize(first.size());
-      pair_torque_j.resize(first.size());
-      pair_dx.resize(first.size());
-      pair_dy.resize(first.size());
-      pair_dvx.resize(first.size());
-      pair_dvy.resize(first.size());
-    }
-  }
-
-  // Puts the pairs touching at the positions of `d` first (both parts keep their order) and
-  // marks every block for evaluation. Called by build().
-  void touching_first(const Discs &d);
-  // Every block is evaluated at the next evaluation (after the pairs are set directly).
-  void mark_all_blocks() { block_touching.assign((pairs() + block_size - 1) / block_size, 1); }
-
   // Since the build, the two largest displacements of the discs that are not alone add up to
   // the skin, or a disc alone moved more than M/2 (or discs were added or removed).
   bool needs_rebuild(const Discs &d) const;
 
+  std::size_t pairs() const { return first_.size(); }
+  // pair p is (first()[p], second()[p]), first < second
+  const std::vector<std::uint32_t> &first() const { return first_; }
+  const std::vector<std::uint32_t> &second() const { return second_; }
+  const std::vector<double> &reduced_mass() const { return reduced_mass_; }
+  const std::vector<double> &radius_i() const { return radius_i_; }
+  const std::vector<double> &radius_j() const { return radius_j_; }
+  const std::vector<double> &h0() const { return h0_; }
+  const std::vector<double> &h1() const { return h1_; }
+  const std::vector<std::uint64_t> &touching() const { return touching_; }
+  History history() { return {h0_.data(), h1_.data(), touching_.data()}; }
+  // each disc's squared displacement limit since the build: (M/2)^2 for a disc alone,
+  // (skin/2)^2 for the others (which needs_rebuild holds to the two-largest rule)
+  const std::vector<double> &limit_sq() const { return limit_sq_; }
+  // the list was built (or restored) for this many discs
+  std::size_t discs_at_build() const { return x_ref_.size(); }
+
+  double skin() const { return skin_; }
+  long builds() const { return builds_; }
+  void set_builds(long builds) { builds_ = builds; }
+  // changes whenever the pairs are replaced (build, restore): the force loop's cue that the
+  // pair order, and so its per-block flags, are new
+  std::uint64_t generation() const { return generation_; }
+
+  Saved saved() const;
+  // Replace the list by a saved one (checked by the reader) for the discs `d`.
+  void restore(Saved s, const Discs &d);
+
 private:
-  // cell list scratch (grow-only)
+  // A cell list over the bounding box of the discs; a cell is at least 2 r_max + skin wide so
+  // that all partners of a disc lie in its own and the 8 surrounding cells.
+  struct Grid {
+    double xmin = 0.0, ymin = 0.0, cell = 1.0, inv_cell = 1.0, rmax = 0.0;
+    std::size_t ncx = 1, ncy = 1;
+  };
+
+  // the steps of build()
+  void keep_previous_list();
+  void bin_discs(const Discs &d);
+  void find_pairs(const Discs &d, const std::vector<std::size_t> &old_of_new);
+  void carry_history(std::size_t old_i, std::size_t old_j);
+  void touching_first(const Discs &d);
+  void set_displacement_limits(const Discs &d);
+
+  // the pairs (structure of arrays) and their history
+  std::vector<std::uint32_t> first_, second_;
+  std::vector<double> reduced_mass_, radius_i_, radius_j_;
+  std::vector<double> h0_, h1_;
+  std::vector<std::uint64_t> touching_;
+  // positions of the build and the displacement limits
+  std::vector<double> x_ref_, y_ref_, limit_sq_;
+  double skin_;
+  long builds_ = 0;
+  std::uint64_t generation_ = 0;
+
+  // cell list of the last build (grow-only scratch)
+  Grid grid_;
   std::vector<std::uint32_t> cell_start_, cell_items_, cell_of_;
   std::vector<std::uint32_t> candidates_, pair_count_;
   std::vector<double> sorted_x_, sorted_y_, sorted_r_; // positions, radii in cell order
   std::vector<unsigned char> touches_;                 // touching_first's flags
   // previous list, for the history carry-over
+  std::size_t n_old_ = 0;
   std::vector<std::uint32_t> old_first_, old_second_, old_row_start_, old_by_row_;
   std::vector<double> old_h0_, old_h1_;
   std::vector<std::uint64_t> old_touching_;
