@@ -7,7 +7,7 @@ namespace sandpile::dem {
 
 // Two passes per evaluation (measured faster here than one fused scalar pass):
 //  1. per pair, independent of all other pairs: geometry, the law, the history update, the
-//     pair's force and torques into the list's scratch arrays. No stores to disc arrays, no
+//     pair's force and torques into the loop's scratch arrays. No stores to disc arrays, no
 //     branches (selects only): GCC vectorises it. The differences of the disc states come from
 //     pair_differences() (the random reads of the discs, done ahead), the spins by gathers.
 //  2. accumulation of the pair forces into the discs, in pair order (i, then j), so the sums
@@ -138,14 +138,16 @@ void ForceLoop::accumulate(Discs &d, const VerletList &list) const
   });
 }
 
-template <CoulombRule Rule>
-void ForceLoop::paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
+// The pair loop of both contact laws: the evaluator gives the forces of a touching pair and its
+// new history; a pair not touching gets no force and zero history (LAMMPS: untouchflag).
+template <class Evaluator>
+void ForceLoop::evaluate(Discs &d, VerletList &list, const Evaluator &evaluator)
 {
   prepare(d, list);
   const std::uint32_t *first = list.first().data(), *second = list.second().data();
   const double *m_r = list.reduced_mass().data();
   const VerletList::History history = list.history();
-  double *u_t = history.h0, *rate_prev = history.h1;
+  double *u_t = history.h0, *rate = history.h1;
   std::uint64_t *touching = history.touching;
   double *pfx = pair_fx_.data(), *pfy = pair_fy_.data();
   double *pti = pair_torque_i_.data(), *ptj = pair_torque_j_.data();
@@ -155,76 +157,42 @@ void ForceLoop::paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &l
     // signed 32-bit indices: the vector gathers take them as they are
     const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
     const PairGeometry g = geometry(in, p, i, j, rad_i[p], rad_j[p]);
-    const PaperContactForce c = law.evaluate_with<Rule>(g.delta, g.v_n, g.slip, m_r[p], u_t[p]);
-    // AB2 for u_t; Euler on the contact's first step (no previous rate)
-    const double increment =
-        touching[p] ? dt * (1.5 * c.u_t_rate - 0.5 * rate_prev[p]) : dt * c.u_t_rate;
-    u_t[p] = g.touch ? c.u_t + increment : 0.0;
-    rate_prev[p] = g.touch ? c.u_t_rate : 0.0;
+    ContactHistory h{u_t[p], Evaluator::uses_rate ? rate[p] : 0.0, touching[p] != 0};
+    const ContactForce c = evaluator({g.delta, g.v_n, g.slip, m_r[p], rad_i[p], rad_j[p]}, h);
+    u_t[p] = g.touch ? h.u_t : 0.0;
+    if constexpr (Evaluator::uses_rate) rate[p] = g.touch ? h.rate : 0.0;
     touching[p] = g.touch ? 1 : 0;
     const double f_n = g.touch ? c.f_n : 0.0, f_t = g.touch ? c.f_t : 0.0;
     pfx[p] = f_n * g.nx + f_t * g.ny; // force on i: f_n n + f_t t
     pfy[p] = f_n * g.ny - f_t * g.nx;
-    pti[p] = rad_i[p] * f_t;
-    ptj[p] = rad_j[p] * f_t;
-  });
-}
-
-template <bool HistoryUpdate>
-void ForceLoop::lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt)
-{
-  prepare(d, list);
-  const std::uint32_t *first = list.first().data(), *second = list.second().data();
-  const double *m_eff = list.reduced_mass().data();
-  const VerletList::History history = list.history();
-  double *u_t = history.h0;
-  std::uint64_t *touching = history.touching;
-  double *pfx = pair_fx_.data(), *pfy = pair_fy_.data();
-  double *pti = pair_torque_i_.data(), *ptj = pair_torque_j_.data();
-  const double *rad_i = list.radius_i().data(), *rad_j = list.radius_j().data();
-  const PairInputs in(d, differences_);
-  for_live_pairs(block_live_, list.pairs(), [=](std::size_t p) {
-    // signed 32-bit indices: the vector gathers take them as they are
-    const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
-    const PairGeometry g = geometry(in, p, i, j, rad_i[p], rad_j[p]);
-    double u = u_t[p];
-    const LammpsContactForce c = law.evaluate_with<HistoryUpdate>(g.delta, g.v_n, g.slip, m_eff[p],
-                                                                  rad_i[p], rad_j[p], dt, u);
-    // untouchflag: LAMMPS zeroes the history of a listed pair that does not touch
-    u_t[p] = g.touch ? u : 0.0;
-    touching[p] = g.touch ? 1 : 0;
-    const double f_n = g.touch ? c.f_n : 0.0, f_t = g.touch ? c.f_t : 0.0;
-    pfx[p] = f_n * g.nx + f_t * g.ny;
-    pfy[p] = f_n * g.ny - f_t * g.nx;
     pti[p] = g.touch ? c.torque_i : 0.0;
     ptj[p] = g.touch ? c.torque_j : 0.0;
   });
+  accumulate(d, list);
 }
 
 void ForceLoop::paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
 {
   switch (law.rule) {
   case CoulombRule::freeze:
-    paper_pairs<CoulombRule::freeze>(d, list, law, dt);
+    evaluate(d, list, PaperEvaluator<CoulombRule::freeze>{law, dt});
     break;
   case CoulombRule::truncate:
-    paper_pairs<CoulombRule::truncate>(d, list, law, dt);
+    evaluate(d, list, PaperEvaluator<CoulombRule::truncate>{law, dt});
     break;
   case CoulombRule::freeze_growth:
-    paper_pairs<CoulombRule::freeze_growth>(d, list, law, dt);
+    evaluate(d, list, PaperEvaluator<CoulombRule::freeze_growth>{law, dt});
     break;
   }
-  accumulate(d, list);
 }
 
 void ForceLoop::lammps_forces(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
                               LammpsEvaluation evaluation)
 {
   if (evaluation == LammpsEvaluation::step)
-    lammps_pairs<true>(d, list, law, dt);
+    evaluate(d, list, LammpsEvaluator<true>{law, dt});
   else
-    lammps_pairs<false>(d, list, law, dt);
-  accumulate(d, list);
+    evaluate(d, list, LammpsEvaluator<false>{law, dt});
 }
 
 } // namespace sandpile::dem
