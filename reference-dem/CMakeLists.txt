@@ -1,19 +1,25 @@
 # Reference DEM: the engine library (sandpile_dem) and the `sandpile-dem` executable.
-# Folder per job under src/: core (parameters, disc storage, the run), contact (contact laws and
-# the pair loop), neighbor (cell/Verlet list), integrate (AB2, velocity Verlet), feed, io, app.
+# Folder per job under src/: core (parameters, disc storage, insertion and removal, the run),
+# contact (contact laws and the pair loop), neighbor (cell/Verlet list), integrate (AB2, velocity
+# Verlet, the step order of each mode), feed, io (files, checkpoints, run outputs), app.
 add_library(sandpile_dem
   src/core/parameters.cpp
   src/core/discs.cpp
+  src/core/population.cpp
   src/core/simulation.cpp
   src/contact/force_loop.cpp
   src/contact/spring_dashpot.cpp
   src/contact/pair_differences.cpp
   src/neighbor/verlet_list.cpp
+  src/integrate/paper_step.cpp
+  src/integrate/lammps_step.cpp
   src/feed/feeder.cpp
+  src/io/checkpoint.cpp
   src/io/checkpoint_file.cpp
   src/io/config.cpp
   src/io/dump_file.cpp
   src/io/lammps_data.cpp
+  src/io/run_outputs.cpp
   src/io/state_text.cpp)
 add_library(sandpile::dem ALIAS sandpile_dem)
 target_include_directories(sandpile_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sandpile/series.hpp>
 
+#include "io/run_outputs.hpp"
 #include "test_support.hpp"
 
 using namespace sandpile::dem;
@@ -64,7 +65,7 @@ TEST(Run, SeriesFilesReadBackInTextAndHdf5)
   p.duration = 20.0;
   Simulation sim(p);
   sim.run();
-  sim.write_outputs();
+  write_run_outputs(sim);
   for (const char *ext : {".txt", ".h5"}) {
     sandpile::Series top = sandpile::read_series(p.output + ".top" + ext);
     sandpile::Series energy = sandpile::read_series(p.output + ".energy" + ext);

@@ -9,6 +9,7 @@
 #include "core/simulation.hpp"
 #include "io/binary.hpp"
 #include "io/config.hpp"
+#include "io/run_outputs.hpp"
 
 #ifndef SANDPILE_VERSION
 #define SANDPILE_VERSION "unknown"
@@ -98,7 +99,7 @@ int main(int argc, char **argv)
       sim.run();
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     const double cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-    sim.write_outputs();
+    write_run_outputs(sim);
     const auto &c = sim.counters();
     if (c.overlaps > 0)
       std::fprintf(stderr,

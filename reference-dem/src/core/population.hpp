@@ -1,0 +1,73 @@
+// The discs of a run and their pair list, kept consistent through insertions and removals:
+// disc ids, the fed disc queued for insertion, the index map of a removal the list has not seen
+// yet (so that the contact history follows its pairs), whether the list is current, and the
+// counts of discs in and out.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "core/discs.hpp"
+#include "feed/feeder.hpp"
+#include "neighbor/verlet_list.hpp"
+
+namespace sandpile::dem {
+
+struct RunCounters {
+  long initial = 0;  // mobile discs at the start (from --initial)
+  long fed = 0;      // discs inserted by the feeder
+  long removed = 0;  // discs removed below removal_y
+  long overlaps = 0; // fed discs released overlapping an existing disc (inserted anyway)
+};
+
+class Population {
+public:
+  static constexpr std::size_t none = static_cast<std::size_t>(-1);
+
+  explicit Population(double skin) : list_(skin) {}
+
+  // n fixed discs of diameter 1, touching, centres y = 0, symmetric about x = 0
+  void build_floor(int n);
+  // Add a mobile disc (tests, state files, the feed). Returns its index.
+  std::size_t add(double x, double y, double vx, double vy, double omega, double diameter,
+                  int type);
+
+  // The feed's next disc, inserted at the next insert_queued().
+  void queue(const FedDisc &disc)
+  {
+    pending_ = disc;
+    insert_pending_ = true;
+  }
+  bool has_queued() const { return insert_pending_; }
+  // Insert the queued disc at rest (counted as fed; a release inside another disc is counted as
+  // an overlap and inserted anyway). Returns its index, or `none` if no disc was queued.
+  std::size_t insert_queued();
+  // Remove the mobile discs below y (counted), keeping the order of the others. Returns the old
+  // index of each new index, or an empty map if none was removed.
+  std::vector<std::size_t> remove_below(double y);
+
+  // The pair list holds every touching pair of the current positions and indices.
+  bool pairs_current() const { return !rebuild_pending_ && !list_.needs_rebuild(discs_); }
+  void update_pairs();
+
+  Discs &discs() { return discs_; }
+  const Discs &discs() const { return discs_; }
+  VerletList &pairs() { return list_; }
+  const VerletList &pairs() const { return list_; }
+  RunCounters &counters() { return counters_; }
+  const RunCounters &counters() const { return counters_; }
+
+private:
+  friend struct CheckpointCodec; // io/checkpoint.cpp: the checkpoint format
+
+  Discs discs_;
+  VerletList list_;
+  RunCounters counters_;
+  long next_id_ = 1;
+  bool rebuild_pending_ = true;         // an insertion or removal since the last build
+  std::vector<std::size_t> old_of_new_; // pending index map of a removal
+  bool insert_pending_ = false;
+  FedDisc pending_{};
+};
+
+} // namespace sandpile::dem

@@ -1,0 +1,38 @@
+// The order of one step of the LAMMPS-equivalent mode (velocity Verlet, as LAMMPS orders a
+// step), with the flag only this mode has: before the first step, and after a disc was added
+// between steps, LAMMPS's setup() evaluates the forces without a history update; then the first
+// half kick and drift; insertion of a queued fed disc (LAMMPS inserts in pre_exchange, after the
+// drift, with v = 0); rebuild if needed; forces; second half kick.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "contact/force_loop.hpp"
+#include "contact/lammps_law.hpp"
+#include "core/parameters.hpp"
+#include "core/population.hpp"
+
+namespace sandpile::dem {
+
+class LammpsStepper {
+public:
+  explicit LammpsStepper(const Parameters &p) : law_(LammpsContactLaw::from(p)), dt_(p.dt) {}
+
+  // One step from t to t + dt under gravity (gx, gy).
+  void step(Population &population, ForceLoop &forces, double gx, double gy);
+
+  // forces on a disc added between steps are computed before its first kick
+  void disc_added(std::size_t) { setup_done_ = false; }
+  void discs_compacted(const std::vector<std::size_t> &) {}
+  void new_start() { setup_done_ = false; }
+
+private:
+  friend struct CheckpointCodec; // io/checkpoint.cpp: the checkpoint format
+
+  LammpsContactLaw law_;
+  double dt_;
+  bool setup_done_ = false; // the setup() force evaluation is done
+};
+
+} // namespace sandpile::dem

@@ -1,0 +1,23 @@
+// The files a run writes at its end, and the metadata every series file carries: the series
+// (text and/or HDF5, `formats`), a checkpoint-format saved pile (`save_state`), the final disc
+// state as text (`write_final`) and as a LAMMPS data file (`write_lammps_data`).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sandpile::dem {
+
+class Simulation;
+
+// The parameter lines of the series files: engine, version, commit, T, H, seed, dt, the contact
+// law and integrator, every other parameter except the file names, and the run's disc counts
+// and end time.
+std::vector<std::pair<std::string, std::string>> run_parameters(const Simulation &sim);
+// Every file the parameters ask for, each written atomically.
+void write_run_outputs(const Simulation &sim);
+// The mobile discs as a text state file (io/state_text.hpp).
+void write_state_text(const Simulation &sim, const std::string &path);
+
+} // namespace sandpile::dem
