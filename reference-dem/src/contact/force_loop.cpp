@@ -13,6 +13,15 @@ namespace sandpile::dem {
 //  2. accumulation of the pair forces into the discs, in pair order (i, then j), so the sums
 //     come out the same whatever the vector width.
 // A pair whose discs do not touch gets zero force and its history reset (u_t = 0).
+//
+// The pass 1 loop is written twice, paper_pairs<Rule> and lammps_pairs<HistoryUpdate>, because
+// the two laws' evaluate() differ (the paper's law returns u_t and its rate, and the loop does
+// the AB2 of u_t; LAMMPS's updates u_t in place and returns the torques). One loop for both,
+// through a common evaluator (geometry, m_r, radii and history in; f_n, f_t, torques and
+// history out), was measured: identical results, but more instructions executed (callgrind,
+// 2000 steps from the bench pile of bench/reference-dem/bench.sh, -march=x86-64-v3): paper mode
+// 149.5e6 instead of 138.4e6 in the loop (+8.0%, +1.6% of the whole run), LAMMPS-equivalent
+// mode 141.4e6 instead of 139.3e6 (+1.5%, +0.3%). So the two loops stay.
 
 namespace {
 
@@ -138,16 +147,14 @@ void ForceLoop::accumulate(Discs &d, const VerletList &list) const
   });
 }
 
-// The pair loop of both contact laws: the evaluator gives the forces of a touching pair and its
-// new history; a pair not touching gets no force and zero history (LAMMPS: untouchflag).
-template <class Evaluator>
-void ForceLoop::evaluate(Discs &d, VerletList &list, const Evaluator &evaluator)
+template <CoulombRule Rule>
+void ForceLoop::paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
 {
   prepare(d, list);
   const std::uint32_t *first = list.first().data(), *second = list.second().data();
   const double *m_r = list.reduced_mass().data();
   const VerletList::History history = list.history();
-  double *u_t = history.h0, *rate = history.h1;
+  double *u_t = history.h0, *rate_prev = history.h1;
   std::uint64_t *touching = history.touching;
   double *pfx = pair_fx_.data(), *pfy = pair_fy_.data();
   double *pti = pair_torque_i_.data(), *ptj = pair_torque_j_.data();
@@ -157,42 +164,76 @@ void ForceLoop::evaluate(Discs &d, VerletList &list, const Evaluator &evaluator)
     // signed 32-bit indices: the vector gathers take them as they are
     const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
     const PairGeometry g = geometry(in, p, i, j, rad_i[p], rad_j[p]);
-    ContactHistory h{u_t[p], Evaluator::uses_rate ? rate[p] : 0.0, touching[p] != 0};
-    const ContactForce c = evaluator({g.delta, g.v_n, g.slip, m_r[p], rad_i[p], rad_j[p]}, h);
-    u_t[p] = g.touch ? h.u_t : 0.0;
-    if constexpr (Evaluator::uses_rate) rate[p] = g.touch ? h.rate : 0.0;
+    const PaperContactForce c = law.evaluate_with<Rule>(g.delta, g.v_n, g.slip, m_r[p], u_t[p]);
+    // AB2 for u_t; Euler on the contact's first step (no previous rate)
+    const double increment =
+        touching[p] ? dt * (1.5 * c.u_t_rate - 0.5 * rate_prev[p]) : dt * c.u_t_rate;
+    u_t[p] = g.touch ? c.u_t + increment : 0.0;
+    rate_prev[p] = g.touch ? c.u_t_rate : 0.0;
     touching[p] = g.touch ? 1 : 0;
     const double f_n = g.touch ? c.f_n : 0.0, f_t = g.touch ? c.f_t : 0.0;
     pfx[p] = f_n * g.nx + f_t * g.ny; // force on i: f_n n + f_t t
     pfy[p] = f_n * g.ny - f_t * g.nx;
+    pti[p] = rad_i[p] * f_t;
+    ptj[p] = rad_j[p] * f_t;
+  });
+}
+
+template <bool HistoryUpdate>
+void ForceLoop::lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt)
+{
+  prepare(d, list);
+  const std::uint32_t *first = list.first().data(), *second = list.second().data();
+  const double *m_eff = list.reduced_mass().data();
+  const VerletList::History history = list.history();
+  double *u_t = history.h0;
+  std::uint64_t *touching = history.touching;
+  double *pfx = pair_fx_.data(), *pfy = pair_fy_.data();
+  double *pti = pair_torque_i_.data(), *ptj = pair_torque_j_.data();
+  const double *rad_i = list.radius_i().data(), *rad_j = list.radius_j().data();
+  const PairInputs in(d, differences_);
+  for_live_pairs(block_live_, list.pairs(), [=](std::size_t p) {
+    // signed 32-bit indices: the vector gathers take them as they are
+    const int i = static_cast<int>(first[p]), j = static_cast<int>(second[p]);
+    const PairGeometry g = geometry(in, p, i, j, rad_i[p], rad_j[p]);
+    double u = u_t[p];
+    const LammpsContactForce c = law.evaluate_with<HistoryUpdate>(g.delta, g.v_n, g.slip, m_eff[p],
+                                                                  rad_i[p], rad_j[p], dt, u);
+    // untouchflag: LAMMPS zeroes the history of a listed pair that does not touch
+    u_t[p] = g.touch ? u : 0.0;
+    touching[p] = g.touch ? 1 : 0;
+    const double f_n = g.touch ? c.f_n : 0.0, f_t = g.touch ? c.f_t : 0.0;
+    pfx[p] = f_n * g.nx + f_t * g.ny;
+    pfy[p] = f_n * g.ny - f_t * g.nx;
     pti[p] = g.touch ? c.torque_i : 0.0;
     ptj[p] = g.touch ? c.torque_j : 0.0;
   });
-  accumulate(d, list);
 }
 
 void ForceLoop::paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
 {
   switch (law.rule) {
   case CoulombRule::freeze:
-    evaluate(d, list, PaperEvaluator<CoulombRule::freeze>{law, dt});
+    paper_pairs<CoulombRule::freeze>(d, list, law, dt);
     break;
   case CoulombRule::truncate:
-    evaluate(d, list, PaperEvaluator<CoulombRule::truncate>{law, dt});
+    paper_pairs<CoulombRule::truncate>(d, list, law, dt);
     break;
   case CoulombRule::freeze_growth:
-    evaluate(d, list, PaperEvaluator<CoulombRule::freeze_growth>{law, dt});
+    paper_pairs<CoulombRule::freeze_growth>(d, list, law, dt);
     break;
   }
+  accumulate(d, list);
 }
 
 void ForceLoop::lammps_forces(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
                               LammpsEvaluation evaluation)
 {
   if (evaluation == LammpsEvaluation::step)
-    evaluate(d, list, LammpsEvaluator<true>{law, dt});
+    lammps_pairs<true>(d, list, law, dt);
   else
-    evaluate(d, list, LammpsEvaluator<false>{law, dt});
+    lammps_pairs<false>(d, list, law, dt);
+  accumulate(d, list);
 }
 
 } // namespace sandpile::dem

@@ -1,6 +1,5 @@
-// Contact forces of all listed pairs: geometry per pair, the law's evaluator (evaluator.hpp: one
-// loop for both laws), accumulation into the discs' fx, fy, torque (contact forces only; gravity
-// is the integrator's). The loop
+// Contact forces of all listed pairs: geometry per pair, the law's evaluator, accumulation
+// into the discs' fx, fy, torque (contact forces only; gravity is the integrator's). The loop
 // owns its scratch: the per-pair state differences and forces, and the per-block flags by
 // which it skips the blocks of pairs none of which touches.
 #pragma once
@@ -35,7 +34,10 @@ public:
   const std::vector<unsigned char> &block_live() const { return block_live_; }
 
 private:
-  template <class Evaluator> void evaluate(Discs &d, VerletList &list, const Evaluator &evaluator);
+  template <CoulombRule Rule>
+  void paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double dt);
+  template <bool HistoryUpdate>
+  void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt);
   void prepare(const Discs &d, VerletList &list);
   void accumulate(Discs &d, const VerletList &list) const;
 

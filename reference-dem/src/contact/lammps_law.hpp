@@ -20,13 +20,15 @@
 
 #include <cmath>
 
-#include "contact/evaluator.hpp"
 #include "core/parameters.hpp"
 
 namespace sandpile::dem {
 
-// f_n = Fntot (force on i along n), f_t the tangential force on i along t, z torques
-using LammpsContactForce = ContactForce;
+struct LammpsContactForce {
+  double f_n;                // Fntot (force on i along n)
+  double f_t;                // tangential force on i along t
+  double torque_i, torque_j; // z torques
+};
 
 struct LammpsContactLaw {
   double k_n, k_t, eta, mu;
@@ -57,20 +59,6 @@ struct LammpsContactLaw {
     const double f_t = k_t * m_eff * u;
     // dist_to_contact = r - delta/2; torque = -dist (n x fs)_z = dist * f_t
     return {m_eff * f_unit, f_t, (r_i - 0.5 * delta) * f_t, (r_j - 0.5 * delta) * f_t};
-  }
-};
-
-// The pair loop's evaluator (evaluator.hpp) of this law; HistoryUpdate = false is LAMMPS's
-// setup() evaluation. History: u_t only.
-template <bool HistoryUpdate> struct LammpsEvaluator {
-  LammpsContactLaw law;
-  double dt;
-  static constexpr bool uses_rate = false;
-
-  ContactForce operator()(const ContactInput &in, ContactHistory &h) const
-  {
-    return law.evaluate_with<HistoryUpdate>(in.delta, in.v_n, in.slip, in.m_r, in.r_i, in.r_j, dt,
-                                            h.u_t);
   }
 };
 

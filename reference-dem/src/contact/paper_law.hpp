@@ -18,7 +18,6 @@
 
 #include <cmath>
 
-#include "contact/evaluator.hpp"
 #include "core/parameters.hpp"
 
 namespace sandpile::dem {
@@ -80,25 +79,6 @@ struct PaperContactLaw {
       rate = -slip;
     }
     return {m_r * f_unit, k_t * m_r * u_t, u_t, rate};
-  }
-};
-
-// The pair loop's evaluator (evaluator.hpp) of this law, the rule fixed at compile time: the
-// forces of this instant, torques r_i f_t and r_j f_t, and u_t advanced by one step of
-// Adams-Bashforth 2 from its rate (history: u_t and the previous rate); a contact's first step
-// (no previous rate) is an Euler step.
-template <CoulombRule Rule> struct PaperEvaluator {
-  PaperContactLaw law;
-  double dt;
-  static constexpr bool uses_rate = true;
-
-  ContactForce operator()(const ContactInput &in, ContactHistory &h) const
-  {
-    const PaperContactForce c = law.evaluate_with<Rule>(in.delta, in.v_n, in.slip, in.m_r, h.u_t);
-    const double increment = h.touched ? dt * (1.5 * c.u_t_rate - 0.5 * h.rate) : dt * c.u_t_rate;
-    h.u_t = c.u_t + increment;
-    h.rate = c.u_t_rate;
-    return {c.f_n, c.f_t, in.r_i * c.f_t, in.r_j * c.f_t};
   }
 };
 
