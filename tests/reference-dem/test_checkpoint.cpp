@@ -69,39 +69,31 @@ TEST(Checkpoint, RestartGivesBitIdenticalSeries)
   }
 }
 
-// Found by fuzzing (tests/fuzz/fuzz_checkpoint.cpp, from a real checkpoint): the pairs' radii
-// were not restored, so a run resumed from a checkpoint whose pair list was still current (no
-// rebuild on its first step) read them from an empty array, a segmentation fault. The
-// checkpoints above fall on feeds (t = 15, 30, 45 with T = 3), whose insertion rebuilds the
-// list; these fall between feeds (t = 10, 20).
-TEST(Checkpoint, RestartBetweenFeedsWithTheListStillCurrent)
+// A checkpoint between two feed times (T = 3, checkpoints every 10): no insertion follows the
+// restart, so the first steps run on the pair list as restored, not on a rebuilt one.
+TEST(Checkpoint, RestartBetweenFeedTimesRunsOnTheRestoredPairList)
 {
   for (Mode mode : {Mode::paper, Mode::lammps}) {
-    Parameters p = restart_case(mode, "between-feeds");
-    p.duration = 30.0;
+    Parameters p = restart_case(mode, "between");
+    p.coulomb = CoulombRule::truncate;
+    p.duration = 60.0;
     Simulation whole(p);
     whole.run();
-
     Parameters pk = p;
-    pk.checkpoint = temp_path("between-feeds.ckpt");
+    pk.checkpoint = temp_path("between.ckpt");
     pk.checkpoint_interval = 10.0;
     std::remove(pk.checkpoint.c_str());
     {
       Simulation killed(pk);
-      while (killed.time() < 25.0) killed.step();
+      while (killed.time() < 56.0) killed.step();
     }
     Parameters pr = pk;
     pr.restart = pk.checkpoint;
     Simulation resumed(pr);
-    ASSERT_EQ(resumed.steps_done(), 20000);
-    const VerletList &list = resumed.pairs();
-    ASSERT_GT(list.pairs(), 0u);
-    ASSERT_EQ(list.radius_i.size(), list.pairs()) << to_string(mode);
-    ASSERT_EQ(list.radius_j.size(), list.pairs()) << to_string(mode);
-    for (std::size_t q = 0; q < list.pairs(); ++q) {
-      EXPECT_EQ(list.radius_i[q], resumed.discs().radius[list.first[q]]);
-      EXPECT_EQ(list.radius_j[q], resumed.discs().radius[list.second[q]]);
-    }
+    EXPECT_EQ(resumed.steps_done(), 50000);
+    const long builds = resumed.pairs().builds();
+    resumed.step();
+    EXPECT_EQ(resumed.pairs().builds(), builds) << to_string(mode) << ": the list was rebuilt";
     resumed.run();
     EXPECT_EQ(resumed.top_series().columns, whole.top_series().columns) << to_string(mode);
     EXPECT_EQ(resumed.energy_series().columns, whole.energy_series().columns);

@@ -9,6 +9,7 @@
 #include "core/simulation.hpp"
 #include "io/binary.hpp"
 #include "io/config.hpp"
+#include "io/run_outputs.hpp"
 
 #ifndef SANDPILE_VERSION
 #define SANDPILE_VERSION "unknown"
@@ -101,7 +102,7 @@ int main(int argc, char **argv)
       sim.run();
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     const double cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-    sim.write_outputs();
+    write_run_outputs(sim);
     const auto &c = sim.counters();
     if (c.overlaps > 0)
       std::fprintf(stderr,
@@ -118,7 +119,7 @@ int main(int argc, char **argv)
                  sim.steps_done() - step0, seconds,
                  seconds > 0 ? (sim.steps_done() - step0) / seconds : 0.0, cpu_seconds,
                  cpu_seconds > 0 ? (sim.steps_done() - step0) / cpu_seconds : 0.0, c.initial, c.fed,
-                 sim.discs().mobile(), c.removed, sim.pairs().pairs(), sim.pairs().builds);
+                 sim.discs().mobile(), c.removed, sim.pairs().pairs(), sim.pairs().builds());
     return 0;
   } catch (const ConfigError &e) {
     std::fprintf(stderr, "sandpile-dem: configuration error: %s\n", e.what());
