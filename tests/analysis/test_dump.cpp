@@ -281,3 +281,56 @@ TEST(Dump, DefaultPrecisionDumpsGetAWarningNamingTheFix)
   ASSERT_EQ(both.warnings.size(), 1U);
   EXPECT_NE(both.warnings[0].find("rounded.dump"), std::string::npos);
 }
+
+// Found while writing the dump fuzz target (tests/fuzz/fuzz_dump.cpp): the arrays were sized
+// to NUMBER OF ATOMS before any atom line was read, so a count of 10^12 asked for 8 TB and
+// threw std::bad_alloc instead of a DumpError naming the file. A real count above the first
+// allocation (64k atoms) still reads every atom.
+TEST(Dump, AnAtomCountBeyondTheFileIsATruncatedSnapshot)
+{
+  const std::string dir = fresh_dir();
+  const std::string header = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n";
+  const std::string box = "ITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
+                          "ITEM: ATOMS id type x y vx vy omegaz radius\n";
+  const std::string p = dir + "/huge-count.dump";
+  write_text(p, header + "1000000000000\n" + box + "1 1 0 0 0 0 0 0.5\n");
+  expect_dump_error([&] { recompute_from_dumps({p}, RecomputeOptions{}); },
+                    {p + ":10:", "truncated", "1 of 1000000000000 atom lines"});
+
+  const std::size_t n = 70000;
+  std::string many = header + std::to_string(n) + "\n" + box;
+  for (std::size_t k = 1; k <= n; ++k)
+    many += std::to_string(k) + " 2 " + std::to_string(k) + " 5 0 0 0 0.5\n";
+  write_text(dir + "/many.dump", many);
+  DumpReader reader(dir + "/many.dump");
+  DumpSnapshot snap;
+  ASSERT_TRUE(reader.next(snap));
+  ASSERT_EQ(snap.discs.x.size(), n);
+  ASSERT_EQ(snap.discs.id.size(), n);
+  EXPECT_EQ(snap.discs.id.back(), static_cast<long>(n));
+  EXPECT_EQ(snap.discs.x.back(), static_cast<double>(n));
+  EXPECT_EQ(snap.discs.radius[n / 2], 0.5);
+  EXPECT_FALSE(reader.next(snap));
+}
+
+// Found by fuzzing (tests/fuzz/fuzz_dump.cpp): scaled coordinates times a wide box overflowed
+// to infinity; and, found while fixing that, positions of opposite sign near the largest double
+// span more than a double. The reader passed both on, and the pile rule threw
+// std::invalid_argument ("measure_pile: ...") instead of a DumpError naming the file, the line
+// and the atom.
+TEST(Dump, PositionsThePileRuleCannotTakeAreRefused)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/far.dump";
+  auto dump = [](const char *box_x, const char *columns, const char *atom_1) {
+    return std::string("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n") +
+           box_x + "\n0 1\n0 1\nITEM: ATOMS id type " + columns + " vx vy omegaz radius\n" +
+           atom_1 + " 0 0 0 0.5\n2 2 0.5 0.9 0 0 0 0.5\n";
+  };
+  write_text(p, dump("-1e300 1e300", "xs y", "1 1 1e10 0"));
+  expect_dump_error([&] { recompute_from_dumps({p}, RecomputeOptions{}); },
+                    {p + ":10:", "atom 1 is at (inf, 0)", "scaled coordinates"});
+  write_text(p, dump("0 1", "x y", "1 1 -1.7e308 0"));
+  expect_dump_error([&] { recompute_from_dumps({p}, RecomputeOptions{}); },
+                    {p + ":10:", "atom 1 is at (-1.7e+308, 0)", "beyond +-1e300"});
+}

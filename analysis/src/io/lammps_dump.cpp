@@ -16,6 +16,9 @@ namespace sandpile {
 
 namespace {
 
+// Largest |x| or |y| of an atom: the span of the positions stays a finite double.
+constexpr double max_coordinate = 1e300;
+
 enum Field { F_ID, F_TYPE, F_X, F_Y, F_VX, F_VY, F_OMEGA, F_RADIUS, F_MASS, F_SKIP };
 
 inline bool is_blank(char c)
@@ -249,12 +252,19 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
 
   DiscState &s = snap.discs;
   const auto n = static_cast<std::size_t>(natoms);
-  for (auto *v : {&s.x, &s.y, &s.vx, &s.vy, &s.omega, &s.radius, &s.mass}) v->resize(n);
-  s.id.resize(n);
-  s.fixed.resize(n);
+  // The arrays grow with the atom lines read (doubling, from at most 64k atoms), not to the
+  // announced count at once: a NUMBER OF ATOMS beyond what the file holds is then reported as
+  // a truncated snapshot instead of an allocation of that size.
+  auto size_arrays = [&s](std::size_t m) {
+    for (auto *v : {&s.x, &s.y, &s.vx, &s.vy, &s.omega, &s.radius, &s.mass}) v->resize(m);
+    s.id.resize(m);
+    s.fixed.resize(m);
+  };
+  size_arrays(std::min<std::size_t>(n, 1 << 16));
   static const char *field_name[] = {"id", "type",   "x",      "y",   "vx",
                                      "vy", "omegaz", "radius", "mass"};
   for (std::size_t i = 0; i < n; ++i) {
+    if (i == s.x.size()) size_arrays(std::min(n, 2 * i));
     if (!d.next_line(line))
       d.fail("snapshot at timestep " + std::to_string(snap.timestep) + " is truncated: " +
              std::to_string(i) + " of " + std::to_string(n) + " atom lines before the end of file");
@@ -314,6 +324,14 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
     s.fixed[i] = type == d.floor_type ? 1 : 0;
     if (scaled_x) s.x[i] = box[0][0] + s.x[i] * (box[0][1] - box[0][0]);
     if (scaled_y) s.y[i] = box[1][0] + s.y[i] * (box[1][1] - box[1][0]);
+    // The pile rule needs the positions' span to be a finite double (measure_pile refuses it
+    // otherwise, without naming the file); a scaled coordinate can overflow to infinity.
+    if (!(std::fabs(s.x[i]) <= max_coordinate) || !(std::fabs(s.y[i]) <= max_coordinate)) {
+      char position[96];
+      std::snprintf(position, sizeof position, "(%g, %g)", s.x[i], s.y[i]);
+      d.fail("atom " + std::to_string(s.id[i]) + " is at " + position + ", beyond +-1e300" +
+             (scaled_x || scaled_y ? " (scaled coordinates times the box)" : ""));
+    }
   }
   if (!d.first_snapshot_read) d.first_snapshot_atoms = static_cast<std::size_t>(n);
   d.first_snapshot_read = true;
