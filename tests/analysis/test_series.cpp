@@ -226,3 +226,56 @@ TEST(SeriesHdf5, DuplicateParameterKeysAreAClearError)
   EXPECT_EQ(read_series(dir + "/d.txt").parameters.back(),
             (std::pair<std::string, std::string>{"T", "3"}));
 }
+
+namespace {
+// Replaces (or adds) a root string attribute of an HDF5 file: variable length, in `cset`.
+void set_string_attribute(const std::string &path, const char *name, const char *value,
+                          H5T_cset_t cset)
+{
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0) << path;
+  if (H5Aexists(f, name) > 0) {
+    ASSERT_GE(H5Adelete(f, name), 0);
+  }
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, cset);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(f, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  EXPECT_GE(attr, 0);
+  EXPECT_GE(H5Awrite(attr, type, &value), 0);
+  H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Fclose(f);
+}
+} // namespace
+
+// Found by fuzzing (tests/fuzz/fuzz_series_hdf5.cpp): a `columns` attribute naming a dataset
+// twice gave a series with two columns of one name (the text reader refuses a header like
+// that), of which Series::column returns only the first.
+TEST(SeriesHdf5, ADatasetNamedTwiceInColumnsIsRefused)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/twice.h5";
+  write_series_hdf5(p, awkward_series());
+  set_string_attribute(p, "columns", "time x_top time", H5T_CSET_UTF8);
+  expect_series_error([&] { read_series(p); }, {p, "column 'time' appears twice", "columns"});
+}
+
+// Found while writing that test: variable-length string attributes in ASCII (what H5T_C_S1
+// gives, and what many tools write) were read through a UTF-8 memory type, which HDF5 does
+// not convert to, so such a file was refused ("cannot read attribute").
+TEST(SeriesHdf5, AsciiStringAttributesAreRead)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/ascii.h5";
+  const Series s = awkward_series();
+  write_series_hdf5(p, s);
+  set_string_attribute(p, "columns", "time x_top y_top n_pile", H5T_CSET_ASCII);
+  set_string_attribute(p, "comment", "written by a C program", H5T_CSET_ASCII);
+  const Series back = read_series(p);
+  EXPECT_EQ(back.names, s.names);
+  EXPECT_EQ(back.columns, s.columns);
+  EXPECT_EQ(back.parameter("comment").value_or("(none)"), "written by a C program");
+}

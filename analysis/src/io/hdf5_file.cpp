@@ -175,7 +175,12 @@ std::string Location::read_attribute(const std::string &name) const
   const H5T_class_t cls = H5Tget_class(type.id());
   if (cls == H5T_STRING) {
     if (H5Tis_variable_str(type.id()) > 0) {
+      // Read in the file's character set: HDF5 does not convert between ASCII and UTF-8, and
+      // both are common (this project writes UTF-8; H5T_C_S1 and many tools write ASCII).
       Handle mem = utf8_string_type();
+      const H5T_cset_t cset = H5Tget_cset(type.id());
+      if (cset < 0) throw Hdf5Error(where(name) + ": cannot get the attribute's character set");
+      check_status(H5Tset_cset(mem.id(), cset), where(name) + ": H5Tset_cset failed");
       char *ptr = nullptr;
       check_status(H5Aread(attr.id(), mem.id(), &ptr), where(name) + ": cannot read attribute");
       std::string value = ptr ? ptr : "";

@@ -23,6 +23,11 @@ Series read_series_hdf5(const std::string &path)
       s.names = file.dataset_names();
     }
     if (s.names.empty()) throw SeriesError(path + ": no columns (no datasets at the root)");
+    for (std::size_t c = 0; c < s.names.size(); ++c)
+      for (std::size_t k = 0; k < c; ++k)
+        if (s.names[k] == s.names[c])
+          throw SeriesError(path + ": column '" + s.names[c] +
+                            "' appears twice in the root attribute 'columns'");
     for (const auto &name : s.names) {
       s.columns.push_back(file.read_doubles(name));
       const auto &col = s.columns.back();
