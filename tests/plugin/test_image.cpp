@@ -88,15 +88,22 @@ std::pair<unsigned, unsigned> png_header_size(const std::string &path)
   return {be32(16), be32(20)};
 }
 
+// inputs/sandpile.in on the empty floor, T = 2 from H = 10 for 8 time units (dt = 1e-3),
+// pictures 320 x 160, with `pictures` (-var image N or -var movie N); out.* in `dir`.
+LmpResult run_pictures(const std::string &dir, const std::string &pictures)
+{
+  return run_lmp(dir, read_text(input_file), 1,
+                 "-var T 2 -var H 10 -var seed 7 -var run 8 -var prefix out " + pictures +
+                     " -var image_width 320 -var image_height 160");
+}
+
 } // namespace
 
 TEST(SandpileInput, ImageWritesPngsOfTheAskedSizeShowingFloorAndFedDiscs)
 {
-  // T = 2 for 8 time units with a picture every 4: steps 0, 4000, 8000 (dt = 1e-3).
+  // a picture every 4 time units: steps 0, 4000, 8000
   std::string dir = scratch_dir("image");
-  auto r = run_lmp(dir, read_text(input_file), 1,
-                   "-var T 2 -var H 10 -var seed 7 -var run 8 -var prefix out -var image 4 "
-                   "-var image_width 320 -var image_height 160");
+  auto r = run_pictures(dir, "-var image 4");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char *step : {"0", "4000", "8000"}) {
     std::string path = dir + "/out." + step + ".png";
@@ -130,9 +137,7 @@ TEST(SandpileInput, ImageWritesPngsOfTheAskedSizeShowingFloorAndFedDiscs)
 TEST(SandpileInput, MovieWritesAnMp4WithOneFramePerInterval)
 {
   std::string dir = scratch_dir("movie");
-  auto r = run_lmp(dir, read_text(input_file), 1,
-                   "-var T 2 -var H 10 -var seed 7 -var run 8 -var prefix out -var movie 2 "
-                   "-var image_width 320 -var image_height 160");
+  auto r = run_pictures(dir, "-var movie 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::string movie = dir + "/out.mp4";
   ASSERT_TRUE(fs::exists(movie)) << r.output;
