@@ -88,3 +88,18 @@ TEST(Config, ExecutableRejectsBadInputWithoutWritingOutput)
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.output.find("--feed-interval, -T"), std::string::npos) << help.output;
 }
+
+// Found by fuzzing the config parser (tests/fuzz/fuzz_config.cpp): an interval of more than
+// 2^63 time steps (duration = 1e308) was converted to a long, undefined behaviour (in practice
+// a negative step count: the run did nothing and reported success), and a transient that large
+// wrapped to a negative step, so that every sample was recorded.
+TEST(Config, StepCountsBeyondWhatADoubleHoldsExactlyAreRefused)
+{
+  for (const char *key : {"--duration", "--top-interval", "--energy-interval", "--T"}) {
+    const std::string e = error_of({key, "1e300"});
+    EXPECT_NE(e.find("more than 2^53"), std::string::npos) << key << ": '" << e << "'";
+  }
+  EXPECT_NE(error_of({"--dt", "1e-300"}).find("more than 2^53"), std::string::npos);
+  EXPECT_NE(error_of({"--transient", "1e300"}).find("transient"), std::string::npos);
+  EXPECT_EQ(error_of({"--duration", "1e9", "--transient", "1e9"}), ""); // 1e12 steps are fine
+}

@@ -12,6 +12,10 @@ namespace sandpile::dem {
 
 namespace {
 
+// Most steps an interval may hold: step counts are converted to and from doubles (times), which
+// hold every integer only up to 2^53; a larger count would also overflow a long in steps_in.
+constexpr double max_steps = 9007199254740992.0; // 2^53
+
 double parse_double(const std::string &key, const std::string &text)
 {
   double value = 0.0;
@@ -242,6 +246,10 @@ long Parameters::steps_in(double interval, const char *key) const
   if (r < 1.0 || std::fabs(n - r) > 1e-9 * r)
     throw ConfigError(std::string(key) + ": " + format_double(interval) +
                       " is not a positive whole number of time steps dt = " + format_double(dt));
+  if (r > max_steps)
+    throw ConfigError(std::string(key) + ": " + format_double(interval) + " is " +
+                      format_double(r) + " time steps dt = " + format_double(dt) +
+                      ", more than 2^53 (a step count must be exact in a double)");
   return static_cast<long>(r);
 }
 
@@ -274,6 +282,10 @@ void Parameters::validate() const
   non_negative(strip_half_width, "strip_half_width");
   non_negative(duration, "duration");
   non_negative(transient, "transient");
+  if (transient / dt > max_steps)
+    throw ConfigError("transient: " + format_double(transient) +
+                      " is more than 2^53 time steps dt = " + format_double(dt) +
+                      " (a step count must be exact in a double)");
   positive(skin, "skin");
   non_negative(checkpoint_interval, "checkpoint_interval");
   // The explicit integrators need several steps per collision; 10 is a hard floor.
