@@ -1,12 +1,16 @@
 // Checkpoint/restart: a run stopped after a checkpoint and restarted from it gives the same
 // series, bit for bit, as an uninterrupted run; damaged or mismatched checkpoints are refused.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <limits>
 
 #include <gtest/gtest.h>
 
 #include "io/binary.hpp"
+#include "io/checkpoint.hpp"
 #include "test_support.hpp"
 
 using namespace sandpile::dem;
@@ -162,5 +166,69 @@ TEST(Checkpoint, WrittenAtomically)
   for (int pid_guess = 0; pid_guess < 1; ++pid_guess) {
     std::ifstream tmp(p.checkpoint + ".tmp." + std::to_string(::getpid()));
     EXPECT_FALSE(tmp.good());
+  }
+}
+
+// Found by fuzzing the checkpoint reader (tests/fuzz/fuzz_checkpoint.cpp, with the checksum
+// made to match): a checkpoint whose discs had a non-finite position was restored, and the
+// run stopped later with "measure_pile: disc 13 has a non-finite position" (or undefined
+// behaviour in the cell list) instead of a CheckpointError naming the file. Values are now
+// checked when they are read.
+TEST(Checkpoint, ImpossibleValuesWithAValidChecksumAreRefused)
+{
+  Parameters p = restart_case(Mode::paper, "values");
+  p.duration = 20.0;
+  auto expect_refused = [&p](const char *what, const std::function<void(Discs &)> &damage) {
+    Simulation sim(p);
+    while (sim.time() < 12.0) sim.step();
+    ASSERT_GT(sim.discs().mobile(), 1u);
+    damage(sim.discs());
+    const std::string path = temp_path("values.ckpt");
+    save_checkpoint(sim, path);
+    Parameters pr = p;
+    pr.restart = path;
+    try {
+      Simulation resumed(pr);
+      ADD_FAILURE() << "accepted a checkpoint with " << what;
+    } catch (const CheckpointError &e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  };
+  const std::size_t k = 7; // the second mobile disc (6 floor discs)
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  expect_refused("disc 7: x = nan", [&](Discs &d) { d.x[k] = nan; });
+  expect_refused("disc 7: y = 1e+308", [&](Discs &d) { d.y[k] = 1e308; });
+  expect_refused("disc 7: vx = inf", [&](Discs &d) { d.vx[k] = HUGE_VAL; });
+  expect_refused("disc 7: radius = 0", [&](Discs &d) { d.radius[k] = 0.0; });
+  expect_refused("disc 7: radius = 2", [&](Discs &d) { d.radius[k] = 2.0; });
+  expect_refused("disc 7: mass = -1", [&](Discs &d) { d.mass[k] = -1.0; });
+}
+
+// Found by fuzzing the checkpoint reader: a restored state of finite but absurd values (a disc
+// moving at 1e300) sends positions past the range of a double, and the cell list then sized
+// its grid from a span that was not a number (undefined behaviour, reported by UBSan; this
+// release-build run went on to its end without a word). A diverged run now stops with an error
+// naming the disc.
+TEST(Checkpoint, ARestoredStateThatDivergesStopsTheRunWithAMessage)
+{
+  Parameters p = restart_case(Mode::paper, "diverges");
+  p.duration = 20.0;
+  const std::string path = temp_path("diverges.ckpt");
+  {
+    Simulation sim(p);
+    while (sim.time() < 12.0) sim.step();
+    sim.discs().vx[7] = 1e300;
+    save_checkpoint(sim, path);
+  }
+  Parameters pr = p;
+  pr.restart = path;
+  Simulation resumed(pr);
+  try {
+    resumed.run();
+    ADD_FAILURE() << "a run at 1e300 did not diverge";
+  } catch (const std::runtime_error &e) {
+    EXPECT_NE(std::string(e.what()).find("the run diverged"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("disc "), std::string::npos) << e.what();
   }
 }

@@ -1,6 +1,8 @@
 #include "core/simulation.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 #include "io/checkpoint.hpp"
 #include "io/checkpoint_file.hpp"
@@ -99,6 +101,15 @@ sandpile::PileObservables Simulation::observe()
   const Discs &d = population_.discs();
   const VerletList &list = population_.pairs();
   const std::size_t n = d.size();
+  // A run that has diverged (a time step the contact law cannot take, or a damaged state)
+  // stops at its next sample, before the pile rule is given positions it cannot take.
+  for (std::size_t k = 0; k < n; ++k)
+    if (!(std::fabs(d.x[k]) <= 1e300 && std::fabs(d.y[k]) <= 1e300)) {
+      char what[160];
+      std::snprintf(what, sizeof what, "the run diverged by t = %.10g: disc %ld is at (%g, %g)",
+                    time(), d.id[k], d.x[k], d.y[k]);
+      throw std::runtime_error(what);
+    }
   scratch_.x = d.x;
   scratch_.y = d.y;
   scratch_.vx = d.vx;

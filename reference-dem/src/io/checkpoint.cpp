@@ -1,5 +1,8 @@
 #include "io/checkpoint.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <limits>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -28,6 +31,59 @@ void get_series(BinaryReader &r, sandpile::Series &s)
   for (auto &c : s.columns) r.get(c);
   for (const auto &c : s.columns)
     if (c.size() != s.columns[0].size()) r.fail("series columns of unequal length");
+  for (std::size_t c = 0; c < s.columns.size(); ++c)
+    for (double v : s.columns[c])
+      if (!std::isfinite(v)) r.fail("series column '" + s.names[c] + "' holds a non-finite value");
+}
+
+std::string number(double v)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+// The values of a state block that a run computes with: finite; positions within +-1e300 (the
+// cell lists bin the discs over the span of the positions, which must stay a finite double);
+// radii in (0, 1/2] (diameters up to the unit d = 1); masses > 0. A checkpoint this program
+// wrote always passes; one that does not is damaged in a way the checksum does not catch.
+void check_values(const BinaryReader &r, const Discs &d, const VerletList::Saved &l)
+{
+  constexpr double max_coordinate = 1e300;
+  auto check = [&r](const std::vector<double> &v, const char *entry, const char *name, double low,
+                    double high) {
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (!(v[k] >= low && v[k] <= high))
+        r.fail(std::string(entry) + " " + std::to_string(k) + ": " + name + " = " + number(v[k]) +
+               " is not a finite number in [" + number(low) + ", " + number(high) + "]");
+  };
+  const double any = std::numeric_limits<double>::max();
+  for (const auto *v : {&d.x, &d.y})
+    check(*v, "disc", v == &d.x ? "x" : "y", -max_coordinate, max_coordinate);
+  const std::pair<const std::vector<double> *, const char *> rates[] = {
+      {&d.vx, "vx"},
+      {&d.vy, "vy"},
+      {&d.omega, "omega"},
+      {&d.fx, "fx"},
+      {&d.fy, "fy"},
+      {&d.torque, "torque"},
+      {&d.vx_prev, "vx_prev"},
+      {&d.vy_prev, "vy_prev"},
+      {&d.ax_prev, "ax_prev"},
+      {&d.ay_prev, "ay_prev"},
+      {&d.alpha_prev, "alpha_prev"}};
+  for (const auto &[v, name] : rates) check(*v, "disc", name, -any, any);
+  const double tiny = std::numeric_limits<double>::min();
+  check(d.radius, "disc", "radius", tiny, 0.5);
+  check(d.mass, "disc", "mass", tiny, any);
+  check(d.inv_mass, "disc", "inv_mass", tiny, any);
+  check(d.inv_inertia, "disc", "inv_inertia", tiny, any);
+  check(l.reduced_mass, "pair", "reduced_mass", tiny, any);
+  check(l.h0, "pair", "history h0", -any, any);
+  check(l.h1, "pair", "history h1", -any, any);
+  check(l.x_ref, "disc", "x at the list build", -max_coordinate, max_coordinate);
+  check(l.y_ref, "disc", "y at the list build", -max_coordinate, max_coordinate);
+  check(l.limit_sq, "disc", "displacement limit", 0.0, any);
 }
 } // namespace
 
@@ -126,6 +182,7 @@ struct CheckpointCodec {
       if (l.first[p] >= n || l.second[p] >= n) r.fail("pair index out of range");
     if (l.x_ref.size() != l.y_ref.size() || l.limit_sq.size() != l.x_ref.size())
       r.fail("reference positions of unequal length");
+    check_values(r, d, l);
     if (!with_run) {
       // a saved pile used as a new start: its list is rebuilt on the first step
       if (l.x_ref.size() != n) l.x_ref.assign(d.x.begin(), d.x.end());
@@ -135,6 +192,9 @@ struct CheckpointCodec {
     pop.next_id_ = r.get<std::int64_t>();
     pop.rebuild_pending_ = r.get<std::uint8_t>() != 0;
     r.get(pop.old_of_new_);
+    if (!pop.old_of_new_.empty() && pop.old_of_new_.size() != n)
+      r.fail("the index map of the last removal has " + std::to_string(pop.old_of_new_.size()) +
+             " entries for " + std::to_string(n) + " discs");
     std::vector<std::size_t> fresh;
     r.get(fresh);
     for (std::size_t f : fresh)
@@ -153,6 +213,7 @@ struct CheckpointCodec {
     }
     if (r.get<std::uint64_t>() != payload_tag_run) r.fail("run block missing");
     sim.step_ = r.get<std::int64_t>();
+    if (sim.step_ < 0) r.fail("negative step " + std::to_string(sim.step_));
     pop.counters_.initial = r.get<std::int64_t>();
     pop.counters_.fed = r.get<std::int64_t>();
     pop.counters_.removed = r.get<std::int64_t>();
@@ -161,6 +222,11 @@ struct CheckpointCodec {
     for (std::uint64_t &s : sim.feeder_.random().state) s = r.get<std::uint64_t>();
     pop.insert_pending_ = r.get<std::uint8_t>() != 0;
     pop.pending_ = r.get<FedDisc>();
+    if (pop.insert_pending_ &&
+        !(std::fabs(pop.pending_.x) <= 1e300 && std::fabs(pop.pending_.y) <= 1e300 &&
+          pop.pending_.diameter > 0.0 && pop.pending_.diameter <= 1.0))
+      r.fail("the queued disc (x " + number(pop.pending_.x) + ", y " + number(pop.pending_.y) +
+             ", diameter " + number(pop.pending_.diameter) + ") is not a disc this run can insert");
     get_series(r, sim.top_);
     get_series(r, sim.energy_);
     if (!r.at_end()) r.fail("trailing data after the run block");

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 namespace sandpile::dem {
 
@@ -59,13 +61,25 @@ void VerletList::bin_discs(const Discs &d)
   g.ymin = d.y[0];
   double xmax = d.x[0], ymax = d.y[0];
   g.rmax = 0.0;
+  bool in_range = true;
   for (std::size_t k = 0; k < n; ++k) {
     g.xmin = std::min(g.xmin, d.x[k]);
     xmax = std::max(xmax, d.x[k]);
     g.ymin = std::min(g.ymin, d.y[k]);
     ymax = std::max(ymax, d.y[k]);
     g.rmax = std::max(g.rmax, d.radius[k]);
+    in_range = in_range && std::fabs(d.x[k]) <= 1e300 && std::fabs(d.y[k]) <= 1e300;
   }
+  // A diverged run (positions not finite, or so far apart that their span is not) would give
+  // the grid a cell count that is not a number: stop with a message instead.
+  if (!in_range)
+    for (std::size_t k = 0; k < n; ++k)
+      if (!(std::fabs(d.x[k]) <= 1e300 && std::fabs(d.y[k]) <= 1e300)) {
+        char what[128];
+        std::snprintf(what, sizeof what, "the run diverged: disc %ld is at (%g, %g)", d.id[k],
+                      d.x[k], d.y[k]);
+        throw std::runtime_error(what);
+      }
   g.cell = 2.0 * g.rmax + skin_;
   // A few far-flung discs must not blow up the grid: cap the cell count at ~16 per disc.
   const double max_cells = std::max<double>(16.0 * static_cast<double>(n), 4096.0);
