@@ -1,5 +1,6 @@
 // Whole runs: mass balance, determinism, the series files.
 #include <cmath>
+#include <fstream>
 
 #include <gtest/gtest.h>
 #include <sandpile/series.hpp>
@@ -119,4 +120,33 @@ TEST(Run, FedDiscsAreReleasedAtTheTopPlusH)
   EXPECT_NEAR(d.y[k], y_top + 5.0, 1e-12);
   EXPECT_NEAR(d.vy[k], -p.dt, 1e-15);
   EXPECT_EQ(sim.counters().fed, fed_before + 1);
+}
+
+// Found by fuzzing the checkpoint reader (tests/fuzz/fuzz_checkpoint.cpp), whose --initial path
+// reads a file without the checkpoint magic as a text state file: an id of 2e118 was converted
+// to a long (undefined behaviour), a type of 2.5 was cut to 2, and a disc at x = 1e308 was
+// taken. Each is now an error naming the file, the line and the column.
+TEST(Run, InitialStateFileRowsMustBeDiscsARunCanTake)
+{
+  Parameters p = small_pile(Mode::paper, "state-file");
+  p.initial = temp_path("initial.state");
+  auto start_from = [&p](const std::string &row) {
+    std::ofstream(p.initial) << "# sandpile-dem state\n# id type x y vx vy omega diameter\n"
+                             << row << "\n";
+    Simulation sim(p);
+    return sim.discs().mobile();
+  };
+  EXPECT_EQ(start_from("7 2 0 3 0 0 0 0.9"), 1u);
+  auto expect_refused = [&](const std::string &row, const char *what) {
+    try {
+      start_from(row);
+      ADD_FAILURE() << "accepted the row '" << row << "'";
+    } catch (const std::runtime_error &e) {
+      EXPECT_NE(std::string(e.what()).find("initial.state:3: "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expect_refused("2.03333e118 2 0 3 0 0 0 0.9", "column 'id': 2.03333e+118 is not a whole number");
+  expect_refused("7 2.5 0 3 0 0 0 0.9", "column 'type': 2.5 is not a whole number");
+  expect_refused("7 2 1e308 3 0 0 0 0.9", "column 'x': 1e+308 is beyond +-1e300");
 }

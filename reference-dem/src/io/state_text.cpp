@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -10,6 +11,15 @@
 #include "io/checkpoint_file.hpp"
 
 namespace sandpile::dem {
+
+namespace {
+std::string field_text(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+} // namespace
 
 std::vector<StateDisc> read_state_text(const std::string &path)
 {
@@ -53,8 +63,24 @@ std::vector<StateDisc> read_state_text(const std::string &path)
       throw std::runtime_error(path + ":" + std::to_string(lineno) + ": expected " +
                                std::to_string(names.size()) + " fields, found " +
                                std::to_string(v.size()));
-    StateDisc d{static_cast<long>(v[column["id"]]),
-                static_cast<int>(v[column["type"]]),
+    // id and type are whole numbers of their types' range, positions within +-1e300 (a run
+    // takes no larger span); anything else would be cut (undefined) or make the run diverge.
+    auto whole = [&](const char *name, double low, double high) {
+      const double value = v[column[name]];
+      if (!(value >= low && value <= high && value == std::floor(value))) {
+        char what[160];
+        std::snprintf(what, sizeof what, ": column '%s': %g is not a whole number in [%g, %g]",
+                      name, value, low, high);
+        throw std::runtime_error(path + ":" + std::to_string(lineno) + what);
+      }
+      return value;
+    };
+    for (const char *name : {"x", "y"})
+      if (!(std::fabs(v[column[name]]) <= 1e300))
+        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": column '" + name +
+                                 "': " + field_text(v[column[name]]) + " is beyond +-1e300");
+    StateDisc d{static_cast<long>(whole("id", 1, 9007199254740992.0)), // 2^53
+                static_cast<int>(whole("type", 0, std::numeric_limits<int>::max())),
                 v[column["x"]],
                 v[column["y"]],
                 v[column["vx"]],
