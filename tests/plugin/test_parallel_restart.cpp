@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 
 using namespace plugin_test;
@@ -121,6 +122,30 @@ TEST(SandpileInput, RestartSplitRunMatchesTheUnsplitRun)
   auto res_whole = whole.output.substr(whole.output.find("sandpile: inserted"));
   auto res_second = second.output.substr(second.output.find("sandpile: inserted"));
   EXPECT_EQ(res_whole.substr(0, res_whole.find(';')), res_second.substr(0, res_second.find(';')));
+}
+
+// A run from a saved pile must not depend on what the allocator leaves in fresh memory: after
+// read_restart, LAMMPS 29 Sep 2021's pair granular has its history flags unset until
+// pair_style sets them (inputs/sandpile.in issues it again). glibc's MALLOC_PERTURB_ fills
+// every allocation with a byte pattern, as the sanitizer build's allocator does; without the
+// pair_style the run from the pile crashed.
+TEST(SandpileInput, APileStartsTheSameWhateverTheAllocatorLeftInMemory)
+{
+  std::string dir = scratch_dir("perturbed");
+  auto first = run_sandpile("", "-var run 8 -var save 1", 1, dir);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string from_pile = "-var run 4 -var start pile -var pile out.end.restart";
+  auto plain = run_sandpile("", from_pile + " -var prefix plain", 1, dir);
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  setenv("MALLOC_PERTURB_", "165", 1);
+  auto perturbed = run_sandpile("", from_pile + " -var prefix perturbed", 1, dir);
+  unsetenv("MALLOC_PERTURB_");
+  ASSERT_EQ(perturbed.exit_code, 0) << perturbed.output;
+  expect_same_series(read_series(dir + "/plain.top.txt"), read_series(dir + "/perturbed.top.txt"),
+                     5);
+  expect_same_series(read_series(dir + "/plain.energy.txt"),
+                     read_series(dir + "/perturbed.energy.txt"), 41);
+  expect_same_discs(read_last_dump(dir + "/plain.dump"), read_last_dump(dir + "/perturbed.dump"));
 }
 
 TEST(SandpileInput, SeriesFilesFollowTheSharedFormat)

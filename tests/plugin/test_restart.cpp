@@ -17,10 +17,13 @@ namespace {
 // granular does not restore its history flags from a restart file.
 std::string after_read_restart(const std::string &file)
 {
+  // pair_style again: after read_restart, LAMMPS 29 Sep 2021's pair granular has its history
+  // flags unset (inputs/sandpile.in, docs/lammps.md)
   return "plugin load ${plugin}\n"
          "read_restart " +
          file +
          "\n"
+         "pair_style granular\n"
          "pair_coeff * * hooke 5000.0 100.0 tangential linear_history 1000.0 0.0 0.5 "
          "damping mass_velocity limit_damping cutoff 1.0\n"
          "neighbor 0.2 bin\n"
