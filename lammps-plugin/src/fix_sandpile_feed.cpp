@@ -62,7 +62,7 @@ static constexpr int RESTART_VERSION = 2;
 ------------------------------------------------------------------------- */
 
 FixSandpileFeed::FixSandpileFeed(LAMMPS *_lmp, int narg, char **arg)
-    : Fix(_lmp, narg, arg), id_top(nullptr), random(nullptr), top(nullptr)
+    : Fix(_lmp, narg, arg), random(nullptr), top(nullptr)
 {
   if (narg < 6)
     error->all(FLERR, "Illegal fix sandpile/feed command: expected "
@@ -123,7 +123,6 @@ FixSandpileFeed::FixSandpileFeed(LAMMPS *_lmp, int narg, char **arg)
 FixSandpileFeed::~FixSandpileFeed()
 {
   delete random;
-  delete[] id_top;
 }
 
 /* ----------------------------------------------------------------------
@@ -150,8 +149,7 @@ void FixSandpileFeed::options(int narg, char **arg)
   while (iarg < narg) {
     if (strcmp(arg[iarg], "top") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "fix sandpile/feed: keyword top needs a compute ID");
-      delete[] id_top;
-      id_top = utils::strdup(arg[iarg + 1]);
+      id_top = arg[iarg + 1];
       iarg += 2;
     } else if (strcmp(arg[iarg], "diameter") == 0) {
       if (iarg + 2 > narg)
@@ -233,7 +231,7 @@ void FixSandpileFeed::options(int narg, char **arg)
       error->all(FLERR, "fix sandpile/feed: unknown keyword {}", arg[iarg]);
   }
 
-  if (!id_top)
+  if (id_top.empty())
     error->all(FLERR,
                "fix sandpile/feed: keyword 'top compute-ID' (a compute sandpile/top) is required");
   int last_type = first_type + feed_type_count() - 1;

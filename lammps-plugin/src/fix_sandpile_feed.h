@@ -37,7 +37,7 @@ private:
   double feed_interval;               // T, time units between insertions
   double release_height;              // H, release height above the top of the pile
   int seed;                           // seed of the Park-Miller generator
-  char *id_top;                       // ID of the compute sandpile/top that defines y_top
+  std::string id_top;                 // ID of the compute sandpile/top that defines y_top
   int uniform_flag;                   // 1: diameter uniform in [dlo, dhi]; 0: diameter classes
   double dlo, dhi;                    // uniform diameter range
   std::vector<double> class_diameter; // diameter of each class (classes mode)
