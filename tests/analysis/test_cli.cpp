@@ -171,6 +171,12 @@ TEST(Cli, HelpListsTheCommands)
   EXPECT_EQ(bad.status, 2);
   expect_contains(bad.err, {"unknown option --frobnicate"});
   EXPECT_EQ(run(dir, "nonsense").status, 2);
+  // help of a command that does not exist: an error naming it, not the general help
+  const Result unknown = run(dir, "help nonsense");
+  EXPECT_EQ(unknown.status, 2);
+  expect_contains(unknown.err, {"unknown command 'nonsense'"});
+  EXPECT_EQ(unknown.out, "");
+  EXPECT_EQ(run(dir, "help spectrum").status, 0);
 }
 
 TEST(Cli, AllWritesJsonHdf5AndPlots)

@@ -185,6 +185,21 @@ TEST(Dump, BadInputsNameFileLineAndProblem)
   // Garbage instead of a dump.
   write_text(p, "# time x_top\n0 1\n");
   expect_dump_error(run, {p + ":1:", "ITEM: TIMESTEP"});
+  // Binary garbage: quoted as \xNN escapes and cut short, the message stays one readable line.
+  std::string binary;
+  for (int i = 0; i < 400; i++) binary += static_cast<char>((i * 37 + 11) % 256 | 1);
+  write_text(p, binary + "\n");
+  try {
+    run();
+    ADD_FAILURE() << "no error for binary garbage";
+  } catch (const std::exception &e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("ITEM: TIMESTEP"), std::string::npos) << m;
+    EXPECT_NE(m.find("\\x"), std::string::npos) << m;
+    EXPECT_NE(m.find("...'"), std::string::npos) << m;
+    EXPECT_LT(m.size(), p.size() + 400) << m;
+    for (char c : m) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "byte " << int(c) << " in " << m;
+  }
   // Time going backwards across files.
   write_text(dir + "/late.dump", snapshot(500, 0.0));
   write_text(dir + "/early.dump", snapshot(100, 0.0));
@@ -333,4 +348,29 @@ TEST(Dump, PositionsThePileRuleCannotTakeAreRefused)
   write_text(p, dump("0 1", "x y", "1 1 -1.7e308 0"));
   expect_dump_error([&] { recompute_from_dumps({p}, RecomputeOptions{}); },
                     {p + ":10:", "atom 1 is at (-1.7e+308, 0)", "beyond +-1e300"});
+}
+
+// Found by fuzzing (tests/fuzz/fuzz_dump.cpp): a radius of 1e200 without a mass column gave
+// the disc the mass (2 r)^2 = inf; and, found while fixing that, a negative value in the mass
+// column was taken as "no mass given" and silently replaced by (2 r)^2.
+TEST(Dump, MassesAreFiniteAndNotNegative)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/mass.dump";
+  auto dump = [](const char *columns, const char *atom_1) {
+    return std::string("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n"
+                       "0 1\n0 1\n0 1\nITEM: ATOMS id type x y vx vy omegaz ") +
+           columns + "\n" + atom_1 + "\n";
+  };
+  write_text(p, dump("radius", "1 2 0 0 0 0 0 1e200"));
+  expect_dump_error([&] { recompute_from_dumps({p}, RecomputeOptions{}); },
+                    {p + ":10:", "atom 1: radius 1e+200 gives a mass (2 r)^2 beyond"});
+  write_text(p, dump("radius mass", "1 2 0 0 0 0 0 0.5 -1"));
+  expect_dump_error([&] { recompute_from_dumps({p}, RecomputeOptions{}); },
+                    {p + ":10:", "column 'mass': negative mass of atom 1"});
+  write_text(p, dump("radius mass", "1 2 0 0 0 0 0 0.5 0"));
+  DumpReader reader(p);
+  DumpSnapshot snap;
+  ASSERT_TRUE(reader.next(snap));
+  EXPECT_EQ(snap.discs.mass.at(0), 0.0) << "a mass of 0 is what the file says";
 }

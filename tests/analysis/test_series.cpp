@@ -162,6 +162,10 @@ TEST(SeriesText, BadInputsNameFileLineAndProblem)
   expect_series_error([&] { read_series(p); }, {p + ":3:", "'abc'", "x_top", "not a number"});
   write_text(p, "# time x_top\n0 1.5.2\n");
   expect_series_error([&] { read_series(p); }, {p + ":2:", "not a number"});
+  // a field of bytes that are not text: escaped and cut short in the message
+  write_text(p, "# time x_top\n0 1\n1 \x01\x7f" + std::string(200, '\xe9') + "\n");
+  expect_series_error([&] { read_series(p); },
+                      {p + ":3:", "'\\x01\\x7f\\xe9", "...' in column 'x_top' is not a number"});
   write_text(p, "# time x_top\n0 1\n1 nan\n");
   expect_series_error([&] { read_series(p); }, {p + ":3:", "not finite"});
   write_text(p, "# time x_top\n0 -inf\n");

@@ -20,10 +20,16 @@ int main(int argc, char **argv)
   const std::string command = all.front();
   std::vector<std::string> rest(all.begin() + 1, all.end());
   if (command == "--help" || command == "-h" || command == "help") {
-    if (!rest.empty() && !command_help(rest.front()).empty())
-      std::cout << command_help(rest.front());
-    else
+    if (rest.empty()) {
       std::cout << main_help();
+      return 0;
+    }
+    if (command_help(rest.front()).empty()) {
+      std::cerr << "sandpile-analyze help: unknown command '" << rest.front()
+                << "' (try: sandpile-analyze --help)\n";
+      return 2;
+    }
+    std::cout << command_help(rest.front());
     return 0;
   }
   if (command == "--version") {

@@ -2,6 +2,7 @@
 
 #include "io/fast_number.hpp"
 #include "io/line_reader.hpp"
+#include "io/quoted.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -71,7 +72,7 @@ struct DumpReader::Impl {
     long v = 0;
     const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
     if (res.ec != std::errc() || res.ptr != s.data() + s.size())
-      fail(what + " '" + std::string(s) + "' is not an integer");
+      fail(what + " '" + quoted_input(s) + "' is not an integer");
     return v;
   }
 
@@ -79,9 +80,11 @@ struct DumpReader::Impl {
   {
     double v = 0;
     if (!parse_decimal(b, e, v))
-      fail(std::string("column '") + column + "': '" + std::string(b, e) + "' is not a number");
+      fail(std::string("column '") + column + "': '" + quoted_input({b, std::size_t(e - b)}) +
+           "' is not a number");
     if (!std::isfinite(v))
-      fail(std::string("column '") + column + "': value '" + std::string(b, e) + "' is not finite");
+      fail(std::string("column '") + column + "': value '" + quoted_input({b, std::size_t(e - b)}) +
+           "' is not finite");
     return v;
   }
 };
@@ -155,8 +158,8 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
 
   auto starts = [](std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; };
   if (!starts(line, "ITEM: TIMESTEP"))
-    d.fail("expected 'ITEM: TIMESTEP' at the start of a snapshot, found '" +
-           std::string(line.substr(0, 60)) + "'");
+    d.fail("expected 'ITEM: TIMESTEP' at the start of a snapshot, found '" + quoted_input(line) +
+           "'");
   d.require_line(line, "the timestep");
   snap.timestep = d.parse_long(line, "timestep");
   snap.has_time = false;
@@ -193,7 +196,7 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
     } else if (starts(line, "ITEM: ATOMS")) {
       break;
     } else {
-      d.fail("unexpected line '" + std::string(line.substr(0, 60)) + "' in a snapshot header");
+      d.fail("unexpected line '" + quoted_input(line) + "' in a snapshot header");
     }
   }
   if (natoms < 0) d.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS");
@@ -320,7 +323,15 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
     }
     if (diameter) s.radius[i] *= 0.5;
     if (!(s.radius[i] > 0)) d.fail("radius must be > 0");
-    s.mass[i] = mass >= 0 ? mass : 4.0 * s.radius[i] * s.radius[i];
+    if (have[F_MASS] && mass < 0)
+      d.fail("column 'mass': negative mass of atom " + std::to_string(s.id[i]));
+    s.mass[i] = have[F_MASS] ? mass : 4.0 * s.radius[i] * s.radius[i];
+    if (!std::isfinite(s.mass[i])) {
+      char radius[32];
+      std::snprintf(radius, sizeof radius, "%g", s.radius[i]);
+      d.fail("atom " + std::to_string(s.id[i]) + ": radius " + radius +
+             " gives a mass (2 r)^2 beyond the range of a double");
+    }
     s.fixed[i] = type == d.floor_type ? 1 : 0;
     if (scaled_x) s.x[i] = box[0][0] + s.x[i] * (box[0][1] - box[0][0]);
     if (scaled_y) s.y[i] = box[1][0] + s.y[i] * (box[1][1] - box[1][0]);

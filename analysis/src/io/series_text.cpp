@@ -4,6 +4,7 @@
 
 #include "io/atomic_output.hpp"
 #include "io/mapped_file.hpp"
+#include "io/quoted.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -142,16 +143,16 @@ Series read_series_text(const std::string &path)
       if (res.ec != std::errc() || res.ptr != q) {
         if (res.ec == std::errc::result_out_of_range)
           throw SeriesError(path + ":" + std::to_string(line_no) + ": value '" +
-                            std::string(start, q) + "' in column '" + s.names[field] +
-                            "' is out of the range of a double");
+                            quoted_input({start, std::size_t(q - start)}) + "' in column '" +
+                            s.names[field] + "' is out of the range of a double");
         throw SeriesError(path + ":" + std::to_string(line_no) + ": field '" +
-                          std::string(start, q) + "' in column '" + s.names[field] +
-                          "' is not a number");
+                          quoted_input({start, std::size_t(q - start)}) + "' in column '" +
+                          s.names[field] + "' is not a number");
       }
       if (!std::isfinite(v))
         throw SeriesError(path + ":" + std::to_string(line_no) + ": value '" +
-                          std::string(start, q) + "' in column '" + s.names[field] +
-                          "' is not finite");
+                          quoted_input({start, std::size_t(q - start)}) + "' in column '" +
+                          s.names[field] + "' is not finite");
       s.columns[field].push_back(v);
       ++field;
     }
