@@ -2,8 +2,14 @@ cmake_minimum_required(VERSION 3.16)
 project(sandpile VERSION 0.1.0 DESCRIPTION "Fluctuations of the top of a sandpile: LAMMPS plugin, reference DEM, analysis"
         LANGUAGES C CXX)
 
+option(SANDPILE_FUZZ "Build the libFuzzer targets of tests/fuzz, everything instrumented with \
+ASan and UBSan (clang only; a tree of its own, see docs/hardening.md)" OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  if(SANDPILE_FUZZ)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  else()
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
 endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +26,9 @@ address,undefined (a tree of its own: scripts/sanitize.sh, docs/hardening.md#san
 
 include(Warnings)
 include(Sanitizers)
+if(SANDPILE_FUZZ)
+  include(Fuzzing)
+endif()
 
 # Version string written into every output file's parameters.
 set(SANDPILE_VERSION ${PROJECT_VERSION})
@@ -45,6 +54,9 @@ endif()
 if(SANDPILE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SANDPILE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(SANDPILE_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

@@ -36,10 +36,18 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
 set_target_properties(ZLIB::ZLIB PROPERTIES IMPORTED_GLOBAL TRUE) # also used by the tests
 
-add_library(sandpile_analysis
+# --- sandpile::dump: LAMMPS dump reader (plain or gzipped) and the recomputation from dumps --
+# A library of its own so that the fuzz targets (tests/fuzz) build only what they read with.
+add_library(sandpile_dump
   src/io/gzip_file.cpp
   src/io/line_reader.cpp
-  src/io/lammps_dump.cpp
+  src/io/lammps_dump.cpp)
+add_library(sandpile::dump ALIAS sandpile_dump)
+target_include_directories(sandpile_dump PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(sandpile_dump PUBLIC sandpile::series sandpile::pile PRIVATE ZLIB::ZLIB)
+sandpile_set_warnings(sandpile_dump)
+
+add_library(sandpile_analysis
   src/spectrum/fftw_plan.cpp
   src/spectrum/spectrum.cpp
   src/fit/line_fit.cpp
@@ -65,7 +73,8 @@ add_library(sandpile_analysis
 add_library(sandpile::analysis ALIAS sandpile_analysis)
 target_include_directories(sandpile_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sandpile_analysis
-  PUBLIC sandpile::series sandpile::pile FFTW3::fftw3 HDF5::HDF5 nlohmann_json::nlohmann_json
+  PUBLIC sandpile::series sandpile::pile sandpile::dump FFTW3::fftw3 HDF5::HDF5
+         nlohmann_json::nlohmann_json
   PRIVATE sandpile_build_info ZLIB::ZLIB)
 add_dependencies(sandpile_analysis sandpile_git_commit)
 target_compile_definitions(sandpile_analysis PRIVATE SANDPILE_VERSION="${SANDPILE_VERSION}")

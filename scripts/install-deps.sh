@@ -12,6 +12,7 @@ packages=(
   gnuplot-nox ffmpeg time python3-h5py python3-yaml
   snakemake
   clang-format
+  clang libclang-rt-dev llvm # the fuzz targets (libFuzzer, sanitizers, llvm-symbolizer)
 )
 
 missing=()

@@ -1,0 +1,53 @@
+// Fuzz target: the text time-series reader (read_series_text). An input is either rejected
+// with a SeriesError, or read into a series that keeps the reader's promises (one column per
+// distinct name, all of the same non-zero length, every value finite), and that series'
+// columns written back by write_series_text read back to the same names and values. (Its
+// parameters are not written back: the reader takes any '# key: value' line, the writer
+// refuses a value with a carriage return in it, with a SeriesError naming the key.)
+#include <sandpile/series.hpp>
+
+#include "fuzz_input.hpp"
+
+#include <cmath>
+#include <set>
+
+using sandpile::fuzz::contract_broken;
+
+namespace {
+
+void check_series(const sandpile::Series &s)
+{
+  if (s.names.empty()) contract_broken("a series without columns was accepted");
+  if (s.columns.size() != s.names.size()) contract_broken("names and columns differ in number");
+  if (std::set<std::string>(s.names.begin(), s.names.end()).size() != s.names.size())
+    contract_broken("duplicate column names were accepted");
+  if (s.rows() == 0) contract_broken("a series without rows was accepted");
+  for (const auto &column : s.columns) {
+    if (column.size() != s.rows()) contract_broken("ragged columns were accepted");
+    for (double v : column)
+      if (!std::isfinite(v)) contract_broken("a non-finite value was accepted");
+  }
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
+{
+  const std::string path = sandpile::fuzz::write_input("series.txt", data, size);
+  sandpile::Series s;
+  try {
+    s = sandpile::read_series_text(path);
+  } catch (const sandpile::SeriesError &) {
+    return 0; // rejected with a message: fine
+  }
+  check_series(s);
+  const std::string copy = sandpile::fuzz::input_dir() + "/copy.txt";
+  sandpile::Series columns_only = s;
+  columns_only.parameters.clear();
+  // A SeriesError here escapes: the writer refused columns the reader produced.
+  sandpile::write_series_text(copy, columns_only);
+  const sandpile::Series back = sandpile::read_series_text(copy);
+  if (back.names != s.names || back.columns != s.columns)
+    contract_broken("the series written back reads back differently");
+  return 0;
+}
