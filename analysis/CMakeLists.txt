@@ -65,6 +65,7 @@ add_library(sandpile_analysis
   src/sweep/sweep.cpp
   src/report/summary_json.cpp
   src/report/results_hdf5.cpp
+  src/report/sweep_outputs.cpp
   src/plot/external_program.cpp
   src/plot/gnuplot.cpp
   src/plot/pile_frame.cpp

@@ -2,13 +2,13 @@
 
 #include "app/cli.hpp"
 #include "io/atomic_output.hpp"
-#include "io/hdf5_file.hpp"
 #include "io/lammps_dump.hpp"
 #include "plot/pile_frame.hpp"
 #include "plot/pile_movie.hpp"
 #include "plot/run_plots.hpp"
 #include "report/results_hdf5.hpp"
 #include "report/summary_json.hpp"
+#include "report/sweep_outputs.hpp"
 #include "run/run_analysis.hpp"
 #include "run/sampling.hpp"
 #include "sweep/sweep.hpp"
@@ -154,21 +154,22 @@ nlohmann::json inputs_json(const std::vector<std::pair<std::string, std::string>
   return j;
 }
 
+// Which plots an analysis draws: none (--no-plots), every plot of a run (`run`), or the one
+// spectrum it computed (`spectrum`).
+enum class Plots { none, run, spectrum };
+
 void write_run_outputs(OutputSet &out, const RunInput &in, const RunResults &r,
-                       const AnalysisOptions &o, const nlohmann::json &inputs, bool plots,
-                       bool single_spectrum)
+                       const AnalysisOptions &o, const nlohmann::json &inputs, Plots plots)
 {
   const nlohmann::json summary = run_summary_json(r, o, inputs);
   write_results_hdf5(out.path("analysis.h5"), r, summary);
   out.add(out.path("analysis.h5"));
-  if (plots) {
-    if (single_spectrum) {
-      const std::string p = out.path("spectrum_" + r.spectra.front().name + ".png");
-      plot_spectrum(r.spectra.front(), run_title(r), p);
-      out.add(p);
-    } else {
-      out.add(plot_run(in, r, out.path("").substr(0, out.path("").size() - 1)));
-    }
+  if (plots == Plots::spectrum) {
+    const std::string p = out.path("spectrum_" + r.spectra.front().name + ".png");
+    plot_spectrum(r.spectra.front(), run_title(r), p);
+    out.add(p);
+  } else if (plots == Plots::run) {
+    out.add(plot_run(in, r, out.path("").substr(0, out.path("").size() - 1)));
   }
   write_json(out.path("summary.json"), summary); // last: its presence marks a finished analysis
   out.add(out.path("summary.json"));
@@ -222,7 +223,7 @@ int command_all(const std::vector<std::string> &argv)
   write_run_outputs(
       out, in, r, o,
       inputs_json({{"top", top}, {"energy", energy}}, {in.top_skipped, in.energy_skipped}, o),
-      !a.flag("no-plots"), false);
+      a.flag("no-plots") ? Plots::none : Plots::run);
   print_run_summary(r);
   out.finish();
   return 0;
@@ -250,11 +251,12 @@ int command_spectrum(const std::vector<std::string> &argv)
   const std::size_t n = (column == "K_l" || column == "K_r") && o.energy_samples_per_segment > 0
                             ? o.energy_samples_per_segment
                             : o.spectrum.samples_per_segment;
-  r.spectra.push_back(analyze_spectrum(column, s.column(column), in.top_dt, n, o, r.feed_interval,
-                                       a.flag("lorentzian"), file + " column " + column));
+  SpectrumRequest request{column, file + " column " + column, in.top_dt, n, r.feed_interval};
+  request.lorentzian = a.flag("lorentzian");
+  r.spectra.push_back(analyze_spectrum(s.column(column), request, o));
   OutputSet out(a.value("out").value_or(file + ".analysis"));
   write_run_outputs(out, in, r, o, inputs_json({{"series", file}}, {in.top_skipped}, o),
-                    !a.flag("no-plots"), true);
+                    a.flag("no-plots") ? Plots::none : Plots::spectrum);
   print_run_summary(r);
   out.finish();
   return 0;
@@ -276,7 +278,8 @@ int command_switching(const std::vector<std::string> &argv)
     files.emplace_back("top", *a.value("top"));
     skipped.push_back(in.top_skipped);
   }
-  write_run_outputs(out, in, r, o, inputs_json(files, skipped, o), !a.flag("no-plots"), false);
+  write_run_outputs(out, in, r, o, inputs_json(files, skipped, o),
+                    a.flag("no-plots") ? Plots::none : Plots::run);
   print_run_summary(r);
   out.finish();
   return 0;
@@ -353,61 +356,13 @@ int command_sweep(const std::vector<std::string> &argv)
   const auto rows = sweep_table(runs);
 
   OutputSet out(a.value("out").value_or("sweep.analysis"));
-  std::string tsv = "# sandpile-analyze sweep: alpha of " + o.x_column + " against " + by + "\n# " +
-                    by + " runs alpha_mean alpha_run_sd alpha_stderr_mean alpha_segment_sd\n";
-  nlohmann::json j;
-  j["by"] = by;
-  j["skip"] = o.skip;
-  j["rows"] = nlohmann::json::array();
-  j["runs"] = nlohmann::json::array();
-  char line[256];
-  for (const auto &r : rows) {
-    std::snprintf(line, sizeof line, "%.17g %zu %.17g %.17g %.17g %.17g\n", r.value, r.runs,
-                  r.alpha_mean, r.alpha_run_sd, r.alpha_stderr_mean, r.alpha_segment_sd);
-    tsv += line;
-    j["rows"].push_back({{by, r.value},
-                         {"runs", r.runs},
-                         {"alpha_mean", r.alpha_mean},
-                         {"alpha_run_sd", r.alpha_run_sd},
-                         {"alpha_stderr_mean", r.alpha_stderr_mean},
-                         {"alpha_segment_sd", r.alpha_segment_sd}});
-  }
-  for (const auto &r : runs) {
-    nlohmann::json rj = spectrum_json(r.x_top, o);
-    rj["top"] = r.top_path;
-    rj["skipped_samples"] = r.skipped_samples;
-    rj[by] = r.value;
-    j["runs"].push_back(rj);
-  }
-  write_file_atomically(out.path("sweep.tsv"), tsv);
+  write_sweep_tsv(out.path("sweep.tsv"), by, o.x_column, rows);
   out.add(out.path("sweep.tsv"));
-  {
-    AtomicOutput h5(out.path("sweep.h5"));
-    {
-      const auto f = hdf5::create_file(h5.temporary_path());
-      f.write_attribute("by", by);
-      std::vector<double> v, n, am, asd, ase, ass;
-      for (const auto &r : rows) {
-        v.push_back(r.value);
-        n.push_back(static_cast<double>(r.runs));
-        am.push_back(r.alpha_mean);
-        asd.push_back(r.alpha_run_sd);
-        ase.push_back(r.alpha_stderr_mean);
-        ass.push_back(r.alpha_segment_sd);
-      }
-      f.write(by, v);
-      f.write("runs", n);
-      f.write("alpha_mean", am);
-      f.write("alpha_run_sd", asd);
-      f.write("alpha_stderr_mean", ase);
-      f.write("alpha_segment_sd", ass);
-    }
-    h5.commit();
-  }
+  write_sweep_hdf5(out.path("sweep.h5"), by, rows);
   out.add(out.path("sweep.h5"));
   if (!a.flag("no-plots"))
     out.add(plot_sweep(rows, by, out.path("").substr(0, out.path("").size() - 1)));
-  write_json(out.path("sweep.json"), j);
+  write_json(out.path("sweep.json"), sweep_json(by, rows, runs, o)); // last: marks a finished sweep
   out.add(out.path("sweep.json"));
   for (const auto &r : rows)
     std::printf("%s = %-8g runs = %zu  alpha = %+.4f  SD over runs = %.4f  mean stderr = %.4f\n",

@@ -72,26 +72,25 @@ RunInput load_run(const std::string &top_path, const std::string &energy_path,
   return in;
 }
 
-SpectrumResult analyze_spectrum(const std::string &name, const std::vector<double> &x, double dt,
-                                std::size_t samples_per_segment, const AnalysisOptions &options,
-                                std::optional<double> feed_interval, bool lorentzian,
-                                const std::string &what, bool fit_required)
+SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequest &request,
+                                const AnalysisOptions &options)
 {
+  const std::string &what = request.what;
   SpectrumResult r;
-  r.name = name;
+  r.name = request.name;
   SpectrumOptions so = options.spectrum;
-  so.samples_per_segment = samples_per_segment;
-  r.spectrum = power_spectrum(x, dt, so, what);
+  so.samples_per_segment = request.samples_per_segment;
+  r.spectrum = power_spectrum(x, request.dt, so, what);
   SpectrumFitOptions fo;
   fo.f_min = options.f_min;
   fo.f_max = options.f_max;
-  fo.feed_interval = feed_interval.value_or(0.0);
+  fo.feed_interval = request.feed_interval.value_or(0.0);
   try {
     r.fit = fit_spectrum(r.spectrum, fo, what);
   } catch (const std::invalid_argument &) {
     // A binary K(t) that never switches has no power at f > 0: its alpha is undefined (NaN,
     // null in the summary) rather than a failed analysis.
-    if (fit_required) throw;
+    if (request.fit_required) throw;
     default_fit_range(r.spectrum, fo, r.fit.f_min, r.fit.f_max);
     r.fit.alpha = r.fit.alpha_stderr = r.fit.alpha_segment_sd = r.fit.intercept = std::nan("");
     r.fit.segment_alpha.assign(r.spectrum.segments, std::nan(""));
@@ -105,7 +104,7 @@ SpectrumResult analyze_spectrum(const std::string &name, const std::vector<doubl
       // Too few bins in a narrow range: the raw fit stands alone, the summary says so.
     }
   }
-  if (lorentzian)
+  if (request.lorentzian)
     r.lorentzian = fit_lorentzian(r.spectrum, options.lorentz_f_min, options.lorentz_f_max, what);
   return r;
 }
@@ -157,22 +156,27 @@ RunResults analyze_run(const RunInput &in, const AnalysisOptions &options)
   out.drop_height = in.drop_height;
   out.parameters = in.top.rows() > 0 ? in.top.parameters : in.energy.parameters;
   if (in.top.rows() > 0)
-    out.spectra.push_back(analyze_spectrum(options.x_column, in.top.column(options.x_column),
-                                           in.top_dt, options.spectrum.samples_per_segment, options,
-                                           in.feed_interval, false, in.top.source));
+    out.spectra.push_back(analyze_spectrum(in.top.column(options.x_column),
+                                           {options.x_column, in.top.source, in.top_dt,
+                                            options.spectrum.samples_per_segment, in.feed_interval},
+                                           options));
   if (in.energy.rows() > 0) {
     const std::size_t n = options.energy_samples_per_segment;
-    for (const char *name : {"K_l", "K_r"})
-      out.spectra.push_back(analyze_spectrum(name, in.energy.column(name), in.energy_dt, n, options,
-                                             in.feed_interval, true,
-                                             in.energy.source + " column " + name));
+    for (const char *name : {"K_l", "K_r"}) {
+      SpectrumRequest request{name, in.energy.source + " column " + name, in.energy_dt, n,
+                              in.feed_interval};
+      request.lorentzian = true;
+      out.spectra.push_back(analyze_spectrum(in.energy.column(name), request, options));
+    }
     out.switching = analyze_switching(in.energy, in.energy_dt, options);
-    out.spectra.push_back(analyze_spectrum("K", to_double(out.switching->K), in.energy_dt, n,
-                                           options, in.feed_interval, false,
-                                           in.energy.source + " K(t)", false));
-    out.spectra.push_back(analyze_spectrum("K_filtered", to_double(out.switching->K_filtered),
-                                           in.energy_dt, n, options, in.feed_interval, false,
-                                           in.energy.source + " filtered K(t)", false));
+    SpectrumRequest K{"K", in.energy.source + " K(t)", in.energy_dt, n, in.feed_interval};
+    K.fit_required = false;
+    out.spectra.push_back(analyze_spectrum(to_double(out.switching->K), K, options));
+    SpectrumRequest K_filtered = K;
+    K_filtered.name = "K_filtered";
+    K_filtered.what = in.energy.source + " filtered K(t)";
+    out.spectra.push_back(
+        analyze_spectrum(to_double(out.switching->K_filtered), K_filtered, options));
     if (in.top.rows() > 0)
       out.conditional = probability_K_minus_given_x_top(
           in.top.column("time"), in.top.column(options.x_column), out.switching->time,

@@ -86,10 +86,22 @@ RunInput load_run(const std::string &top_path, const std::string &energy_path,
 // exists (text first); throws SeriesError if none does.
 std::string series_path_for(const std::string &prefix, const std::string &kind);
 
-SpectrumResult analyze_spectrum(const std::string &name, const std::vector<double> &x, double dt,
-                                std::size_t samples_per_segment, const AnalysisOptions &options,
-                                std::optional<double> feed_interval, bool lorentzian,
-                                const std::string &what, bool fit_required = true);
+// One spectrum to compute and fit (analyze_spectrum): which series it is, how it is sampled and
+// what is fitted to it besides the power law.
+struct SpectrumRequest {
+  std::string name;                    // the column or derived series ("K", "K_filtered")
+  std::string what;                    // how error messages name the data (file, column)
+  double dt = 0;                       // sampling interval
+  std::size_t samples_per_segment = 0; // 0: the whole series split into options' segments
+  std::optional<double> feed_interval; // T: the fit range ends below 1/T
+  bool lorentzian = false;             // also fit A/(1+(f/f_c)^2) (K_l, K_r)
+  // false: a series without power at f > 0 (a K(t) that never switches) gets alpha = NaN
+  // instead of an error
+  bool fit_required = true;
+};
+
+SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequest &request,
+                                const AnalysisOptions &options);
 
 SwitchingResult analyze_switching(const Series &energy, double dt, const AnalysisOptions &options);
 

@@ -28,8 +28,9 @@ std::vector<SweepRun> analyze_sweep_runs(const std::vector<std::string> &top_pat
     run.top_path = path;
     run.value = by == "T" ? *in.feed_interval : *in.drop_height;
     run.skipped_samples = in.top_skipped;
-    run.x_top = analyze_spectrum(o.x_column, in.top.column(o.x_column), in.top_dt,
-                                 o.spectrum.samples_per_segment, o, in.feed_interval, false, path);
+    run.x_top = analyze_spectrum(
+        in.top.column(o.x_column),
+        {o.x_column, path, in.top_dt, o.spectrum.samples_per_segment, in.feed_interval}, o);
     runs.push_back(std::move(run));
   }
   return runs;
