@@ -283,3 +283,54 @@ TEST(SeriesHdf5, AsciiStringAttributesAreRead)
   EXPECT_EQ(back.columns, s.columns);
   EXPECT_EQ(back.parameter("comment").value_or("(none)"), "written by a C program");
 }
+
+namespace {
+int printed_stacks = 0;
+herr_t count_printed_stack(hid_t, void *)
+{
+  ++printed_stacks;
+  return 0;
+}
+} // namespace
+
+// A damaged file's error names HDF5's own reason (the cause at the bottom of its error stack),
+// HDF5 prints nothing itself, and the process's error printer is the one it had before.
+TEST(SeriesHdf5, ErrorsCarryHdf5sReasonAndHdf5PrintsNothing)
+{
+  const std::string dir = fresh_dir();
+  const std::string whole = dir + "/whole.h5", cut = dir + "/cut.h5";
+  sandpile::write_series_hdf5(whole, awkward_series());
+  const auto size = std::filesystem::file_size(whole);
+  std::filesystem::copy_file(whole, cut);
+  std::filesystem::resize_file(cut, size / 2);
+
+  H5E_auto2_t before_func = nullptr;
+  void *before_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &before_func, &before_data);
+  int marker = 0;
+  H5Eset_auto2(H5E_DEFAULT, count_printed_stack, &marker);
+  printed_stacks = 0;
+  testing::internal::CaptureStderr();
+  try {
+    read_series(cut);
+    ADD_FAILURE() << "a file cut in half was read";
+  } catch (const SeriesError &e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("cut.h5"), std::string::npos) << m;
+    EXPECT_NE(m.find("[HDF5: "), std::string::npos) << m;
+    EXPECT_NE(m.find("truncated file"), std::string::npos) << m;
+  }
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(printed_stacks, 0) << "HDF5's printer was called inside the reader";
+  H5E_auto2_t after_func = nullptr;
+  void *after_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &after_func, &after_data);
+  EXPECT_EQ(after_func, &count_printed_stack) << "the reader did not restore the printer";
+  EXPECT_EQ(after_data, &marker);
+  // the printer is live again outside the reader: a failing call of the test's own prints
+  EXPECT_LT(H5Fopen(cut.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), 0);
+  EXPECT_EQ(printed_stacks, 1);
+  H5Eset_auto2(H5E_DEFAULT, before_func, before_data);
+  // the whole file still reads
+  EXPECT_EQ(read_series(whole).rows(), awkward_series().rows());
+}

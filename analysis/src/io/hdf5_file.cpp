@@ -7,25 +7,73 @@ namespace sandpile::hdf5 {
 
 namespace {
 
-// Called before every file operation: HDF5 would otherwise print its error stack to stderr.
-void silence_error_printer()
-{
-  static const bool done = [] {
+// HDF5 reports an error by pushing records on its error stack (the API call outermost, the
+// cause innermost) and, by default, printing the stack to stderr. While a QuietErrors lives,
+// nothing is printed and the stack starts empty, so that check() can put HDF5's reason into
+// the exception instead; the printer the process had is restored at the end of the scope.
+class QuietErrors {
+public:
+  QuietErrors()
+  {
+    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    return true;
-  }();
-  (void)done;
+    H5Eclear2(H5E_DEFAULT);
+  }
+  ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+  QuietErrors(const QuietErrors &) = delete;
+  QuietErrors &operator=(const QuietErrors &) = delete;
+
+private:
+  H5E_auto2_t func_ = nullptr;
+  void *data_ = nullptr;
+};
+
+herr_t innermost_record(unsigned depth, const H5E_error2_t *record, void *out)
+{
+  // walked from the innermost record outwards: the first one is the cause
+  if (depth == 0) *static_cast<H5E_error2_t *>(out) = *record;
+  return 0;
+}
+
+// HDF5's reason for the failure just reported, from its error stack (then cleared): the
+// innermost record's description and HDF5's message for its minor code, e.g.
+// "HDF5: unable to open file: name = 'x.h5', ... (file signature not found)"; empty when
+// HDF5 recorded nothing (a check of ours, not a failed HDF5 call).
+std::string hdf5_reason()
+{
+  const hid_t stack = H5Eget_current_stack();
+  if (stack < 0) return "";
+  std::string reason;
+  if (H5Eget_num(stack) > 0) {
+    H5E_error2_t record{};
+    if (H5Ewalk2(stack, H5E_WALK_UPWARD, innermost_record, &record) >= 0) {
+      reason = std::string("HDF5: ") + (record.desc ? record.desc : "");
+      char minor[160] = "";
+      H5E_type_t type;
+      if (H5Eget_msg(record.min_num, &type, minor, sizeof minor) > 0 &&
+          reason.find(minor) == std::string::npos)
+        reason += std::string(" (") + minor + ")";
+    }
+  }
+  H5Eclose_stack(stack);
+  return reason;
+}
+
+std::string with_reason(const std::string &what)
+{
+  const std::string reason = hdf5_reason();
+  return reason.empty() ? what : what + " [" + reason + "]";
 }
 
 hid_t check(hid_t id, const std::string &what)
 {
-  if (id < 0) throw Hdf5Error(what);
+  if (id < 0) throw Hdf5Error(with_reason(what));
   return id;
 }
 
 void check_status(herr_t status, const std::string &what)
 {
-  if (status < 0) throw Hdf5Error(what);
+  if (status < 0) throw Hdf5Error(with_reason(what));
 }
 
 Handle utf8_string_type()
@@ -62,28 +110,8 @@ void write_1d(const Location &loc, const std::string &name, const std::vector<T>
 void Handle::close() noexcept
 {
   if (id_ < 0) return;
-  switch (H5Iget_type(id_)) {
-  case H5I_FILE:
-    H5Fclose(id_);
-    break;
-  case H5I_GROUP:
-    H5Gclose(id_);
-    break;
-  case H5I_DATASET:
-    H5Dclose(id_);
-    break;
-  case H5I_DATASPACE:
-    H5Sclose(id_);
-    break;
-  case H5I_DATATYPE:
-    H5Tclose(id_);
-    break;
-  case H5I_ATTR:
-    H5Aclose(id_);
-    break;
-  default:
-    break;
-  }
+  const QuietErrors quiet; // a destructor has no one to report to
+  H5Idec_ref(id_);
   id_ = -1;
 }
 
@@ -94,6 +122,7 @@ std::string Location::where(const std::string &name) const
 
 Location Location::create_group(const std::string &name) const
 {
+  const QuietErrors quiet;
   Handle g(check(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                  where(name) + ": cannot create group"));
   return Location(std::move(g), file_, (path_ == "/" ? "/" : path_ + "/") + name);
@@ -101,27 +130,32 @@ Location Location::create_group(const std::string &name) const
 
 Location Location::open_group(const std::string &name) const
 {
+  const QuietErrors quiet;
   Handle g(check(H5Gopen2(id(), name.c_str(), H5P_DEFAULT), where(name) + ": no such group"));
   return Location(std::move(g), file_, (path_ == "/" ? "/" : path_ + "/") + name);
 }
 
 void Location::write(const std::string &name, const std::vector<double> &values) const
 {
+  const QuietErrors quiet;
   write_1d(*this, name, values, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, where(name));
 }
 
 void Location::write(const std::string &name, const std::vector<long> &values) const
 {
+  const QuietErrors quiet;
   write_1d(*this, name, values, H5T_NATIVE_LONG, H5T_STD_I64LE, where(name));
 }
 
 void Location::write(const std::string &name, const std::vector<std::int8_t> &values) const
 {
+  const QuietErrors quiet;
   write_1d(*this, name, values, H5T_NATIVE_INT8, H5T_STD_I8LE, where(name));
 }
 
 void Location::write_attribute(const std::string &name, const std::string &value) const
 {
+  const QuietErrors quiet;
   Handle type = utf8_string_type();
   Handle space(check(H5Screate(H5S_SCALAR), where(name) + ": H5Screate failed"));
   Handle attr(check(H5Acreate2(id(), name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT),
@@ -132,6 +166,7 @@ void Location::write_attribute(const std::string &name, const std::string &value
 
 void Location::write_attribute(const std::string &name, double value) const
 {
+  const QuietErrors quiet;
   Handle space(check(H5Screate(H5S_SCALAR), where(name) + ": H5Screate failed"));
   Handle attr(
       check(H5Acreate2(id(), name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT),
@@ -142,16 +177,19 @@ void Location::write_attribute(const std::string &name, double value) const
 
 std::vector<double> Location::read_doubles(const std::string &name) const
 {
+  const QuietErrors quiet;
   Handle dset(check(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), where(name) + ": no such dataset"));
   Handle space(check(H5Dget_space(dset.id()), where(name) + ": cannot get dataspace"));
   const int rank = H5Sget_simple_extent_ndims(space.id());
+  if (rank < 0) throw Hdf5Error(with_reason(where(name) + ": cannot get the dataset's rank"));
   if (rank != 1) throw Hdf5Error(where(name) + ": dataset is not one-dimensional");
   Handle type(check(H5Dget_type(dset.id()), where(name) + ": cannot get type"));
   const H5T_class_t cls = H5Tget_class(type.id());
   if (cls != H5T_FLOAT && cls != H5T_INTEGER)
     throw Hdf5Error(where(name) + ": dataset is not numeric");
   hsize_t n = 0;
-  H5Sget_simple_extent_dims(space.id(), &n, nullptr);
+  if (H5Sget_simple_extent_dims(space.id(), &n, nullptr) != 1)
+    throw Hdf5Error(with_reason(where(name) + ": cannot get the dataset's length"));
   std::vector<double> values(static_cast<std::size_t>(n));
   if (n > 0)
     check_status(
@@ -162,11 +200,13 @@ std::vector<double> Location::read_doubles(const std::string &name) const
 
 bool Location::has_attribute(const std::string &name) const
 {
+  const QuietErrors quiet;
   return H5Aexists(id(), name.c_str()) > 0;
 }
 
 std::string Location::read_attribute(const std::string &name) const
 {
+  const QuietErrors quiet;
   Handle attr(check(H5Aopen(id(), name.c_str(), H5P_DEFAULT), where(name) + ": no such attribute"));
   Handle type(check(H5Aget_type(attr.id()), where(name) + ": cannot get attribute type"));
   Handle space(check(H5Aget_space(attr.id()), where(name) + ": cannot get attribute space"));
@@ -206,6 +246,7 @@ std::string Location::read_attribute(const std::string &name) const
 
 std::vector<std::string> Location::attribute_names() const
 {
+  const QuietErrors quiet;
   H5O_info_t info;
 #if H5_VERSION_GE(1, 12, 0)
   check_status(H5Oget_info3(id(), &info, H5O_INFO_NUM_ATTRS), where("") + ": H5Oget_info failed");
@@ -224,7 +265,10 @@ std::vector<std::string> Location::attribute_names() const
     }
     if (got < 0) throw Hdf5Error(where("") + ": cannot list attributes");
     std::string name(static_cast<std::size_t>(got) + 1, '\0');
-    H5Aget_name_by_idx(id(), ".", index, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
+    if (H5Aget_name_by_idx(id(), ".", index, H5_ITER_INC, i, name.data(), name.size(),
+                           H5P_DEFAULT) != got)
+      throw Hdf5Error(
+          with_reason(where("") + ": cannot read the name of attribute " + std::to_string(i)));
     name.resize(static_cast<std::size_t>(got));
     names.push_back(name);
   }
@@ -233,6 +277,7 @@ std::vector<std::string> Location::attribute_names() const
 
 std::vector<std::string> Location::dataset_names() const
 {
+  const QuietErrors quiet;
   H5G_info_t info;
   check_status(H5Gget_info(id(), &info), where("") + ": H5Gget_info failed");
   std::vector<std::string> names;
@@ -241,8 +286,10 @@ std::vector<std::string> Location::dataset_names() const
         H5Lget_name_by_idx(id(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
     if (len < 0) throw Hdf5Error(where("") + ": cannot list members");
     std::string name(static_cast<std::size_t>(len) + 1, '\0');
-    H5Lget_name_by_idx(id(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(),
-                       H5P_DEFAULT);
+    if (H5Lget_name_by_idx(id(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(),
+                           H5P_DEFAULT) != len)
+      throw Hdf5Error(
+          with_reason(where("") + ": cannot read the name of member " + std::to_string(i)));
     name.resize(static_cast<std::size_t>(len));
     H5O_info_t oinfo;
 #if H5_VERSION_GE(1, 12, 0)
@@ -257,9 +304,10 @@ std::vector<std::string> Location::dataset_names() const
 
 Location create_file(const std::string &path)
 {
-  silence_error_printer();
+  const QuietErrors quiet;
   Handle fcpl(check(H5Pcreate(H5P_FILE_CREATE), path + ": H5Pcreate failed"));
-  H5Pset_attr_creation_order(fcpl.id(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+  check_status(H5Pset_attr_creation_order(fcpl.id(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
+               path + ": H5Pset_attr_creation_order failed");
   Handle f(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), H5P_DEFAULT),
                  path + ": cannot create HDF5 file"));
   return Location(std::move(f), path, "/");
@@ -267,7 +315,7 @@ Location create_file(const std::string &path)
 
 Location open_file(const std::string &path)
 {
-  silence_error_printer();
+  const QuietErrors quiet;
   if (!std::ifstream(path).good())
     throw Hdf5Error(path + ": file does not exist or cannot be read");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw Hdf5Error(path + ": not an HDF5 file");

@@ -1,7 +1,9 @@
 // Thin checked wrappers around the HDF5 C API: every call that can fail is checked and a
-// failure throws Hdf5Error naming the file and the object; handles are move-only RAII owners
-// whose destructors never throw. The automatic HDF5 error printer is switched off so the only
-// report a user sees is the exception message.
+// failure throws Hdf5Error naming the file, the object and HDF5's own reason (the cause at
+// the bottom of its error stack, e.g. "[HDF5: truncated file: eof = 800, ...]"); handles are
+// move-only RAII owners whose destructors never throw. HDF5's automatic error printer is off
+// inside every call of these wrappers (and restored after it), so the only report a user sees
+// is the exception message.
 #pragma once
 
 #include <hdf5.h>
@@ -19,7 +21,8 @@ public:
   using runtime_error::runtime_error;
 };
 
-// Owns one hid_t and closes it with H5Oclose/H5Fclose/... as appropriate (H5Iget_type).
+// Owns one reference to an hid_t (file, group, dataset, dataspace, datatype, attribute or
+// property list) and releases it with H5Idec_ref: the object closes with its last reference.
 class Handle {
 public:
   Handle() = default;
