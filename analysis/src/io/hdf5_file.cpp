@@ -201,7 +201,9 @@ std::vector<double> Location::read_doubles(const std::string &name) const
 bool Location::has_attribute(const std::string &name) const
 {
   const QuietErrors quiet;
-  return H5Aexists(id(), name.c_str()) > 0;
+  const htri_t exists = H5Aexists(id(), name.c_str());
+  if (exists < 0) throw Hdf5Error(with_reason(where(name) + ": cannot look up the attribute"));
+  return exists > 0;
 }
 
 std::string Location::read_attribute(const std::string &name) const
@@ -228,6 +230,7 @@ std::string Location::read_attribute(const std::string &name) const
       return value;
     }
     const std::size_t size = H5Tget_size(type.id());
+    if (size == 0) throw Hdf5Error(with_reason(where(name) + ": cannot get the string's size"));
     std::string buf(size, '\0');
     check_status(H5Aread(attr.id(), type.id(), buf.data()),
                  where(name) + ": cannot read attribute");
@@ -244,6 +247,22 @@ std::string Location::read_attribute(const std::string &name) const
   throw Hdf5Error(where(name) + ": attribute is neither a string nor a number");
 }
 
+namespace {
+
+// A name HDF5 gives by index: `get(buffer, size)` returns the name's length, and fills the
+// buffer when there is one.
+template <class GetName> std::string name_by_index(GetName get, const std::string &what)
+{
+  const ssize_t len = get(nullptr, 0);
+  if (len < 0) throw Hdf5Error(with_reason(what));
+  std::string name(static_cast<std::size_t>(len) + 1, '\0');
+  if (get(name.data(), name.size()) != len) throw Hdf5Error(with_reason(what));
+  name.resize(static_cast<std::size_t>(len));
+  return name;
+}
+
+} // namespace
+
 std::vector<std::string> Location::attribute_names() const
 {
   const QuietErrors quiet;
@@ -255,22 +274,16 @@ std::vector<std::string> Location::attribute_names() const
 #endif
   std::vector<std::string> names;
   for (hsize_t i = 0; i < info.num_attrs; ++i) {
-    const ssize_t len =
-        H5Aget_name_by_idx(id(), ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-    ssize_t got = len;
     H5_index_t index = H5_INDEX_CRT_ORDER;
-    if (len < 0) { // creation order not tracked: fall back to name order
+    auto get = [&](char *buffer, std::size_t size) {
+      return H5Aget_name_by_idx(id(), ".", index, H5_ITER_INC, i, buffer, size, H5P_DEFAULT);
+    };
+    if (get(nullptr, 0) < 0) { // creation order not tracked: name order
+      H5Eclear2(H5E_DEFAULT);
       index = H5_INDEX_NAME;
-      got = H5Aget_name_by_idx(id(), ".", index, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
     }
-    if (got < 0) throw Hdf5Error(where("") + ": cannot list attributes");
-    std::string name(static_cast<std::size_t>(got) + 1, '\0');
-    if (H5Aget_name_by_idx(id(), ".", index, H5_ITER_INC, i, name.data(), name.size(),
-                           H5P_DEFAULT) != got)
-      throw Hdf5Error(
-          with_reason(where("") + ": cannot read the name of attribute " + std::to_string(i)));
-    name.resize(static_cast<std::size_t>(got));
-    names.push_back(name);
+    names.push_back(
+        name_by_index(get, where("") + ": cannot read the name of attribute " + std::to_string(i)));
   }
   return names;
 }
@@ -282,21 +295,24 @@ std::vector<std::string> Location::dataset_names() const
   check_status(H5Gget_info(id(), &info), where("") + ": H5Gget_info failed");
   std::vector<std::string> names;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t len =
-        H5Lget_name_by_idx(id(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-    if (len < 0) throw Hdf5Error(where("") + ": cannot list members");
-    std::string name(static_cast<std::size_t>(len) + 1, '\0');
-    if (H5Lget_name_by_idx(id(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(),
-                           H5P_DEFAULT) != len)
-      throw Hdf5Error(
-          with_reason(where("") + ": cannot read the name of member " + std::to_string(i)));
-    name.resize(static_cast<std::size_t>(len));
+    const std::string name = name_by_index(
+        [&](char *buffer, std::size_t size) {
+          return H5Lget_name_by_idx(id(), ".", H5_INDEX_NAME, H5_ITER_INC, i, buffer, size,
+                                    H5P_DEFAULT);
+        },
+        where("") + ": cannot read the name of member " + std::to_string(i));
     H5O_info_t oinfo;
 #if H5_VERSION_GE(1, 12, 0)
-    if (H5Oget_info_by_name3(id(), name.c_str(), &oinfo, H5O_INFO_BASIC, H5P_DEFAULT) < 0) continue;
+    const herr_t found =
+        H5Oget_info_by_name3(id(), name.c_str(), &oinfo, H5O_INFO_BASIC, H5P_DEFAULT);
 #else
-    if (H5Oget_info_by_name2(id(), name.c_str(), &oinfo, H5O_INFO_BASIC, H5P_DEFAULT) < 0) continue;
+    const herr_t found =
+        H5Oget_info_by_name2(id(), name.c_str(), &oinfo, H5O_INFO_BASIC, H5P_DEFAULT);
 #endif
+    if (found < 0) { // a dangling or external link: not a dataset of this file
+      H5Eclear2(H5E_DEFAULT);
+      continue;
+    }
     if (oinfo.type == H5O_TYPE_DATASET) names.push_back(name);
   }
   return names;
