@@ -146,6 +146,28 @@ TEST(Dump, MatchesMeasurePileOnTheSameState)
   EXPECT_FALSE(reader.next(snap));
 }
 
+// The type of every disc, whichever column holds it, in the order of the atom lines; a later,
+// smaller snapshot read into the same DumpSnapshot holds only its own discs.
+TEST(Dump, EverySnapshotKeepsTheTypeAndIdOfEachDisc)
+{
+  const std::string dir = fresh_dir();
+  write_text(dir + "/a.dump", snapshot(5, 0.25) + "ITEM: TIMESTEP\n6\nITEM: NUMBER OF ATOMS\n2\n"
+                                                  "ITEM: BOX BOUNDS pp pp pp\n-1 1\n-1 1\n-1 1\n"
+                                                  "ITEM: ATOMS id x y vx vy omegaz radius type\n"
+                                                  "7 0 0 0 0 0 0.5 12\n"
+                                                  "3 0.5 0 0 0 0 0.5 1\n");
+  DumpReader reader(dir + "/a.dump");
+  DumpSnapshot snap;
+  ASSERT_TRUE(reader.next(snap));
+  EXPECT_EQ(snap.type, (std::vector<long>{1, 1, 1, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(snap.discs.id, (std::vector<long>{1, 2, 3, 4, 10, 11, 12, 13}));
+  ASSERT_TRUE(reader.next(snap));
+  EXPECT_EQ(snap.type, (std::vector<long>{12, 1}));
+  EXPECT_EQ(snap.discs.id, (std::vector<long>{7, 3}));
+  EXPECT_EQ(snap.discs.fixed, (std::vector<char>{0, 1}));
+  EXPECT_FALSE(reader.next(snap));
+}
+
 TEST(Dump, BadInputsNameFileLineAndProblem)
 {
   const std::string dir = fresh_dir();

@@ -47,7 +47,7 @@ inline void check_snapshot(const DumpSnapshot &snap)
   const DiscState &d = snap.discs;
   const std::size_t n = d.x.size();
   for (std::size_t size : {d.y.size(), d.vx.size(), d.vy.size(), d.omega.size(), d.radius.size(),
-                           d.mass.size(), d.id.size(), d.fixed.size()})
+                           d.mass.size(), d.id.size(), d.fixed.size(), snap.type.size()})
     if (size != n) contract_broken("a snapshot's arrays differ in length");
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(d.x[i]) || !std::isfinite(d.y[i]))

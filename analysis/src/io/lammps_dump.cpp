@@ -258,10 +258,11 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
   // The arrays grow with the atom lines read (doubling, from at most 64k atoms), not to the
   // announced count at once: a NUMBER OF ATOMS beyond what the file holds is then reported as
   // a truncated snapshot instead of an allocation of that size.
-  auto size_arrays = [&s](std::size_t m) {
+  auto size_arrays = [&s, &snap](std::size_t m) {
     for (auto *v : {&s.x, &s.y, &s.vx, &s.vy, &s.omega, &s.radius, &s.mass}) v->resize(m);
     s.id.resize(m);
     s.fixed.resize(m);
+    snap.type.resize(m);
   };
   size_arrays(std::min<std::size_t>(n, 1 << 16));
   static const char *field_name[] = {"id", "type",   "x",      "y",   "vx",
@@ -332,6 +333,7 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
       d.fail("atom " + std::to_string(s.id[i]) + ": radius " + radius +
              " gives a mass (2 r)^2 beyond the range of a double");
     }
+    snap.type[i] = type;
     s.fixed[i] = type == d.floor_type ? 1 : 0;
     if (scaled_x) s.x[i] = box[0][0] + s.x[i] * (box[0][1] - box[0][0]);
     if (scaled_y) s.y[i] = box[1][0] + s.y[i] * (box[1][1] - box[1][0]);

@@ -5,9 +5,10 @@
 // BOUNDS (3 lines), ITEM: ATOMS <columns>, then one line per atom. Columns are found by name
 // from the ITEM: ATOMS header: id, type, x (or xu, or scaled xs/xsu), y (yu, ys, ysu), vx, vy,
 // omegaz, radius or diameter, and mass (optional: if absent m = (2 r)^2, the project's rho0 =
-// 4/pi). Other columns are skipped. Floor discs are those of `floor_type` (default 1). Every
-// value must be finite, every radius > 0, and every position within +-1e300 (so that its
-// span is a finite double, as the pile rule needs; scaled coordinates are checked scaled).
+// 4/pi). Other columns are skipped. Floor discs are those of `floor_type` (default 1); the
+// snapshot keeps every disc's type too. Every value must be finite, every radius > 0, and
+// every position within +-1e300 (so that its span is a finite double, as the pile rule needs;
+// scaled coordinates are checked scaled).
 // Time of a snapshot: ITEM: TIME if present, else timestep * timestep_size.
 // Several files are read in order as one sequence; a snapshot with the same timestep as the one
 // before is skipped (LAMMPS writes the last step of a run again at the start of the next run);
@@ -38,6 +39,7 @@ struct DumpSnapshot {
   double time = 0;
   bool has_time = false;
   DiscState discs;
+  std::vector<long> type; // the atom type of disc i, as the dump gives it
 };
 
 // Streams the snapshots of one dump file. Throws DumpError("<file>:<line>: <problem>").
