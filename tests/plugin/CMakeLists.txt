@@ -14,7 +14,7 @@ add_executable(test_plugin
   test_restart.cpp
   test_errors.cpp
   test_image.cpp)
-target_link_libraries(test_plugin PRIVATE GTest::gtest_main PNG::PNG)
+target_link_libraries(test_plugin PRIVATE sandpile::series sandpile::dump GTest::gtest_main PNG::PNG)
 target_compile_definitions(test_plugin PRIVATE
   SANDPILE_TEST_LMP="${SANDPILE_LMP}"
   SANDPILE_TEST_PLUGIN="${SANDPILE_PLUGIN}"

@@ -3,9 +3,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <sys/wait.h>
+#include <utility>
 
 namespace fs = std::filesystem;
 
@@ -90,46 +92,6 @@ std::string read_text(const std::string &path)
   return s.str();
 }
 
-std::vector<double> Series::column(const std::string &name) const
-{
-  for (std::size_t k = 0; k < names.size(); k++)
-    if (names[k] == name) {
-      std::vector<double> c;
-      for (const auto &row : rows) c.push_back(row.at(k));
-      return c;
-    }
-  throw std::runtime_error("series has no column " + name);
-}
-
-Series read_series(const std::string &path)
-{
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  Series s;
-  std::string line, last_comment;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      last_comment = line.substr(1);
-      auto colon = line.find(": ");
-      if (colon != std::string::npos)
-        s.parameters[line.substr(2, colon - 2)] = line.substr(colon + 2);
-      continue;
-    }
-    if (s.names.empty()) {
-      std::istringstream names(last_comment);
-      std::string n;
-      while (names >> n) s.names.push_back(n);
-    }
-    std::istringstream values(line);
-    std::vector<double> row;
-    double v;
-    while (values >> v) row.push_back(v);
-    s.rows.push_back(row);
-  }
-  return s;
-}
-
 std::map<std::string, double> read_results(const std::string &output)
 {
   std::map<std::string, double> r;
@@ -144,47 +106,33 @@ std::map<std::string, double> read_results(const std::string &output)
   return r;
 }
 
-static std::map<long, DumpAtom> read_dump(const std::string &path, bool last_only)
+sandpile::DumpSnapshot read_last_snapshot(const std::string &path)
 {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::map<long, DumpAtom> atoms;
-  std::string line;
-  bool in_atoms = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
-      if (last_only) atoms.clear();
-      in_atoms = false;
-      continue;
-    }
-    if (line.rfind("ITEM: ATOMS", 0) == 0) {
-      in_atoms = true;
-      continue;
-    }
-    if (line.rfind("ITEM:", 0) == 0) {
-      in_atoms = false;
-      continue;
-    }
-    if (!in_atoms) continue;
-    std::istringstream words(line);
-    long id;
-    DumpAtom a;
-    words >> id >> a.type;
-    double v;
-    while (words >> v) a.values.push_back(v);
-    atoms[id] = a;
+  sandpile::DumpReader reader(path);
+  sandpile::DumpSnapshot last, next;
+  bool any = false;
+  while (reader.next(next)) {
+    std::swap(last, next);
+    any = true;
   }
-  return atoms;
+  if (!any) throw std::runtime_error(path + ": no snapshot in the dump");
+  return last;
 }
 
-std::map<long, DumpAtom> read_last_dump(const std::string &path)
+std::map<long, std::size_t> index_by_id(const sandpile::DumpSnapshot &snap)
 {
-  return read_dump(path, true);
+  std::map<long, std::size_t> index;
+  for (std::size_t i = 0; i < snap.discs.id.size(); i++) index[snap.discs.id[i]] = i;
+  return index;
 }
 
-std::map<long, DumpAtom> read_dump_union(const std::string &path)
+std::vector<long> dumped_ids(const std::string &path)
 {
-  return read_dump(path, false);
+  sandpile::DumpReader reader(path);
+  std::set<long> ids;
+  for (sandpile::DumpSnapshot snap; reader.next(snap);)
+    ids.insert(snap.discs.id.begin(), snap.discs.id.end());
+  return {ids.begin(), ids.end()};
 }
 
 } // namespace plugin_test

@@ -1,7 +1,11 @@
 // Helpers for the plugin tests: run the real lmp on a small input in a scratch
-// directory, read back what it wrote (print output, time series, dumps).
+// directory, read back what it wrote (print output, dumps; time series are read with
+// sandpile::read_series).
 #pragma once
 
+#include "io/lammps_dump.hpp"
+
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -30,26 +34,17 @@ std::string preamble(int ntypes = 2, bool with_integrator = true);
 
 std::string read_text(const std::string &path);
 
-// A time-series file: '# key: value' parameter lines, the last comment line names the
-// columns, then rows.
-struct Series {
-  std::vector<std::string> names;
-  std::map<std::string, std::string> parameters;
-  std::vector<std::vector<double>> rows;
-  std::vector<double> column(const std::string &name) const;
-};
-Series read_series(const std::string &path);
-
 // key=value pairs printed by an input's "print" lines of the form "RESULT key value".
 std::map<std::string, double> read_results(const std::string &output);
 
-// The atoms of the last snapshot of a dump with columns "id type x y vx vy ...": by id.
-struct DumpAtom {
-  int type = 0;
-  std::vector<double> values; // the columns after id and type, in dump order
-};
-std::map<long, DumpAtom> read_last_dump(const std::string &path);
-// Every atom that appears in any snapshot of the dump (its last appearance).
-std::map<long, DumpAtom> read_dump_union(const std::string &path);
+// The last snapshot of a dump, read with the analysis library's sandpile::DumpReader (columns
+// id type x y vx vy omegaz radius [mass], by name). Throws if the dump holds no snapshot.
+sandpile::DumpSnapshot read_last_snapshot(const std::string &path);
+
+// The index of each disc of a snapshot in its arrays, by atom ID.
+std::map<long, std::size_t> index_by_id(const sandpile::DumpSnapshot &snap);
+
+// The atom IDs that appear in any snapshot of a dump, in increasing order.
+std::vector<long> dumped_ids(const std::string &path);
 
 } // namespace plugin_test

@@ -1,11 +1,13 @@
 // fix sandpile/feed: when, where and what it inserts, what it removes.
 #include "lmp_run.hpp"
 
+#include <sandpile/series.hpp>
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <map>
 #include <vector>
 
 using namespace plugin_test;
@@ -51,20 +53,14 @@ TEST(FeedSchedule, InsertsOneDiscEveryTStartingAfterT)
   EXPECT_EQ(res.at("present"), 10.0);
   EXPECT_EQ(res.at("next"), 5500.0);
 
-  std::ifstream steps(dir + "/steps.txt");
-  std::string line;
-  int rows = 0;
-  while (std::getline(steps, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream words(line);
-    long step;
-    double inserted;
-    words >> step >> inserted;
+  const sandpile::Series steps = sandpile::read_series(dir + "/steps.txt");
+  const std::vector<double> &step = steps.column("step"), &inserted = steps.column("inserted");
+  ASSERT_EQ(steps.rows(), 5001u);
+  for (std::size_t k = 0; k < steps.rows(); k++) {
+    ASSERT_EQ(step[k], static_cast<double>(k));
     // the disc of step 500 k is there from step 500 k on
-    ASSERT_EQ(inserted, static_cast<double>(step / 500)) << "at step " << step;
-    rows++;
+    ASSERT_EQ(inserted[k], static_cast<double>(k / 500)) << "at step " << step[k];
   }
-  EXPECT_EQ(rows, 5001);
 }
 
 // The release point is y_top + H above the top of the *pile* (not the highest atom:
@@ -76,7 +72,8 @@ TEST(FeedRelease, ReleasedAboveTheTopOfAHandBuiltPile)
       preamble(2, false) + hand_built_pile +
       "fix feed mobile sandpile/feed 0.01 4.0 7 top top x0 0.25 offset 0.0\n"
       "run 10\n"
-      "write_dump mobile custom discs.dump id type x y radius modify format float %.17g\n"
+      "write_dump mobile custom discs.dump id type x y vx vy omegaz radius mass modify format "
+      "float %.17g\n"
       "print \"RESULT inserted $(f_feed[1])\"\n"
       "print \"RESULT x $(f_feed[5]:%.17g)\"\n"
       "print \"RESULT y $(f_feed[6]:%.17g)\"\n"
@@ -92,13 +89,15 @@ TEST(FeedRelease, ReleasedAboveTheTopOfAHandBuiltPile)
   EXPECT_DOUBLE_EQ(res.at("y"), hand_built_top + 4.0);
   EXPECT_DOUBLE_EQ(res.at("x"), 0.25);
 
-  auto atoms = read_last_dump(dir + "/discs.dump");
-  ASSERT_EQ(atoms.count(85), 1u);
-  EXPECT_DOUBLE_EQ(atoms[85].values[0], 0.25);
-  EXPECT_DOUBLE_EQ(atoms[85].values[1], hand_built_top + 4.0);
+  const sandpile::DumpSnapshot snap = read_last_snapshot(dir + "/discs.dump");
+  const auto index = index_by_id(snap);
+  ASSERT_EQ(index.count(85), 1u);
+  const std::size_t i = index.at(85);
+  EXPECT_DOUBLE_EQ(snap.discs.x[i], 0.25);
+  EXPECT_DOUBLE_EQ(snap.discs.y[i], hand_built_top + 4.0);
   // diameter drawn from the default [0.8, 1.0]
-  EXPECT_GE(atoms[85].values[2], 0.4);
-  EXPECT_LE(atoms[85].values[2], 0.5);
+  EXPECT_GE(snap.discs.radius[i], 0.4);
+  EXPECT_LE(snap.discs.radius[i], 0.5);
 }
 
 // The default offset: release x uniform in [x0 - 0.01, x0 + 0.01], and not all equal.
@@ -113,24 +112,14 @@ TEST(FeedRelease, DefaultOffsetIsWithinOneHundredthOfX0)
       "run 300000\n";
   auto r = run_lmp(dir, input);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::ifstream in(dir + "/x.txt");
-  std::string line;
-  double lo = 1e9, hi = -1e9;
-  int n = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    double x = std::stod(line);
-    if (n > 0) { // the row of step 0 precedes the first insertion
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-    }
-    n++;
-  }
-  EXPECT_EQ(n, 201);
-  EXPECT_GE(lo, 60.0 - 0.01);
-  EXPECT_LE(hi, 60.0 + 0.01);
+  const std::vector<double> x = sandpile::read_series(dir + "/x.txt").column("x");
+  ASSERT_EQ(x.size(), 201u);
+  // the row of step 0 precedes the first insertion
+  const auto [lo, hi] = std::minmax_element(x.begin() + 1, x.end());
+  EXPECT_GE(*lo, 60.0 - 0.01);
+  EXPECT_LE(*hi, 60.0 + 0.01);
   // 200 uniform draws spread over most of the range (P(range < 0.01) ~ 1e-58)
-  EXPECT_GT(hi - lo, 0.01);
+  EXPECT_GT(*hi - *lo, 0.01);
 }
 
 // A release point on an existing disc is reported (warning, counted) by default and
@@ -173,7 +162,8 @@ TEST(FeedDrain, InsertedEqualsPresentPlusRemoved)
       // release over the floor's edge disc: some stay, most fall off
       "fix feed mobile sandpile/feed 0.2 2.0 31 top top x0 39.9\n"
       "run 30000\n"
-      "write_dump mobile custom discs.dump id type x y radius mass modify format float %.17g\n"
+      "write_dump mobile custom discs.dump id type x y vx vy omegaz radius mass modify format "
+      "float %.17g\n"
       "print \"RESULT inserted $(f_feed[1])\"\n"
       "print \"RESULT removed $(f_feed[2])\"\n"
       "print \"RESULT present $(count(mobile))\"\n"
@@ -194,11 +184,12 @@ TEST(FeedDrain, InsertedEqualsPresentPlusRemoved)
   // (a disc falls less than 0.1 * 2.5 + g 0.1^2 / 2 < 0.3 in 100 steps from speed < 2.5)
   EXPECT_GT(res.at("lowest"), -2.5);
 
-  auto atoms = read_last_dump(dir + "/discs.dump");
-  ASSERT_EQ(atoms.size(), static_cast<std::size_t>(res.at("present")));
-  for (const auto &[id, a] : atoms) {
-    double d = 2.0 * a.values[2];
-    EXPECT_NEAR(a.values[3], d * d, 1e-14) << "disc " << id;
+  const sandpile::DumpSnapshot snap = read_last_snapshot(dir + "/discs.dump");
+  const sandpile::DiscState &discs = snap.discs;
+  ASSERT_EQ(discs.id.size(), static_cast<std::size_t>(res.at("present")));
+  for (std::size_t i = 0; i < discs.id.size(); i++) {
+    double d = 2.0 * discs.radius[i];
+    EXPECT_NEAR(discs.mass[i], d * d, 1e-14) << "disc " << discs.id[i];
     EXPECT_GE(d, 0.8);
     EXPECT_LE(d, 1.0);
   }
@@ -210,24 +201,33 @@ TEST(FeedClasses, ClassesMapToTypesWithEqualProbability)
   std::string dir = scratch_dir("feed_classes");
   std::string input = preamble(4) + "fix feed mobile sandpile/feed 1.5 40.0 5 top top x0 60.0 "
                                     "diameter classes 3 0.8 0.9 1.0 type 2 density 2.0\n"
-                                    "dump d mobile custom 1500 discs.dump id type radius mass\n"
+                                    "dump d mobile custom 1500 discs.dump id type x y vx vy "
+                                    "omegaz radius mass\n"
                                     "dump_modify d format float %.17g\n"
                                     "run 450000\n";
   auto r = run_lmp(dir, input);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  auto atoms = read_dump_union(dir + "/discs.dump");
-  ASSERT_EQ(atoms.size(), 300u);
-  int count[5] = {0, 0, 0, 0, 0};
+  // every disc in every snapshot: its class fixes its type, diameter and mass
+  sandpile::DumpReader dump(dir + "/discs.dump");
+  std::map<long, long> type_of; // by atom ID
   const double pi = std::acos(-1.0);
-  for (const auto &[id, a] : atoms) {
-    ASSERT_GE(a.type, 2);
-    ASSERT_LE(a.type, 4);
-    count[a.type]++;
-    double d = 0.8 + 0.1 * (a.type - 2);
-    EXPECT_NEAR(2.0 * a.values[0], d, 1e-15) << "disc " << id;
-    // density 2: mass = 2 pi r^2
-    EXPECT_NEAR(a.values[1], 2.0 * pi * a.values[0] * a.values[0], 1e-14) << "disc " << id;
+  for (sandpile::DumpSnapshot snap; dump.next(snap);) {
+    const sandpile::DiscState &discs = snap.discs;
+    for (std::size_t i = 0; i < discs.id.size(); i++) {
+      const long id = discs.id[i], type = snap.type[i];
+      ASSERT_GE(type, 2) << "disc " << id;
+      ASSERT_LE(type, 4) << "disc " << id;
+      ASSERT_EQ(type_of.emplace(id, type).first->second, type) << "disc " << id;
+      double d = 0.8 + 0.1 * static_cast<double>(type - 2);
+      EXPECT_NEAR(2.0 * discs.radius[i], d, 1e-15) << "disc " << id;
+      // density 2: mass = 2 pi r^2
+      EXPECT_NEAR(discs.mass[i], 2.0 * pi * discs.radius[i] * discs.radius[i], 1e-14)
+          << "disc " << id;
+    }
   }
+  ASSERT_EQ(type_of.size(), 300u);
+  int count[5] = {0, 0, 0, 0, 0};
+  for (const auto &[id, type] : type_of) count[type]++;
   // binomial(300, 1/3): mean 100, sd 8.2; 60 is ~5 sd below
   for (int t = 2; t <= 4; t++) EXPECT_GT(count[t], 60) << "type " << t;
 }
@@ -242,7 +242,8 @@ TEST(FeedIds, IdsAreNotReusedWhenTheNewestDiscDrained)
   std::string input = preamble() +
                       // from y = 3 to y = -2 takes sqrt(10) = 3.2 < T = 5 time units
                       "fix feed mobile sandpile/feed 5.0 3.0 11 top top x0 60.0\n"
-                      "dump d mobile custom 5000 discs.dump id type x y\n"
+                      "dump d mobile custom 5000 discs.dump id type x y vx vy omegaz radius "
+                      "mass\n"
                       "run 50000\n"
                       "print \"RESULT inserted $(f_feed[1])\"\n"
                       "print \"RESULT removed $(f_feed[2])\"\n";
@@ -252,10 +253,8 @@ TEST(FeedIds, IdsAreNotReusedWhenTheNewestDiscDrained)
   EXPECT_EQ(res.at("inserted"), 10.0);
   EXPECT_EQ(res.at("removed"), 9.0); // all but the disc released at the last step
   // each snapshot (one per release) holds the new disc: 10 discs, 10 IDs
-  auto atoms = read_dump_union(dir + "/discs.dump");
-  std::vector<long> ids;
-  for (const auto &[id, a] : atoms) ids.push_back(id);
-  EXPECT_EQ(ids, (std::vector<long>{81, 82, 83, 84, 85, 86, 87, 88, 89, 90}));
+  EXPECT_EQ(dumped_ids(dir + "/discs.dump"),
+            (std::vector<long>{81, 82, 83, 84, 85, 86, 87, 88, 89, 90}));
 }
 
 // minimize advances the step without this fix (it does not run during a minimization).

@@ -2,13 +2,20 @@
 // split by write_restart / read_restart, give the same discs and the same series.
 #include "lmp_run.hpp"
 
+#include <sandpile/series.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <utility>
 
 using namespace plugin_test;
+using sandpile::DiscState;
+using sandpile::DumpSnapshot;
+using sandpile::read_series;
+using sandpile::Series;
 
 namespace {
 
@@ -29,12 +36,18 @@ LmpResult run_sandpile(const std::string &name, const std::string &extra, int np
   return run_lmp(dir, read_text(input_file), nprocs, sandpile_args(extra));
 }
 
-std::map<double, std::vector<double>> rows_by_time(const Series &s)
+// The row of each time of a series; its times must increase from row to row.
+std::map<double, std::size_t> rows_by_time(const Series &s)
 {
-  std::map<double, std::vector<double>> m;
-  auto time = s.column("time");
-  for (std::size_t k = 0; k < s.rows.size(); k++) m[time[k]] = s.rows[k];
-  return m;
+  std::map<double, std::size_t> rows;
+  const std::vector<double> &time = s.column("time");
+  for (std::size_t k = 0; k < s.rows(); k++) {
+    if (k > 0) {
+      EXPECT_GT(time[k], time[k - 1]) << s.source << " row " << k;
+    }
+    rows[time[k]] = k;
+  }
+  return rows;
 }
 
 // Two runs agree when rows at the same time agree. Different rank counts or a restart
@@ -44,30 +57,43 @@ std::map<double, std::vector<double>> rows_by_time(const Series &s)
 void expect_same_series(const Series &a, const Series &b, std::size_t min_common)
 {
   ASSERT_EQ(a.names, b.names);
-  auto ra = rows_by_time(a), rb = rows_by_time(b);
+  const auto rows_b = rows_by_time(b);
   std::size_t common = 0;
-  for (const auto &[t, row] : ra) {
-    auto it = rb.find(t);
-    if (it == rb.end()) continue;
+  for (const auto &[t, ka] : rows_by_time(a)) {
+    auto it = rows_b.find(t);
+    if (it == rows_b.end()) continue;
     common++;
-    for (std::size_t k = 0; k < row.size(); k++)
-      EXPECT_NEAR(row[k], it->second[k], 1e-6) << "column " << a.names[k] << " at time " << t;
+    for (std::size_t c = 0; c < a.names.size(); c++)
+      EXPECT_NEAR(a.columns[c][ka], b.columns[c][it->second], 1e-6)
+          << "column " << a.names[c] << " at time " << t;
   }
   EXPECT_GE(common, min_common);
 }
 
-void expect_same_discs(const std::map<long, DumpAtom> &a, const std::map<long, DumpAtom> &b)
+// The same discs (IDs, types, radii, masses) at nearly the same place and speed.
+void expect_same_discs(const DumpSnapshot &a, const DumpSnapshot &b)
 {
-  ASSERT_EQ(a.size(), b.size());
-  for (const auto &[id, atom] : a) {
-    auto it = b.find(id);
-    ASSERT_NE(it, b.end()) << "disc " << id << " missing";
-    EXPECT_EQ(atom.type, it->second.type) << "disc " << id;
-    for (std::size_t k = 0; k < atom.values.size(); k++)
-      EXPECT_NEAR(atom.values[k], it->second.values[k], 1e-6) << "disc " << id << " column " << k;
+  ASSERT_EQ(a.discs.id.size(), b.discs.id.size());
+  const auto index_b = index_by_id(b);
+  ASSERT_EQ(index_b.size(), b.discs.id.size()) << "an atom ID appears twice";
+  const std::pair<const char *, std::vector<double> DiscState::*> moving[] = {
+      {"x", &DiscState::x},
+      {"y", &DiscState::y},
+      {"vx", &DiscState::vx},
+      {"vy", &DiscState::vy},
+      {"omegaz", &DiscState::omega}};
+  for (std::size_t i = 0; i < a.discs.id.size(); i++) {
+    const long id = a.discs.id[i];
+    auto it = index_b.find(id);
+    ASSERT_NE(it, index_b.end()) << "disc " << id << " missing";
+    const std::size_t j = it->second;
+    EXPECT_EQ(a.type[i], b.type[j]) << "disc " << id;
+    for (const auto &[name, column] : moving)
+      EXPECT_NEAR((a.discs.*column)[i], (b.discs.*column)[j], 1e-6)
+          << "disc " << id << " column " << name;
     // radius and mass come from the random stream alone: exactly equal
-    EXPECT_EQ(atom.values[5], it->second.values[5]) << "radius of disc " << id;
-    EXPECT_EQ(atom.values[6], it->second.values[6]) << "mass of disc " << id;
+    EXPECT_EQ(a.discs.radius[i], b.discs.radius[j]) << "radius of disc " << id;
+    EXPECT_EQ(a.discs.mass[i], b.discs.mass[j]) << "mass of disc " << id;
   }
 }
 
@@ -81,15 +107,16 @@ TEST(SandpileInput, SameDiscsAndSeriesOnOneAndTwoRanks)
   ASSERT_EQ(two.exit_code, 0) << two.output;
 
   auto top1 = read_series(one.dir + "/out.top.txt"), top2 = read_series(two.dir + "/out.top.txt");
-  ASSERT_EQ(top1.rows.size(), 17u);
+  ASSERT_EQ(top1.rows(), 17u);
   expect_same_series(top1, top2, 17);
   auto e1 = read_series(one.dir + "/out.energy.txt"), e2 = read_series(two.dir + "/out.energy.txt");
-  ASSERT_EQ(e1.rows.size(), 161u);
+  ASSERT_EQ(e1.rows(), 161u);
   expect_same_series(e1, e2, 161);
 
-  auto d1 = read_last_dump(one.dir + "/out.dump"), d2 = read_last_dump(two.dir + "/out.dump");
+  auto d1 = read_last_snapshot(one.dir + "/out.dump");
+  auto d2 = read_last_snapshot(two.dir + "/out.dump");
   // 80 floor discs + 8 fed in 16 time units
-  EXPECT_EQ(d1.size(), 88u);
+  EXPECT_EQ(d1.discs.id.size(), 88u);
   expect_same_discs(d1, d2);
   // the pile exists by then: the test compares something
   EXPECT_GE(top1.column("n_pile").back(), 2.0);
@@ -118,7 +145,8 @@ TEST(SandpileInput, RestartSplitRunMatchesTheUnsplitRun)
   expect_same_series(e_whole, read_series(dir + "/second.energy.txt"), 81);
 
   // the same discs (IDs, types, radii, masses, positions) at the end
-  expect_same_discs(read_last_dump(whole.dir + "/out.dump"), read_last_dump(dir + "/second.dump"));
+  expect_same_discs(read_last_snapshot(whole.dir + "/out.dump"),
+                    read_last_snapshot(dir + "/second.dump"));
   auto res_whole = whole.output.substr(whole.output.find("sandpile: inserted"));
   auto res_second = second.output.substr(second.output.find("sandpile: inserted"));
   EXPECT_EQ(res_whole.substr(0, res_whole.find(';')), res_second.substr(0, res_second.find(';')));
@@ -145,7 +173,8 @@ TEST(SandpileInput, APileStartsTheSameWhateverTheAllocatorLeftInMemory)
                      5);
   expect_same_series(read_series(dir + "/plain.energy.txt"),
                      read_series(dir + "/perturbed.energy.txt"), 41);
-  expect_same_discs(read_last_dump(dir + "/plain.dump"), read_last_dump(dir + "/perturbed.dump"));
+  expect_same_discs(read_last_snapshot(dir + "/plain.dump"),
+                    read_last_snapshot(dir + "/perturbed.dump"));
 }
 
 TEST(SandpileInput, SeriesFilesFollowTheSharedFormat)
@@ -157,11 +186,11 @@ TEST(SandpileInput, SeriesFilesFollowTheSharedFormat)
   EXPECT_EQ(top.names, (std::vector<std::string>{"time", "x_top", "y_top", "n_pile", "top_id"}));
   EXPECT_EQ(energy.names, (std::vector<std::string>{"time", "K_l", "K_r"}));
   for (const char *key : {"engine", "T", "H", "seed", "dt", "contact_law", "version"}) {
-    EXPECT_EQ(top.parameters.count(key), 1u) << key;
-    EXPECT_EQ(energy.parameters.count(key), 1u) << key;
+    EXPECT_TRUE(top.parameter(key)) << key;
+    EXPECT_TRUE(energy.parameter(key)) << key;
   }
-  EXPECT_EQ(top.parameters["T"], "2");
-  EXPECT_EQ(top.parameters["seed"], "2024");
+  EXPECT_EQ(top.parameter("T").value_or("(none)"), "2");
+  EXPECT_EQ(top.parameter("seed").value_or("(none)"), "2024");
   // every 1 time unit and every 0.1 time unit
   auto t = top.column("time");
   for (std::size_t k = 0; k < t.size(); k++) EXPECT_NEAR(t[k], 1.0 * k, 1e-9);

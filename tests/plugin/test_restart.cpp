@@ -37,13 +37,6 @@ std::string after_read_restart(const std::string &file)
 // Off the floor (x0 = 60) every disc drains before the next release (T = 5, H = 3).
 const char *off_floor_feed = "fix feed mobile sandpile/feed 5.0 3.0 11 top top x0 60.0\n";
 
-std::vector<long> dumped_ids(const std::string &path)
-{
-  std::vector<long> ids;
-  for (const auto &[id, a] : read_dump_union(path)) ids.push_back(id);
-  return ids;
-}
-
 } // namespace
 
 // Five discs fed and drained, restart, five more: IDs 86..90, not 81 again (the largest
@@ -59,7 +52,8 @@ TEST(FeedRestart, AtomIdsContinueAcrossARestartAfterTheNewestDrained)
   ASSERT_EQ(read_results(first.output).at("present"), 0.0);
 
   auto second = run_lmp(dir, after_read_restart("fed.restart") + off_floor_feed +
-                                 "dump d mobile custom 5000 discs.dump id type x y\n"
+                                 "dump d mobile custom 5000 discs.dump id type x y vx vy "
+                                 "omegaz radius mass\n"
                                  "run 21000\n"
                                  "print \"RESULT inserted $(f_feed[1])\"\n");
   ASSERT_EQ(second.exit_code, 0) << second.output;

@@ -2,11 +2,11 @@
 // brute-force computation of the SPEC section 2 definitions, on 1 and 2 ranks.
 #include "lmp_run.hpp"
 
+#include <sandpile/series.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <fstream>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -151,24 +151,25 @@ std::vector<Disc> hand_built()
   return m;
 }
 
-// The same brute force over the atoms of a dump with the columns
-// id type x y vx vy omegaz radius mass: the discs of `mobile_type` can be in the pile,
-// every atom counts as a contact partner.
-Expected brute_force_dump(const std::map<long, DumpAtom> &atoms, int mobile_type, double w)
+// The same brute force over the discs of a dump snapshot: the discs of `mobile_type` can be in
+// the pile, every disc counts as a contact partner.
+Expected brute_force_dump(const sandpile::DumpSnapshot &snap, int mobile_type, double w)
 {
+  const sandpile::DiscState &s = snap.discs;
   Expected e;
   bool any = false;
-  for (const auto &[id, a] : atoms) {
-    if (a.type != mobile_type) continue;
-    double x = a.values[0], y = a.values[1], r = a.values[5], m = a.values[6];
+  for (std::size_t i = 0; i < s.id.size(); i++) {
+    if (snap.type[i] != mobile_type) continue;
+    const long id = s.id[i];
+    const double x = s.x[i], y = s.y[i], r = s.radius[i], m = s.mass[i];
     bool touches = false;
-    for (const auto &[jd, b] : atoms) {
-      if (jd == id) continue;
-      double dx = x - b.values[0], dy = y - b.values[1], rs = r + b.values[5];
+    for (std::size_t j = 0; j < s.id.size(); j++) {
+      if (j == i) continue;
+      double dx = x - s.x[j], dy = y - s.y[j], rs = r + s.radius[j];
       if (dx * dx + dy * dy < rs * rs) touches = true;
     }
     if (!touches) continue;
-    double vx = a.values[2], vy = a.values[3], wz = a.values[4];
+    double vx = s.vx[i], vy = s.vy[i], wz = s.omega[i];
     double kin = 0.5 * m * (vx * vx + vy * vy) + 0.5 * (0.5 * m * r * r) * wz * wz;
     e.n_pile++;
     if (x < -w) e.K_l += kin;
@@ -291,7 +292,7 @@ TEST_P(SecondRun, ComputeAtTheSetupOfTheNextRunSeesTheCurrentPile)
       "\"\n"
       "fix setup_sample all print 1 \"" +
       values +
-      "\" file setup.txt screen no\n"
+      "\" file setup.txt screen no title \"# x_top y_top K_l K_r n_pile top_id\"\n"
       "run 10\n"
       "print \"RESULT ytop_used $(f_feed[8]:%.17g)\"\n"
       "print \"RESULT release_step $(f_feed[4]-1500)\"\n";
@@ -300,7 +301,7 @@ TEST_P(SecondRun, ComputeAtTheSetupOfTheNextRunSeesTheCurrentPile)
   EXPECT_NE(r.output.find("compute sandpile/top: contacts from an occasional"), std::string::npos)
       << r.output;
 
-  Expected want = brute_force_dump(read_last_dump(dir + "/state.dump"), 2, 1.0);
+  Expected want = brute_force_dump(read_last_snapshot(dir + "/state.dump"), 2, 1.0);
   ASSERT_GE(want.n_pile, 3); // a pile, not a few free discs
 
   auto parse = [](const std::string &line) {
@@ -321,13 +322,17 @@ TEST_P(SecondRun, ComputeAtTheSetupOfTheNextRunSeesTheCurrentPile)
     expect_matches(parse(end_line), want);
   }
   // the first sample of the fix print: written at the setup of run 2, same step
-  std::ifstream setup(dir + "/setup.txt");
-  std::string line;
-  std::getline(setup, line); // title
-  ASSERT_TRUE(std::getline(setup, line));
+  const sandpile::Series setup = sandpile::read_series(dir + "/setup.txt");
   {
     SCOPED_TRACE("compute at the setup of run 2");
-    expect_matches(parse(line), want);
+    Expected e;
+    e.x_top = setup.column("x_top").at(0);
+    e.y_top = setup.column("y_top").at(0);
+    e.K_l = setup.column("K_l").at(0);
+    e.K_r = setup.column("K_r").at(0);
+    e.n_pile = static_cast<long>(setup.column("n_pile").at(0));
+    e.top_id = static_cast<long>(setup.column("top_id").at(0));
+    expect_matches(e, want);
   }
   // the feed measured the top at that setup (the release is at the next step)
   auto res = read_results(r.output);
