@@ -6,7 +6,7 @@ if(NOT SANDPILE_WITH_LAMMPS OR NOT SANDPILE_LMP OR NOT SANDPILE_PLUGIN_TARGET
   return()
 endif()
 add_executable(crosscheck_tests test_crosscheck.cpp)
-target_link_libraries(crosscheck_tests PRIVATE sandpile::dem GTest::gtest_main)
+target_link_libraries(crosscheck_tests PRIVATE sandpile::dem sandpile::dump GTest::gtest_main)
 target_compile_definitions(crosscheck_tests PRIVATE
   SANDPILE_LMP_EXE="${SANDPILE_LMP}"
   SANDPILE_CROSSCHECK_INPUT="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck.in")

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -14,43 +13,15 @@
 
 #include "core/simulation.hpp"
 #include "io/lammps_data.hpp"
+#include "io/lammps_dump.hpp"
 
 using namespace sandpile::dem;
 
 namespace {
 
-struct FinalDisc {
-  double x, y, vx, vy, omega;
-};
-
 std::string temp_path(const std::string &name)
 {
   return std::string(::testing::TempDir()) + "/crosscheck_" + name;
-}
-
-std::map<long, FinalDisc> read_lammps_dump(const std::string &path)
-{
-  std::ifstream in(path);
-  std::string line;
-  std::map<long, FinalDisc> out;
-  bool atoms = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("ITEM: ATOMS", 0) == 0) {
-      atoms = true;
-      continue;
-    }
-    if (line.rfind("ITEM:", 0) == 0) {
-      atoms = false;
-      continue;
-    }
-    if (!atoms) continue;
-    std::istringstream ls(line);
-    long id;
-    FinalDisc d{};
-    ls >> id >> d.x >> d.y >> d.vx >> d.vy >> d.omega;
-    out[id] = d;
-  }
-  return out;
 }
 
 Parameters case_parameters(int floor_discs, double gravity, long steps)
@@ -91,9 +62,16 @@ Difference run_both(Simulation &sim, const std::string &name, long steps, double
       << " -var steps " << steps << " -var gravity " << gravity << " -var out " << dump
       << " -log none -screen none > /dev/null 2>&1";
   EXPECT_EQ(std::system(cmd.str().c_str()), 0) << cmd.str();
-  const std::map<long, FinalDisc> lammps = read_lammps_dump(dump);
+  // LAMMPS's final state, by atom ID
+  sandpile::DumpReader reader(dump);
+  sandpile::DumpSnapshot snap;
+  EXPECT_TRUE(reader.next(snap)) << "LAMMPS dump " << dump;
+  const sandpile::DiscState &l = snap.discs;
+  std::map<long, std::size_t> lammps;
+  for (std::size_t i = 0; i < l.id.size(); ++i) lammps[l.id[i]] = i;
   sim.run();
   const Discs &d = sim.discs();
+  EXPECT_EQ(l.id.size(), d.size()) << "LAMMPS dump " << dump;
   EXPECT_EQ(lammps.size(), d.size()) << "LAMMPS dump " << dump;
   std::printf("%s: discs %zu\n", name.c_str(), d.mobile());
   Difference diff;
@@ -103,10 +81,10 @@ Difference run_both(Simulation &sim, const std::string &name, long steps, double
       ADD_FAILURE() << "disc " << d.id[k] << " missing in the LAMMPS dump";
       continue;
     }
-    const FinalDisc &l = it->second;
-    diff.position = std::max(diff.position, std::hypot(d.x[k] - l.x, d.y[k] - l.y));
-    diff.velocity = std::max(diff.velocity, std::hypot(d.vx[k] - l.vx, d.vy[k] - l.vy));
-    diff.omega = std::max(diff.omega, std::fabs(d.omega[k] - l.omega));
+    const std::size_t i = it->second;
+    diff.position = std::max(diff.position, std::hypot(d.x[k] - l.x[i], d.y[k] - l.y[i]));
+    diff.velocity = std::max(diff.velocity, std::hypot(d.vx[k] - l.vx[i], d.vy[k] - l.vy[i]));
+    diff.omega = std::max(diff.omega, std::fabs(d.omega[k] - l.omega[i]));
     diff.moved = std::max(diff.moved, std::hypot(d.x[k] - start.x[k], d.y[k] - start.y[k]));
   }
   std::printf("  largest difference: position %.3g, velocity %.3g, omega %.3g (moved %.3g)\n",
