@@ -24,7 +24,7 @@ set_tests_properties(workflow.TinyCampaignRuns PROPERTIES
 
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(test_workflow test_workflow.cpp)
-target_link_libraries(test_workflow PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(test_workflow PRIVATE sandpile::series GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_workflow PRIVATE
   SANDPILE_TEST_SNAKEMAKE="${SANDPILE_SNAKEMAKE}"
   SANDPILE_TEST_REPO="${PROJECT_SOURCE_DIR}"

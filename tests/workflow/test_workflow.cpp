@@ -2,6 +2,8 @@
 // ran workflow/tiny.yaml from scratch in SANDPILE_TEST_DIR; these tests check what it wrote
 // and how Snakemake sees the result afterwards.
 
+#include <sandpile/series.hpp>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -59,22 +61,6 @@ std::string snakemake_dry_run(const std::string &configfile, const fs::path &wor
   return out;
 }
 
-std::vector<std::vector<double>> tsv_rows(const fs::path &p)
-{
-  std::vector<std::vector<double>> rows;
-  std::istringstream in(slurp(p));
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    std::vector<double> row;
-    double v;
-    while (fields >> v) row.push_back(v);
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 } // namespace
 
 TEST(TinyCampaign, BothPointsHaveASummaryNamingTheirEngineAndCommit)
@@ -114,15 +100,20 @@ TEST(TinyCampaign, FigureTablesHoldTheSpectrumAndTheTopSeries)
     SCOPED_TRACE(point);
     const auto s = summary(point);
     const int n = s["spectrum"]["x_top"]["samples_per_segment"];
-    const auto spec = tsv_rows(dir / "results" / point / "spectrum_x_top.tsv");
-    ASSERT_EQ(spec.size(), static_cast<std::size_t>(n / 2)); // f_j, j = 1..N/2
+    const sandpile::Series spec =
+        sandpile::read_series((dir / "results" / point / "spectrum_x_top.tsv").string());
+    ASSERT_EQ(spec.names, (std::vector<std::string>{"f", "S"}));
+    ASSERT_EQ(spec.rows(), static_cast<std::size_t>(n / 2)); // f_j, j = 1..N/2
+    const std::vector<double> &f = spec.column("f");
     const double ts = s["spectrum"]["x_top"]["segment_length"];
-    EXPECT_NEAR(spec.front()[0], 1.0 / ts, 1e-9);
-    EXPECT_NEAR(spec.back()[0], 0.5, 1e-9); // Nyquist of 1 sample per time unit
-    for (const auto &r : spec) EXPECT_GE(r[1], 0.0);
-    const auto top = tsv_rows(dir / "results" / point / "xtop_excerpt.tsv");
-    ASSERT_FALSE(top.empty());
-    for (std::size_t k = 1; k < top.size(); ++k) EXPECT_GT(top[k][0], top[k - 1][0]);
+    EXPECT_NEAR(f.front(), 1.0 / ts, 1e-9);
+    EXPECT_NEAR(f.back(), 0.5, 1e-9); // Nyquist of 1 sample per time unit
+    for (double S : spec.column("S")) EXPECT_GE(S, 0.0);
+    const sandpile::Series top =
+        sandpile::read_series((dir / "results" / point / "xtop_excerpt.tsv").string());
+    ASSERT_EQ(top.names, (std::vector<std::string>{"time", "x_top"}));
+    const std::vector<double> &time = top.column("time");
+    for (std::size_t k = 1; k < time.size(); ++k) EXPECT_GT(time[k], time[k - 1]);
   }
 }
 
