@@ -86,8 +86,11 @@ touch series-file
 rows=()
 n_cases=0 n_rejected=0 n_accepted=0 n_crashed=0
 crash_notes=()
-clean() { # the message as printed, without machine-specific paths
+# the message as printed, without machine-specific paths, and without the size of the whole file
+# in HDF5's report of a truncated one (it depends on the run's recorded parameters, its commit)
+clean() {
   sed -e "s#$work/##g" -e "s#$work#.#g" -e "s#$build#<build>#g" -e "s#$repo#<repo>#g" \
+    -e 's/stored_eof = [0-9]*/stored_eof = <file size>/' \
     -e 's# ([^()]*\.\(cpp\|h\):[0-9]*)##g' -e 's/[[:space:]]*$//' -e 's/|/\\|/g'
 }
 # message OUTPUT STATUS: the line that says what is wrong (a warning, if the program ran)
