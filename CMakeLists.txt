@@ -45,6 +45,7 @@ add_custom_target(sandpile_git_commit ALL
 add_library(sandpile_build_info INTERFACE)
 target_include_directories(sandpile_build_info INTERFACE ${SANDPILE_GENERATED_DIR})
 
+add_subdirectory(libsandpile)
 add_subdirectory(analysis)
 add_subdirectory(reference-dem)
 if(SANDPILE_WITH_LAMMPS)

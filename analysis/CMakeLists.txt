@@ -1,32 +1,7 @@
-# Analysis part: small shared libraries (series I/O, pile observables) that the reference DEM
-# links too, the analysis library the tests use, and the `sandpile-analyze` executable.
-find_package(HDF5 REQUIRED COMPONENTS C)
-# The tests (tests/analysis) use the same imported target.
-set_target_properties(HDF5::HDF5 PROPERTIES IMPORTED_GLOBAL TRUE)
-
-# --- sandpile::series: time-series files, text and HDF5 (SPEC section 5) -------------------
-add_library(sandpile_series
-  src/io/atomic_output.cpp
-  src/io/hdf5_file.cpp
-  src/io/mapped_file.cpp
-  src/io/read_file.cpp
-  src/io/series.cpp
-  src/io/series_text.cpp
-  src/io/series_hdf5.cpp)
-add_library(sandpile::series ALIAS sandpile_series)
-target_include_directories(sandpile_series
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(sandpile_series PRIVATE HDF5::HDF5)
-set_target_properties(sandpile_series PROPERTIES POSITION_INDEPENDENT_CODE ON)
-sandpile_set_warnings(sandpile_series)
-
-# --- sandpile::pile: pile membership, top, K_l/K_r from disc arrays (SPEC section 2) -------
-add_library(sandpile_pile src/pile/pile.cpp)
-add_library(sandpile::pile ALIAS sandpile_pile)
-target_include_directories(sandpile_pile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-set_target_properties(sandpile_pile PROPERTIES POSITION_INDEPENDENT_CODE ON)
-sandpile_set_warnings(sandpile_pile)
+# Analysis part: the LAMMPS dump reader (sandpile::dump), the analysis library the tests use
+# (sandpile::analysis) and the `sandpile-analyze` executable. The series files and the pile
+# observables come from libsandpile (sandpile::series, sandpile::pile). analysis/src holds
+# internal headers only: no target exports it (the tests add it to their own include path).
 
 # --- sandpile::analysis: spectra, fits, switching, dumps, reports, plots ------------------
 find_package(FFTW3 REQUIRED)
@@ -43,7 +18,7 @@ add_library(sandpile_dump
   src/io/line_reader.cpp
   src/io/lammps_dump.cpp)
 add_library(sandpile::dump ALIAS sandpile_dump)
-target_include_directories(sandpile_dump PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(sandpile_dump PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sandpile_dump PUBLIC sandpile::series sandpile::pile PRIVATE ZLIB::ZLIB)
 sandpile_set_warnings(sandpile_dump)
 
@@ -71,7 +46,7 @@ add_library(sandpile_analysis
   src/plot/pile_movie.cpp
   src/plot/run_plots.cpp)
 add_library(sandpile::analysis ALIAS sandpile_analysis)
-target_include_directories(sandpile_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(sandpile_analysis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sandpile_analysis
   PUBLIC sandpile::series sandpile::pile sandpile::dump FFTW3::fftw3 HDF5::HDF5
          nlohmann_json::nlohmann_json
@@ -84,6 +59,7 @@ sandpile_set_warnings(sandpile_analysis)
 add_executable(sandpile-analyze src/app/main.cpp src/app/cli.cpp src/app/commands.cpp
                                 src/app/help.cpp)
 target_link_libraries(sandpile-analyze PRIVATE sandpile::analysis)
+target_include_directories(sandpile-analyze PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(sandpile-analyze PRIVATE SANDPILE_VERSION="${SANDPILE_VERSION}")
 set_target_properties(sandpile-analyze PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 sandpile_set_warnings(sandpile-analyze)

@@ -1,8 +1,6 @@
 #include "app/commands.hpp"
 
 #include "app/cli.hpp"
-#include "io/atomic_output.hpp"
-#include "io/hdf5_file.hpp"
 #include "io/lammps_dump.hpp"
 #include "plot/pile_frame.hpp"
 #include "plot/pile_movie.hpp"
@@ -12,6 +10,9 @@
 #include "run/run_analysis.hpp"
 #include "run/sampling.hpp"
 #include "sweep/sweep.hpp"
+
+#include <sandpile/io/atomic_output.hpp>
+#include <sandpile/io/hdf5_file.hpp>
 
 #include <cstdio>
 #include <filesystem>

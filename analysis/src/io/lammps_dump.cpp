@@ -2,7 +2,8 @@
 
 #include "io/fast_number.hpp"
 #include "io/line_reader.hpp"
-#include "io/quoted.hpp"
+
+#include <sandpile/io/quoted.hpp>
 
 #include <algorithm>
 #include <cerrno>

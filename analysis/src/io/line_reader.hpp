@@ -6,7 +6,8 @@
 #pragma once
 
 #include "io/gzip_file.hpp"
-#include "io/mapped_file.hpp"
+
+#include <sandpile/io/mapped_file.hpp>
 
 #include <cstddef>
 #include <cstring>

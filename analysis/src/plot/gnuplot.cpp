@@ -1,8 +1,9 @@
 #include "plot/gnuplot.hpp"
 
-#include "io/atomic_output.hpp"
-#include "io/read_file.hpp"
 #include "plot/external_program.hpp"
+
+#include <sandpile/io/atomic_output.hpp>
+#include <sandpile/io/read_file.hpp>
 
 #include <cerrno>
 #include <charconv>

@@ -1,12 +1,12 @@
 #include "plot/pile_movie.hpp"
 
-#include "io/atomic_output.hpp"
 #include "io/lammps_dump.hpp"
-#include "io/read_file.hpp"
 #include "plot/external_program.hpp"
 #include "run/sampling.hpp"
 #include "switching/binary_series.hpp"
 
+#include <sandpile/io/atomic_output.hpp>
+#include <sandpile/io/read_file.hpp>
 #include <sandpile/series.hpp>
 
 #include <algorithm>

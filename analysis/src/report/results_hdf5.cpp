@@ -1,8 +1,9 @@
 #include "report/results_hdf5.hpp"
 
-#include "io/atomic_output.hpp"
-#include "io/hdf5_file.hpp"
 #include "switching/binary_series.hpp"
+
+#include <sandpile/io/atomic_output.hpp>
+#include <sandpile/io/hdf5_file.hpp>
 
 #include <algorithm>
 

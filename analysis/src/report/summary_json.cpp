@@ -1,7 +1,8 @@
 #include "report/summary_json.hpp"
 
-#include "io/atomic_output.hpp"
 #include "sandpile_git_commit.hpp"
+
+#include <sandpile/io/atomic_output.hpp>
 
 #include <cmath>
 

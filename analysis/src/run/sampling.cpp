@@ -1,6 +1,6 @@
 #include "run/sampling.hpp"
 
-#include "io/read_file.hpp"
+#include <sandpile/io/read_file.hpp>
 
 #include <algorithm>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "io/atomic_output.hpp"
+#include <sandpile/io/atomic_output.hpp>
 
 #include <cerrno>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "io/mapped_file.hpp"
+#include <sandpile/io/mapped_file.hpp>
 
 #include <cerrno>
 #include <cstring>

@@ -2,8 +2,8 @@
 // with the order, every parameter a root string attribute.
 #include <sandpile/series.hpp>
 
-#include "io/atomic_output.hpp"
-#include "io/hdf5_file.hpp"
+#include <sandpile/io/atomic_output.hpp>
+#include <sandpile/io/hdf5_file.hpp>
 
 #include <cmath>
 #include <sstream>

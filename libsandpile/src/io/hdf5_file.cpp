@@ -1,4 +1,4 @@
-#include "io/hdf5_file.hpp"
+#include <sandpile/io/hdf5_file.hpp>
 
 #include <charconv>
 #include <fstream>

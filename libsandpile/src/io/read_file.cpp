@@ -1,4 +1,4 @@
-#include "io/read_file.hpp"
+#include <sandpile/io/read_file.hpp>
 
 #include <cerrno>
 #include <cstdio>

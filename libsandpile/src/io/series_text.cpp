@@ -2,9 +2,9 @@
 // an atomic writer with round-trip exact doubles.
 #include <sandpile/series.hpp>
 
-#include "io/atomic_output.hpp"
-#include "io/mapped_file.hpp"
-#include "io/quoted.hpp"
+#include <sandpile/io/atomic_output.hpp>
+#include <sandpile/io/mapped_file.hpp>
+#include <sandpile/io/quoted.hpp>
 
 #include <charconv>
 #include <cmath>
