@@ -8,7 +8,9 @@ add_library(sandpileplugin MODULE
   src/fix_sandpile_feed.cpp
   src/compute_sandpile_top.cpp
   src/sandpile_utils.cpp)
-target_link_libraries(sandpileplugin PRIVATE sandpile_lammps_headers)
+# sandpile::rules is header-only (the pile rule per disc): an include directory, no library, so
+# the plugin links neither libsandpile nor HDF5.
+target_link_libraries(sandpileplugin PRIVATE sandpile_lammps_headers sandpile::rules)
 add_dependencies(sandpileplugin sandpile_git_commit)
 target_compile_definitions(sandpileplugin PRIVATE SANDPILE_VERSION="${SANDPILE_VERSION}")
 # LAMMPS's plugin loader looks for lammpsplugin_init in <name>.so; no "lib" prefix, like

@@ -12,7 +12,10 @@
    of any group (floor included): |x_i - x_j| < r_i + r_j, strictly. A
    disc in free flight touches nothing and is not in the pile. An empty
    pile gives 0 for every entry. The entries' indices are public in the
-   header (ComputeSandpileTop::X_TOP ...).
+   header (ComputeSandpileTop::X_TOP ...). The per-disc rules (contact,
+   kinetic energy, top tie-break, strip test) are libsandpile's
+   sandpile/pile_rule.hpp, the ones the reference DEM and the analysis
+   use; the loops over the neighbor lists and the MPI reductions are here.
 ------------------------------------------------------------------------- */
 
 #include "compute_sandpile_top.h"
@@ -30,6 +33,8 @@
 #include "sandpile_lammps_api.h"
 #include "sandpile_utils.h"
 #include "update.h"
+
+#include <sandpile/pile_rule.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -209,10 +214,7 @@ void ComputeSandpileTop::mark_contacts()
     int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj] & NEIGHMASK;
-      double dx = x[i][0] - x[j][0];
-      double dy = x[i][1] - x[j][1];
-      double radsum = radius[i] + radius[j];
-      if (dx * dx + dy * dy < radsum * radsum) {
+      if (sandpile::touches(x[i][0], x[i][1], radius[i], x[j][0], x[j][1], radius[j])) {
         in_contact[i] = 1;
         if (!half) break;
         if (j < nlocal) in_contact[j] = 1;
@@ -259,17 +261,16 @@ void ComputeSandpileTop::compute_vector()
     // kinetic energy of a disc: m v^2 / 2 + I w^2 / 2 with I = m r^2 / 2
     // (2D: v in the xy plane, w about z)
 
-    double vsq = v[i][0] * v[i][0] + v[i][1] * v[i][1];
-    double inertia = 0.5 * rmass[i] * radius[i] * radius[i];
-    double kinetic = 0.5 * rmass[i] * vsq + 0.5 * inertia * omega[i][2] * omega[i][2];
+    double kinetic =
+        sandpile::disc_kinetic_energy(rmass[i], radius[i], v[i][0], v[i][1], omega[i][2]);
 
     sums[0] += 1.0;
-    if (x[i][0] < -strip_half_width)
+    if (sandpile::left_of_strip(x[i][0], strip_half_width))
       sums[1] += kinetic;
-    else if (x[i][0] > strip_half_width)
+    else if (sandpile::right_of_strip(x[i][0], strip_half_width))
       sums[2] += kinetic;
 
-    if (x[i][1] > ybest || (x[i][1] == ybest && tag[i] < tagbest)) {
+    if (sandpile::is_higher_top(x[i][1], tag[i], ybest, tagbest)) {
       ybest = x[i][1];
       xbest = x[i][0];
       tagbest = tag[i];

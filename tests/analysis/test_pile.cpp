@@ -1,12 +1,15 @@
 // sandpile::pile: hand-built configurations whose pile, top and energies are worked out in the
-// test, and a large random configuration checked against a brute-force O(N^2) contact test.
+// test, and a large random configuration checked against a brute-force O(N^2) contact test;
+// the per-disc rules of sandpile/pile_rule.hpp; views and pair lists as the engines pass them.
 #include <sandpile/pile.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 using sandpile::DiscState;
 using sandpile::measure_pile;
@@ -178,4 +181,58 @@ TEST(Pile, BadArraysAreRejected)
   s.radius[0] = 0;
   EXPECT_THROW(measure_pile(s), std::invalid_argument);
   EXPECT_EQ(measure_pile(DiscState{}).n_pile, 0);
+}
+
+TEST(Pile, AViewOfTheArraysGivesTheSameObservables)
+{
+  // The reference DEM's way: a view of its arrays (floor first, no fixed flags), and the
+  // membership from a list of candidate pairs holding every touching pair.
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<double> ux(-40, 40), uy(0.5, 8), ur(0.4, 0.5), uv(-1, 1);
+  DiscState s = floor_of(80);
+  for (int i = 0; i < 800; ++i)
+    add_disc(s, 1000 + i, ux(rng), uy(rng), ur(rng), false, uv(rng), uv(rng), uv(rng));
+  const auto want = measure_pile(s);
+
+  sandpile::DiscView v = sandpile::view_of(s);
+  v.fixed = nullptr;
+  v.leading_fixed = 80;
+  const auto cells = measure_pile(v);
+  std::vector<std::uint32_t> first, second;
+  for (std::uint32_t i = 0; i < s.x.size(); ++i)
+    for (std::uint32_t j = i + 1; j < s.x.size(); ++j)
+      if (std::hypot(s.x[i] - s.x[j], s.y[i] - s.y[j]) < 1.5) { // contacts and near misses
+        first.push_back(i);
+        second.push_back(j);
+      }
+  std::vector<char> in_pile;
+  sandpile::pile_membership_from_pairs(v, first.data(), second.data(), first.size(), in_pile);
+  EXPECT_EQ(in_pile, sandpile::pile_membership(s));
+  const auto pairs = sandpile::pile_observables(v, in_pile);
+  for (const auto &o : {cells, pairs}) {
+    EXPECT_EQ(o.n_pile, want.n_pile);
+    EXPECT_EQ(o.top_id, want.top_id);
+    EXPECT_EQ(o.x_top, want.x_top);
+    EXPECT_EQ(o.y_top, want.y_top);
+    EXPECT_EQ(o.K_l, want.K_l); // same discs in the same order: the same sums, bit for bit
+    EXPECT_EQ(o.K_r, want.K_r);
+  }
+  const std::uint32_t beyond = static_cast<std::uint32_t>(s.x.size());
+  EXPECT_THROW(sandpile::pile_membership_from_pairs(v, &beyond, first.data(), 1, in_pile),
+               std::invalid_argument);
+}
+
+TEST(PileRule, ContactIsStrictAndTheTopTieGoesToTheSmallerId)
+{
+  EXPECT_TRUE(sandpile::touches(0.0, 0.0, 0.5, 0.0, 0.99, 0.5));
+  EXPECT_FALSE(sandpile::touches(0.0, 0.0, 0.5, 0.0, 1.0, 0.5)); // exactly r_i + r_j apart
+  EXPECT_TRUE(sandpile::is_higher_top(2.0, 7L, 1.0, 3L));
+  EXPECT_TRUE(sandpile::is_higher_top(1.0, 2L, 1.0, 3L));
+  EXPECT_FALSE(sandpile::is_higher_top(1.0, 4L, 1.0, 3L));
+  EXPECT_TRUE(sandpile::left_of_strip(-1.5, 1.0));
+  EXPECT_FALSE(sandpile::left_of_strip(-1.0, 1.0)); // the strip |x| <= w is left out
+  EXPECT_FALSE(sandpile::right_of_strip(1.0, 1.0));
+  EXPECT_TRUE(sandpile::right_of_strip(1.5, 1.0));
+  // m = 1, r = 1/2: m v^2/2 + (m r^2/2) w^2/2 = 0.5 * 5 + 0.0625 * 4
+  EXPECT_DOUBLE_EQ(sandpile::disc_kinetic_energy(1.0, 0.5, 1.0, 2.0, 2.0), 2.75);
 }

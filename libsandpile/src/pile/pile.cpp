@@ -14,7 +14,22 @@ namespace sandpile {
 
 namespace {
 
-void check_sizes(const DiscState &s)
+// The arrays of a view must hold positions a cell list can take.
+void check_discs(const DiscView &s, const char *caller)
+{
+  for (std::size_t i = 0; i < s.n; ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
+      throw std::invalid_argument(std::string(caller) + ": disc " + std::to_string(i) +
+                                  " has a non-finite position");
+    if (!(s.radius[i] > 0) || !std::isfinite(s.radius[i]))
+      throw std::invalid_argument(std::string(caller) + ": disc " + std::to_string(i) +
+                                  " has a radius that is not a positive finite number");
+  }
+}
+
+} // namespace
+
+DiscView view_of(const DiscState &s)
 {
   const std::size_t n = s.x.size();
   auto need = [&](std::size_t size, const char *name, bool may_be_empty) {
@@ -30,32 +45,29 @@ void check_sizes(const DiscState &s)
   need(s.mass.size(), "mass", false);
   need(s.id.size(), "id", true);
   need(s.fixed.size(), "fixed", true);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
-      throw std::invalid_argument("measure_pile: disc " + std::to_string(i) +
-                                  " has a non-finite position");
-    if (!(s.radius[i] > 0) || !std::isfinite(s.radius[i]))
-      throw std::invalid_argument("measure_pile: disc " + std::to_string(i) +
-                                  " has a radius that is not a positive finite number");
-  }
+  DiscView v;
+  v.n = n;
+  v.x = s.x.data();
+  v.y = s.y.data();
+  v.vx = s.vx.data();
+  v.vy = s.vy.data();
+  v.omega = s.omega.data();
+  v.radius = s.radius.data();
+  v.mass = s.mass.data();
+  v.id = s.id.empty() ? nullptr : s.id.data();
+  v.fixed = s.fixed.empty() ? nullptr : s.fixed.data();
+  return v;
 }
-
-bool is_fixed(const DiscState &s, std::size_t i)
-{
-  return !s.fixed.empty() && s.fixed[i] != 0;
-}
-
-long disc_id(const DiscState &s, std::size_t i)
-{
-  return s.id.empty() ? static_cast<long>(i) + 1 : s.id[i];
-}
-
-} // namespace
 
 std::vector<char> pile_membership(const DiscState &s)
 {
-  check_sizes(s);
-  const std::size_t n = s.x.size();
+  return pile_membership(view_of(s));
+}
+
+std::vector<char> pile_membership(const DiscView &s)
+{
+  check_discs(s, "measure_pile");
+  const std::size_t n = s.n;
   std::vector<char> in_pile(n, 0);
   if (n < 2) return in_pile;
 
@@ -95,12 +107,11 @@ std::vector<char> pile_membership(const DiscState &s)
   {
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
-      sorted[fill[cell_of[i]]++] = Disc{s.x[i], s.y[i], s.radius[i], i, is_fixed(s, i)};
+      sorted[fill[cell_of[i]]++] = Disc{s.x[i], s.y[i], s.radius[i], i, s.is_fixed(i)};
   }
   auto test_pair = [&](const Disc &a, const Disc &b) {
     if (a.fixed && b.fixed) return;
-    const double dx = a.x - b.x, dy = a.y - b.y, reach = a.r + b.r;
-    if (dx * dx + dy * dy < reach * reach) { // strict: touching at exactly r_i + r_j is not
+    if (touches(a.x, a.y, a.r, b.x, b.y, b.r)) {
       if (!a.fixed) in_pile[a.index] = 1;
       if (!b.fixed) in_pile[b.index] = 1;
     }
@@ -127,7 +138,30 @@ std::vector<char> pile_membership(const DiscState &s)
   return in_pile;
 }
 
+void pile_membership_from_pairs(const DiscView &s, const std::uint32_t *first,
+                                const std::uint32_t *second, std::size_t n_pairs,
+                                std::vector<char> &in_pile)
+{
+  in_pile.assign(s.n, 0);
+  for (std::size_t p = 0; p < n_pairs; ++p) {
+    const std::uint32_t i = first[p], j = second[p];
+    if (i >= s.n || j >= s.n)
+      throw std::invalid_argument("pile_membership_from_pairs: pair " + std::to_string(p) +
+                                  " names a disc beyond the " + std::to_string(s.n) + " discs");
+    if (touches(s.x[i], s.y[i], s.radius[i], s.x[j], s.y[j], s.radius[j])) {
+      if (!s.is_fixed(i)) in_pile[i] = 1;
+      if (!s.is_fixed(j)) in_pile[j] = 1;
+    }
+  }
+}
+
 PileObservables measure_pile(const DiscState &s, double strip_half_width)
+{
+  const DiscView v = view_of(s);
+  return pile_observables(v, pile_membership(v), strip_half_width);
+}
+
+PileObservables measure_pile(const DiscView &s, double strip_half_width)
 {
   return pile_observables(s, pile_membership(s), strip_half_width);
 }
@@ -135,26 +169,32 @@ PileObservables measure_pile(const DiscState &s, double strip_half_width)
 PileObservables pile_observables(const DiscState &s, const std::vector<char> &in_pile,
                                  double strip_half_width)
 {
-  check_sizes(s);
-  if (in_pile.size() != s.x.size())
+  return pile_observables(view_of(s), in_pile, strip_half_width);
+}
+
+PileObservables pile_observables(const DiscView &s, const std::vector<char> &in_pile,
+                                 double strip_half_width)
+{
+  check_discs(s, "measure_pile");
+  if (in_pile.size() != s.n)
     throw std::invalid_argument("pile_observables: membership of " +
                                 std::to_string(in_pile.size()) + " discs for " +
-                                std::to_string(s.x.size()) + " discs");
+                                std::to_string(s.n) + " discs");
   PileObservables obs{0.0, 0.0, 0.0, 0.0, 0, 0};
   bool have_top = false;
   for (std::size_t i = 0; i < in_pile.size(); ++i) {
     if (!in_pile[i]) continue;
     ++obs.n_pile;
-    const long id = disc_id(s, i);
-    if (!have_top || s.y[i] > obs.y_top || (s.y[i] == obs.y_top && id < obs.top_id)) {
+    const long id = s.disc_id(i);
+    if (!have_top || is_higher_top(s.y[i], id, obs.y_top, obs.top_id)) {
       obs.x_top = s.x[i];
       obs.y_top = s.y[i];
       obs.top_id = id;
       have_top = true;
     }
-    const double kinetic = kinetic_energy(s, i);
-    if (s.x[i] < -strip_half_width) obs.K_l += kinetic;
-    if (s.x[i] > strip_half_width) obs.K_r += kinetic;
+    const double kinetic = s.kinetic_energy(i);
+    if (left_of_strip(s.x[i], strip_half_width)) obs.K_l += kinetic;
+    if (right_of_strip(s.x[i], strip_half_width)) obs.K_r += kinetic;
   }
   return obs;
 }

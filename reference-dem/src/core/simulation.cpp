@@ -110,36 +110,28 @@ sandpile::PileObservables Simulation::observe()
                     time(), d.id[k], d.x[k], d.y[k]);
       throw std::runtime_error(what);
     }
-  scratch_.x = d.x;
-  scratch_.y = d.y;
-  scratch_.vx = d.vx;
-  scratch_.vy = d.vy;
-  scratch_.omega = d.omega;
-  scratch_.radius = d.radius;
-  scratch_.mass = d.mass;
-  scratch_.id = d.id;
-  scratch_.fixed.assign(n, 0);
-  for (std::size_t k = 0; k < d.n_fixed; ++k) scratch_.fixed[k] = 1;
+  // The pile library reads the disc arrays in place (the floor discs are the first n_fixed).
+  sandpile::DiscView view;
+  view.n = n;
+  view.x = d.x.data();
+  view.y = d.y.data();
+  view.vx = d.vx.data();
+  view.vy = d.vy.data();
+  view.omega = d.omega.data();
+  view.radius = d.radius.data();
+  view.mass = d.mass.data();
+  view.id = d.id.data();
+  view.leading_fixed = d.n_fixed;
   // While the pair list is valid for the current positions it holds every touching pair, and
-  // the membership is the pile library's rule (a mobile disc overlapping any other disc,
-  // dx^2 + dy^2 < (r_i + r_j)^2) tested on the listed pairs only; otherwise the library finds
-  // it with its own cell search.
+  // the membership is the pile rule tested on the listed pairs only; otherwise the library
+  // finds it with its own cell search.
   sandpile::PileObservables o;
   if (population_.pairs_current()) {
-    std::vector<char> &in_pile = in_pile_;
-    in_pile.assign(n, 0);
-    for (std::size_t p = 0; p < list.pairs(); ++p) {
-      const std::uint32_t i = list.first()[p], j = list.second()[p];
-      const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
-      const double reach = d.radius[i] + d.radius[j];
-      if (dx * dx + dy * dy < reach * reach) {
-        if (i >= d.n_fixed) in_pile[i] = 1;
-        if (j >= d.n_fixed) in_pile[j] = 1;
-      }
-    }
-    o = sandpile::pile_observables(scratch_, in_pile, params_.strip_half_width);
+    sandpile::pile_membership_from_pairs(view, list.first().data(), list.second().data(),
+                                         list.pairs(), in_pile_);
+    o = sandpile::pile_observables(view, in_pile_, params_.strip_half_width);
   } else {
-    o = sandpile::measure_pile(scratch_, params_.strip_half_width);
+    o = sandpile::measure_pile(view, params_.strip_half_width);
   }
   last_n_pile_ = o.n_pile;
   return o;

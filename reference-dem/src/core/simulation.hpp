@@ -85,8 +85,7 @@ private:
   double inv_dt_whole_ = 0.0; // 1/dt if that is a whole number (exact sample times), else 0
   long last_n_pile_ = 0;
   sandpile::Series top_, energy_;
-  sandpile::DiscState scratch_;
-  std::vector<char> in_pile_;
+  std::vector<char> in_pile_; // observe(): pile membership, kept to reuse its storage
 };
 
 } // namespace sandpile::dem
