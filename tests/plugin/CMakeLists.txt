@@ -14,7 +14,8 @@ add_executable(test_plugin
   test_restart.cpp
   test_errors.cpp
   test_image.cpp)
-target_link_libraries(test_plugin PRIVATE GTest::gtest_main PNG::PNG)
+# sandpile::rules (header-only): the series' column schema the LAMMPS input's files must follow
+target_link_libraries(test_plugin PRIVATE GTest::gtest_main PNG::PNG sandpile::rules)
 target_compile_definitions(test_plugin PRIVATE
   SANDPILE_TEST_LMP="${SANDPILE_LMP}"
   SANDPILE_TEST_PLUGIN="${SANDPILE_PLUGIN}"

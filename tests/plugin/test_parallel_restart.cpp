@@ -2,6 +2,8 @@
 // split by write_restart / read_restart, give the same discs and the same series.
 #include "lmp_run.hpp"
 
+#include <sandpile/series_schema.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -154,8 +156,10 @@ TEST(SandpileInput, SeriesFilesFollowTheSharedFormat)
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto top = read_series(r.dir + "/out.top.txt");
   auto energy = read_series(r.dir + "/out.energy.txt");
-  EXPECT_EQ(top.names, (std::vector<std::string>{"time", "x_top", "y_top", "n_pile", "top_id"}));
-  EXPECT_EQ(energy.names, (std::vector<std::string>{"time", "K_l", "K_r"}));
+  // inputs/sandpile.in names the columns in its `fix print` titles: they must be the schema's
+  // (the top series of the LAMMPS path ends with top_id).
+  EXPECT_EQ(top.names, sandpile::top_series(sandpile::TopColumn::top_id).names);
+  EXPECT_EQ(energy.names, sandpile::energy_series().names);
   for (const char *key : {"engine", "T", "H", "seed", "dt", "contact_law", "version"}) {
     EXPECT_EQ(top.parameters.count(key), 1u) << key;
     EXPECT_EQ(energy.parameters.count(key), 1u) << key;

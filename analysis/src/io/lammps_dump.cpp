@@ -4,6 +4,7 @@
 #include "io/line_reader.hpp"
 
 #include <sandpile/io/quoted.hpp>
+#include <sandpile/series_schema.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -488,10 +489,9 @@ RecomputedSeries recompute_from_dumps(const std::vector<std::string> &paths,
 {
   if (paths.empty()) throw DumpError("recompute: no dump files given");
   RecomputedSeries out;
-  out.top.names = {"time", "x_top", "y_top", "n_pile", "top_id"};
-  out.top.columns.assign(5, {});
-  out.energy.names = {"time", "K_l", "K_r"};
-  out.energy.columns.assign(3, {});
+  // The LAMMPS path's columns: no n_removed (a dump does not tell which discs were removed).
+  out.top = top_series(TopColumn::top_id);
+  out.energy = energy_series();
   auto keep = [](double t, double interval) {
     if (interval <= 0) return true;
     const double r = t / interval;
@@ -503,16 +503,16 @@ RecomputedSeries recompute_from_dumps(const std::vector<std::string> &paths,
     const double t = snapshot_time(snap, options.timestep_size);
     const PileObservables obs = measure_pile(snap.discs, options.strip_half_width);
     if (keep(t, options.top_interval)) {
-      out.top.columns[0].push_back(t);
-      out.top.columns[1].push_back(obs.x_top);
-      out.top.columns[2].push_back(obs.y_top);
-      out.top.columns[3].push_back(static_cast<double>(obs.n_pile));
-      out.top.columns[4].push_back(static_cast<double>(obs.top_id));
+      column(out.top, TopColumn::time).push_back(t);
+      column(out.top, TopColumn::x_top).push_back(obs.x_top);
+      column(out.top, TopColumn::y_top).push_back(obs.y_top);
+      column(out.top, TopColumn::n_pile).push_back(static_cast<double>(obs.n_pile));
+      column(out.top, TopColumn::top_id).push_back(static_cast<double>(obs.top_id));
     }
     if (keep(t, options.energy_interval)) {
-      out.energy.columns[0].push_back(t);
-      out.energy.columns[1].push_back(obs.K_l);
-      out.energy.columns[2].push_back(obs.K_r);
+      column(out.energy, EnergyColumn::time).push_back(t);
+      column(out.energy, EnergyColumn::K_l).push_back(obs.K_l);
+      column(out.energy, EnergyColumn::K_r).push_back(obs.K_r);
     }
   }
   out.snapshots = sequence.snapshots();

@@ -8,6 +8,8 @@
 #include "io/checkpoint_file.hpp"
 #include "io/state_text.hpp"
 
+#include <sandpile/series_schema.hpp>
+
 namespace sandpile::dem {
 
 namespace {
@@ -35,10 +37,8 @@ Simulation::Simulation(const Parameters &params)
   const double inv = 1.0 / params_.dt;
   if (std::fabs(inv - std::round(inv)) < 1e-9 * inv) inv_dt_whole_ = std::round(inv);
 
-  top_.names = {"time", "x_top", "y_top", "n_pile", "top_id", "n_removed"};
-  top_.columns.assign(top_.names.size(), {});
-  energy_.names = {"time", "K_l", "K_r"};
-  energy_.columns.assign(energy_.names.size(), {});
+  top_ = sandpile::top_series(sandpile::TopColumn::n_removed);
+  energy_ = sandpile::energy_series();
 
   population_.discs().reserve(4096);
   if (!params_.restart.empty()) {
@@ -146,16 +146,18 @@ void Simulation::after_step()
     const sandpile::PileObservables o = observe();
     if (energy_tick && step_ > transient_steps_) {
       const double t = time();
-      energy_.columns[0].push_back(t);
-      energy_.columns[1].push_back(o.K_l);
-      energy_.columns[2].push_back(o.K_r);
+      using sandpile::EnergyColumn;
+      using sandpile::TopColumn;
+      column(energy_, EnergyColumn::time).push_back(t);
+      column(energy_, EnergyColumn::K_l).push_back(o.K_l);
+      column(energy_, EnergyColumn::K_r).push_back(o.K_r);
       if (step_ % top_steps_ == 0) {
-        top_.columns[0].push_back(t);
-        top_.columns[1].push_back(o.x_top);
-        top_.columns[2].push_back(o.y_top);
-        top_.columns[3].push_back(static_cast<double>(o.n_pile));
-        top_.columns[4].push_back(static_cast<double>(o.top_id));
-        top_.columns[5].push_back(static_cast<double>(counters().removed));
+        column(top_, TopColumn::time).push_back(t);
+        column(top_, TopColumn::x_top).push_back(o.x_top);
+        column(top_, TopColumn::y_top).push_back(o.y_top);
+        column(top_, TopColumn::n_pile).push_back(static_cast<double>(o.n_pile));
+        column(top_, TopColumn::top_id).push_back(static_cast<double>(o.top_id));
+        column(top_, TopColumn::n_removed).push_back(static_cast<double>(counters().removed));
       }
     }
     if (feed_tick) population_.queue(feeder_.next(o.y_top));
