@@ -53,6 +53,12 @@ void VerletList::keep_previous_list()
   touching_.clear();
 }
 
+// The cell binning of libsandpile's pile_membership (the analysis's cell list) is not shared:
+// this one is the list build's hot part and its own in every detail that decides the pair order
+// (cells of 2 r_max + skin, up to 16 cells per disc, x * 1/cell instead of x / cell, uint32
+// indices, positions copied in cell order for the pair search). The pair order is the order in
+// which contact forces are summed, so a shared binning would change the trajectories' last bits
+// (and the series), and a common interface would cost the hot loop its flat uint32 arrays.
 void VerletList::bin_discs(const Discs &d)
 {
   const std::size_t n = d.size();
