@@ -334,9 +334,12 @@ plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlines pt 7 lw 1.5 lc r
 
 # --- which code produced the results ---------------------------------------------------------
 
-ENGINE_SOURCES = {"dem": ["reference-dem", "analysis/include", "analysis/src/io",
+# (analysis/include, analysis/src/io and analysis/src/pile held the series and pile libraries
+# before libsandpile/; kept so that runs of older commits are compared with the same folders)
+ENGINE_SOURCES = {"dem": ["reference-dem", "libsandpile", "analysis/include", "analysis/src/io",
                           "analysis/src/pile"],
-                  "lammps": ["lammps-plugin", "inputs", "cmake"]}
+                  "lammps": ["lammps-plugin", "libsandpile/include/sandpile/pile_rule.hpp",
+                             "inputs", "cmake"]}
 
 
 def engine_commits(w, done):
