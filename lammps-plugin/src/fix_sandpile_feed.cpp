@@ -30,6 +30,8 @@
 #include "sandpile_utils.h"
 #include "update.h"
 
+#include <sandpile/pile_rule.hpp>
+
 #include <cmath>
 #include <cstring>
 
@@ -585,12 +587,8 @@ void FixSandpileFeed::check_overlap(const Disc &disc)
   double *rad = atom->radius;
   int nlocal = atom->nlocal;
   int overlap = 0;
-  for (int i = 0; i < nlocal; i++) {
-    double dx = disc.x[0] - x[i][0];
-    double dy = disc.x[1] - x[i][1];
-    double radsum = disc.radius + rad[i];
-    if (dx * dx + dy * dy < radsum * radsum) overlap = 1;
-  }
+  for (int i = 0; i < nlocal; i++)
+    if (sandpile::touches(disc.x[0], disc.x[1], disc.radius, x[i][0], x[i][1], rad[i])) overlap = 1;
   int overlap_all;
   MPI_Allreduce(&overlap, &overlap_all, 1, MPI_INT, MPI_MAX, world);
   if (!overlap_all) return;

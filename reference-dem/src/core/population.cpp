@@ -5,6 +5,8 @@
 
 #include "core/parameters.hpp"
 
+#include <sandpile/pile_rule.hpp>
+
 namespace sandpile::dem {
 
 void Population::build_floor(int n)
@@ -37,14 +39,11 @@ std::size_t Population::insert_queued()
   // A release position inside another disc (T too short for the free fall to clear the
   // previous disc, g T^2 / 2 < 1) is counted, as the LAMMPS feed fix warns about it.
   const double r = 0.5 * pending_.diameter;
-  for (std::size_t k = 0; k < discs_.size(); ++k) {
-    const double dx = discs_.x[k] - pending_.x, dy = discs_.y[k] - pending_.y;
-    const double reach = discs_.radius[k] + r;
-    if (dx * dx + dy * dy < reach * reach) {
+  for (std::size_t k = 0; k < discs_.size(); ++k)
+    if (sandpile::touches(discs_.x[k], discs_.y[k], discs_.radius[k], pending_.x, pending_.y, r)) {
       ++counters_.overlaps;
       break;
     }
-  }
   const std::size_t k =
       add(pending_.x, pending_.y, 0.0, 0.0, 0.0, pending_.diameter, pending_.type);
   ++counters_.fed;

@@ -182,11 +182,8 @@ double Simulation::kinetic_energy() const
 {
   const Discs &d = population_.discs();
   double e = 0.0;
-  for (std::size_t k = d.n_fixed; k < d.size(); ++k) {
-    const double m = d.mass[k], r = d.radius[k];
-    e += 0.5 * m * (d.vx[k] * d.vx[k] + d.vy[k] * d.vy[k]) +
-         0.5 * disc_inertia(m, r) * d.omega[k] * d.omega[k];
-  }
+  for (std::size_t k = d.n_fixed; k < d.size(); ++k)
+    e += sandpile::disc_kinetic_energy(d.mass[k], d.radius[k], d.vx[k], d.vy[k], d.omega[k]);
   return e;
 }
 
