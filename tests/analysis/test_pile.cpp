@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <random>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 using sandpile::DiscState;
@@ -209,14 +210,10 @@ TEST(Pile, AViewOfTheArraysGivesTheSameObservables)
   sandpile::pile_membership_from_pairs(v, first.data(), second.data(), first.size(), in_pile);
   EXPECT_EQ(in_pile, sandpile::pile_membership(s));
   const auto pairs = sandpile::pile_observables(v, in_pile);
-  for (const auto &o : {cells, pairs}) {
-    EXPECT_EQ(o.n_pile, want.n_pile);
-    EXPECT_EQ(o.top_id, want.top_id);
-    EXPECT_EQ(o.x_top, want.x_top);
-    EXPECT_EQ(o.y_top, want.y_top);
-    EXPECT_EQ(o.K_l, want.K_l); // same discs in the same order: the same sums, bit for bit
-    EXPECT_EQ(o.K_r, want.K_r);
-  }
+  // Same discs in the same order: the same observables, the sums bit for bit.
+  for (const auto &o : {cells, pairs})
+    EXPECT_EQ(std::tie(o.n_pile, o.top_id, o.x_top, o.y_top, o.K_l, o.K_r),
+              std::tie(want.n_pile, want.top_id, want.x_top, want.y_top, want.K_l, want.K_r));
   const std::uint32_t beyond = static_cast<std::uint32_t>(s.x.size());
   EXPECT_THROW(sandpile::pile_membership_from_pairs(v, &beyond, first.data(), 1, in_pile),
                std::invalid_argument);
