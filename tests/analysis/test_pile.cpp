@@ -38,6 +38,17 @@ DiscState floor_of(int n)
   return s;
 }
 
+// A floor of 80 discs and n discs at random over x in [-40, 40], y in [0.5, y_max], ids from 1000.
+DiscState scattered_discs(std::uint64_t seed, int n, double y_max)
+{
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(-40, 40), uy(0.5, y_max), ur(0.4, 0.5), uv(-1, 1);
+  DiscState s = floor_of(80);
+  for (int i = 0; i < n; ++i)
+    add_disc(s, 1000 + i, ux(rng), uy(rng), ur(rng), false, uv(rng), uv(rng), uv(rng));
+  return s;
+}
+
 double kinetic(double m, double r, double vx, double vy, double w)
 {
   return 0.5 * m * (vx * vx + vy * vy) + 0.5 * (0.5 * m * r * r) * w * w;
@@ -128,11 +139,7 @@ TEST(Pile, RandomConfigurationMatchesBruteForce)
 {
   // 3000 discs scattered over a region a few discs deep, plus one far away (the cell list must
   // not blow up): membership, top and energies must equal an O(N^2) computation exactly.
-  std::mt19937_64 rng(20260101);
-  std::uniform_real_distribution<double> ux(-40, 40), uy(0.5, 12), ur(0.4, 0.5), uv(-1, 1);
-  DiscState s = floor_of(80);
-  for (int i = 0; i < 3000; ++i)
-    add_disc(s, 1000 + i, ux(rng), uy(rng), ur(rng), false, uv(rng), uv(rng), uv(rng));
+  DiscState s = scattered_discs(20260101, 3000, 12);
   add_disc(s, 99999, 1e6, -3e5, 0.45, false);
   const auto obs = measure_pile(s);
 
@@ -188,11 +195,7 @@ TEST(Pile, AViewOfTheArraysGivesTheSameObservables)
 {
   // The reference DEM's way: a view of its arrays (floor first, no fixed flags), and the
   // membership from a list of candidate pairs holding every touching pair.
-  std::mt19937_64 rng(20261217);
-  std::uniform_real_distribution<double> ux(-40, 40), uy(0.5, 8), ur(0.4, 0.5), uv(-1, 1);
-  DiscState s = floor_of(80);
-  for (int i = 0; i < 800; ++i)
-    add_disc(s, 1000 + i, ux(rng), uy(rng), ur(rng), false, uv(rng), uv(rng), uv(rng));
+  const DiscState s = scattered_discs(20261217, 800, 8);
   const auto want = measure_pile(s);
 
   sandpile::DiscView v = sandpile::view_of(s);
