@@ -7,6 +7,8 @@ if(NOT SANDPILE_WITH_LAMMPS OR NOT SANDPILE_LMP OR NOT SANDPILE_PLUGIN_TARGET
 endif()
 add_executable(crosscheck_tests test_crosscheck.cpp)
 target_link_libraries(crosscheck_tests PRIVATE sandpile::dem sandpile::dump GTest::gtest_main)
+# the dump reader's header: analysis/src is the analysis' own, not exported
+target_include_directories(crosscheck_tests PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
 target_compile_definitions(crosscheck_tests PRIVATE
   SANDPILE_LMP_EXE="${SANDPILE_LMP}"
   SANDPILE_CROSSCHECK_INPUT="${CMAKE_CURRENT_SOURCE_DIR}/crosscheck.in")

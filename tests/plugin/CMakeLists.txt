@@ -14,7 +14,11 @@ add_executable(test_plugin
   test_restart.cpp
   test_errors.cpp
   test_image.cpp)
-target_link_libraries(test_plugin PRIVATE sandpile::series sandpile::dump GTest::gtest_main PNG::PNG)
+# sandpile::rules (header-only): the series' column schema the LAMMPS input's files must follow
+target_link_libraries(test_plugin PRIVATE sandpile::series sandpile::dump sandpile::rules GTest::gtest_main
+                                          PNG::PNG)
+# the dump reader's header (lmp_run.hpp): analysis/src is the analysis' own, not exported
+target_include_directories(test_plugin PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
 target_compile_definitions(test_plugin PRIVATE
   SANDPILE_TEST_LMP="${SANDPILE_LMP}"
   SANDPILE_TEST_PLUGIN="${SANDPILE_PLUGIN}"

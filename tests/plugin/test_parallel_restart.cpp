@@ -3,6 +3,7 @@
 #include "lmp_run.hpp"
 
 #include <sandpile/series.hpp>
+#include <sandpile/series_schema.hpp>
 
 #include <gtest/gtest.h>
 
@@ -183,8 +184,10 @@ TEST(SandpileInput, SeriesFilesFollowTheSharedFormat)
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto top = read_series(r.dir + "/out.top.txt");
   auto energy = read_series(r.dir + "/out.energy.txt");
-  EXPECT_EQ(top.names, (std::vector<std::string>{"time", "x_top", "y_top", "n_pile", "top_id"}));
-  EXPECT_EQ(energy.names, (std::vector<std::string>{"time", "K_l", "K_r"}));
+  // inputs/sandpile.in names the columns in its `fix print` titles: they must be the schema's
+  // (the top series of the LAMMPS path ends with top_id).
+  EXPECT_EQ(top.names, sandpile::top_series(sandpile::TopColumn::top_id).names);
+  EXPECT_EQ(energy.names, sandpile::energy_series().names);
   for (const char *key : {"engine", "T", "H", "seed", "dt", "contact_law", "version"}) {
     EXPECT_TRUE(top.parameter(key)) << key;
     EXPECT_TRUE(energy.parameter(key)) << key;

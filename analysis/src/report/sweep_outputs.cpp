@@ -1,8 +1,9 @@
 #include "report/sweep_outputs.hpp"
 
-#include "io/atomic_output.hpp"
-#include "io/hdf5_file.hpp"
 #include "report/summary_json.hpp"
+
+#include <sandpile/io/atomic_output.hpp>
+#include <sandpile/io/hdf5_file.hpp>
 
 #include <cstdio>
 

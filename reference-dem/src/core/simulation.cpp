@@ -8,6 +8,8 @@
 #include "io/checkpoint_file.hpp"
 #include "io/state_text.hpp"
 
+#include <sandpile/series_schema.hpp>
+
 namespace sandpile::dem {
 
 namespace {
@@ -35,10 +37,8 @@ Simulation::Simulation(const Parameters &params)
   const double inv = 1.0 / params_.dt;
   if (std::fabs(inv - std::round(inv)) < 1e-9 * inv) inv_dt_whole_ = std::round(inv);
 
-  top_.names = {"time", "x_top", "y_top", "n_pile", "top_id", "n_removed"};
-  top_.columns.assign(top_.names.size(), {});
-  energy_.names = {"time", "K_l", "K_r"};
-  energy_.columns.assign(energy_.names.size(), {});
+  top_ = sandpile::top_series(sandpile::TopColumn::n_removed);
+  energy_ = sandpile::energy_series();
 
   population_.discs().reserve(4096);
   if (!params_.restart.empty()) {
@@ -110,36 +110,28 @@ sandpile::PileObservables Simulation::observe()
                     time(), d.id[k], d.x[k], d.y[k]);
       throw std::runtime_error(what);
     }
-  scratch_.x = d.x;
-  scratch_.y = d.y;
-  scratch_.vx = d.vx;
-  scratch_.vy = d.vy;
-  scratch_.omega = d.omega;
-  scratch_.radius = d.radius;
-  scratch_.mass = d.mass;
-  scratch_.id = d.id;
-  scratch_.fixed.assign(n, 0);
-  for (std::size_t k = 0; k < d.n_fixed; ++k) scratch_.fixed[k] = 1;
+  // The pile library reads the disc arrays in place (the floor discs are the first n_fixed).
+  sandpile::DiscView view;
+  view.n = n;
+  view.x = d.x.data();
+  view.y = d.y.data();
+  view.vx = d.vx.data();
+  view.vy = d.vy.data();
+  view.omega = d.omega.data();
+  view.radius = d.radius.data();
+  view.mass = d.mass.data();
+  view.id = d.id.data();
+  view.leading_fixed = d.n_fixed;
   // While the pair list is valid for the current positions it holds every touching pair, and
-  // the membership is the pile library's rule (a mobile disc overlapping any other disc,
-  // dx^2 + dy^2 < (r_i + r_j)^2) tested on the listed pairs only; otherwise the library finds
-  // it with its own cell search.
+  // the membership is the pile rule tested on the listed pairs only; otherwise the library
+  // finds it with its own cell search.
   sandpile::PileObservables o;
   if (population_.pairs_current()) {
-    std::vector<char> &in_pile = in_pile_;
-    in_pile.assign(n, 0);
-    for (std::size_t p = 0; p < list.pairs(); ++p) {
-      const std::uint32_t i = list.first()[p], j = list.second()[p];
-      const double dx = d.x[i] - d.x[j], dy = d.y[i] - d.y[j];
-      const double reach = d.radius[i] + d.radius[j];
-      if (dx * dx + dy * dy < reach * reach) {
-        if (i >= d.n_fixed) in_pile[i] = 1;
-        if (j >= d.n_fixed) in_pile[j] = 1;
-      }
-    }
-    o = sandpile::pile_observables(scratch_, in_pile, params_.strip_half_width);
+    sandpile::pile_membership_from_pairs(view, list.first().data(), list.second().data(),
+                                         list.pairs(), in_pile_);
+    o = sandpile::pile_observables(view, in_pile_, params_.strip_half_width);
   } else {
-    o = sandpile::measure_pile(scratch_, params_.strip_half_width);
+    o = sandpile::measure_pile(view, params_.strip_half_width);
   }
   last_n_pile_ = o.n_pile;
   return o;
@@ -154,16 +146,18 @@ void Simulation::after_step()
     const sandpile::PileObservables o = observe();
     if (energy_tick && step_ > transient_steps_) {
       const double t = time();
-      energy_.columns[0].push_back(t);
-      energy_.columns[1].push_back(o.K_l);
-      energy_.columns[2].push_back(o.K_r);
+      using sandpile::EnergyColumn;
+      using sandpile::TopColumn;
+      column(energy_, EnergyColumn::time).push_back(t);
+      column(energy_, EnergyColumn::K_l).push_back(o.K_l);
+      column(energy_, EnergyColumn::K_r).push_back(o.K_r);
       if (step_ % top_steps_ == 0) {
-        top_.columns[0].push_back(t);
-        top_.columns[1].push_back(o.x_top);
-        top_.columns[2].push_back(o.y_top);
-        top_.columns[3].push_back(static_cast<double>(o.n_pile));
-        top_.columns[4].push_back(static_cast<double>(o.top_id));
-        top_.columns[5].push_back(static_cast<double>(counters().removed));
+        column(top_, TopColumn::time).push_back(t);
+        column(top_, TopColumn::x_top).push_back(o.x_top);
+        column(top_, TopColumn::y_top).push_back(o.y_top);
+        column(top_, TopColumn::n_pile).push_back(static_cast<double>(o.n_pile));
+        column(top_, TopColumn::top_id).push_back(static_cast<double>(o.top_id));
+        column(top_, TopColumn::n_removed).push_back(static_cast<double>(counters().removed));
       }
     }
     if (feed_tick) population_.queue(feeder_.next(o.y_top));
@@ -188,11 +182,8 @@ double Simulation::kinetic_energy() const
 {
   const Discs &d = population_.discs();
   double e = 0.0;
-  for (std::size_t k = d.n_fixed; k < d.size(); ++k) {
-    const double m = d.mass[k], r = d.radius[k];
-    e += 0.5 * m * (d.vx[k] * d.vx[k] + d.vy[k] * d.vy[k]) +
-         0.5 * disc_inertia(m, r) * d.omega[k] * d.omega[k];
-  }
+  for (std::size_t k = d.n_fixed; k < d.size(); ++k)
+    e += sandpile::disc_kinetic_energy(d.mass[k], d.radius[k], d.vx[k], d.vy[k], d.omega[k]);
   return e;
 }
 
