@@ -13,11 +13,9 @@
 #include <sandpile/series.hpp>
 
 #include "fuzz_input.hpp"
+#include "series_promises.hpp"
 
 #include <hdf5.h>
-
-#include <cmath>
-#include <set>
 
 using sandpile::fuzz::contract_broken;
 
@@ -59,15 +57,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   if (open_objects != 0)
     contract_broken(std::to_string(open_objects) + " HDF5 objects left open by the reader");
   if (!accepted) return 0;
-  if (s.names.empty() || s.columns.size() != s.names.size())
-    contract_broken("names and columns differ, or there are none");
-  if (std::set<std::string>(s.names.begin(), s.names.end()).size() != s.names.size())
-    contract_broken("duplicate column names were accepted");
-  if (s.rows() == 0) contract_broken("a series without rows was accepted");
-  for (const auto &column : s.columns) {
-    if (column.size() != s.rows()) contract_broken("ragged columns were accepted");
-    for (double v : column)
-      if (!std::isfinite(v)) contract_broken("a non-finite value was accepted");
-  }
+  sandpile::fuzz::check_series_promises(s);
   return 0;
 }

@@ -7,29 +7,9 @@
 #include <sandpile/series.hpp>
 
 #include "fuzz_input.hpp"
-
-#include <cmath>
-#include <set>
+#include "series_promises.hpp"
 
 using sandpile::fuzz::contract_broken;
-
-namespace {
-
-void check_series(const sandpile::Series &s)
-{
-  if (s.names.empty()) contract_broken("a series without columns was accepted");
-  if (s.columns.size() != s.names.size()) contract_broken("names and columns differ in number");
-  if (std::set<std::string>(s.names.begin(), s.names.end()).size() != s.names.size())
-    contract_broken("duplicate column names were accepted");
-  if (s.rows() == 0) contract_broken("a series without rows was accepted");
-  for (const auto &column : s.columns) {
-    if (column.size() != s.rows()) contract_broken("ragged columns were accepted");
-    for (double v : column)
-      if (!std::isfinite(v)) contract_broken("a non-finite value was accepted");
-  }
-}
-
-} // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
@@ -40,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
   } catch (const sandpile::SeriesError &) {
     return 0; // rejected with a message: fine
   }
-  check_series(s);
+  sandpile::fuzz::check_series_promises(s);
   const std::string copy = sandpile::fuzz::input_dir() + "/copy.txt";
   sandpile::Series columns_only = s;
   columns_only.parameters.clear();
