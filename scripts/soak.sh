@@ -115,6 +115,19 @@ finite_series() {
   awk '/^#/ {next} NF {rows++; for (i = 1; i <= NF; i++) if ($i !~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/) bad++}
        END {print rows + 0; exit bad > 0}' "$1"
 }
+# check_finite_outputs NAME PREFIX: the checks of PREFIX.dump, PREFIX.top.txt, PREFIX.energy.txt
+check_finite_outputs() {
+  local name=$1 prefix=$2 status dumpinfo snaps bad dmin dmax s rows
+  status=0
+  dumpinfo=$(finite_dump "$prefix.dump") || status=$?
+  read -r snaps bad dmin dmax <<< "$dumpinfo"
+  check "$name dump finite" "$status" "$snaps snapshots, $bad non-finite values, $dmin to $dmax discs (floor included)"
+  for s in "$prefix.top.txt" "$prefix.energy.txt"; do
+    status=0
+    rows=$(finite_series "$s") || status=$?
+    check "$name series $s finite" "$status" "$rows rows"
+  done
+}
 
 : > "$summary_file"
 say "$(date -u +%FT%TZ) build $build, $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -166,15 +179,7 @@ if [[ " $parts " == *" dem "* ]]; then
   awk -v l="$final" 'BEGIN {split(l, w, " "); exit !(l != "" && w[2] + w[5] == w[8] + w[11])}' ||
     status=1
   check "DEM final balance" "$status" "${final:-no final line}"
-  status=0
-  dumpinfo=$(finite_dump dem.dump) || status=$?
-  read -r snaps bad dmin dmax <<< "$dumpinfo"
-  check "DEM dump finite" "$status" "$snaps snapshots, $bad non-finite values, $dmin to $dmax discs (floor included)"
-  for s in dem.top.txt dem.energy.txt; do
-    status=0
-    rows=$(finite_series "$s") || status=$?
-    check "DEM series $s finite" "$status" "$rows rows"
-  done
+  check_finite_outputs DEM dem
   status=0
   # the last sample's cumulative removals in the series against the counter
   series_removed=$(awk '!/^#/ && NF {r = $6} END {print r + 0}' dem.top.txt)
@@ -265,15 +270,7 @@ if [[ " $parts " == *" lammps "* ]]; then
   grep -qE "^ERROR|Lost atoms" lmp.log lmp.screen && status=1
   check "LAMMPS no lost atoms, no error" "$status" \
     "$(grep -m1 -E "^ERROR|Lost atoms" lmp.log lmp.screen || echo "none in lmp.log and lmp.screen")"
-  status=0
-  dumpinfo=$(finite_dump lmp.dump) || status=$?
-  read -r snaps bad dmin dmax <<< "$dumpinfo"
-  check "LAMMPS dump finite" "$status" "$snaps snapshots, $bad non-finite values, $dmin to $dmax discs (floor included)"
-  for s in lmp.top.txt lmp.energy.txt; do
-    status=0
-    rows=$(finite_series "$s") || status=$?
-    check "LAMMPS series $s finite" "$status" "$rows rows"
-  done
+  check_finite_outputs LAMMPS lmp
   grep "^sandpile: inserted" lmp.log | tee -a "$summary_file" || true
   rss_report lmp.rss "$slack_kb" "LAMMPS"
   say "LAMMPS: $lmp_steps steps in $seconds s wall on $ranks ranks ($(awk -v s="$lmp_steps" -v t="$seconds" 'BEGIN {printf "%.0f", s / (t > 0 ? t : 1)}') steps/s)"
