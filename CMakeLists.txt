@@ -45,6 +45,9 @@ add_custom_target(sandpile_git_commit ALL
 add_library(sandpile_build_info INTERFACE)
 target_include_directories(sandpile_build_info INTERFACE ${SANDPILE_GENERATED_DIR})
 
+# Both executables parse their command lines with CLI11 (header-only, Debian libcli11-dev).
+find_package(CLI11 2 REQUIRED)
+
 add_subdirectory(libsandpile)
 add_subdirectory(analysis)
 add_subdirectory(reference-dem)

@@ -23,7 +23,7 @@ add_library(sandpile_dem
   src/io/state_text.cpp)
 add_library(sandpile::dem ALIAS sandpile_dem)
 target_include_directories(sandpile_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(sandpile_dem PUBLIC sandpile::series sandpile::pile PRIVATE sandpile_build_info)
+target_link_libraries(sandpile_dem PUBLIC sandpile::series sandpile::pile PRIVATE sandpile_build_info CLI11::CLI11)
 add_dependencies(sandpile_dem sandpile_git_commit)
 target_compile_definitions(sandpile_dem PUBLIC SANDPILE_VERSION="${SANDPILE_VERSION}")
 # The hot loops are written for the vectoriser: -O3, OpenMP SIMD pragmas (no threads), and the

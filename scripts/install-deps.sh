@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git ca-certificates dpkg-dev
-  libfftw3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev zlib1g-dev
+  libfftw3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev zlib1g-dev libcli11-dev
   libopenmpi-dev openmpi-bin
   googletest libgtest-dev libplfit-dev libpng-dev libjpeg-dev
   gnuplot-nox ffmpeg time python3-h5py python3-yaml

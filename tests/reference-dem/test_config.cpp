@@ -53,15 +53,20 @@ TEST(Config, BadValuesNameTheParameter)
   EXPECT_NE(error_of({"--mode", "hertz"}).find("mode: 'hertz' is not one of paper, lammps"),
             std::string::npos);
   EXPECT_NE(error_of({"--coulomb", "slip"}).find("coulomb"), std::string::npos);
-  EXPECT_NE(error_of({"--no-such-key", "1"}).find("unknown parameter 'no_such_key'"),
+  EXPECT_NE(error_of({"--no-such-key", "1"}).find("unknown option '--no-such-key'"),
             std::string::npos);
+  EXPECT_NE(error_of({"--no_such_key", "1"}).find("unknown option '--no-such-key'"),
+            std::string::npos);
+  EXPECT_NE(error_of({"stray"}).find("unexpected argument 'stray'"), std::string::npos);
   EXPECT_NE(error_of({"--seed", "-3"}).find("seed"), std::string::npos);
   EXPECT_NE(error_of({"--mu", "nan"}).find("mu"), std::string::npos);
   EXPECT_NE(error_of({"--formats", "txt,csv"}).find("formats: 'csv'"), std::string::npos);
   EXPECT_NE(error_of({"--checkpoint-interval", "10"}).find("no checkpoint file"),
             std::string::npos);
   EXPECT_NE(error_of({"--eta", "150"}).find("underdamped"), std::string::npos);
-  EXPECT_NE(error_of({"--H"}).find("missing value"), std::string::npos);
+  EXPECT_NE(error_of({"--H"}).find("--H: 1 required NUM missing"), std::string::npos);
+  EXPECT_NE(error_of({"-T", "2", "--T", "3"}).find("--T: At Most 1 required but received 2"),
+            std::string::npos);
   EXPECT_EQ(error_of({"--T=2", "--H", "40", "--mode", "lammps"}), "");
 }
 
@@ -70,8 +75,40 @@ TEST(Config, ConfigFileLinesAreCheckedToo)
   const std::string path = sandpile::dem::test::temp_path("bad.cfg");
   std::ofstream(path) << "# comment\nT = 2\ndrop_height = high\n";
   const std::string e = error_of({"--config", path});
-  EXPECT_NE(e.find("bad.cfg:3"), std::string::npos) << e;
-  EXPECT_NE(e.find("drop_height"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.cfg:3: drop_height: 'high' is not a number"), std::string::npos) << e;
+  std::ofstream(path) << "T = 2\n\nno equals sign\n";
+  EXPECT_NE(error_of({"--config", path}).find("bad.cfg:3: expected 'key = value'"),
+            std::string::npos);
+  std::ofstream(path) << "T = 2\ncolour = red\n";
+  EXPECT_NE(error_of({"--config", path}).find("bad.cfg:2: unknown parameter 'colour'"),
+            std::string::npos);
+  EXPECT_NE(error_of({"--config", path + ".missing"}).find("--config: cannot open"),
+            std::string::npos);
+}
+
+// The config file's keys are the options' (underscores or dashes, the one-letter aliases), its
+// values are taken verbatim (a comma-separated list stays one value), and an option given on
+// the command line wins over the file wherever --config stands.
+TEST(Config, ConfigFileSetsWhatTheCommandLineDoesNotAndTheCommandLineWins)
+{
+  const std::string path = sandpile::dem::test::temp_path("run.cfg");
+  std::ofstream(path) << "T = 5   # the feed interval\nk-n = 2e4\nd_min = 0.9\n"
+                         "formats = txt,h5\no = from-file\n";
+  for (const std::vector<std::string> &args :
+       {std::vector<std::string>{"--config", path, "-T", "3"},
+        std::vector<std::string>{"-T", "3", "--config", path},
+        std::vector<std::string>{"--T=3", "--config=" + path}}) {
+    const CommandLine cl = parse_command_line(args);
+    EXPECT_EQ(cl.params.feed_interval, 3.0);
+    EXPECT_EQ(cl.params.k_n, 2e4);
+    EXPECT_EQ(cl.params.d_min, 0.9);
+    EXPECT_EQ(cl.params.formats, "txt,h5");
+    EXPECT_EQ(cl.params.output, "from-file");
+  }
+  EXPECT_EQ(parse_command_line({"--config", path}).params.feed_interval, 5.0);
+  EXPECT_EQ(parse_command_line({"--config", path, "--k_n", "3e4"}).params.k_n, 3e4);
+  EXPECT_NE(error_of({"--config", path, "--config", path}).find("--config: At Most 1"),
+            std::string::npos);
 }
 
 TEST(Config, ExecutableRejectsBadInputWithoutWritingOutput)
@@ -86,7 +123,7 @@ TEST(Config, ExecutableRejectsBadInputWithoutWritingOutput)
   EXPECT_NE(missing.output.find("/nonexistent/run.ckpt"), std::string::npos);
   Result help = run_exe("--help");
   EXPECT_EQ(help.status, 0);
-  EXPECT_NE(help.output.find("--feed-interval, -T"), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("-T,--T,--feed-interval NUM"), std::string::npos) << help.output;
 }
 
 // Found by fuzzing the config parser (tests/fuzz/fuzz_config.cpp): an interval of more than

@@ -52,21 +52,25 @@ struct Key {
   const char *alias; // may be empty
   bool physics;      // changes the trajectory
   const char *help;
+  const char *value; // placeholder of the value in --help
   std::function<void(Parameters &, const std::string &, const std::string &)> set;
   std::function<std::string(const Parameters &)> get;
 };
 
 #define SPD_DOUBLE(field)                                                                          \
-  [](Parameters &p, const std::string &k, const std::string &v) { p.field = parse_double(k, v); }, \
+  "NUM",                                                                                           \
+      [](Parameters &p, const std::string &k, const std::string &v) {                              \
+        p.field = parse_double(k, v);                                                              \
+      },                                                                                           \
       [](const Parameters &p) { return format_double(p.field); }
-#define SPD_STRING(field)                                                                          \
-  [](Parameters &p, const std::string &, const std::string &v) { p.field = v; },                   \
+#define SPD_STRING(field, placeholder)                                                             \
+  placeholder, [](Parameters &p, const std::string &, const std::string &v) { p.field = v; },      \
       [](const Parameters &p) { return p.field; }
 
 const std::vector<Key> &keys()
 {
   static const std::vector<Key> table = {
-      {"mode", "", true, "paper | lammps: contact law and integrator (default paper)",
+      {"mode", "", true, "paper | lammps: contact law and integrator (default paper)", "MODE",
        [](Parameters &p, const std::string &k, const std::string &v) {
          if (v == "paper")
            p.mode = Mode::paper;
@@ -79,6 +83,7 @@ const std::vector<Key> &keys()
       {"coulomb", "", true,
        "truncate | freeze | freeze-growth: paper mode's Coulomb rule (default truncate, "
        "Cundall-Strack; freeze is the paper's literal rule, which holds no pile together)",
+       "RULE",
        [](Parameters &p, const std::string &k, const std::string &v) {
          if (v == "freeze")
            p.coulomb = CoulombRule::freeze;
@@ -99,6 +104,7 @@ const std::vector<Key> &keys()
        SPD_DOUBLE(gravity_angle)},
       {"dt", "", true, "time step (1e-3)", SPD_DOUBLE(dt)},
       {"floor_discs", "", true, "number of fixed floor discs, diameter 1, centred on x = 0 (80)",
+       "N",
        [](Parameters &p, const std::string &k, const std::string &v) {
          long long n = parse_integer(k, v);
          if (n < 0 || n > 1000000) throw ConfigError(k + ": " + v + " is out of range");
@@ -112,7 +118,7 @@ const std::vector<Key> &keys()
       {"release_jitter", "", true,
        "release x = x0 + uniform in [-jitter, jitter] (0.01; 0 allowed)",
        SPD_DOUBLE(release_jitter)},
-      {"diameters", "", true, "classes | continuous: diameter distribution (classes)",
+      {"diameters", "", true, "classes | continuous: diameter distribution (classes)", "KIND",
        [](Parameters &p, const std::string &k, const std::string &v) {
          if (v == "classes")
            p.diameters = DiameterDistribution::classes;
@@ -122,7 +128,7 @@ const std::vector<Key> &keys()
            throw ConfigError(k + ": '" + v + "' is not one of classes, continuous");
        },
        [](const Parameters &p) { return std::string(to_string(p.diameters)); }},
-      {"classes", "", true, "number of diameter classes K (10)",
+      {"classes", "", true, "number of diameter classes K (10)", "N",
        [](Parameters &p, const std::string &k, const std::string &v) {
          long long n = parse_integer(k, v);
          if (n < 1 || n > 1000) throw ConfigError(k + ": " + v + " is not in 1..1000");
@@ -140,7 +146,7 @@ const std::vector<Key> &keys()
       {"top_interval", "", false, "x_top sampling interval (1)", SPD_DOUBLE(top_interval)},
       {"energy_interval", "", false, "K_l, K_r sampling interval (0.1)",
        SPD_DOUBLE(energy_interval)},
-      {"seed", "", true, "random seed (1)",
+      {"seed", "", true, "random seed (1)", "N",
        [](Parameters &p, const std::string &k, const std::string &v) {
          if (!v.empty() && v[0] == '-') throw ConfigError(k + ": '" + v + "' is negative");
          std::uint64_t s = 0;
@@ -152,23 +158,26 @@ const std::vector<Key> &keys()
        [](const Parameters &p) { return std::to_string(p.seed); }},
       {"skin", "", false, "Verlet-list skin (0.3); numerics only", SPD_DOUBLE(skin)},
       {"output", "o", false, "series prefix: <prefix>.top.txt, .energy.txt, .top.h5, ...",
-       SPD_STRING(output)},
-      {"formats", "", false, "comma-separated subset of txt,h5 (txt,h5)", SPD_STRING(formats)},
-      {"initial", "", false, "start from this state file or checkpoint", SPD_STRING(initial)},
+       SPD_STRING(output, "PREFIX")},
+      {"formats", "", false, "comma-separated subset of txt,h5 (txt,h5)",
+       SPD_STRING(formats, "LIST")},
+      {"initial", "", false, "start from this state file or checkpoint",
+       SPD_STRING(initial, "FILE")},
       {"save_state", "", false, "write the final pile as a checkpoint-format file",
-       SPD_STRING(save_state)},
-      {"write_final", "", false, "write the final disc state as text", SPD_STRING(write_final)},
+       SPD_STRING(save_state, "FILE")},
+      {"write_final", "", false, "write the final disc state as text",
+       SPD_STRING(write_final, "FILE")},
       {"write_lammps_data", "", false, "write the final state as a LAMMPS data file (sphere)",
-       SPD_STRING(write_lammps_data)},
+       SPD_STRING(write_lammps_data, "FILE")},
       {"dump", "", false, "snapshots in LAMMPS dump format (id type x y vx vy omegaz radius mass)",
-       SPD_STRING(dump)},
+       SPD_STRING(dump, "FILE")},
       {"dump_interval", "", false, "simulated time between snapshots (0 = off)",
        SPD_DOUBLE(dump_interval)},
-      {"checkpoint", "", false, "checkpoint file", SPD_STRING(checkpoint)},
+      {"checkpoint", "", false, "checkpoint file", SPD_STRING(checkpoint, "FILE")},
       {"checkpoint_interval", "", false, "simulated time between checkpoints (0 = off)",
        SPD_DOUBLE(checkpoint_interval)},
       {"restart", "", false, "resume from this checkpoint (initial is then ignored)",
-       SPD_STRING(restart)},
+       SPD_STRING(restart, "FILE")},
   };
   return table;
 }
@@ -224,19 +233,11 @@ bool Parameters::is_physics_key(const std::string &key)
   return false;
 }
 
-std::string Parameters::describe_keys()
+std::vector<Parameters::KeyInfo> Parameters::key_infos()
 {
-  std::ostringstream os;
-  for (const Key &k : keys()) {
-    std::string name = std::string("--") + k.name;
-    for (char &c : name)
-      if (c == '_') c = '-';
-    if (k.alias[0] != '\0') name += std::string(", -") + (k.alias[1] ? "-" : "") + k.alias;
-    os << "  " << name;
-    for (std::size_t pad = name.size(); pad < 30; ++pad) os << ' ';
-    os << k.help << '\n';
-  }
-  return os.str();
+  std::vector<KeyInfo> out;
+  for (const Key &k : keys()) out.push_back({k.name, k.alias, k.value, k.help});
+  return out;
 }
 
 long Parameters::steps_in(double interval, const char *key) const

@@ -99,8 +99,13 @@ struct Parameters {
   std::vector<std::pair<std::string, std::string>> to_pairs() const;
   // The keys that change the trajectory (a checkpoint must match these on restart).
   static bool is_physics_key(const std::string &key);
-  // One line per key: name and meaning, for --help.
-  static std::string describe_keys();
+  // What the command line and --help need to know of a key: its name, its short alias (may
+  // be empty), the placeholder of its value in --help ("NUM", "N", "FILE", "MODE") and
+  // its meaning, in the fixed order of to_pairs.
+  struct KeyInfo {
+    std::string name, alias, value, help;
+  };
+  static std::vector<KeyInfo> key_infos();
 
   std::string contact_law_name() const;
   std::string integrator_name() const;

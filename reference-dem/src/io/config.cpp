@@ -1,10 +1,15 @@
 #include "io/config.hpp"
 
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <fstream>
+#include <memory>
 
 namespace sandpile::dem {
 
 namespace {
+
 std::string trim(const std::string &s)
 {
   const auto b = s.find_first_not_of(" \t\r");
@@ -13,18 +18,116 @@ std::string trim(const std::string &s)
   return s.substr(b, e - b + 1);
 }
 
-std::string key_of(std::string option)
+std::string with(std::string s, char from, char to)
 {
-  for (char &c : option)
-    if (c == '-') c = '_';
-  return option;
+  for (char &c : s)
+    if (c == from) c = to;
+  return s;
 }
+
+// A config line's problem, before the file's name is known (CLI11 hands the config reader a
+// stream only); parse_command_line adds the name.
+class ConfigLineError : public ConfigError {
+public:
+  using ConfigError::ConfigError;
+};
+
+// The config file format for CLI11: `key = value` lines become CLI11's items, named as the
+// options are (dashes). Each value is checked here, by the same Parameters::set the option
+// will call, so that an error names its line.
+class KeyValueConfig final : public CLI::Config {
+public:
+  std::string to_config(const CLI::App *, bool, bool, std::string) const override
+  {
+    return ""; // --print-config writes Parameters::to_pairs instead
+  }
+
+  std::vector<CLI::ConfigItem> from_config(std::istream &in) const override
+  {
+    std::vector<ConfigLine> lines;
+    try {
+      lines = read_config_lines(in, "");
+    } catch (const ConfigError &e) {
+      throw ConfigLineError(e.what());
+    }
+    std::vector<CLI::ConfigItem> out;
+    for (const ConfigLine &l : lines) {
+      Parameters scratch;
+      try {
+        scratch.set(with(l.key, '-', '_'), l.value);
+      } catch (const ConfigError &e) {
+        throw ConfigLineError(std::to_string(l.line) + ": " + e.what());
+      }
+      CLI::ConfigItem item;
+      item.name = with(l.key, '_', '-');
+      item.inputs = {l.value};
+      out.push_back(std::move(item));
+    }
+    return out;
+  }
+};
+
+// --help lists each option with its value's placeholder and nothing else (CLI11 would add
+// "Excludes: ..." to --progress and --quiet).
+class Help final : public CLI::Formatter {
+public:
+  std::string make_option_opts(const CLI::Option *opt) const override
+  {
+    return opt->get_type_size() == 0 ? "" : " " + opt->get_type_name();
+  }
+};
+
+// The options, bound to cl. Every key is an option named with dashes; a one-letter alias is
+// also a short option (-T, -H, -o) and, as before, a long one (--T, --H).
+void add_options(CLI::App &app, CommandLine &cl)
+{
+  app.description("Reference 2D DEM of the sandpile experiment (Urabe 2005). Grows or continues "
+                  "a pile\non a floor of fixed discs, feeding one disc every T at y_top + H, and "
+                  "writes the\nseries <output>.top.{txt,h5} (time x_top y_top n_pile top_id "
+                  "n_removed, every\ntop_interval) and <output>.energy.{txt,h5} (time K_l K_r, "
+                  "every energy_interval).");
+  app.formatter(std::make_shared<Help>());
+  app.get_formatter()->column_width(36);
+  app.set_help_flag("-h,--help", "this text");
+  app.add_flag("--version", cl.version, "print the version");
+  app.set_config("--config", "", "read 'key = value' lines (keys as below)")
+      ->type_name("FILE")
+      ->expected(1);
+  app.config_formatter(std::make_shared<KeyValueConfig>());
+  app.add_flag("--print-config", cl.print_config, "print the resulting parameters and exit");
+  auto *progress = app.add_flag_callback(
+      "--progress", [&cl] { cl.params.progress = 1; },
+      "progress line on stderr (default: if stderr is a terminal)");
+  auto *quiet = app.add_flag_callback(
+      "--quiet", [&cl] { cl.params.progress = 0; }, "no progress line");
+  progress->excludes(quiet);
+  for (const Parameters::KeyInfo &k : Parameters::key_infos()) {
+    std::string names = "--" + with(k.name, '_', '-');
+    if (k.alias.size() == 1)
+      names = "-" + k.alias + ",--" + k.alias + "," + names;
+    else if (!k.alias.empty())
+      names = "--" + k.alias + "," + names;
+    app.add_option_function<std::string>(
+           names, [&cl, key = k.name](const std::string &v) { cl.params.set(key, v); }, k.help)
+        ->type_name(k.value);
+  }
+  app.footer("Examples:\n"
+             "  sandpile-dem --duration 20000 --T 2 --H 20 --save-state pile.ckpt -o grow\n"
+             "  sandpile-dem --initial pile.ckpt --transient 2000 --duration 102000 \\\n"
+             "      --checkpoint run.ckpt --checkpoint-interval 5000 -o run\n"
+             "  (same command) --restart run.ckpt   resumes from the last checkpoint; the series\n"
+             "      then equal those of an uninterrupted run bit for bit\n"
+             "\n"
+             "Options may be written with underscores (--k_n). A config file holds one\n"
+             "'key = value' per line, '#' starting a comment; options given on the command\n"
+             "line win over it.");
+}
+
 } // namespace
 
-void apply_config_file(Parameters &p, const std::string &path)
+std::vector<ConfigLine> read_config_lines(std::istream &in, const std::string &where)
 {
-  std::ifstream in(path);
-  if (!in) throw ConfigError("--config: cannot open '" + path + "'");
+  std::vector<ConfigLine> lines;
   std::string line;
   int lineno = 0;
   while (std::getline(in, line)) {
@@ -35,11 +138,22 @@ void apply_config_file(Parameters &p, const std::string &path)
     if (line.empty()) continue;
     const auto eq = line.find('=');
     if (eq == std::string::npos)
-      throw ConfigError(path + ":" + std::to_string(lineno) + ": expected 'key = value'");
+      throw ConfigError(where + (where.empty() ? "" : ":") + std::to_string(lineno) +
+                        ": expected 'key = value'");
+    lines.push_back({lineno, trim(line.substr(0, eq)), trim(line.substr(eq + 1))});
+  }
+  return lines;
+}
+
+void apply_config_file(Parameters &p, const std::string &path)
+{
+  std::ifstream in(path);
+  if (!in) throw ConfigError("--config: cannot open '" + path + "'");
+  for (const ConfigLine &l : read_config_lines(in, path)) {
     try {
-      p.set(key_of(trim(line.substr(0, eq))), trim(line.substr(eq + 1)));
+      p.set(with(l.key, '-', '_'), l.value);
     } catch (const ConfigError &e) {
-      throw ConfigError(path + ":" + std::to_string(lineno) + ": " + e.what());
+      throw ConfigError(path + ":" + std::to_string(l.line) + ": " + e.what());
     }
   }
 }
@@ -47,71 +161,46 @@ void apply_config_file(Parameters &p, const std::string &path)
 CommandLine parse_command_line(const std::vector<std::string> &args)
 {
   CommandLine cl;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string &a = args[k];
-    if (a == "-h" || a == "--help") {
-      cl.help = true;
-      continue;
-    }
-    if (a == "--version") {
-      cl.version = true;
-      continue;
-    }
-    if (a == "--print-config") {
-      cl.print_config = true;
-      continue;
-    }
-    if (a == "--progress" || a == "--quiet") {
-      cl.params.progress = a == "--progress" ? 1 : 0;
-      continue;
-    }
-    if (a.size() < 2 || a[0] != '-')
-      throw ConfigError("unexpected argument '" + a + "' (options start with --, see --help)");
-    std::string name = a.substr(a[1] == '-' ? 2 : 1);
-    std::string value;
-    const auto eq = name.find('=');
-    if (eq != std::string::npos) {
-      value = name.substr(eq + 1);
-      name.erase(eq);
+  CLI::App app("", "sandpile-dem");
+  add_options(app, cl);
+  // CLI11 knows each option by its dashed name; an underscore in an option's name (--k_n,
+  // --k_n=1) is read as a dash. Values are left alone.
+  std::vector<std::string> argv;
+  for (const std::string &a : args) {
+    if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
+      const auto eq = a.find('=');
+      argv.push_back(with(a.substr(0, eq), '_', '-') +
+                     (eq == std::string::npos ? "" : a.substr(eq)));
     } else {
-      if (k + 1 >= args.size()) throw ConfigError(a + ": missing value");
-      value = args[++k];
+      argv.push_back(a);
     }
-    if (name == "config") {
-      apply_config_file(cl.params, value);
-      continue;
-    }
-    try {
-      cl.params.set(key_of(name), value);
-    } catch (const ConfigError &e) {
-      throw ConfigError(std::string("--") + name + ": " + e.what());
-    }
+  }
+  std::reverse(argv.begin(), argv.end()); // CLI11 takes its arguments last first
+  try {
+    app.parse(argv);
+  } catch (const CLI::CallForHelp &) {
+    cl.help = true;
+  } catch (const CLI::FileError &) {
+    throw ConfigError("--config: cannot open '" + app.get_config_ptr()->results().front() + "'");
+  } catch (const CLI::ExtrasError &) {
+    const std::string a = app.remaining().front();
+    if (a.size() > 1 && a[0] == '-')
+      throw ConfigError("unknown option '" + a + "' (see sandpile-dem --help for the list)");
+    throw ConfigError("unexpected argument '" + a + "' (options start with --, see --help)");
+  } catch (const CLI::ParseError &e) {
+    throw ConfigError(std::string(e.what()) + " (see sandpile-dem --help)");
+  } catch (const ConfigLineError &e) {
+    throw ConfigError(app.get_config_ptr()->results().front() + ":" + e.what());
   }
   return cl;
 }
 
 std::string usage()
 {
-  return "Usage: sandpile-dem [options]\n"
-         "\n"
-         "Reference 2D DEM of the sandpile experiment (Urabe 2005). Grows or continues a pile\n"
-         "on a floor of fixed discs, feeding one disc every T at y_top + H, and writes the\n"
-         "series <output>.top.{txt,h5} (time x_top y_top n_pile top_id n_removed, every\n"
-         "top_interval) and <output>.energy.{txt,h5} (time K_l K_r, every energy_interval).\n"
-         "\n"
-         "  -h, --help                    this text\n"
-         "  --version                     print the version\n"
-         "  --config FILE                 read 'key = value' lines (keys as below)\n"
-         "  --print-config                print the resulting parameters and exit\n"
-         "  --progress | --quiet          progress line on stderr (default: if a terminal)\n" +
-         Parameters::describe_keys() +
-         "\n"
-         "Examples:\n"
-         "  sandpile-dem --duration 20000 --T 2 --H 20 --save-state pile.ckpt -o grow\n"
-         "  sandpile-dem --initial pile.ckpt --transient 2000 --duration 102000 \\\n"
-         "      --checkpoint run.ckpt --checkpoint-interval 5000 -o run\n"
-         "  (same command) --restart run.ckpt   resumes from the last checkpoint; the series\n"
-         "      then equal those of an uninterrupted run bit for bit\n";
+  CommandLine cl;
+  CLI::App app("", "sandpile-dem");
+  add_options(app, cl);
+  return app.help();
 }
 
 } // namespace sandpile::dem

@@ -1,9 +1,11 @@
-// Command line and config files. Every parameter key of core/parameters.hpp is an option
-// `--key value` or `--key=value` (underscores may be written as dashes), and a line
-// `key = value` of a config file given with `--config FILE` ('#' starts a comment).
-// Later settings win: config files are applied where they appear on the command line.
+// Command line and config file of sandpile-dem, parsed by CLI11. Every parameter key of
+// core/parameters.hpp is an option `--key value` or `--key=value` (written with dashes;
+// underscores are accepted too), and a line `key = value` of the config file given with
+// `--config FILE` ('#' starts a comment; one key = value per line, values taken verbatim).
+// Options given on the command line win over the config file, wherever --config stands.
 #pragma once
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -18,9 +20,20 @@ struct CommandLine {
   bool print_config = false;
 };
 
-// Throws ConfigError naming the option or file line and the problem.
+// Throws ConfigError naming the option, or the config file and line, and the problem.
 CommandLine parse_command_line(const std::vector<std::string> &args);
+
+// One `key = value` line of a config file (key as written, value trimmed).
+struct ConfigLine {
+  int line = 0;
+  std::string key, value;
+};
+// The config file format: blank lines and '#' comments skipped, every other line `key =
+// value`. Throws ConfigError "<where>:<line>: expected 'key = value'".
+std::vector<ConfigLine> read_config_lines(std::istream &in, const std::string &where);
+// Sets every key of a config file; throws ConfigError "<path>:<line>: <problem>".
 void apply_config_file(Parameters &p, const std::string &path);
+
 std::string usage();
 
 } // namespace sandpile::dem
