@@ -59,7 +59,7 @@ sandpile_set_warnings(sandpile_analysis)
 # --- the executable ------------------------------------------------------------------------
 add_executable(sandpile-analyze src/app/main.cpp src/app/cli.cpp src/app/commands.cpp
                                 src/app/help.cpp)
-target_link_libraries(sandpile-analyze PRIVATE sandpile::analysis)
+target_link_libraries(sandpile-analyze PRIVATE sandpile::analysis CLI11::CLI11)
 target_include_directories(sandpile-analyze PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(sandpile-analyze PRIVATE SANDPILE_VERSION="${SANDPILE_VERSION}")
 set_target_properties(sandpile-analyze PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

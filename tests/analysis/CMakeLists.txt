@@ -21,6 +21,9 @@ sandpile_analysis_test(test_analysis_sampling SOURCES test_sampling.cpp LIBS san
 sandpile_analysis_test(test_analysis_dump SOURCES test_dump.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_cli SOURCES test_cli.cpp LIBS sandpile::analysis)
 add_dependencies(test_analysis_cli sandpile-analyze)
+sandpile_analysis_test(test_analysis_cli_args
+                       SOURCES test_cli_args.cpp ${PROJECT_SOURCE_DIR}/analysis/src/app/cli.cpp
+                       LIBS CLI11::CLI11)
 sandpile_analysis_test(test_analysis_dump_gzip SOURCES test_dump_gzip.cpp
                        LIBS sandpile::analysis ZLIB::ZLIB)
 add_dependencies(test_analysis_dump_gzip sandpile-analyze)

@@ -1,52 +1,39 @@
 #include "app/cli.hpp"
 
-#include <algorithm>
+#include <CLI/CLI.hpp>
+
 #include <charconv>
 #include <cmath>
 
 namespace sandpile::cli {
 
-namespace {
-bool contains(const std::vector<std::string> &v, const std::string &s)
-{
-  return std::find(v.begin(), v.end(), s) != v.end();
-}
-} // namespace
-
 Args::Args(const std::vector<std::string> &argv, const Spec &spec)
 {
-  for (std::size_t i = 0; i < argv.size(); ++i) {
-    std::string a = argv[i];
-    if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
-      std::string name = a.substr(2), inline_value;
-      bool has_inline = false;
-      if (const auto eq = name.find('='); eq != std::string::npos) {
-        inline_value = name.substr(eq + 1);
-        name = name.substr(0, eq);
-        has_inline = true;
-      }
-      if (contains(spec.flags, name)) {
-        if (has_inline) throw UsageError("option --" + name + " takes no value");
-        flags_[name] = true;
-      } else if (contains(spec.valued, name) || contains(spec.repeated, name)) {
-        std::string v;
-        if (has_inline)
-          v = inline_value;
-        else if (i + 1 < argv.size())
-          v = argv[++i];
-        else
-          throw UsageError("option --" + name + " needs a value");
-        auto &slot = values_[name];
-        if (!slot.empty() && !contains(spec.repeated, name))
-          throw UsageError("option --" + name + " given twice");
-        slot.push_back(v);
-      } else {
-        throw UsageError("unknown option --" + name);
-      }
-    } else {
-      positional_.push_back(a);
-    }
+  CLI::App app;
+  app.set_help_flag(); // --help is answered before a subcommand parses (app/main.cpp)
+  std::map<std::string, std::vector<std::string>> given;
+  for (const std::string &name : spec.valued)
+    app.add_option("--" + name, given[name])->expected(1)->allow_extra_args(false);
+  for (const std::string &name : spec.repeated)
+    app.add_option("--" + name, given[name])->allow_extra_args(false); // one value each time
+  for (const std::string &name : spec.flags) app.add_flag("--" + name)->disable_flag_override();
+  app.add_option("arguments", positional_);
+  for (const std::string &a : argv)
+    for (const std::string &name : spec.flags)
+      if (a.rfind("--" + name + "=", 0) == 0)
+        throw UsageError("option --" + name + " takes no value");
+  std::vector<std::string> reversed(argv.rbegin(), argv.rend()); // CLI11 takes them last first
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ExtrasError &) {
+    throw UsageError("unknown option " + app.remaining().front());
+  } catch (const CLI::ParseError &e) {
+    throw UsageError(e.what());
   }
+  for (auto &[name, values] : given)
+    if (!values.empty()) values_[name] = std::move(values);
+  for (const std::string &name : spec.flags)
+    if (app.count("--" + name) > 0) flags_[name] = true;
 }
 
 bool Args::flag(const std::string &name) const

@@ -1,5 +1,6 @@
-// Command-line parsing for sandpile-analyze: `--name value` options, `--flag` switches and
-// positional arguments, checked against the options a subcommand accepts.
+// Command-line parsing for sandpile-analyze's subcommands, by CLI11: `--name value` (or
+// `--name=value`) options, `--flag` switches and positional arguments, checked against the
+// options a subcommand accepts. The subcommand is picked, and --help answered, by app/main.cpp.
 #pragma once
 
 #include <map>
@@ -23,7 +24,9 @@ struct Spec {
 
 class Args {
 public:
-  Args(const std::vector<std::string> &argv, const Spec &spec); // throws UsageError
+  // Throws UsageError: an unknown option, an option without its value, a value given to a
+  // switch, an option (not a repeated one) given twice.
+  Args(const std::vector<std::string> &argv, const Spec &spec);
   const std::vector<std::string> &positional() const { return positional_; }
   bool flag(const std::string &name) const;
   std::optional<std::string> value(const std::string &name) const;
@@ -33,8 +36,8 @@ public:
 
 private:
   std::vector<std::string> positional_;
-  std::map<std::string, std::vector<std::string>> values_;
-  std::map<std::string, bool> flags_;
+  std::map<std::string, std::vector<std::string>> values_; // given options only
+  std::map<std::string, bool> flags_;                      // given switches only
 };
 
 } // namespace sandpile::cli
