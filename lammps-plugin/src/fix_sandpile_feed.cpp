@@ -30,6 +30,7 @@
 #include "sandpile_utils.h"
 #include "update.h"
 
+#include <sandpile/disc.hpp>
 #include <sandpile/pile_rule.hpp>
 
 #include <cmath>
@@ -140,7 +141,7 @@ void FixSandpileFeed::options(int narg, char **arg)
   dlo = 0.8;
   dhi = 1.0;
   first_type = 2;
-  density = 4.0 / MY_PI;
+  density = sandpile::model_areal_density;
   x_release = 0.0;
   x_offset = 0.01;
   drain_level = -2.0;
@@ -540,7 +541,7 @@ FixSandpileFeed::Disc FixSandpileFeed::draw_disc()
   // 2D: area density, m = rho0 pi r^2 (rho0 = 4/pi gives m = D^2);
   // a disc's moment of inertia m r^2 / 2 is what fix nve/sphere disc uses
 
-  disc.mass = density * MY_PI * disc.radius * disc.radius;
+  disc.mass = sandpile::disc_mass(disc.radius, density);
 
   // release point: a disc released exactly at x = 0 onto a disc exactly at
   // x = 0 feels only vertical forces and the column never falls, hence the

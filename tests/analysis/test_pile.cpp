@@ -1,6 +1,7 @@
 // sandpile::pile: hand-built configurations whose pile, top and energies are worked out in the
 // test, and a large random configuration checked against a brute-force O(N^2) contact test;
 // the per-disc rules of sandpile/pile_rule.hpp; views and pair lists as the engines pass them.
+#include <sandpile/disc.hpp>
 #include <sandpile/pile.hpp>
 
 #include <gtest/gtest.h>
@@ -235,4 +236,20 @@ TEST(PileRule, ContactIsStrictAndTheTopTieGoesToTheSmallerId)
   EXPECT_TRUE(sandpile::right_of_strip(1.5, 1.0));
   // m = 1, r = 1/2: m v^2/2 + (m r^2/2) w^2/2 = 0.5 * 5 + 0.0625 * 4
   EXPECT_DOUBLE_EQ(sandpile::disc_kinetic_energy(1.0, 0.5, 1.0, 2.0, 2.0), 2.75);
+}
+
+// The mass rule (sandpile/disc.hpp, SPEC section 1): rho0 = 4/pi makes a disc of diameter D
+// weigh D^2, exactly in doubles (the DEM, the dump reader and the plugin's default all give
+// these masses, so a dump without masses is read with the masses the run had).
+TEST(DiscMass, ADiscOfDiameterDWeighsDSquaredExactly)
+{
+  EXPECT_EQ(sandpile::disc_mass(0.5), 1.0);
+  for (int k = 0; k <= 1000; ++k) {
+    const double d = 0.8 + 0.2 * k / 1000.0;
+    EXPECT_EQ(sandpile::disc_mass(0.5 * d), d * d) << d;
+  }
+  // another areal density scales the mass: m = rho pi r^2
+  EXPECT_DOUBLE_EQ(sandpile::disc_mass(0.5, 2.0), 2.0 * 3.14159265358979323846 * 0.25);
+  // a uniform disc: I = m r^2 / 2
+  EXPECT_DOUBLE_EQ(sandpile::disc_inertia(0.64, 0.4), 0.5 * 0.64 * 0.16);
 }

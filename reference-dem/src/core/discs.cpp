@@ -2,6 +2,8 @@
 
 #include "core/parameters.hpp"
 
+#include <sandpile/disc.hpp>
+
 namespace sandpile::dem {
 
 namespace {
@@ -34,7 +36,7 @@ std::size_t Discs::add(long disc_id, int disc_type, double px, double py, double
   radius[k] = r;
   mass[k] = mass_value;
   inv_mass[k] = 1.0 / mass_value;
-  inv_inertia[k] = 1.0 / disc_inertia(mass_value, r);
+  inv_inertia[k] = 1.0 / sandpile::disc_inertia(mass_value, r);
   id[k] = disc_id;
   type[k] = disc_type;
   return k;

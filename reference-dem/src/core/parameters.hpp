@@ -115,15 +115,7 @@ const char *to_string(Mode m);
 const char *to_string(CoulombRule c);
 const char *to_string(DiameterDistribution d);
 
-// Mass and moment of inertia of a disc of diameter D (rho0 = 4/pi).
-inline double disc_mass(double diameter)
-{
-  return diameter * diameter;
-}
-inline double disc_inertia(double mass, double radius)
-{
-  return 0.5 * mass * radius * radius;
-}
+// The disc's mass and moment of inertia: sandpile/disc.hpp.
 inline double reduced_mass(double m_i, double m_j)
 {
   return m_i * m_j / (m_i + m_j);

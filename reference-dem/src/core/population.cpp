@@ -5,6 +5,7 @@
 
 #include "core/parameters.hpp"
 
+#include <sandpile/disc.hpp>
 #include <sandpile/pile_rule.hpp>
 
 namespace sandpile::dem {
@@ -13,7 +14,7 @@ void Population::build_floor(int n)
 {
   for (int k = 0; k < n; ++k) {
     const double x = -0.5 * (n - 1) + k;
-    discs_.add(next_id_++, 1, x, 0.0, 1.0, disc_mass(1.0));
+    discs_.add(next_id_++, 1, x, 0.0, 1.0, sandpile::disc_mass(0.5));
   }
   discs_.n_fixed = discs_.size();
 }
@@ -23,7 +24,7 @@ std::size_t Population::add(double x, double y, double vx, double vy, double ome
 {
   if (!(diameter > 0.0) || diameter > 1.0 + 1e-12)
     throw ConfigError("disc diameter " + std::to_string(diameter) + " is not in (0, 1]");
-  std::size_t k = discs_.add(next_id_++, type, x, y, diameter, disc_mass(diameter));
+  std::size_t k = discs_.add(next_id_++, type, x, y, diameter, sandpile::disc_mass(0.5 * diameter));
   discs_.vx[k] = vx;
   discs_.vy[k] = vy;
   discs_.omega[k] = omega;
