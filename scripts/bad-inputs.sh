@@ -221,6 +221,7 @@ A "recompute" "random bytes as a dump" "$analyze" recompute random.dump --prefix
 A "recompute" "truncated gzip dump" "$analyze" recompute truncated.dump.gz --prefix out
 A "recompute" "\`--param\` without \`=\`" "$analyze" recompute good.dump --prefix out --param T
 A "recompute" "\`--format csv\`" "$analyze" recompute good.dump --prefix out --format csv
+A "recompute" "negative \`--strip-half-width\`" "$analyze" recompute good.dump --prefix out --strip-half-width -1
 A "recompute" "\`--dt 0\`" "$analyze" recompute good.dump --prefix out --dt 0
 A "sweep" "no \`--by\`" "$analyze" sweep good
 A "sweep" "\`--by seed\`" "$analyze" sweep good --by seed

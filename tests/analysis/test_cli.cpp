@@ -413,6 +413,22 @@ TEST(Cli, RecomputeFromDumpsWritesSeries)
   EXPECT_EQ(en.column("K_l"), (std::vector<double>(5, 0.0)));
   EXPECT_EQ(en.column("K_r"), (std::vector<double>(5, 0.0))); // x = 0.5 is inside the strip
   EXPECT_EQ(*top.parameter("T"), "2");
+  // the numbers the recomputation records are written as every number is (sandpile/number.hpp):
+  // shortest, read back exactly, not std::to_string's six decimals
+  EXPECT_EQ(*top.parameter("dt"), "0.001");
+  EXPECT_EQ(*top.parameter("strip_half_width"), "1");
+  const Result narrow = run(dir, "recompute '" + dir + "/d.dump' --prefix '" + dir +
+                                     "/rc2' --strip-half-width 0.25 --dt 2.5e-4");
+  ASSERT_EQ(narrow.status, 0) << narrow.err;
+  const Series top2 = sandpile::read_series(dir + "/rc2.top.txt");
+  EXPECT_EQ(*top2.parameter("strip_half_width"), "0.25");
+  EXPECT_EQ(*top2.parameter("dt"), "0.00025");
+  // a negative strip width is refused, as snapshot and movie refuse it, and nothing is written
+  const Result negative =
+      run(dir, "recompute '" + dir + "/d.dump' --prefix '" + dir + "/rc3' --strip-half-width -1");
+  EXPECT_EQ(negative.status, 2);
+  expect_contains(negative.err, {"--strip-half-width must be >= 0"});
+  EXPECT_FALSE(std::filesystem::exists(dir + "/rc3.top.txt"));
 }
 
 TEST(Cli, BootstrapSetsAndSeedAreOptions)

@@ -1,5 +1,6 @@
 // sandpile::series: real text and HDF5 files written, read back and compared bit for bit;
 // every bad input must raise SeriesError naming the file, the line and the problem.
+#include <sandpile/number.hpp>
 #include <sandpile/series.hpp>
 
 #include "temp_dir.hpp"
@@ -8,10 +9,14 @@
 #include <hdf5.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <random>
 
 using sandpile::read_series;
 using sandpile::Series;
@@ -333,4 +338,38 @@ TEST(SeriesHdf5, ErrorsCarryHdf5sReasonAndHdf5PrintsNothing)
   H5Eset_auto2(H5E_DEFAULT, before_func, before_data);
   // the whole file still reads
   EXPECT_EQ(read_series(whole).rows(), awkward_series().rows());
+}
+
+// The one number formatter (sandpile/number.hpp): the shortest text that reads back to the
+// same double, for values of every kind; a value printed anywhere pastes back exactly.
+TEST(NumberText, ShortestTextThatReadsBackExactly)
+{
+  EXPECT_EQ(sandpile::format_number(0.1), "0.1");
+  EXPECT_EQ(sandpile::format_number(0.001), "0.001");
+  EXPECT_EQ(sandpile::format_number(2.0), "2");
+  EXPECT_EQ(sandpile::format_number(-0.5), "-0.5");
+  EXPECT_EQ(sandpile::format_number(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(sandpile::format_number(1e-300), "1e-300");
+  std::mt19937_64 bits(12345);
+  for (int k = 0; k < 100000; ++k) {
+    const std::uint64_t b = bits();
+    double v;
+    std::memcpy(&v, &b, sizeof v);
+    if (!std::isfinite(v)) continue;
+    const std::string text = sandpile::format_number(v);
+    EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
+    // shortest: with one significant digit fewer no text reads back to v (a whole number
+    // below 2^64 or so is written in full when that is fewer characters than 1.2...e+19)
+    if (text.find_first_of(".e") == std::string::npos) continue;
+    std::string digits;
+    for (char c : text.substr(0, text.find('e')))
+      if (c >= '0' && c <= '9') digits += c;
+    digits.erase(0, digits.find_first_not_of('0'));
+    digits.erase(digits.find_last_not_of('0') + 1);
+    if (digits.size() > 1) {
+      char shorter[400];
+      std::snprintf(shorter, sizeof shorter, "%.*g", static_cast<int>(digits.size()) - 1, v);
+      EXPECT_NE(std::strtod(shorter, nullptr), v) << text << " vs " << shorter;
+    }
+  }
 }

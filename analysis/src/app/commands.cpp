@@ -1,5 +1,7 @@
 #include "app/commands.hpp"
 
+#include <sandpile/number.hpp>
+
 #include "app/cli.hpp"
 #include "io/lammps_dump.hpp"
 #include "plot/pile_frame.hpp"
@@ -45,6 +47,14 @@ const std::vector<std::string> common_valued = {"skip",
                                                 "lorentz-fmax",
                                                 "out"};
 const std::vector<std::string> common_flags = {"hann", "remove-mean", "no-plots"};
+
+// --strip-half-width W of recompute, snapshot and movie: K_l is x < -W, K_r x > W.
+std::optional<double> strip_half_width_from(const cli::Args &a)
+{
+  const auto v = a.number("strip-half-width");
+  if (v && !(*v >= 0)) throw cli::UsageError("--strip-half-width must be >= 0");
+  return v;
+}
 
 cli::Spec spec_with(std::vector<std::string> valued, std::vector<std::string> flags = {})
 {
@@ -302,7 +312,7 @@ int command_recompute(const std::vector<std::string> &argv)
     o.timestep_size = *v;
   }
   if (auto v = a.count("floor-type")) o.floor_type = static_cast<int>(*v);
-  if (auto v = a.number("strip-half-width")) o.strip_half_width = *v;
+  if (auto v = strip_half_width_from(a)) o.strip_half_width = *v;
   if (auto v = a.number("top-interval")) o.top_interval = *v;
   if (auto v = a.number("energy-interval")) o.energy_interval = *v;
   const std::string format = a.value("format").value_or("txt");
@@ -313,7 +323,7 @@ int command_recompute(const std::vector<std::string> &argv)
       throw cli::UsageError("--param wants KEY=VALUE, got '" + kv + "'");
     o.parameters.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
   }
-  o.parameters.emplace_back("dt", std::to_string(o.timestep_size));
+  o.parameters.emplace_back("dt", format_number(o.timestep_size));
   const RecomputedSeries rs = recompute_from_dumps(a.positional(), o);
   for (const auto &w : rs.warnings)
     std::fprintf(stderr, "sandpile-analyze: warning: %s\n", w.c_str());
@@ -404,10 +414,7 @@ PileFrameOptions frame_options_from(const cli::Args &a)
     if (!(*v > 0)) throw cli::UsageError("--colour-max must be > 0");
     o.colour_max = *v;
   }
-  if (auto v = a.number("strip-half-width")) {
-    if (!(*v >= 0)) throw cli::UsageError("--strip-half-width must be >= 0");
-    o.strip_half_width = *v;
-  }
+  if (auto v = strip_half_width_from(a)) o.strip_half_width = *v;
   if (auto v = a.number("ymax")) {
     if (!(*v > -1)) throw cli::UsageError("--ymax must be > -1 (the picture starts at y = -1)");
     o.y_max = *v;

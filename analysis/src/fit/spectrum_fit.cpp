@@ -1,5 +1,7 @@
 #include "fit/spectrum_fit.hpp"
 
+#include <sandpile/number.hpp>
+
 #include "fit/line_fit.hpp"
 #include "fit/log_bins.hpp"
 
@@ -55,9 +57,8 @@ SpectrumFit fit_spectrum(const Spectrum &s, const SpectrumFitOptions &options,
   default_fit_range(s, options, fit.f_min, fit.f_max);
   const auto idx = indices_in_range(s, fit.f_min, fit.f_max);
   if (idx.size() < 3)
-    throw std::invalid_argument(what + ": the fit range " + std::to_string(fit.f_min) +
-                                " <= f <= " + std::to_string(fit.f_max) + " holds " +
-                                std::to_string(idx.size()) +
+    throw std::invalid_argument(what + ": the fit range " + format_number(fit.f_min) + " <= f <= " +
+                                format_number(fit.f_max) + " holds " + std::to_string(idx.size()) +
                                 " frequencies, at least 3 are needed (longer segments, or a "
                                 "wider --fmin/--fmax)");
   auto points_of = [&](const std::vector<double> &power, std::vector<double> &fx,

@@ -1,5 +1,7 @@
 #include "fit/tail_likelihood_ratio.hpp"
 
+#include <sandpile/number.hpp>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -41,14 +43,14 @@ void check_tail(const std::vector<double> &tail, double x_min, const char *what)
 {
   if (!(x_min > 0) || !std::isfinite(x_min))
     throw std::invalid_argument(std::string(what) + ": x_min must be > 0, got " +
-                                std::to_string(x_min));
+                                format_number(x_min));
   if (tail.size() < 2)
     throw std::invalid_argument(std::string(what) + ": " + std::to_string(tail.size()) +
                                 " value(s) in the tail, at least 2 are needed");
   for (const double x : tail)
     if (!(x >= x_min) || !std::isfinite(x))
-      throw std::invalid_argument(std::string(what) + ": value " + std::to_string(x) +
-                                  " is not in the tail x >= " + std::to_string(x_min));
+      throw std::invalid_argument(std::string(what) + ": value " + format_number(x) +
+                                  " is not in the tail x >= " + format_number(x_min));
 }
 
 } // namespace

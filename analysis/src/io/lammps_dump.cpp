@@ -1,8 +1,11 @@
 #include "io/lammps_dump.hpp"
 
+#include <sandpile/number.hpp>
+
 #include "io/fast_number.hpp"
 #include "io/line_reader.hpp"
 
+#include <sandpile/disc.hpp>
 #include <sandpile/io/quoted.hpp>
 #include <sandpile/series_schema.hpp>
 
@@ -328,7 +331,7 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
     if (!(s.radius[i] > 0)) d.fail("radius must be > 0");
     if (have[F_MASS] && mass < 0)
       d.fail("column 'mass': negative mass of atom " + std::to_string(s.id[i]));
-    s.mass[i] = have[F_MASS] ? mass : 4.0 * s.radius[i] * s.radius[i];
+    s.mass[i] = have[F_MASS] ? mass : sandpile::disc_mass(s.radius[i]);
     if (!std::isfinite(s.mass[i])) {
       char radius[32];
       std::snprintf(radius, sizeof radius, "%g", s.radius[i]);
@@ -529,7 +532,7 @@ RecomputedSeries recompute_from_dumps(const std::vector<std::string> &paths,
     s->parameters.emplace_back("source", "lammps-dump");
     s->parameters.emplace_back("dump_files", sources);
     s->parameters.emplace_back("floor_type", std::to_string(options.floor_type));
-    s->parameters.emplace_back("strip_half_width", std::to_string(options.strip_half_width));
+    s->parameters.emplace_back("strip_half_width", format_number(options.strip_half_width));
   }
   return out;
 }

@@ -1,5 +1,7 @@
 #include "run/run_analysis.hpp"
 
+#include <sandpile/number.hpp>
+
 #include "run/sampling.hpp"
 #include "switching/binary_series.hpp"
 
@@ -68,7 +70,7 @@ RunInput load_run(const std::string &top_path, const std::string &energy_path,
   in.drop_height = pick(options.drop_height, in.top, in.energy, "H");
   if (in.feed_interval && !(*in.feed_interval > 0))
     throw SeriesError((top_path.empty() ? energy_path : top_path) +
-                      ": feed interval T must be > 0, got " + std::to_string(*in.feed_interval));
+                      ": feed interval T must be > 0, got " + format_number(*in.feed_interval));
   return in;
 }
 

@@ -1,5 +1,7 @@
 #include "run/sampling.hpp"
 
+#include <sandpile/number.hpp>
+
 #include <sandpile/io/read_file.hpp>
 
 #include <algorithm>
@@ -56,8 +58,8 @@ double uniform_sample_interval(const Series &s, const std::string &time_column)
     // sampling error (a dropped or doubled sample) is a change of 100%.
     if (std::abs(step - first) > 1e-6 * first + 1e-9 * std::abs(t[i]))
       throw SeriesError(where_row(s, i) + ": non-uniform sampling: time step " +
-                        std::to_string(step) + " (from " + std::to_string(t[i - 1]) + " to " +
-                        std::to_string(t[i]) + "), the first step is " + std::to_string(first));
+                        format_number(step) + " (from " + format_number(t[i - 1]) + " to " +
+                        format_number(t[i]) + "), the first step is " + format_number(first));
   }
   return sample_interval(s, time_column);
 }
@@ -74,7 +76,7 @@ double sample_interval(const Series &s, const std::string &time_column)
 std::size_t skip_leading_time(Series &s, double skip, const std::string &time_column)
 {
   if (!(skip >= 0) || !std::isfinite(skip))
-    throw SeriesError(s.source + ": the time to skip must be >= 0, got " + std::to_string(skip));
+    throw SeriesError(s.source + ": the time to skip must be >= 0, got " + format_number(skip));
   const auto &t = s.column(time_column);
   if (skip == 0 || t.empty()) return 0;
   const double step = t.size() > 1 ? std::abs(t[1] - t[0]) : 0.0;
@@ -84,10 +86,10 @@ std::size_t skip_leading_time(Series &s, double skip, const std::string &time_co
       std::find_if(t.begin(), t.end(), [&](double v) { return v >= start - tolerance; }) -
       t.begin());
   if (t.size() - first_kept < 2)
-    throw SeriesError(s.source + ": skipping " + std::to_string(skip) + " time units (to time " +
-                      std::to_string(start) + ") leaves " + std::to_string(t.size() - first_kept) +
+    throw SeriesError(s.source + ": skipping " + format_number(skip) + " time units (to time " +
+                      format_number(start) + ") leaves " + std::to_string(t.size() - first_kept) +
                       " of " + std::to_string(t.size()) + " samples (time " +
-                      std::to_string(t.front()) + " to " + std::to_string(t.back()) +
+                      format_number(t.front()) + " to " + format_number(t.back()) +
                       "); at least 2 are needed");
   for (auto &c : s.columns) c.erase(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(first_kept));
   return first_kept;

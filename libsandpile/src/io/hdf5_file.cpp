@@ -1,5 +1,7 @@
 #include <sandpile/io/hdf5_file.hpp>
 
+#include <sandpile/number.hpp>
+
 #include <charconv>
 #include <fstream>
 
@@ -82,13 +84,6 @@ Handle utf8_string_type()
   check_status(H5Tset_size(type.id(), H5T_VARIABLE), "H5Tset_size failed");
   check_status(H5Tset_cset(type.id(), H5T_CSET_UTF8), "H5Tset_cset failed");
   return type;
-}
-
-std::string double_to_string(double v)
-{
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
 }
 
 template <class T>
@@ -242,7 +237,7 @@ std::string Location::read_attribute(const std::string &name) const
     double v = 0;
     check_status(H5Aread(attr.id(), H5T_NATIVE_DOUBLE, &v),
                  where(name) + ": cannot read attribute");
-    return double_to_string(v);
+    return format_number(v);
   }
   throw Hdf5Error(where(name) + ": attribute is neither a string nor a number");
 }

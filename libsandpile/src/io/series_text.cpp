@@ -2,6 +2,8 @@
 // an atomic writer with round-trip exact doubles.
 #include <sandpile/series.hpp>
 
+#include <sandpile/number.hpp>
+
 #include <sandpile/io/atomic_output.hpp>
 #include <sandpile/io/mapped_file.hpp>
 #include <sandpile/io/quoted.hpp>
@@ -191,12 +193,11 @@ void write_series_text(const std::string &path, const Series &s)
   out += "#";
   for (const auto &name : s.names) out += " " + name;
   out += "\n";
-  char buf[64];
+  char buf[32];
   for (std::size_t r = 0; r < n; ++r) {
     for (std::size_t c = 0; c < s.columns.size(); ++c) {
       if (c) out += ' ';
-      const auto res = std::to_chars(buf, buf + sizeof buf, s.columns[c][r]);
-      out.append(buf, res.ptr);
+      out.append(buf, write_number(buf, buf + sizeof buf, s.columns[c][r]));
     }
     out += '\n';
   }

@@ -1,5 +1,7 @@
 #include "core/parameters.hpp"
 
+#include <sandpile/number.hpp>
+
 #include "contact/spring_dashpot.hpp"
 
 #include <charconv>
@@ -39,14 +41,6 @@ long long parse_integer(const std::string &key, const std::string &text)
   return value;
 }
 
-std::string format_double(double v)
-{
-  char buf[64];
-  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  (void)ec;
-  return std::string(buf, ptr);
-}
-
 struct Key {
   const char *name;
   const char *alias; // may be empty
@@ -62,7 +56,7 @@ struct Key {
       [](Parameters &p, const std::string &k, const std::string &v) {                              \
         p.field = parse_double(k, v);                                                              \
       },                                                                                           \
-      [](const Parameters &p) { return format_double(p.field); }
+      [](const Parameters &p) { return format_number(p.field); }
 #define SPD_STRING(field, placeholder)                                                             \
   placeholder, [](Parameters &p, const std::string &, const std::string &v) { p.field = v; },      \
       [](const Parameters &p) { return p.field; }
@@ -245,11 +239,11 @@ long Parameters::steps_in(double interval, const char *key) const
   double n = interval / dt;
   double r = std::round(n);
   if (r < 1.0 || std::fabs(n - r) > 1e-9 * r)
-    throw ConfigError(std::string(key) + ": " + format_double(interval) +
-                      " is not a positive whole number of time steps dt = " + format_double(dt));
+    throw ConfigError(std::string(key) + ": " + format_number(interval) +
+                      " is not a positive whole number of time steps dt = " + format_number(dt));
   if (r > max_steps)
-    throw ConfigError(std::string(key) + ": " + format_double(interval) + " is " +
-                      format_double(r) + " time steps dt = " + format_double(dt) +
+    throw ConfigError(std::string(key) + ": " + format_number(interval) + " is " +
+                      format_number(r) + " time steps dt = " + format_number(dt) +
                       ", more than 2^53 (a step count must be exact in a double)");
   return static_cast<long>(r);
 }
@@ -257,11 +251,11 @@ long Parameters::steps_in(double interval, const char *key) const
 void Parameters::validate() const
 {
   auto positive = [](double v, const char *key) {
-    if (!(v > 0.0)) throw ConfigError(std::string(key) + ": must be > 0, got " + format_double(v));
+    if (!(v > 0.0)) throw ConfigError(std::string(key) + ": must be > 0, got " + format_number(v));
   };
   auto non_negative = [](double v, const char *key) {
     if (!(v >= 0.0))
-      throw ConfigError(std::string(key) + ": must be >= 0, got " + format_double(v));
+      throw ConfigError(std::string(key) + ": must be >= 0, got " + format_number(v));
   };
   positive(k_n, "k_n");
   non_negative(k_t, "k_t");
@@ -275,27 +269,27 @@ void Parameters::validate() const
   positive(d_min, "d_min");
   positive(d_max, "d_max");
   if (d_min > d_max)
-    throw ConfigError("d_min: " + format_double(d_min) +
-                      " is larger than d_max = " + format_double(d_max));
+    throw ConfigError("d_min: " + format_number(d_min) +
+                      " is larger than d_max = " + format_number(d_max));
   if (d_max > 1.0)
-    throw ConfigError("d_max: " + format_double(d_max) +
+    throw ConfigError("d_max: " + format_number(d_max) +
                       " exceeds the unit diameter d = 1 (the largest disc defines the units)");
   non_negative(strip_half_width, "strip_half_width");
   non_negative(duration, "duration");
   non_negative(transient, "transient");
   if (transient / dt > max_steps)
-    throw ConfigError("transient: " + format_double(transient) +
-                      " is more than 2^53 time steps dt = " + format_double(dt) +
+    throw ConfigError("transient: " + format_number(transient) +
+                      " is more than 2^53 time steps dt = " + format_number(dt) +
                       " (a step count must be exact in a double)");
   positive(skin, "skin");
   non_negative(checkpoint_interval, "checkpoint_interval");
   // The explicit integrators need several steps per collision; 10 is a hard floor.
   SpringDashpot sd{k_n, eta};
   if (sd.damping_ratio() < 1.0 / std::sqrt(2.0) && dt > sd.collision_time_with_cut() / 10.0)
-    throw ConfigError("dt: " + format_double(dt) + " resolves a collision (duration " +
-                      format_double(sd.collision_time_with_cut()) + ") with fewer than 10 steps");
+    throw ConfigError("dt: " + format_number(dt) + " resolves a collision (duration " +
+                      format_number(sd.collision_time_with_cut()) + ") with fewer than 10 steps");
   if (!(sd.damping_ratio() < 1.0 / std::sqrt(2.0)))
-    throw ConfigError("eta: " + format_double(eta) +
+    throw ConfigError("eta: " + format_number(eta) +
                       " gives damping ratio >= 1/sqrt(2); the model needs an underdamped contact");
   steps_in(top_interval, "top_interval");
   steps_in(energy_interval, "energy_interval");

@@ -1,5 +1,7 @@
 #include "io/run_outputs.hpp"
 
+#include <sandpile/number.hpp>
+
 #include <sstream>
 
 #include <sandpile/series.hpp>
@@ -19,12 +21,7 @@ namespace sandpile::dem {
 std::vector<std::pair<std::string, std::string>> run_parameters(const Simulation &sim)
 {
   const Parameters &p = sim.params();
-  auto fmt = [](double v) {
-    std::ostringstream os;
-    os.precision(17);
-    os << v;
-    return os.str();
-  };
+  const auto fmt = sandpile::format_number;
   std::vector<std::pair<std::string, std::string>> out = {
       {"engine", "sandpile-dem"},
       {"version", SANDPILE_VERSION},
