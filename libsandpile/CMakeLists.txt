@@ -1,7 +1,8 @@
 # libsandpile: what the analysis, the reference DEM and the LAMMPS plugin share.
 # Public headers in include/sandpile/ (the only PUBLIC include directory), sources in src/.
-#   sandpile::rules   header-only: the pile rule per disc (pile_rule.hpp) and the series'
-#                     column schemas (series_schema.hpp); no library, no HDF5 (the plugin uses it)
+#   sandpile::rules   header-only: the pile rule per disc (pile_rule.hpp), the disc's mass
+#                     (disc.hpp), the number formatter (number.hpp) and the series' column
+#                     schemas (series_schema.hpp); no library, no HDF5 (the plugin uses it)
 #   sandpile::series  time-series files, text and HDF5 (SPEC section 5), and the file helpers
 #                     (atomic outputs, HDF5 owners, mapped and whole-file reads) in sandpile/io/
 #   sandpile::pile    pile membership, top, K_l/K_r of a whole snapshot (SPEC section 2)
