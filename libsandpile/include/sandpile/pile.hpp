@@ -46,6 +46,23 @@ struct DiscView {
   }
 };
 
+// A view of the first n discs of any struct of arrays with the members x, y, vx, vy, omega,
+// radius and mass (contiguous doubles, e.g. std::vector<double>); id and the fixed discs are
+// the caller's to set.
+template <class Arrays> DiscView view_of_arrays(const Arrays &a, std::size_t n)
+{
+  DiscView v;
+  v.n = n;
+  v.x = a.x.data();
+  v.y = a.y.data();
+  v.vx = a.vx.data();
+  v.vy = a.vy.data();
+  v.omega = a.omega.data();
+  v.radius = a.radius.data();
+  v.mass = a.mass.data();
+  return v;
+}
+
 // A view of s. Throws std::invalid_argument if the array sizes of s disagree.
 DiscView view_of(const DiscState &s);
 

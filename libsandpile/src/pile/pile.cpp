@@ -45,15 +45,7 @@ DiscView view_of(const DiscState &s)
   need(s.mass.size(), "mass", false);
   need(s.id.size(), "id", true);
   need(s.fixed.size(), "fixed", true);
-  DiscView v;
-  v.n = n;
-  v.x = s.x.data();
-  v.y = s.y.data();
-  v.vx = s.vx.data();
-  v.vy = s.vy.data();
-  v.omega = s.omega.data();
-  v.radius = s.radius.data();
-  v.mass = s.mass.data();
+  DiscView v = view_of_arrays(s, n);
   v.id = s.id.empty() ? nullptr : s.id.data();
   v.fixed = s.fixed.empty() ? nullptr : s.fixed.data();
   return v;

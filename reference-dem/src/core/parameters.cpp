@@ -57,6 +57,41 @@ struct Key {
         p.field = parse_double(k, v);                                                              \
       },                                                                                           \
       [](const Parameters &p) { return format_number(p.field); }
+// The names of an enumeration's values, in the order error messages list them.
+template <class E> struct Name {
+  const char *text;
+  E value;
+};
+constexpr Name<Mode> mode_names[] = {{"paper", Mode::paper}, {"lammps", Mode::lammps}};
+constexpr Name<CoulombRule> coulomb_names[] = {{"freeze", CoulombRule::freeze},
+                                               {"truncate", CoulombRule::truncate},
+                                               {"freeze-growth", CoulombRule::freeze_growth}};
+constexpr Name<DiameterDistribution> diameter_names[] = {
+    {"classes", DiameterDistribution::classes}, {"continuous", DiameterDistribution::continuous}};
+
+template <class E, std::size_t N>
+E parse_name(const std::string &key, const std::string &text, const Name<E> (&names)[N])
+{
+  std::string all;
+  for (const Name<E> &n : names) {
+    if (text == n.text) return n.value;
+    all += (all.empty() ? "" : ", ") + std::string(n.text);
+  }
+  throw ConfigError(key + ": '" + text + "' is not one of " + all);
+}
+
+template <class E, std::size_t N> const char *name_of(E value, const Name<E> (&names)[N])
+{
+  for (const Name<E> &n : names)
+    if (n.value == value) return n.text;
+  return "?";
+}
+
+#define SPD_CHOICE(field, names)                                                                   \
+  [](Parameters &p, const std::string &k, const std::string &v) {                                  \
+    p.field = parse_name(k, v, names);                                                             \
+  },                                                                                               \
+      [](const Parameters &p) { return std::string(name_of(p.field, names)); }
 #define SPD_STRING(field, placeholder)                                                             \
   placeholder, [](Parameters &p, const std::string &, const std::string &v) { p.field = v; },      \
       [](const Parameters &p) { return p.field; }
@@ -65,30 +100,11 @@ const std::vector<Key> &keys()
 {
   static const std::vector<Key> table = {
       {"mode", "", true, "paper | lammps: contact law and integrator (default paper)", "MODE",
-       [](Parameters &p, const std::string &k, const std::string &v) {
-         if (v == "paper")
-           p.mode = Mode::paper;
-         else if (v == "lammps")
-           p.mode = Mode::lammps;
-         else
-           throw ConfigError(k + ": '" + v + "' is not one of paper, lammps");
-       },
-       [](const Parameters &p) { return std::string(to_string(p.mode)); }},
+       SPD_CHOICE(mode, mode_names)},
       {"coulomb", "", true,
        "truncate | freeze | freeze-growth: paper mode's Coulomb rule (default truncate, "
        "Cundall-Strack; freeze is the paper's literal rule, which holds no pile together)",
-       "RULE",
-       [](Parameters &p, const std::string &k, const std::string &v) {
-         if (v == "freeze")
-           p.coulomb = CoulombRule::freeze;
-         else if (v == "truncate")
-           p.coulomb = CoulombRule::truncate;
-         else if (v == "freeze-growth")
-           p.coulomb = CoulombRule::freeze_growth;
-         else
-           throw ConfigError(k + ": '" + v + "' is not one of freeze, truncate, freeze-growth");
-       },
-       [](const Parameters &p) { return std::string(to_string(p.coulomb)); }},
+       "RULE", SPD_CHOICE(coulomb, coulomb_names)},
       {"k_n", "", true, "normal spring constant per unit reduced mass (1e4)", SPD_DOUBLE(k_n)},
       {"k_t", "", true, "tangential spring constant per unit reduced mass (2e3)", SPD_DOUBLE(k_t)},
       {"eta", "", true, "normal damping per unit reduced mass (1e2)", SPD_DOUBLE(eta)},
@@ -113,15 +129,7 @@ const std::vector<Key> &keys()
        "release x = x0 + uniform in [-jitter, jitter] (0.01; 0 allowed)",
        SPD_DOUBLE(release_jitter)},
       {"diameters", "", true, "classes | continuous: diameter distribution (classes)", "KIND",
-       [](Parameters &p, const std::string &k, const std::string &v) {
-         if (v == "classes")
-           p.diameters = DiameterDistribution::classes;
-         else if (v == "continuous")
-           p.diameters = DiameterDistribution::continuous;
-         else
-           throw ConfigError(k + ": '" + v + "' is not one of classes, continuous");
-       },
-       [](const Parameters &p) { return std::string(to_string(p.diameters)); }},
+       SPD_CHOICE(diameters, diameter_names)},
       {"classes", "", true, "number of diameter classes K (10)", "N",
        [](Parameters &p, const std::string &k, const std::string &v) {
          long long n = parse_integer(k, v);
@@ -178,28 +186,21 @@ const std::vector<Key> &keys()
 
 #undef SPD_DOUBLE
 #undef SPD_STRING
+#undef SPD_CHOICE
 
 } // namespace
 
 const char *to_string(Mode m)
 {
-  return m == Mode::paper ? "paper" : "lammps";
+  return name_of(m, mode_names);
 }
 const char *to_string(CoulombRule c)
 {
-  switch (c) {
-  case CoulombRule::freeze:
-    return "freeze";
-  case CoulombRule::truncate:
-    return "truncate";
-  case CoulombRule::freeze_growth:
-    return "freeze-growth";
-  }
-  return "?";
+  return name_of(c, coulomb_names);
 }
 const char *to_string(DiameterDistribution d)
 {
-  return d == DiameterDistribution::classes ? "classes" : "continuous";
+  return name_of(d, diameter_names);
 }
 
 void Parameters::set(const std::string &key, const std::string &value)

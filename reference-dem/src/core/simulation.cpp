@@ -111,15 +111,7 @@ sandpile::PileObservables Simulation::observe()
       throw std::runtime_error(what);
     }
   // The pile library reads the disc arrays in place (the floor discs are the first n_fixed).
-  sandpile::DiscView view;
-  view.n = n;
-  view.x = d.x.data();
-  view.y = d.y.data();
-  view.vx = d.vx.data();
-  view.vy = d.vy.data();
-  view.omega = d.omega.data();
-  view.radius = d.radius.data();
-  view.mass = d.mass.data();
+  sandpile::DiscView view = sandpile::view_of_arrays(d, n);
   view.id = d.id.data();
   view.leading_fixed = d.n_fixed;
   // While the pair list is valid for the current positions it holds every touching pair, and
