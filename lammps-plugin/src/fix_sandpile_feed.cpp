@@ -9,6 +9,10 @@
    of the *pile* as defined by compute sandpile/top (discs touching
    another disc), not the highest atom. Discs of the group that fall
    below a drain level are removed and counted.
+
+   One style, one file, as LAMMPS keeps its fixes (fix_deposit.cpp has
+   906 lines, fix_pour.cpp 1105): options(), the schedule, insert_disc()
+   and its steps, the drain, restart and the output vector.
 ------------------------------------------------------------------------- */
 
 #include "fix_sandpile_feed.h"

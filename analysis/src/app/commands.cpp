@@ -1,6 +1,8 @@
+// The seven subcommands of sandpile-analyze, each a function from its command line to the
+// library calls (about 30-60 lines each), and the option readers they share (the analysis
+// options, the strip width, the frame options). Over 400 lines on purpose: one file, so that
+// every option is read, and checked, in one place.
 #include "app/commands.hpp"
-
-#include <sandpile/number.hpp>
 
 #include "app/cli.hpp"
 #include "io/lammps_dump.hpp"
@@ -16,6 +18,7 @@
 
 #include <sandpile/io/atomic_output.hpp>
 #include <sandpile/io/hdf5_file.hpp>
+#include <sandpile/number.hpp>
 
 #include <cstdio>
 #include <filesystem>

@@ -1,12 +1,14 @@
+// The dump reader (snapshots of `dump custom`, plain or gzipped, columns by name) and the
+// recomputation of the series from dumps. Over 400 lines on purpose: the recomputation is the
+// reader's only caller inside the library and shares its snapshot checks; one format, one file.
 #include "io/lammps_dump.hpp"
-
-#include <sandpile/number.hpp>
 
 #include "io/fast_number.hpp"
 #include "io/line_reader.hpp"
 
 #include <sandpile/disc.hpp>
 #include <sandpile/io/quoted.hpp>
+#include <sandpile/number.hpp>
 #include <sandpile/series_schema.hpp>
 
 #include <algorithm>

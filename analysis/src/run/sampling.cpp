@@ -1,8 +1,7 @@
 #include "run/sampling.hpp"
 
-#include <sandpile/number.hpp>
-
 #include <sandpile/io/read_file.hpp>
+#include <sandpile/number.hpp>
 
 #include <algorithm>
 #include <charconv>

@@ -2,7 +2,6 @@
 
 #include <sandpile/number.hpp>
 
-#include <charconv>
 #include <fstream>
 
 namespace sandpile::hdf5 {

@@ -2,11 +2,10 @@
 // an atomic writer with round-trip exact doubles.
 #include <sandpile/series.hpp>
 
-#include <sandpile/number.hpp>
-
 #include <sandpile/io/atomic_output.hpp>
 #include <sandpile/io/mapped_file.hpp>
 #include <sandpile/io/quoted.hpp>
+#include <sandpile/number.hpp>
 
 #include <charconv>
 #include <cmath>

@@ -1,9 +1,8 @@
 #include "io/run_outputs.hpp"
 
-#include <sandpile/number.hpp>
-
 #include <sstream>
 
+#include <sandpile/number.hpp>
 #include <sandpile/series.hpp>
 
 #include "core/simulation.hpp"
