@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Two builds of the reference DEM side by side: the same pile, the same run, the two
+# executables alternately, RUNS times each, in each mode; prints the steps per CPU second of
+# every run, the medians and the ratio after/before. For a change that must not slow the engine
+# (build the commit before it in another tree and pass both executables).
+#
+#   bash bench/reference-dem/before-after.sh BEFORE_EXE AFTER_EXE
+#   env: RUNS (7), STEPS (20000), PILE (a pile checkpoint; default: grown here, ~1 min),
+#        MODES ("paper lammps")
+# Steps per CPU second, not wall time: on a machine shared with other work this is the fair
+# figure (the engine is single-threaded).
+set -euo pipefail
+[ $# -eq 2 ] || { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+before=$1 after=$2
+for exe in "$before" "$after"; do
+  [ -x "$exe" ] || { echo "before-after: $exe is not an executable" >&2; exit 1; }
+done
+runs=${RUNS:-7}
+steps=${STEPS:-20000}
+modes=${MODES:-paper lammps}
+work=$(mktemp -d "${TMPDIR:-/tmp}/sandpile-before-after.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+pile=${PILE:-}
+if [ -z "$pile" ]; then
+  echo "before-after: growing a pile (3000 time units, T = 2, H = 20) ..."
+  "$after" --mode lammps --duration 3000 --T 2 --H 20 --seed 7 --formats txt -o grow \
+    --save-state pile.ckpt --quiet 2>grow.log
+  pile=$work/pile.ckpt
+fi
+duration=$(awk -v s="$steps" 'BEGIN {printf "%g", s * 1e-3}')
+cpu_rate() { # exe mode seed
+  local out
+  out=$("$1" --mode "$2" --initial "$pile" --duration "$duration" --T 2 --H 20 --seed "$3" \
+    --formats txt -o run --quiet 2>&1) || { echo "before-after: $1 failed: $out" >&2; exit 1; }
+  sed -n 's/.*; CPU [0-9.]* s, \([0-9.]*\) steps\/s).*/\1/p' <<<"$out"
+}
+median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; load average $(cut -d' ' -f1-3 /proc/loadavg)"
+for mode in $modes; do
+  b=() a=()
+  for r in $(seq 1 "$runs"); do
+    b+=("$(cpu_rate "$before" "$mode" "$r")")
+    a+=("$(cpu_rate "$after" "$mode" "$r")")
+    printf '%s mode, run %d: before %7.0f  after %7.0f steps per CPU second\n' "$mode" "$r" "${b[-1]}" "${a[-1]}"
+  done
+  bm=$(median "${b[@]}") am=$(median "${a[@]}")
+  printf '%s mode: median before %.0f, after %.0f steps per CPU second, after/before %s (%d runs each, %d steps)\n' \
+    "$mode" "$bm" "$am" "$(awk -v a="$am" -v b="$bm" 'BEGIN {printf "%.3f", a / b}')" "$runs" "$steps"
+done
