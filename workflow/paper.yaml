@@ -38,9 +38,12 @@ groups:
   # the friction rule's effect
   - {name: friction, engine: dem, coulomb: freeze-growth, diameters: continuous,
      T: [2, 20], H: [20], seeds: [1], segments: 2}
-  # the LAMMPS approximation of the model on the same curve (inputs/sandpile.in)
+  # the LAMMPS approximation of the model on the same curve (inputs/sandpile.in); at T = 20
+  # 4 segments (the spread of single-segment alphas grows with T)
   - {name: lammps, engine: lammps, coulomb: truncate, diameters: classes,
-     T: [2, 20], H: [20], seeds: [1], segments: 2}
+     T: [2], H: [20], seeds: [1], segments: 2}
+  - {name: lammps_plateau, engine: lammps, coulomb: truncate, diameters: classes,
+     T: [20], H: [20], seeds: [1], segments: 4}
 
 # Points the report draws its figures from (name -> point id, see `point_id` in the Snakefile).
 figures:

@@ -602,12 +602,18 @@ def main(argv):
     engines = [(dem, "reference DEM (paper mode, truncate)"),
                ("lammps_truncate_classes", "LAMMPS path (inputs/sandpile.in)")]
 
+    def absent(setup, *points_needed):
+        """The cell of a claim an engine has no result for: its points are in the campaign
+        but not analysed yet, or the campaign does not run them for this engine."""
+        planned = any(find(points, setup=setup, T=T, H=H) for T, H in points_needed)
+        return ("not run yet" if planned else "not in the campaign", "—")
+
     def alpha_claim(T, H, paper, paper_err=0.0):
         cells = []
         for setup, _ in engines:
             m, e, sd, n = point_alpha(setup, T, H)
             if m is None:
-                cells.append(("not run yet", "—"))
+                cells.append(absent(setup, (T, H)))
                 continue
             runs = f", {n} seeds, SD {sd:.3f}" if n > 1 else ""
             cells.append((pm(m, e) + runs, verdict(m, e, paper, paper_err)))
@@ -622,7 +628,7 @@ def main(argv):
     for setup, _ in engines:
         m, e, _, _ = point_alpha(setup, 80, 110)
         if m is None:
-            cells.append(("not run yet", "—"))
+            cells.append(absent(setup, (80, 110)))
             continue
         cells.append((pm(m, e), "agrees" if m + 1 < -SIGMAS_AGREE * e else
                       f"differs ({(m + 1) / e:+.1f} σ from -1)"))
@@ -633,7 +639,7 @@ def main(argv):
         m60, e60, _, _ = point_alpha(setup, 60, 20)
         m80, e80, _, _ = point_alpha(setup, 80, 20)
         if m60 is None or m80 is None:
-            cells.append(("not run yet", "—"))
+            cells.append(absent(setup, (60, 20), (80, 20)))
             continue
         d, s = m80 - m60, math.hypot(e60, e80)
         cells.append((f"alpha(80) - alpha(60) = {pm(d, s)}",
@@ -649,7 +655,7 @@ def main(argv):
             if m is not None:
                 vals.append((H, m, e))
         if len(vals) < 2:
-            cells.append(("not run yet", "—"))
+            cells.append(absent(setup, (2, 40), (2, 60), (2, 80), (2, 110)))
             continue
         chi2, dof, constant = constancy(vals)
         lo, hi = min(vals, key=lambda v: v[1]), max(vals, key=lambda v: v[1])
@@ -667,7 +673,7 @@ def main(argv):
             if parts and parts[0][0] is not None:
                 vals.append((H, parts[0][0], parts[0][1]))
         if len(vals) < 2:
-            cells.append(("not run yet", "—"))
+            cells.append(absent(setup, (2, 40), (2, 60), (2, 80), (2, 110)))
             continue
         chi2, dof, constant = constancy(vals)
         cells.append((", ".join(f"H = {H}: {pm(m, e)}" for H, m, e in vals)
@@ -687,7 +693,7 @@ def main(argv):
     for setup, _ in engines:
         ps = t2h(setup)
         if not ps:
-            cells.append(("not run yet", "—"))
+            cells.append(absent(setup, (2, 20)))
             continue
         s = ps[0]["summary"]["spectrum"]
         parts, ok = [], True
@@ -715,7 +721,7 @@ def main(argv):
         for setup, _ in engines:
             ps = t2h(setup, H)
             if not ps or ps[0]["summary"].get("switching") is None:
-                cells.append(("not run yet", "—"))
+                cells.append(absent(setup, (2, H)))
                 continue
             sw = ps[0]["summary"]["switching"]
             v, e = sw.get(key), sw.get(err_key) if err_key else None
@@ -726,7 +732,7 @@ def main(argv):
     for setup, _ in engines:
         ps = t2h(setup)
         if not ps:
-            cells.append(("not run yet", "—"))
+            cells.append(absent(setup, (2, 20)))
             continue
         k = ps[0]["summary"]["spectrum"]["K"]
         e = k["alpha_segment_sd"] / math.sqrt(k["segments"])
@@ -737,7 +743,7 @@ def main(argv):
         ps = t2h(setup)
         path = os.path.join(ps[0]["dir"], "spectrum_K.tsv") if ps else None
         if not path or not os.path.exists(path):
-            cells.append(("not run yet", "—"))
+            cells.append(absent(setup, (2, 20)))
             continue
         b_, e_ = fit_slope(read_tsv(path), 5.0 / float(cfg["segment_length"]), 0.01)
         cells.append((pm(b_, e_), verdict(b_, e_, -1.0) if b_ is not None else "n/a"))
@@ -748,7 +754,7 @@ def main(argv):
     for setup, _ in engines:
         ps = t2h(setup)
         if not ps or not ps[0]["summary"].get("conditional"):
-            cells.append(("not run yet", "—"))
+            cells.append(absent(setup, (2, 20)))
             continue
         bins = [b for b in ps[0]["summary"]["conditional"]["bins"]
                 if b["count"] >= 20 and b["stderr"] and b["stderr"] > 0]
@@ -777,7 +783,7 @@ def main(argv):
         ps = t2h(setup, 40)
         sw = ps[0]["summary"].get("switching") if ps else None
         if not sw or sw.get("D_mle_ks_p_value") is None:
-            cells.append(("not run yet" if not ps else "n/a", "—"))
+            cells.append(absent(setup, (2, 40)) if not ps else ("n/a", "—"))
             continue
         txt = (f"KS p = {sw['D_mle_ks_p_value']:.2f} ({sw['D_mle_bootstrap_sets']} bootstrap "
                f"sets; tail {sw.get('n_tail_mle')} of {sw.get('n_waiting_times')}, "
@@ -799,7 +805,7 @@ def main(argv):
     for setup, _ in engines:
         ps = t2h(setup, 40)
         if not ps or ps[0]["summary"].get("switching") is None:
-            cells.append(("not run yet", "—"))
+            cells.append(absent(setup, (2, 40)))
             continue
         sw = ps[0]["summary"]["switching"]
         parts = []
@@ -825,9 +831,10 @@ def main(argv):
     w("")
     lam = [p for p in done if p["engine"] == "lammps"]
     if lam:
+        segs = ", ".join(f"M = {p['M']} at T = {float(p['T']):g}" for p in lam)
         w("The LAMMPS path runs the paper's contact law with LAMMPS's velocity Verlet and "
-          "K = 10 diameter classes (docs/lammps.md); its points have "
-          f"M = {lam[0]['M']} segments, so their errors are larger.")
+          f"K = 10 diameter classes (docs/lammps.md); its points have fewer segments ({segs}), "
+          "so their errors are larger.")
         w("")
 
     # ---- all points
