@@ -46,8 +46,7 @@ TEST(CliArgs, UsageErrorsNameTheOption)
   EXPECT_EQ(usage_error({"x", "-c"}), "unknown option -c");
   EXPECT_EQ(usage_error({"--hann=1"}), "option --hann takes no value");
   EXPECT_NE(usage_error({"--top"}).find("--top"), std::string::npos);
-  EXPECT_NE(usage_error({"--top", "a", "--top", "b"}).find("--top: At Most 1"),
-            std::string::npos);
+  EXPECT_NE(usage_error({"--top", "a", "--top", "b"}).find("--top: At Most 1"), std::string::npos);
   EXPECT_EQ(usage_error({"--segments", "2.5"}), "(accepted)"); // checked when read, below
   EXPECT_THROW((void)Args({"--segments", "2.5"}, spec).count("segments"), UsageError);
   EXPECT_THROW((void)Args({"--segments", "-1"}, spec).count("segments"), UsageError);
