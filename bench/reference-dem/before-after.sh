@@ -11,7 +11,8 @@
 # figure (the engine is single-threaded).
 set -euo pipefail
 [ $# -eq 2 ] || { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
-before=$1 after=$2
+before=$(realpath "$1") after=$(realpath "$2")
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 for exe in "$before" "$after"; do
   [ -x "$exe" ] || { echo "before-after: $exe is not an executable" >&2; exit 1; }
 done
@@ -21,13 +22,9 @@ modes=${MODES:-paper lammps}
 work=$(mktemp -d "${TMPDIR:-/tmp}/sandpile-before-after.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-pile=${PILE:-}
-if [ -z "$pile" ]; then
-  echo "before-after: growing a pile (3000 time units, T = 2, H = 20) ..."
-  "$after" --mode lammps --duration 3000 --T 2 --H 20 --seed 7 --formats txt -o grow \
-    --save-state pile.ckpt --quiet 2>grow.log
-  pile=$work/pile.ckpt
-fi
+# shellcheck source=pile.sh
+source "$here/pile.sh"
+bench_pile "$after"
 duration=$(awk -v s="$steps" 'BEGIN {printf "%g", s * 1e-3}')
 cpu_rate() { # exe mode seed
   local out

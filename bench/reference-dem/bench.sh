@@ -35,13 +35,9 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/sandpile-bench.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 
-pile=${PILE:-}
-if [ -z "$pile" ]; then
-  echo "bench: growing a pile (3000 time units, T = 2, H = 20, LAMMPS-equivalent mode) ..."
-  "$dem" --mode lammps --duration 3000 --T 2 --H 20 --seed 7 --formats txt -o grow \
-    --save-state pile.ckpt --quiet 2>grow.log
-  pile=$work/pile.ckpt
-fi
+# shellcheck source=pile.sh
+source "$here/pile.sh"
+bench_pile "$dem"
 "$dem" --mode lammps --initial "$pile" --duration 0 --formats txt -o zero \
   --write-lammps-data pile.data --quiet 2>/dev/null
 discs=$(awk '/ atoms$/ {print $1 - 80; exit}' pile.data)
