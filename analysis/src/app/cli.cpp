@@ -16,7 +16,8 @@ Args::Args(const std::vector<std::string> &argv, const Spec &spec)
     app.add_option("--" + name, given[name])->expected(1)->allow_extra_args(false);
   for (const std::string &name : spec.repeated)
     app.add_option("--" + name, given[name])->allow_extra_args(false); // one value each time
-  for (const std::string &name : spec.flags) app.add_flag("--" + name)->disable_flag_override();
+  for (const std::string &name : spec.flags)
+    app.add_flag("--" + name); // a value (--hann=1) is refused below
   app.add_option("arguments", positional_);
   for (const std::string &a : argv)
     for (const std::string &name : spec.flags)

@@ -14,6 +14,8 @@
 // libsandpile). The arithmetic is written once here so that every caller rounds the same way.
 #pragma once
 
+#include <sandpile/disc.hpp>
+
 namespace sandpile {
 
 // Two discs whose centres differ by (dx, dy) touch: dx^2 + dy^2 < (r_i + r_j)^2, strict.
@@ -27,10 +29,11 @@ inline bool touches(double x_i, double y_i, double r_i, double x_j, double y_j, 
   return touches(x_i - x_j, y_i - y_j, r_i + r_j);
 }
 
-// Kinetic energy of one disc: m (v_x^2 + v_y^2)/2 + I w^2/2 with I = m r^2/2 (2D: w about z).
+// Kinetic energy of one disc: m (v_x^2 + v_y^2)/2 + I w^2/2 with I = m r^2/2 (disc.hpp; 2D:
+// w about z). (0.5 I w^2 rounds as 0.25 m r^2 w^2 did: the factors 1/2 are exact.)
 inline double disc_kinetic_energy(double mass, double radius, double vx, double vy, double omega)
 {
-  return 0.5 * mass * (vx * vx + vy * vy) + 0.25 * mass * radius * radius * omega * omega;
+  return 0.5 * mass * (vx * vx + vy * vy) + 0.5 * disc_inertia(mass, radius) * omega * omega;
 }
 
 // A pile disc at height y with this id is a higher top than the best so far (y_best, id_best):

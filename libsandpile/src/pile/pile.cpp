@@ -56,9 +56,11 @@ std::vector<char> pile_membership(const DiscState &s)
   return pile_membership(view_of(s));
 }
 
-std::vector<char> pile_membership(const DiscView &s)
+namespace {
+
+// The cell-list membership of a view that check_discs accepted.
+std::vector<char> membership_of_checked(const DiscView &s)
 {
-  check_discs(s, "measure_pile");
   const std::size_t n = s.n;
   std::vector<char> in_pile(n, 0);
   if (n < 2) return in_pile;
@@ -130,44 +132,9 @@ std::vector<char> pile_membership(const DiscView &s)
   return in_pile;
 }
 
-void pile_membership_from_pairs(const DiscView &s, const std::uint32_t *first,
-                                const std::uint32_t *second, std::size_t n_pairs,
-                                std::vector<char> &in_pile)
+PileObservables observables_of_checked(const DiscView &s, const std::vector<char> &in_pile,
+                                       double strip_half_width)
 {
-  in_pile.assign(s.n, 0);
-  for (std::size_t p = 0; p < n_pairs; ++p) {
-    const std::uint32_t i = first[p], j = second[p];
-    if (i >= s.n || j >= s.n)
-      throw std::invalid_argument("pile_membership_from_pairs: pair " + std::to_string(p) +
-                                  " names a disc beyond the " + std::to_string(s.n) + " discs");
-    if (touches(s.x[i], s.y[i], s.radius[i], s.x[j], s.y[j], s.radius[j])) {
-      if (!s.is_fixed(i)) in_pile[i] = 1;
-      if (!s.is_fixed(j)) in_pile[j] = 1;
-    }
-  }
-}
-
-PileObservables measure_pile(const DiscState &s, double strip_half_width)
-{
-  const DiscView v = view_of(s);
-  return pile_observables(v, pile_membership(v), strip_half_width);
-}
-
-PileObservables measure_pile(const DiscView &s, double strip_half_width)
-{
-  return pile_observables(s, pile_membership(s), strip_half_width);
-}
-
-PileObservables pile_observables(const DiscState &s, const std::vector<char> &in_pile,
-                                 double strip_half_width)
-{
-  return pile_observables(view_of(s), in_pile, strip_half_width);
-}
-
-PileObservables pile_observables(const DiscView &s, const std::vector<char> &in_pile,
-                                 double strip_half_width)
-{
-  check_discs(s, "measure_pile");
   if (in_pile.size() != s.n)
     throw std::invalid_argument("pile_observables: membership of " +
                                 std::to_string(in_pile.size()) + " discs for " +
@@ -189,6 +156,55 @@ PileObservables pile_observables(const DiscView &s, const std::vector<char> &in_
     if (right_of_strip(s.x[i], strip_half_width)) obs.K_r += kinetic;
   }
   return obs;
+}
+
+} // namespace
+
+std::vector<char> pile_membership(const DiscView &s)
+{
+  check_discs(s, "measure_pile");
+  return membership_of_checked(s);
+}
+
+void pile_membership_from_pairs(const DiscView &s, const std::uint32_t *first,
+                                const std::uint32_t *second, std::size_t n_pairs,
+                                std::vector<char> &in_pile)
+{
+  in_pile.assign(s.n, 0);
+  for (std::size_t p = 0; p < n_pairs; ++p) {
+    const std::uint32_t i = first[p], j = second[p];
+    if (i >= s.n || j >= s.n)
+      throw std::invalid_argument("pile_membership_from_pairs: pair " + std::to_string(p) +
+                                  " names a disc beyond the " + std::to_string(s.n) + " discs");
+    if (touches(s.x[i], s.y[i], s.radius[i], s.x[j], s.y[j], s.radius[j])) {
+      if (!s.is_fixed(i)) in_pile[i] = 1;
+      if (!s.is_fixed(j)) in_pile[j] = 1;
+    }
+  }
+}
+
+PileObservables measure_pile(const DiscState &s, double strip_half_width)
+{
+  return measure_pile(view_of(s), strip_half_width);
+}
+
+PileObservables measure_pile(const DiscView &s, double strip_half_width)
+{
+  check_discs(s, "measure_pile"); // once, for the membership and the sums
+  return observables_of_checked(s, membership_of_checked(s), strip_half_width);
+}
+
+PileObservables pile_observables(const DiscState &s, const std::vector<char> &in_pile,
+                                 double strip_half_width)
+{
+  return pile_observables(view_of(s), in_pile, strip_half_width);
+}
+
+PileObservables pile_observables(const DiscView &s, const std::vector<char> &in_pile,
+                                 double strip_half_width)
+{
+  check_discs(s, "measure_pile");
+  return observables_of_checked(s, in_pile, strip_half_width);
 }
 
 } // namespace sandpile
