@@ -7,6 +7,7 @@ add_library(sandpileplugin MODULE
   src/sandpile_plugin.cpp
   src/fix_sandpile_feed.cpp
   src/compute_sandpile_top.cpp
+  src/sandpile_number.cpp
   src/sandpile_utils.cpp)
 # sandpile::rules is header-only (the pile rule per disc): an include directory, no library, so
 # the plugin links neither libsandpile nor HDF5.

@@ -107,13 +107,28 @@ message() {
   fi
   printf '%s' "$m" | clean
 }
-# run_case GROUP WHAT COMMAND...: COMMAND runs in a fresh copy of the files
+# run_case GROUP WHAT COMMAND...: COMMAND runs in a fresh copy of the files, $repeat times
+# (LAMMPS's cases: 3, each must answer the same, exit status and message; a case answered two
+# ways is a failure of both modes)
+repeat=1
+n_unstable=0
+unstable_notes=()
 run_case() {
-  local group=$1 what=$2 status=0 msg result shown
+  local group=$1 what=$2 status=0 msg result shown try first_status first_msg
   shift 2
-  rm -rf case && mkdir case && cp ./*.* series-file case/
-  (cd case && timeout 120 "$@" > ../out.txt 2>&1) || status=$?
-  msg=$(message out.txt "$status")
+  for ((try = 1; try <= repeat; try++)); do
+    status=0
+    rm -rf case && mkdir case && cp ./*.* series-file case/
+    (cd case && timeout 120 "$@" > ../out.txt 2>&1) || status=$?
+    msg=$(message out.txt "$status")
+    if [ "$try" -eq 1 ]; then
+      first_status=$status first_msg=$msg
+    elif [ "$status" != "$first_status" ] || [ "$msg" != "$first_msg" ]; then
+      n_unstable=$((n_unstable + 1))
+      unstable_notes+=("$group: $what: try 1: status $first_status, '$first_msg'; try $try: status $status, '$msg'")
+      break
+    fi
+  done
   n_cases=$((n_cases + 1))
   if [ "$status" -ge 124 ] ||
       grep -aqE 'AddressSanitizer|LeakSanitizer|runtime error:|Segmentation fault|core dumped|terminate called' out.txt; then
@@ -273,7 +288,7 @@ L() { # L GROUP WHAT COMMANDS (after the preamble; "run 1" is appended)
   local group=$1 what=$2
   { preamble; printf '%b\nrun 1\n' "$3"; } > in.plugin
   cp in.plugin "in.$n_cases.plugin"
-  run_case "$group" "$what" "${lmp_tty[@]}" -in "../in.$n_cases.plugin" -log none -echo none
+  repeat=3 run_case "$group" "$what" "${lmp_tty[@]}" -in "../in.$n_cases.plugin" -log none -echo none
 }
 F() { L "fix sandpile/feed" "$1" "compute top mobile sandpile/top\n$2"; }
 C() { L "compute sandpile/top" "$1" "$2"; }
@@ -315,14 +330,14 @@ C "group that does not exist" "compute top nosuch sandpile/top"
   printf 'units lj\ndimension 2\natom_style atomic\nregion box block -5 5 -5 5 -0.5 0.5\n'
   printf 'create_box 1 box\ncompute top all sandpile/top\n'
 } > in.atomic
-run_case "compute sandpile/top" "atom style without radii (\`atom_style atomic\`)" "${lmp_tty[@]}" -in ../in.atomic -log none -echo none
+repeat=3 run_case "compute sandpile/top" "atom style without radii (\`atom_style atomic\`)" "${lmp_tty[@]}" -in ../in.atomic -log none -echo none
 {
   echo 'variable plugin_file getenv SANDPILE_PLUGIN'
   echo 'plugin load ${plugin_file}'
   printf 'units lj\ndimension 3\natom_style sphere\nregion box block -5 5 -5 5 -5 5\n'
   printf 'create_box 1 box\ncompute top all sandpile/top\n'
 } > in.3d
-run_case "compute sandpile/top" "a 3d box (\`dimension 3\`)" "${lmp_tty[@]}" -in ../in.3d -log none -echo none
+repeat=3 run_case "compute sandpile/top" "a 3d box (\`dimension 3\`)" "${lmp_tty[@]}" -in ../in.3d -log none -echo none
 
 # ---- inputs/sandpile.in ------------------------------------------------------------------------
 V() { # V WHAT -var ARGS...: with -var prefix run -var run 1 unless the case sets them
@@ -330,7 +345,7 @@ V() { # V WHAT -var ARGS...: with -var prefix run -var run 1 unless the case set
   shift
   [[ " $* " == *" -var prefix "* ]] || defaults+=(-var prefix run)
   [[ " $* " == *" -var run "* ]] || defaults+=(-var run 1)
-  run_case "inputs/sandpile.in" "$what" "${lmp_tty[@]}" -in "$repo/inputs/sandpile.in" -log none -echo none \
+  repeat=3 run_case "inputs/sandpile.in" "$what" "${lmp_tty[@]}" -in "$repo/inputs/sandpile.in" -log none -echo none \
     "$@" "${defaults[@]}"
 }
 section "inputs/sandpile.in (\`bin/lmp -in inputs/sandpile.in -var ...\`)"
@@ -343,6 +358,8 @@ V "\`-var seed 0\`" -var seed 0
 V "\`-var seed abc\`" -var seed abc
 V "\`-var run -10\`" -var run -10
 V "\`-var run abc\`" -var run abc
+V "\`-var run 10x\`" -var run 10x
+V "\`-var balance high\`" -var start grow -var balance high
 V "\`-var transient -5\`" -var transient -5
 V "\`-var prefix nodir/run\` (missing folder)" -var prefix nodir/run
 V "\`-var start restart\`" -var start restart
@@ -356,11 +373,13 @@ V "\`-var dump_gz 2\`" -var dump 1 -var dump_gz 2
 V "\`-var variant mixed\`" -var variant mixed
 V "\`-var K 0\`" -var K 0
 V "\`-var K 2.5\`" -var K 2.5
+V "\`-var floor 41\` (odd)" -var floor 41
+V "\`-var floor wide\`" -var floor wide
 V "\`-var dlo 1.2\` (above \`dhi\`)" -var dlo 1.2
 V "\`-var dlo 0\`" -var variant continuous -var dlo 0
 V "\`-var offset -0.1\`" -var offset -0.1
 V "\`-var dt 0.002\` (a constant of the input, not a variable)" -var dt 0.002
-run_case "inputs/sandpile.in" "plain lmp, \`-var plugin\` a missing file" \
+repeat=3 run_case "inputs/sandpile.in" "plain lmp, \`-var plugin\` a missing file" \
   env -u SANDPILE_PLUGIN -u LAMMPS_PLUGIN_PATH stdbuf -oL "$lmp_plain" -in "$repo/inputs/sandpile.in" \
   -log none -echo none -var plugin missing.so -var prefix run -var run 1
 
@@ -383,6 +402,11 @@ run_case "inputs/sandpile.in" "plain lmp, \`-var plugin\` a missing file" \
 } > "$work/table.md"
 
 status=0
+if [ "$n_unstable" -gt 0 ]; then
+  echo "bad-inputs: $n_unstable cases answered differently when run again:" >&2
+  printf '  %s\n' "${unstable_notes[@]}" >&2
+  status=1
+fi
 if [ "$n_crashed" -gt 0 ]; then
   echo "bad-inputs: $n_crashed cases crashed:" >&2
   printf '  %s\n' "${crash_notes[@]}" >&2

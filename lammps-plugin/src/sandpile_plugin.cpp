@@ -11,6 +11,7 @@
 
 #include "compute_sandpile_top.h"
 #include "fix_sandpile_feed.h"
+#include "sandpile_number.h"
 
 #ifndef SANDPILE_VERSION
 #define SANDPILE_VERSION "unknown"
@@ -30,6 +31,13 @@ static Fix *feed_creator(LAMMPS *lmp, int argc, char **argv)
 static Compute *top_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new ComputeSandpileTop(lmp, argc, argv);
+}
+
+/* ---------------------------------------------------------------------- */
+
+static Command *number_creator(LAMMPS *lmp)
+{
+  return new SandpileNumber(lmp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -54,5 +62,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.info = "compute sandpile/top " SANDPILE_VERSION
                 ": top and left/right kinetic energies of a 2D sandpile";
   plugin.creator.v2 = (lammpsplugin_factory2 *)&top_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "command";
+  plugin.name = "sandpile/number";
+  plugin.info = "sandpile/number " SANDPILE_VERSION
+                ": stop with an error naming an input variable that is not a number";
+  plugin.creator.v1 = (lammpsplugin_factory1 *)&number_creator;
   (*register_plugin)(&plugin, lmp);
 }

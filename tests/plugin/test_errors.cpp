@@ -65,6 +65,13 @@ const BadInput bad_inputs[] = {
      "compute sandpile/top: strip half-width = -1 must be >= 0"},
     {"ComputeUnknownKeyword", "compute top2 mobile sandpile/top width 2",
      "compute sandpile/top: unknown keyword width"},
+    {"NumberAWord", "sandpile/number run abc", "-var run abc: not a number"},
+    {"NumberTrailingLetters", "sandpile/number T 2 run 10x", "-var run 10x: not a number"},
+    {"NumberTwoPoints", "sandpile/number run 1.2.3", "-var run 1.2.3: not a number"},
+    {"NumberLeadingPlus", "sandpile/number run +5", "-var run +5: not a number"},
+    {"NumberBareExponent", "sandpile/number run 1e", "-var run 1e: not a number"},
+    {"NumberPointOnly", "sandpile/number run -.", "-var run -.: not a number"},
+    {"NumberNotInPairs", "sandpile/number run", "expected NAME VALUE pairs, got 1 words"},
 };
 
 class BadArguments : public ::testing::TestWithParam<BadInput> {};
@@ -88,3 +95,13 @@ INSTANTIATE_TEST_SUITE_P(Plugin, BadArguments, ::testing::ValuesIn(bad_inputs),
                          [](const ::testing::TestParamInfo<BadInput> &param) {
                            return std::string(param.param.name);
                          });
+
+// The numbers LAMMPS's `if` reads are accepted, every one of them, whole.
+TEST(SandpileNumber, AcceptsTheNumbersTheIfCommandReads)
+{
+  auto r = run_lmp(scratch_dir("number_good"),
+                   preamble() + "sandpile/number a 0 b -2 c 2.5 d .5 e 5. f 1e-3 g -1.5E+2 h 007\n"
+                                "print \"RESULT passed 1\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_results(r.output).at("passed"), 1.0);
+}
