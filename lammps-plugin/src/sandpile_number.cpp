@@ -19,7 +19,9 @@ bool SandpileNumber::is_number(const std::string &word)
 {
   std::size_t i = 0;
   const std::size_t n = word.size();
-  auto digit = [&](std::size_t k) { return k < n && std::isdigit(static_cast<unsigned char>(word[k])); };
+  auto digit = [&](std::size_t k) {
+    return k < n && std::isdigit(static_cast<unsigned char>(word[k]));
+  };
   if (i < n && word[i] == '-') ++i;
   std::size_t digits = 0;
   while (digit(i)) ++i, ++digits;
@@ -45,7 +47,6 @@ void SandpileNumber::command(int narg, char **arg)
     error->all(FLERR, "Illegal sandpile/number command: expected NAME VALUE pairs, got {} words",
                narg);
   for (int i = 0; i < narg; i += 2) {
-    if (!is_number(arg[i + 1]))
-      error->all(FLERR, "-var {} {}: not a number", arg[i], arg[i + 1]);
+    if (!is_number(arg[i + 1])) error->all(FLERR, "-var {} {}: not a number", arg[i], arg[i + 1]);
   }
 }

@@ -19,7 +19,7 @@
 namespace LAMMPS_NS {
 
 class SandpileNumber : public Command {
- public:
+public:
   explicit SandpileNumber(class LAMMPS *host) : Command(host) {}
   // sandpile/number NAME VALUE [NAME VALUE ...]
   void command(int narg, char **arg) override;
