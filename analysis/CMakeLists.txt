@@ -35,6 +35,7 @@ add_library(sandpile_analysis
   src/switching/binary_series.cpp
   src/switching/waiting_time_density.cpp
   src/switching/conditional_probability.cpp
+  src/avalanche/avalanches.cpp
   src/run/sampling.cpp
   src/run/run_analysis.cpp
   src/sweep/sweep.cpp

@@ -2,6 +2,7 @@
 // keys, HDF5 read back by the HDF5 C API and by h5dump, PNG files), `spectrum`, `sweep`,
 // `recompute`, and every bad input of the issue (exit status 1, a message naming the file, the
 // line and the problem, no output that looks complete).
+#include <sandpile/number.hpp>
 #include <sandpile/series.hpp>
 
 #include "temp_dir.hpp"
@@ -604,5 +605,61 @@ TEST(Cli, BadInputsFailCleanly)
     expect_contains(r.err, {"t.dump:10:", "truncated", "1 of 3"});
     EXPECT_FALSE(fs::exists(dir + "/t.top.txt"));
     EXPECT_FALSE(fs::exists(dir + "/t.energy.txt"));
+  }
+}
+
+// avalanches: the events of a made-up energy series with three known pulses, the statistics in
+// avalanches.json, the same numbers under `all`; a bad threshold is a usage error.
+TEST(Cli, AvalanchesFindKnownPulsesAndAllReportsThem)
+{
+  const std::string dir = fresh_dir();
+  std::string text = "# T: 20\n# H: 20\n# time K_l K_r\n";
+  for (int i = 0; i < 2000; ++i) {
+    const double t = i * 0.1;
+    const bool on = (t >= 50 && t < 54) || (t >= 100 && t < 106) || (t >= 150 && t < 152);
+    text += sandpile::format_number(t) + " " + (on ? "0.3" : "0.001") + " 0.002\n";
+  }
+  write_text(dir + "/run.energy.txt", text);
+  const Result a = run(dir, "avalanches '" + dir + "/run.energy.txt' --out '" + dir + "/a'");
+  ASSERT_EQ(a.status, 0) << a.err;
+  const auto j = nlohmann::json::parse(slurp(dir + "/a/avalanches.json"));
+  EXPECT_EQ(j["n_avalanches"], 3);
+  EXPECT_NEAR(j["T_a"]["mean"].get<double>(), (4.0 + 6.0 + 2.0) / 3, 1e-9);
+  EXPECT_NEAR(j["T_c"]["mean"].get<double>(), ((100.0 - 54.0) + (150.0 - 106.0)) / 2, 1e-9);
+  EXPECT_EQ(j["threshold_on"], 0.05);
+  EXPECT_EQ(j["threshold_off"], 0.025);
+  const std::string rows = slurp(dir + "/a/avalanches.txt");
+  EXPECT_NE(rows.find("\n50 54 4 "), std::string::npos) << rows;
+  // a threshold above the pulses: none
+  const Result high = run(dir, "avalanches '" + dir + "/run.energy.txt' --avalanche-threshold 1 " +
+                                   "--out '" + dir + "/high'");
+  ASSERT_EQ(high.status, 0) << high.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir + "/high/avalanches.json"))["n_avalanches"], 0);
+  const Result bad =
+      run(dir, "avalanches '" + dir + "/run.energy.txt' --avalanche-threshold -1 --out '" + dir +
+                   "/bad'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--avalanche-threshold must be > 0"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir + "/bad/avalanches.json"));
+}
+
+// spectrum refuses a series whose T is not > 0, as all does (it used to fit up to Nyquist).
+TEST(Cli, SpectrumRefusesANonPositiveFeedInterval)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 5, 2000);
+  for (const char *T : {"0", "-5"}) {
+    std::string text = slurp(dir + "/run.top.txt");
+    const auto at = text.find("# T: 2\n");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 7, std::string("# T: ") + T + "\n");
+    write_text(dir + "/bad.top.txt", text);
+    const Result r =
+        run(dir, "spectrum '" + dir + "/bad.top.txt' --no-plots --out '" + dir + "/s" + T + "'");
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_NE(r.err.find("bad.top.txt: feed interval T must be > 0, got " + std::string(T)),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/s" + std::string(T) + "/summary.json"));
   }
 }

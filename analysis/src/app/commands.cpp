@@ -48,6 +48,9 @@ const std::vector<std::string> common_valued = {"skip",
                                                 "x-bins",
                                                 "lorentz-fmin",
                                                 "lorentz-fmax",
+                                                "avalanche-threshold",
+                                                "avalanche-end-fraction",
+                                                "avalanche-merge-gap",
                                                 "out"};
 const std::vector<std::string> common_flags = {"hann", "remove-mean", "no-plots"};
 
@@ -113,6 +116,18 @@ AnalysisOptions options_from(const cli::Args &a)
   if (auto v = a.number("lorentz-fmin")) o.lorentz_f_min = *v;
   if (auto v = a.number("lorentz-fmax")) o.lorentz_f_max = *v;
   if (auto v = a.value("column")) o.x_column = *v;
+  if (auto v = a.number("avalanche-threshold")) {
+    if (!(*v > 0)) throw cli::UsageError("--avalanche-threshold must be > 0 (energy units)");
+    o.avalanche.threshold = *v;
+  }
+  if (auto v = a.number("avalanche-end-fraction")) {
+    if (!(*v > 0 && *v <= 1)) throw cli::UsageError("--avalanche-end-fraction must be in (0, 1]");
+    o.avalanche.end_fraction = *v;
+  }
+  if (auto v = a.number("avalanche-merge-gap")) {
+    if (!(*v >= 0)) throw cli::UsageError("--avalanche-merge-gap must be >= 0 (time units)");
+    o.avalanche.merge_gap = *v;
+  }
   return o;
 }
 
@@ -190,6 +205,17 @@ void write_run_outputs(OutputSet &out, const RunInput &in, const RunResults &r,
   out.add(out.path("summary.json"));
 }
 
+void print_avalanches(const AvalancheStatistics &a)
+{
+  std::printf("avalanches  %zu with E = K_l + K_r > %g (ending below %g, gaps < %g merged), "
+              "%.1f %% of the time\n"
+              "            T_a = %.3g +- %.2g (median %.3g), T_c = %.3g +- %.2g (median %.3g), "
+              "T_c/T_a = %.3g +- %.2g\n",
+              a.events.size(), a.threshold_on, a.threshold_off, a.merge_gap,
+              100 * a.active_fraction, a.T_a.mean, a.T_a.mean_stderr, a.T_a.median, a.T_c.mean,
+              a.T_c.mean_stderr, a.T_c.median, a.ratio, a.ratio_stderr);
+}
+
 void print_run_summary(const RunResults &r)
 {
   for (const auto &s : r.spectra) {
@@ -216,6 +242,7 @@ void print_run_summary(const RunResults &r)
                   w.likelihood_ratios->vs_lognormal.p_value);
     std::printf("\n");
   }
+  if (r.avalanches) print_avalanches(*r.avalanches);
   std::fflush(stdout);
 }
 
@@ -262,6 +289,9 @@ int command_spectrum(const std::vector<std::string> &argv)
   RunResults r;
   r.parameters = s.parameters;
   r.feed_interval = o.feed_interval ? o.feed_interval : numeric_parameter(s, "T");
+  if (r.feed_interval && !(*r.feed_interval > 0))
+    throw SeriesError(file + ": feed interval T must be > 0, got " +
+                      format_number(*r.feed_interval));
   r.drop_height = o.drop_height ? o.drop_height : numeric_parameter(s, "H");
   const std::size_t n = (column == "K_l" || column == "K_r") && o.energy_samples_per_segment > 0
                             ? o.energy_samples_per_segment
@@ -296,6 +326,32 @@ int command_switching(const std::vector<std::string> &argv)
   write_run_outputs(out, in, r, o, inputs_json(files, skipped, o),
                     a.flag("no-plots") ? Plots::none : Plots::run);
   print_run_summary(r);
+  out.finish();
+  return 0;
+}
+
+int command_avalanches(const std::vector<std::string> &argv)
+{
+  const cli::Args a(argv, spec_with({}));
+  if (a.positional().size() != 1) throw cli::UsageError("avalanches takes one energy series FILE");
+  const std::string energy = a.positional().front();
+  const AnalysisOptions o = options_from(a);
+  const RunInput in = load_run("", energy, o);
+  const AvalancheStatistics av = analyze_avalanches(in.energy, o);
+  OutputSet out(a.value("out").value_or(energy + ".avalanches"));
+  // the events, one row each, and the statistics (written last: a finished analysis)
+  std::string table = "# avalanches of K_l + K_r in " + energy + "\n# start end T_a peak work\n";
+  for (const auto &e : av.events)
+    table += format_number(e.start) + " " + format_number(e.end) + " " +
+             format_number(e.end - e.start) + " " + format_number(e.peak) + " " +
+             format_number(e.work) + "\n";
+  write_file_atomically(out.path("avalanches.txt"), table);
+  out.add(out.path("avalanches.txt"));
+  nlohmann::json j = avalanches_json(av);
+  j["inputs"] = inputs_json({{"energy", energy}}, {in.energy_skipped}, o);
+  write_json(out.path("avalanches.json"), j);
+  out.add(out.path("avalanches.json"));
+  print_avalanches(av);
   out.finish();
   return 0;
 }

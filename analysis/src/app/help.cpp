@@ -31,6 +31,10 @@ Switching options:
   --bootstrap-seed S           seed of the bootstrap (same seed, same p-value)    [1]
   --x-bins B                   bins of x_top for P(K=-1|x_top)               [20]
   --lorentz-fmin F, --lorentz-fmax F   Lorentzian fit range   [first f, Nyquist]
+Avalanche options (E = K_l + K_r; docs/analysis.md, "Avalanches"):
+  --avalanche-threshold E      an avalanche starts when E rises above E     [0.05]
+  --avalanche-end-fraction F   and ends when E falls below F x E (hysteresis)  [0.5]
+  --avalanche-merge-gap G      quiet spells shorter than G time units do not end one [1]
 Output:
   --out DIR                    output directory (created if missing)
   --no-plots                   skip the PNG plots (gnuplot is then not needed)
@@ -71,6 +75,8 @@ Commands:
   spectrum FILE      power spectrum and alpha of one column of any series file [x_top]
   switching FILE     K(t), median filter, waiting times, D (least squares and MLE), alpha_K;
                      with --top TOPFILE also P(K = -1 | x_top)
+  avalanches FILE    avalanches of K_l + K_r of an energy series: each one's start and end,
+                     the lifetime T_a, the quiet time T_c that causes the next, T_c/T_a
   recompute DUMP...  LAMMPS 'dump custom' files -> PREFIX.top.txt and PREFIX.energy.txt,
                      x_top, y_top, n_pile, K_l, K_r recomputed with the SPEC section 2 rules
   sweep RUN...       several runs (prefixes or top files): table alpha(T) or alpha(H) with the
@@ -110,7 +116,7 @@ std::string command_help(const std::string &command)
 Full analysis of one run: spectrum and alpha of x_top; spectra of K_l and K_r with
 Lorentzian fits; K(t), its median filter, waiting times, p(tau'), D_lsq, D_mle with its KS
 p-value and likelihood-ratio tests, alpha_K (before and after the filter), alpha + D;
-P(K = -1 | x_top).
+P(K = -1 | x_top); the avalanches of K_l + K_r (T_a, T_c, as the avalanches command).
 Writes DIR/analysis.h5, DIR/summary.json, DIR/spectrum_x_top.png, spectrum_energy.png,
 spectrum_K.png, timeseries.png, waiting_times.png, conditional.png  (DIR = --out,
 default PREFIX.analysis).
@@ -146,6 +152,20 @@ likelihood-ratio tests of the power-law tail against exponential and log-normal 
 spectra of K, filtered K, K_l, K_r; alpha + D. With --top also P(K = -1 | x_top).
 Writes DIR/analysis.h5, DIR/summary.json and the plots (DIR = --out, default
 ENERGYFILE.analysis).
+)"
+                       "\n") +
+           common_options;
+  if (command == "avalanches")
+    return std::string(R"(Usage: sandpile-analyze avalanches ENERGYFILE [options]
+
+Avalanches of the pile's kinetic energy E(t) = K_l + K_r: one starts at the first sample with
+E above --avalanche-threshold after a quiet spell and ends at the first sample below
+--avalanche-end-fraction times it; quiet spells shorter than --avalanche-merge-gap do not end
+it; an avalanche cut by the start or the end of the series is not counted. T_a = its lifetime
+(end - start), T_c = the quiet time from its end to the next one's start. Mean, standard
+error, SD, median, max and MLE power-law tail of both, T_c/T_a with its error.
+Writes DIR/avalanches.txt (start end T_a peak work, one row per avalanche) and
+DIR/avalanches.json (DIR = --out, default ENERGYFILE.avalanches).
 )"
                        "\n") +
            common_options;

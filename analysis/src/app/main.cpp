@@ -40,6 +40,7 @@ int main(int argc, char **argv)
       {"all", command_all},
       {"spectrum", command_spectrum},
       {"switching", command_switching},
+      {"avalanches", command_avalanches},
       {"recompute", command_recompute},
       {"sweep", command_sweep},
       {"snapshot", command_snapshot},

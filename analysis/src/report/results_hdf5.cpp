@@ -88,6 +88,24 @@ void write_results_hdf5(const std::string &path, const RunResults &r, const nloh
       d.write("count", w.density.count);
       attributes_from_json(g, summary["switching"]);
     }
+    if (r.avalanches) {
+      const auto &a = *r.avalanches;
+      const auto g = file.create_group("avalanches");
+      std::vector<double> start, end, peak, work;
+      for (const auto &e : a.events) {
+        start.push_back(e.start);
+        end.push_back(e.end);
+        peak.push_back(e.peak);
+        work.push_back(e.work);
+      }
+      g.write("start", start);
+      g.write("end", end);
+      g.write("peak", peak);
+      g.write("work", work);
+      g.write("T_a", a.lifetimes);
+      g.write("T_c", a.causing);
+      attributes_from_json(g, summary["avalanches"]);
+    }
     if (r.conditional) {
       const auto &c = *r.conditional;
       const auto g = file.create_group("conditional");

@@ -128,6 +128,45 @@ nlohmann::json switching_json(const RunResults &r, const AnalysisOptions &option
   return j;
 }
 
+nlohmann::json duration_json(const DurationStatistics &d)
+{
+  nlohmann::json j;
+  j["count"] = d.count;
+  j["mean"] = number_or_null(d.mean);
+  j["mean_stderr"] = number_or_null(d.mean_stderr);
+  j["sd"] = number_or_null(d.sd);
+  j["median"] = number_or_null(d.median);
+  j["max"] = number_or_null(d.max);
+  if (d.tail) {
+    j["tail_exponent"] = -d.tail->exponent; // p(x) ~ x^(tail_exponent)
+    j["tail_exponent_stderr"] = d.tail->exponent_stderr;
+    j["tail_x_min"] = d.tail->x_min;
+    j["tail_n"] = d.tail->n_tail;
+    j["tail_ks_distance"] = d.tail->ks_distance;
+  } else {
+    for (const char *k :
+         {"tail_exponent", "tail_exponent_stderr", "tail_x_min", "tail_n", "tail_ks_distance"})
+      j[k] = nullptr;
+  }
+  return j;
+}
+
+nlohmann::json avalanches_json(const AvalancheStatistics &a)
+{
+  nlohmann::json j;
+  j["threshold_on"] = a.threshold_on;
+  j["threshold_off"] = a.threshold_off;
+  j["merge_gap"] = a.merge_gap;
+  j["observed_time"] = a.observed_time;
+  j["n_avalanches"] = a.events.size();
+  j["active_fraction"] = a.active_fraction;
+  j["T_a"] = duration_json(a.T_a);
+  j["T_c"] = duration_json(a.T_c);
+  j["T_c_over_T_a"] = number_or_null(a.ratio);
+  j["T_c_over_T_a_stderr"] = number_or_null(a.ratio_stderr);
+  return j;
+}
+
 nlohmann::json run_summary_json(const RunResults &r, const AnalysisOptions &options,
                                 const nlohmann::json &inputs)
 {
@@ -144,6 +183,7 @@ nlohmann::json run_summary_json(const RunResults &r, const AnalysisOptions &opti
   for (const auto &s : r.spectra) spectra[s.name] = spectrum_json(s, options);
   j["spectrum"] = spectra;
   j["switching"] = r.switching ? switching_json(r, options) : nlohmann::json(nullptr);
+  j["avalanches"] = r.avalanches ? avalanches_json(*r.avalanches) : nlohmann::json(nullptr);
   if (r.conditional) {
     const auto &c = *r.conditional;
     nlohmann::json p = nlohmann::json::array();

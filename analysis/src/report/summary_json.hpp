@@ -11,6 +11,7 @@ namespace sandpile {
 
 nlohmann::json spectrum_json(const SpectrumResult &r, const AnalysisOptions &options);
 nlohmann::json switching_json(const RunResults &r, const AnalysisOptions &options);
+nlohmann::json avalanches_json(const AvalancheStatistics &a);
 // The whole summary: {"sandpile_analyze_version", "inputs", "parameters", "T", "H",
 // "spectrum": {name: ...}, "switching": {...}, "conditional": {...}}.
 nlohmann::json run_summary_json(const RunResults &r, const AnalysisOptions &options,

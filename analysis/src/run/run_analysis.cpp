@@ -11,6 +11,25 @@
 
 namespace sandpile {
 
+AvalancheOptions default_avalanche_options()
+{
+  AvalancheOptions o;
+  o.threshold = 0.05;
+  o.end_fraction = 0.5;
+  o.merge_gap = 1.0;
+  return o;
+}
+
+AvalancheStatistics analyze_avalanches(const Series &energy, const AnalysisOptions &options)
+{
+  const auto &kl = energy.column("K_l");
+  const auto &kr = energy.column("K_r");
+  std::vector<double> e(kl.size());
+  for (std::size_t i = 0; i < e.size(); ++i) e[i] = kl[i] + kr[i];
+  return detect_avalanches(energy.column("time"), e, options.avalanche,
+                           energy.source + " (K_l + K_r)");
+}
+
 const SpectrumResult *RunResults::find(const std::string &name) const
 {
   for (const auto &s : spectra)
@@ -179,6 +198,7 @@ RunResults analyze_run(const RunInput &in, const AnalysisOptions &options)
     K_filtered.what = in.energy.source + " filtered K(t)";
     out.spectra.push_back(
         analyze_spectrum(to_double(out.switching->K_filtered), K_filtered, options));
+    out.avalanches = analyze_avalanches(in.energy, options);
     if (in.top.rows() > 0)
       out.conditional = probability_K_minus_given_x_top(
           in.top.column("time"), in.top.column(options.x_column), out.switching->time,

@@ -3,6 +3,7 @@
 // Pure computation: reading files is load_run(), writing results is in report/ and plot/.
 #pragma once
 
+#include "avalanche/avalanches.hpp"
 #include "fit/lorentzian_fit.hpp"
 #include "fit/power_law_bootstrap.hpp"
 #include "fit/power_law_mle.hpp"
@@ -21,6 +22,12 @@
 
 namespace sandpile {
 
+// The avalanche rule's defaults (docs/analysis.md, "Avalanches"): E_on = 0.05 (energy unit
+// m g d of a disc of diameter 1: a disc of diameter 0.9 rolling at 0.3 sqrt(g d); a pile at rest
+// sums to about 0.003), E_off = 0.025, quiet spells shorter than 1 time unit (sqrt(d/g)) do not
+// end one.
+AvalancheOptions default_avalanche_options();
+
 struct AnalysisOptions {
   SpectrumOptions spectrum;                   // segments, samples per segment, window, mean removal
   std::size_t energy_samples_per_segment = 0; // N for K_l, K_r, K (0: rows / M)
@@ -36,6 +43,8 @@ struct AnalysisOptions {
   std::size_t x_top_bins = 20;            // P(K=-1|x_top)
   double lorentz_f_min = 0, lorentz_f_max = 0;
   std::string x_column = "x_top";
+  // Avalanches of E = K_l + K_r
+  AvalancheOptions avalanche = default_avalanche_options();
   double skip = 0; // drop the samples with time < first time + skip of every series read
 };
 
@@ -74,6 +83,7 @@ struct RunResults {
   std::vector<SpectrumResult> spectra; // x_top, K_l, K_r, K, K_filtered (those available)
   std::optional<SwitchingResult> switching;
   std::optional<ConditionalProbability> conditional;
+  std::optional<AvalancheStatistics> avalanches; // of K_l + K_r
   const SpectrumResult *find(const std::string &name) const;
 };
 
@@ -104,6 +114,9 @@ SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequ
                                 const AnalysisOptions &options);
 
 SwitchingResult analyze_switching(const Series &energy, double dt, const AnalysisOptions &options);
+
+// Avalanches of K_l + K_r of an energy series (columns time, K_l, K_r).
+AvalancheStatistics analyze_avalanches(const Series &energy, const AnalysisOptions &options);
 
 RunResults analyze_run(const RunInput &in, const AnalysisOptions &options);
 

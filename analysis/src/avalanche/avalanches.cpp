@@ -1,0 +1,123 @@
+#include "avalanche/avalanches.hpp"
+
+#include <sandpile/number.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sandpile {
+
+DurationStatistics duration_statistics(const std::vector<double> &values,
+                                       const PowerLawMleOptions &mle)
+{
+  DurationStatistics s;
+  s.count = values.size();
+  if (values.empty()) {
+    s.mean = s.mean_stderr = s.sd = s.median = s.max = std::nan("");
+    return s;
+  }
+  double sum = 0;
+  for (double v : values) sum += v;
+  s.mean = sum / static_cast<double>(s.count);
+  double ss = 0;
+  for (double v : values) ss += (v - s.mean) * (v - s.mean);
+  s.sd = s.count > 1 ? std::sqrt(ss / static_cast<double>(s.count - 1)) : std::nan("");
+  s.mean_stderr = s.count > 1 ? s.sd / std::sqrt(static_cast<double>(s.count)) : std::nan("");
+  std::vector<double> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t h = s.count / 2;
+  s.median = s.count % 2 ? sorted[h] : 0.5 * (sorted[h - 1] + sorted[h]);
+  s.max = sorted.back();
+  try {
+    s.tail = fit_power_law_mle(values, mle);
+  } catch (const std::invalid_argument &) {
+    // too few (or all equal) values for a tail: reported as absent
+  }
+  return s;
+}
+
+AvalancheStatistics detect_avalanches(const std::vector<double> &time,
+                                      const std::vector<double> &energy,
+                                      const AvalancheOptions &options, const std::string &what)
+{
+  if (!(options.threshold > 0) || !std::isfinite(options.threshold))
+    throw std::invalid_argument(what + ": the avalanche threshold must be > 0, got " +
+                                format_number(options.threshold));
+  if (!(options.end_fraction > 0 && options.end_fraction <= 1))
+    throw std::invalid_argument(what + ": the avalanche end fraction must be in (0, 1], got " +
+                                format_number(options.end_fraction));
+  if (!(options.merge_gap >= 0) || !std::isfinite(options.merge_gap))
+    throw std::invalid_argument(what + ": the avalanche merge gap must be >= 0, got " +
+                                format_number(options.merge_gap));
+  if (time.size() != energy.size())
+    throw std::invalid_argument(what + ": " + std::to_string(time.size()) + " times but " +
+                                std::to_string(energy.size()) + " energies");
+  if (time.size() < 2)
+    throw std::invalid_argument(what + ": " + std::to_string(time.size()) +
+                                " samples, too few for avalanches (at least 2)");
+
+  AvalancheStatistics r;
+  r.threshold_on = options.threshold;
+  r.threshold_off = options.end_fraction * options.threshold;
+  r.merge_gap = options.merge_gap;
+  r.observed_time = time.back() - time.front();
+
+  enum class State { unknown, quiet, active } state = State::unknown;
+  Avalanche current;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    const double e = energy[i];
+    if (!std::isfinite(e) || e < 0)
+      throw std::invalid_argument(what + ": sample " + std::to_string(i) + " (time " +
+                                  format_number(time[i]) + "): kinetic energy " + format_number(e) +
+                                  " is not a finite value >= 0");
+    switch (state) {
+    case State::unknown:
+      if (e < r.threshold_off) state = State::quiet;
+      break;
+    case State::quiet:
+      if (e > r.threshold_on) {
+        // a quiet spell shorter than merge_gap continues the previous avalanche
+        if (!r.events.empty() && time[i] - r.events.back().end < options.merge_gap) {
+          current = r.events.back();
+          r.events.pop_back();
+        } else {
+          current = Avalanche{time[i], time[i], 0, 0};
+        }
+        current.peak = std::max(current.peak, e);
+        state = State::active;
+      }
+      break;
+    case State::active:
+      current.peak = std::max(current.peak, e);
+      if (e < r.threshold_off) {
+        current.end = time[i];
+        r.events.push_back(current);
+        state = State::quiet;
+      }
+      break;
+    }
+    // the work: E integrated over the samples inside the current avalanche (rectangle rule)
+    if (state == State::active && i + 1 < time.size()) current.work += e * (time[i + 1] - time[i]);
+  }
+
+  double active = 0;
+  for (std::size_t k = 0; k < r.events.size(); ++k) {
+    r.lifetimes.push_back(r.events[k].end - r.events[k].start);
+    active += r.lifetimes.back();
+    if (k + 1 < r.events.size()) r.causing.push_back(r.events[k + 1].start - r.events[k].end);
+  }
+  r.active_fraction = r.observed_time > 0 ? active / r.observed_time : 0;
+  r.T_a = duration_statistics(r.lifetimes, options.mle);
+  r.T_c = duration_statistics(r.causing, options.mle);
+  if (r.T_a.count > 1 && r.T_c.count > 1 && r.T_a.mean > 0) {
+    r.ratio = r.T_c.mean / r.T_a.mean;
+    r.ratio_stderr =
+        r.ratio * std::hypot(r.T_c.mean_stderr / r.T_c.mean, r.T_a.mean_stderr / r.T_a.mean);
+  } else {
+    r.ratio = r.ratio_stderr = std::nan("");
+  }
+  return r;
+}
+
+} // namespace sandpile

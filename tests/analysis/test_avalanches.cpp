@@ -1,0 +1,192 @@
+// Avalanche detection on synthetic energy series with known events: rectangular and decaying
+// pulses on a noisy background, the hysteresis, the merge gap, the edges, and the statistics
+// of a renewal process with known mean lifetime and quiet time.
+#include "avalanche/avalanches.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace sandpile;
+
+namespace {
+
+struct Synthetic {
+  std::vector<double> time, energy;
+};
+
+// `n` samples every dt of a background level, with pulses of height `height` over
+// [start, start + length) added.
+Synthetic pulses(std::size_t n, double dt, double background,
+                 const std::vector<std::pair<double, double>> &events, double height)
+{
+  Synthetic s;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) * dt;
+    double e = background;
+    for (auto [start, length] : events)
+      if (t >= start - 1e-9 && t < start + length - 1e-9) e += height;
+    s.time.push_back(t);
+    s.energy.push_back(e);
+  }
+  return s;
+}
+
+AvalancheOptions threshold(double on, double end_fraction = 0.5, double merge_gap = 0)
+{
+  AvalancheOptions o;
+  o.threshold = on;
+  o.end_fraction = end_fraction;
+  o.merge_gap = merge_gap;
+  return o;
+}
+
+} // namespace
+
+// Three rectangular pulses: each found with its start and end to the sample, T_a its length
+// and T_c the quiet time between it and the next.
+TEST(Avalanches, RectangularPulsesAreFoundWithTheirTimes)
+{
+  const double dt = 0.1;
+  auto s = pulses(1000, dt, 0.05, {{10.0, 2.0}, {30.0, 5.0}, {60.0, 0.5}}, 10.0);
+  auto r = detect_avalanches(s.time, s.energy, threshold(1.0));
+  ASSERT_EQ(r.events.size(), 3u);
+  EXPECT_NEAR(r.events[0].start, 10.0, 1e-9);
+  EXPECT_NEAR(r.events[0].end, 12.0, 1e-9); // the first sample below E_off
+  EXPECT_NEAR(r.events[1].start, 30.0, 1e-9);
+  EXPECT_NEAR(r.events[1].end, 35.0, 1e-9);
+  EXPECT_NEAR(r.events[2].end - r.events[2].start, 0.5, 1e-9);
+  ASSERT_EQ(r.lifetimes.size(), 3u);
+  ASSERT_EQ(r.causing.size(), 2u);
+  EXPECT_NEAR(r.causing[0], 30.0 - 12.0, 1e-9);
+  EXPECT_NEAR(r.causing[1], 60.0 - 35.0, 1e-9);
+  EXPECT_NEAR(r.T_a.mean, (2.0 + 5.0 + 0.5) / 3, 1e-9);
+  EXPECT_NEAR(r.T_c.mean, (18.0 + 25.0) / 2, 1e-9);
+  EXPECT_DOUBLE_EQ(r.events[1].peak, 10.05);
+  // the work: 10.05 over 5 time units
+  EXPECT_NEAR(r.events[1].work, 10.05 * 5.0, 1e-6);
+  EXPECT_NEAR(r.active_fraction, 7.5 / 99.9, 1e-9);
+}
+
+// An exponentially decaying pulse E = A exp(-(t - t0)/tau): it starts at t0 and ends where
+// A exp(-x/tau) first falls below E_off, i.e. after tau ln(A / E_off), to a sample.
+TEST(Avalanches, DecayingPulseEndsWhereItFallsBelowTheLowerThreshold)
+{
+  const double dt = 0.01, A = 50.0, tau = 0.7, t0 = 3.0;
+  Synthetic s;
+  for (int i = 0; i < 2000; ++i) {
+    const double t = i * dt;
+    s.time.push_back(t);
+    s.energy.push_back(t >= t0 - 1e-9 ? A * std::exp(-(t - t0) / tau) : 0.0);
+  }
+  auto r = detect_avalanches(s.time, s.energy, threshold(2.0, 0.25));
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_NEAR(r.events[0].start, t0, 1e-9);
+  EXPECT_NEAR(r.events[0].end - r.events[0].start, tau * std::log(A / 0.5), dt);
+  EXPECT_DOUBLE_EQ(r.events[0].peak, A);
+  // the work is A tau (1 - E_off / A) up to the rectangle rule's error, about A dt / 2
+  EXPECT_NEAR(r.events[0].work, A * tau * (1 - 0.5 / A), A * dt);
+}
+
+// Noise that crosses E_on and E_off back and forth inside one avalanche: the hysteresis keeps it
+// one event; a single threshold (end_fraction 1) splits it.
+TEST(Avalanches, HysteresisKeepsANoisyAvalancheWhole)
+{
+  Synthetic s;
+  for (int i = 0; i < 400; ++i) {
+    s.time.push_back(i * 0.1);
+    double e = 0.1;
+    if (i >= 100 && i < 200) e = (i % 2) ? 1.3 : 0.8; // around E_on = 1, above E_off = 0.5
+    s.energy.push_back(e);
+  }
+  EXPECT_EQ(detect_avalanches(s.time, s.energy, threshold(1.0, 0.5)).events.size(), 1u);
+  EXPECT_EQ(detect_avalanches(s.time, s.energy, threshold(1.0, 1.0)).events.size(), 50u);
+}
+
+// Two pulses 0.3 apart are two avalanches, or one when the merge gap is longer than 0.3.
+TEST(Avalanches, MergeGapJoinsPulsesCloserThanIt)
+{
+  auto s = pulses(300, 0.1, 0.0, {{5.0, 1.0}, {6.3, 1.0}, {20.0, 1.0}}, 5.0);
+  auto apart = detect_avalanches(s.time, s.energy, threshold(1.0));
+  ASSERT_EQ(apart.events.size(), 3u);
+  auto merged = detect_avalanches(s.time, s.energy, threshold(1.0, 0.5, 0.5));
+  ASSERT_EQ(merged.events.size(), 2u);
+  EXPECT_NEAR(merged.events[0].start, 5.0, 1e-9);
+  EXPECT_NEAR(merged.events[0].end, 7.3, 1e-9);
+  EXPECT_NEAR(merged.lifetimes[0], 2.3, 1e-9);
+  ASSERT_EQ(merged.causing.size(), 1u);
+  EXPECT_NEAR(merged.causing[0], 20.0 - 7.3, 1e-9);
+}
+
+// A series that starts inside an avalanche, or ends inside one: neither is counted (its
+// lifetime is unknown), and no T_c is measured against it.
+TEST(Avalanches, EventsCutByTheSeriesEdgesAreDropped)
+{
+  auto s = pulses(500, 0.1, 0.0, {{0.0, 3.0}, {10.0, 2.0}, {20.0, 2.0}, {45.0, 100.0}}, 5.0);
+  auto r = detect_avalanches(s.time, s.energy, threshold(1.0));
+  ASSERT_EQ(r.events.size(), 2u);
+  EXPECT_NEAR(r.events[0].start, 10.0, 1e-9);
+  EXPECT_NEAR(r.events[1].start, 20.0, 1e-9);
+  ASSERT_EQ(r.causing.size(), 1u);
+  EXPECT_NEAR(r.causing[0], 8.0, 1e-9);
+}
+
+// An alternating renewal process with exponential lifetimes (mean 2) and quiet times (mean 15)
+// sampled every 0.05: the means come back within 4 standard errors plus the sampling's bias
+// (the end is the first sample below E_off: lifetimes are rounded up to the grid, quiet times
+// down, by at most dt), and T_c / T_a near 7.5.
+TEST(Avalanches, RenewalProcessMeansComeBack)
+{
+  std::mt19937_64 rng(17);
+  std::exponential_distribution<double> life(1.0 / 2.0), quiet(1.0 / 15.0);
+  std::vector<std::pair<double, double>> events;
+  double t = 10.0;
+  while (t < 40000.0) {
+    const double a = life(rng);
+    events.push_back({t, a});
+    t += a + quiet(rng);
+  }
+  const double dt = 0.05;
+  Synthetic s;
+  std::size_t k = 0;
+  std::normal_distribution<double> noise(0.0, 0.05);
+  for (std::size_t i = 0; static_cast<double>(i) * dt < 40100.0; ++i) {
+    const double ti = static_cast<double>(i) * dt;
+    while (k < events.size() && ti >= events[k].first + events[k].second) ++k;
+    const bool on = k < events.size() && ti >= events[k].first;
+    s.time.push_back(ti);
+    s.energy.push_back(std::abs((on ? 4.0 : 0.1) + noise(rng)));
+  }
+  auto r = detect_avalanches(s.time, s.energy, threshold(1.0));
+  // events shorter than one sample can be missed; all others are found
+  EXPECT_GT(r.events.size(), events.size() * 95 / 100);
+  EXPECT_LE(r.events.size(), events.size());
+  EXPECT_NEAR(r.T_a.mean, 2.0, 4 * r.T_a.mean_stderr + dt);
+  EXPECT_NEAR(r.T_c.mean, 15.0, 4 * r.T_c.mean_stderr + dt);
+  EXPECT_NEAR(r.ratio, 7.5, 4 * r.ratio_stderr + 0.2);
+  // exponential lifetimes: SD = mean
+  EXPECT_NEAR(r.T_a.sd / r.T_a.mean, 1.0, 0.1);
+}
+
+TEST(Avalanches, BadOptionsAndDataAreRefusedByName)
+{
+  std::vector<double> t{0, 1, 2}, e{0, 1, 0};
+  auto message = [&](const AvalancheOptions &o, std::vector<double> tt, std::vector<double> ee) {
+    try {
+      detect_avalanches(tt, ee, o, "run.energy.txt");
+    } catch (const std::invalid_argument &x) {
+      return std::string(x.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(threshold(0.0), t, e),
+            "run.energy.txt: the avalanche threshold must be > 0, got 0");
+  EXPECT_EQ(message(threshold(1.0, 1.5), t, e),
+            "run.energy.txt: the avalanche end fraction must be in (0, 1], got 1.5");
+  EXPECT_EQ(message(threshold(1.0, 0.5, -1), t, e),
+            "run.energy.txt: the avalanche merge gap must be >= 0, got -1");
+  EXPECT_EQ(message(threshold(1.0), t, {0, 1}), "run.energy.txt: 3 times but 2 energies");
+  EXPECT_EQ(message(threshold(1.0), t, {0, -1, 0}),
+            "run.energy.txt: sample 1 (time 1): kinetic energy -1 is not a finite value >= 0");
+}
