@@ -1,0 +1,37 @@
+# Beyond the paper: what the paper and its follow-up (C. Urabe, arXiv:0706.3432) leave open.
+#   snakemake --cores 2 --configfile workflow/beyond.yaml            (one machine)
+#   snakemake --profile workflow/profiles/slurm --configfile workflow/beyond.yaml   (SLURM)
+# The protocol, the piles and the names are those of workflow/paper.yaml; two keys are new
+# per group: `floor` (a list of floor widths in discs; a setup with a floor other than the
+# paper's 80 is named <setup>_w<floor> and has a pile of its own) and `segment_length` (T_s of
+# that group; a point with T_s other than the config's is named <point>_Ts<T_s>).
+
+build: build
+runs: runs
+results: results
+report: docs/beyond.md
+
+transient: 2000
+segment_length: 10000
+checkpoint_interval: 5000
+lammps_chunk: 5000
+lammps_ranks: 2
+
+# The DEM pile of a floor of w discs grows for 5000 (w/80)^2 time units (the disc count of a
+# 2D pile grows as its width squared).
+pile:
+  dem: {T: 2, H: 20, seed: 11, duration: 5000}
+  lammps: {T: 2, H: 20, seed: 11, chunk: 500, balance: 0.9, grow_max: 20000}
+
+groups:
+  # What sets alpha (the follow-up): the floor width w against the feed interval T, M = 4
+  # segments of 10,000 each, T = 2, 5 and 20 at H = 20.
+  - {name: width, engine: dem, coulomb: truncate, diameters: continuous,
+     floor: [40, 80, 160], T: [2, 5, 20], H: [20], seeds: [1], segments: 4}
+  # The paper's conjecture, alpha -> -2 as T grows: T = 160 and 320 at H = 20 with segments of
+  # T_s = 40,000, so that the fit range 5/T_s .. 1/(2T) spans 1.25e-4 .. 1.56e-3 at T = 320 (a
+  # decade and more), 4 segments each.
+  - {name: large_T, engine: dem, coulomb: truncate, diameters: continuous,
+     T: [160, 320], H: [20], seeds: [1], segments: 4, segment_length: 40000}
+
+figures: {}
