@@ -5,7 +5,9 @@
    compute sandpile/top: global vector
      1 x_top, 2 y_top   centre of the highest pile disc (ties: smallest ID)
      3 K_l, 4 K_r       kinetic energy (translation + rotation, I = m r^2/2)
-                        of the pile discs with x < -w and x > w
+                        of the pile discs with x < x0 - w and x > x0 + w
+                        (keywords strip w, default 1, and x0, the centre
+                        line, default 0)
      5 n_pile           number of pile discs
      6 top_id           atom ID of the top disc
    A disc of the compute group is in the pile if it touches another disc
@@ -53,6 +55,7 @@ ComputeSandpileTop::ComputeSandpileTop(LAMMPS *_lmp, int narg, char **arg)
   SandpileUtils::check_disc_system(lmp, "compute sandpile/top");
 
   strip_half_width = 1.0;
+  centre_x = 0.0;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -62,6 +65,12 @@ ComputeSandpileTop::ComputeSandpileTop(LAMMPS *_lmp, int narg, char **arg)
       if (strip_half_width < 0.0)
         error->all(FLERR, "compute sandpile/top: strip half-width = {} must be >= 0",
                    arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "x0") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "compute sandpile/top: keyword x0 needs a value");
+      centre_x = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!std::isfinite(centre_x))
+        error->all(FLERR, "compute sandpile/top: x0 = {} must be a finite number", arg[iarg + 1]);
       iarg += 2;
     } else
       error->all(FLERR, "compute sandpile/top: unknown keyword {}", arg[iarg]);
@@ -265,9 +274,9 @@ void ComputeSandpileTop::compute_vector()
         sandpile::disc_kinetic_energy(rmass[i], radius[i], v[i][0], v[i][1], omega[i][2]);
 
     sums[0] += 1.0;
-    if (sandpile::left_of_strip(x[i][0], strip_half_width))
+    if (sandpile::left_of_strip(x[i][0] - centre_x, strip_half_width))
       sums[1] += kinetic;
-    else if (sandpile::right_of_strip(x[i][0], strip_half_width))
+    else if (sandpile::right_of_strip(x[i][0] - centre_x, strip_half_width))
       sums[2] += kinetic;
 
     if (sandpile::is_higher_top(x[i][1], tag[i], ybest, tagbest)) {

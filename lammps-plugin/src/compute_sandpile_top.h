@@ -32,7 +32,8 @@ public:
   double measure_y_top();
 
 private:
-  double strip_half_width; // w: K_l sums pile discs with x < -w, K_r those with x > w
+  double strip_half_width; // w: K_l sums pile discs with x < x0 - w, K_r those with x > x0 + w
+  double centre_x;         // x0: the centre line of the strip (keyword x0, default 0)
   class NeighList *list;   // occasional full list
   int *in_contact;         // per owned disc: touches another disc
   int maxlocal;

@@ -36,7 +36,8 @@ struct Expected {
 // |x_i - x_j| < r_i + r_j for some other disc j (floor included); the top is the highest
 // pile disc, ties to the smallest ID; K = m v^2/2 + I w^2/2 with I = m r^2/2 for pile
 // discs with x < -w (K_l) or x > w (K_r).
-Expected brute_force(const std::vector<Disc> &floor, const std::vector<Disc> &mobile, double w)
+Expected brute_force(const std::vector<Disc> &floor, const std::vector<Disc> &mobile, double w,
+                     double x0 = 0.0)
 {
   std::vector<Disc> all = floor;
   all.insert(all.end(), mobile.begin(), mobile.end());
@@ -57,8 +58,8 @@ Expected brute_force(const std::vector<Disc> &floor, const std::vector<Disc> &mo
     double r = 0.5 * a.d;
     double kin = 0.5 * a.m * (a.vx * a.vx + a.vy * a.vy) + 0.5 * (0.5 * a.m * r * r) * a.w * a.w;
     e.n_pile++;
-    if (a.x < -w) e.K_l += kin;
-    if (a.x > w) e.K_r += kin;
+    if (a.x - x0 < -w) e.K_l += kin;
+    if (a.x - x0 > w) e.K_r += kin;
     if (!any || a.y > e.y_top || (a.y == e.y_top && id < e.top_id)) {
       e.x_top = a.x;
       e.y_top = a.y;
@@ -240,6 +241,21 @@ TEST(ComputeTop, StripKeywordSetsTheHalfWidth)
   ASSERT_GT(want.K_r, w1.K_r);
   ASSERT_GT(want.K_l, w1.K_l);
   expect_matches(run_compute("top_strip", mobile, 1, "strip 0.2"), want);
+}
+
+// x0 moves the centre line (a pile away from x = 0, as in LAMMPS's examples/pour, whose box
+// is 0..100): at x0 = 6, w = 0.2 discs 83 and 90 (x = 6.5) are right of it, the rest left; x_top
+// stays the top disc's own x.
+TEST(ComputeTop, CentreKeywordMovesTheStrip)
+{
+  auto mobile = hand_built();
+  Expected want = brute_force(floor_discs(), mobile, 0.2, 6.0);
+  Expected at_zero = brute_force(floor_discs(), mobile, 0.2);
+  ASSERT_GT(want.K_l, at_zero.K_l);
+  ASSERT_LT(want.K_r, at_zero.K_r);
+  ASSERT_GT(want.K_r, 0.0);
+  expect_matches(run_compute("top_centre", mobile, 1, "strip 0.2 x0 6.0"), want);
+  expect_matches(run_compute("top_centre_np2", mobile, 2, "x0 6.0 strip 0.2"), want);
 }
 
 TEST(ComputeTop, DiscInFreeFlightIsNotInThePile)
