@@ -501,7 +501,8 @@ TEST(Cli, SkipDropsTheTransientOfEverySeries)
   EXPECT_EQ(jsw["conditional"], jc["conditional"]);
   EXPECT_EQ(jsw["inputs"]["skipped_samples"]["energy"], 10000);
   const Result sp =
-      run(dir, "spectrum '" + dir + "/run.top.txt' --skip 1000 --no-plots --out '" + dir + "/sp'");
+      run(dir, "spectrum '" + dir + "/run.top.txt' --skip 1000 --lorentzian --no-plots --out '" +
+                   dir + "/sp'");
   ASSERT_EQ(sp.status, 0) << sp.err;
   const auto jsp = nlohmann::json::parse(slurp(dir + "/sp/summary.json"));
   EXPECT_EQ(jsp["spectrum"]["x_top"], jc["spectrum"]["x_top"]);

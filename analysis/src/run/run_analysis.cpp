@@ -176,11 +176,13 @@ RunResults analyze_run(const RunInput &in, const AnalysisOptions &options)
   out.feed_interval = in.feed_interval;
   out.drop_height = in.drop_height;
   out.parameters = in.top.rows() > 0 ? in.top.parameters : in.energy.parameters;
-  if (in.top.rows() > 0)
-    out.spectra.push_back(analyze_spectrum(in.top.column(options.x_column),
-                                           {options.x_column, in.top.source, in.top_dt,
-                                            options.spectrum.samples_per_segment, in.feed_interval},
-                                           options));
+  if (in.top.rows() > 0) {
+    // with the Lorentzian fit: the paper conjectures S(f) of x_top Lorentzian-like at large T
+    SpectrumRequest x{options.x_column, in.top.source, in.top_dt,
+                      options.spectrum.samples_per_segment, in.feed_interval};
+    x.lorentzian = true;
+    out.spectra.push_back(analyze_spectrum(in.top.column(options.x_column), x, options));
+  }
   if (in.energy.rows() > 0) {
     const std::size_t n = options.energy_samples_per_segment;
     for (const char *name : {"K_l", "K_r"}) {
