@@ -36,3 +36,13 @@ gtest_discover_tests(test_workflow
   DISCOVERY_TIMEOUT 60
   PROPERTIES FIXTURES_REQUIRED workflow_tiny LABELS workflow TIMEOUT 300
              ENVIRONMENT "${_env}")
+
+# The reports' error rule and verdicts (workflow/scripts/stats.py) on made-up inputs with known
+# answers: Debian's python3, nothing else.
+find_program(SANDPILE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SANDPILE_PYTHON3)
+  find_program(SANDPILE_PYTHON3 python3)
+endif()
+add_test(NAME workflow.ReportStatisticsRules
+         COMMAND ${SANDPILE_PYTHON3} ${PROJECT_SOURCE_DIR}/workflow/scripts/test_stats.py)
+set_tests_properties(workflow.ReportStatisticsRules PROPERTIES LABELS workflow TIMEOUT 60)

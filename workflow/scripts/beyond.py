@@ -1,0 +1,280 @@
+#!/usr/bin/env python3
+"""docs/beyond.md: what the paper and its follow-up leave open (SPEC section 7), from results/.
+
+  python3 workflow/scripts/beyond.py --config workflow/beyond.yaml [--results results]
+                                     [--out docs/beyond.md]
+
+Reads RESULTS/<setup>/<point>/summary.json of every point of the config (and, for context, the
+paper campaign's alpha(T) points at H = 20), writes the page and its figures
+(docs/img/beyond/*.png, gnuplot). Points not analysed yet are listed, never guessed. The error
+rule and the verdicts are workflow/scripts/stats.py's.
+"""
+
+import argparse
+import glob
+import itertools
+import json
+import math
+import os
+import subprocess
+import sys
+
+import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import stats  # noqa: E402
+
+REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+FLOOR = 80
+COLOURS = {40: "#1f77b4", 80: "#2ca02c", 160: "#d62728", 320: "#9467bd"}
+
+
+def fnum(v):
+    f = float(v)
+    return str(int(f)) if f.is_integer() else repr(f)
+
+
+def expand(cfg):
+    """The points of a config, named as workflow/Snakefile names them."""
+    seg = float(cfg.get("segment_length", 10000))
+    points, seen = [], set()
+    for g in cfg["groups"]:
+        for T, H, seed, w in itertools.product(g["T"], g["H"], g["seeds"], g.get("floor", [FLOOR])):
+            setup = f"{g['engine']}_{g['coulomb']}_{g['diameters']}"
+            if int(w) != FLOOR:
+                setup += f"_w{int(w)}"
+            Ts = float(g.get("segment_length", seg))
+            pid = f"{setup}/T{fnum(T)}_H{fnum(H)}_s{seed}_M{g['segments']}"
+            if Ts != seg:
+                pid += f"_Ts{fnum(Ts)}"
+            if pid in seen:
+                continue
+            seen.add(pid)
+            points.append(dict(pid=pid, group=g["name"], engine=g["engine"], T=float(T),
+                               H=float(H), seed=seed, M=int(g["segments"]), floor=int(w), Ts=Ts))
+    return points
+
+
+def load(points, results):
+    for p in points:
+        path = os.path.join(results, p["pid"], "summary.json")
+        p["summary"] = json.load(open(path)) if os.path.exists(path) else None
+    return points
+
+
+def alpha(p):
+    """alpha of x_top, its error (segment SD / sqrt(M)) and degrees of freedom."""
+    x = p["summary"]["spectrum"]["x_top"]
+    err, dof = stats.segment_error(x["alpha_segment_sd"], x["segments"])
+    return x["alpha"], err, dof
+
+
+def pm(v, e, d=3):
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "n/a"
+    return f"{v:.{d}f}" if e is None else f"{v:.{d}f} ± {e:.{d}f}"
+
+
+def gnuplot(script, out_png, width=900, height=620):
+    full = (f"set terminal pngcairo size {width},{height} font 'Sans,12'\n"
+            f"set output '{out_png}.tmp'\n" + script + "\nunset output\n")
+    subprocess.run(["gnuplot"], input=full, text=True, check=True)
+    os.replace(out_png + ".tmp", out_png)
+
+
+def write_data(path, rows):
+    with open(path, "w") as f:
+        for r in rows:
+            f.write(" ".join(repr(float(v)) for v in r) + "\n")
+
+
+def figure_alpha_T(rows, out, data_dir):
+    """alpha against T: the paper campaign's points (M = 10, T_s = 10,000) and the large-T ones."""
+    if not rows:
+        return None
+    series = []
+    for name, colour, pts in rows:
+        path = os.path.join(data_dir, f"alpha_T_{name}.dat")
+        write_data(path, pts)
+        series.append(f"'{path}' u 1:2:3 w yerrorbars pt 7 ps 1.2 lc rgb '{colour}' t '{name}'")
+    gnuplot(f"""
+set title 'alpha of x_top against T (H = 20, reference DEM, paper mode); error bars: segment SD / sqrt(M)'
+set logscale x; set xrange [1.5:450]; set yrange [-2.3:-0.7]; set grid
+set xlabel 'T'; set ylabel 'alpha'; set key bottom left
+plot {', '.join(series)}, -2 w l dt 2 lc rgb 'black' t 'alpha = -2 (the conjecture)', \\
+     -1.43 w l dt 3 lc rgb 'gray40' t 'the paper''s plateau -1.43'""", out)
+    return out
+
+
+def figure_collapse(points, out, data_dir):
+    by_w = {}
+    for p in points:
+        by_w.setdefault(p["floor"], []).append((p["ratio"], p["alpha"], p["alpha_err"],
+                                                p["ratio_err"]))
+    series = []
+    for w in sorted(by_w):
+        path = os.path.join(data_dir, f"collapse_w{w}.dat")
+        write_data(path, sorted(by_w[w]))
+        series.append(f"'{path}' u 1:2:4:3 w xyerrorbars pt 7 ps 1.3 "
+                      f"lc rgb '{COLOURS.get(w, 'black')}' t 'w = {w}'")
+    gnuplot(f"""
+set title 'alpha against T_c / T_a, every (w, T) point'
+set logscale x; set grid; set xlabel 'T_c / T_a (quiet time / avalanche lifetime)'
+set ylabel 'alpha'; set key top right
+plot {', '.join(series)}""", out)
+    return out
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--config", required=True)
+    ap.add_argument("--results", default="results")
+    ap.add_argument("--out", default="docs/beyond.md")
+    a = ap.parse_args(argv[1:])
+    cfg = yaml.safe_load(open(a.config))
+    img = os.path.join(os.path.dirname(a.out) or ".", "img", "beyond")
+    os.makedirs(img, exist_ok=True)
+    rel = lambda path: os.path.relpath(path, os.path.dirname(a.out) or ".")
+    points = load(expand(cfg), a.results)
+    done = [p for p in points if p["summary"]]
+    missing = [p for p in points if not p["summary"]]
+    L = []
+    w = L.append
+    cfg_rel = os.path.relpath(os.path.abspath(a.config), REPO)
+    w("# Beyond the paper: alpha at large T, and what sets alpha")
+    w("")
+    w("Generated from `results/` by `workflow/scripts/beyond.py`; do not edit by hand. "
+      "Regenerate with")
+    w("")
+    w("```sh")
+    w(f"snakemake --cores 2 --configfile {cfg_rel} --notemp   # runs what is missing")
+    w(f"python3 workflow/scripts/beyond.py --config {cfg_rel}   # this page from results/")
+    w("```")
+    w("")
+    w(f"{len(done)} of {len(points)} points are analysed"
+      + (f"; not yet: {', '.join('`' + p['pid'] + '`' for p in missing)}." if missing else "."))
+    w("")
+    w("**Error rule and verdicts** (`workflow/scripts/stats.py`, tested by "
+      "`ctest -R ReportStatisticsRules`): the error of alpha is the SD of the M single-segment "
+      "alphas / sqrt(M), with M - 1 degrees of freedom; a verdict compares at 95 % coverage "
+      "with Student's t (t = 3.18 for M = 4, 2.26 for M = 10). Every point is one run of the "
+      "reference DEM in paper mode (truncated Coulomb rule, continuous diameters), from a pile "
+      "grown on its own floor, after a transient of "
+      f"{fnum(cfg['transient'])} time units.")
+    w("")
+
+    # ---- A: alpha at large T
+    w("## A. The paper's conjecture: alpha -> -2 as T grows")
+    w("")
+    w("The paper (Discussion): \"As T becomes sufficiently large, we believe that alpha "
+      "approaches -2 ... its power spectrum is Lorentzian-like.\" The fit range 5/T_s..1/(2T) "
+      "shrinks as T grows; at T = 320 with the paper's T_s = 10,000 it would be "
+      "5e-4..1.6e-3, half a decade, so these points have T_s = 40,000 (1.25e-4..1.56e-3 at "
+      "T = 320, 1.1 decades; 1.4 at T = 160).")
+    w("")
+    large = [p for p in points if p["group"] == "large_T"]
+    w("| T | T_s | M | alpha | fit range | Lorentzian f_c of x_top | alpha against -2 |")
+    w("|---|---|---|---|---|---|---|")
+    for p in large:
+        if not p["summary"]:
+            w(f"| {fnum(p['T'])} | {fnum(p['Ts'])} | {p['M']} | not run yet | | | |")
+            continue
+        al, err, dof = alpha(p)
+        x = p["summary"]["spectrum"]["x_top"]
+        lor = x.get("lorentzian")
+        fc = f"{lor['f_c']:.3g}" if lor else "n/a"
+        w(f"| {fnum(p['T'])} | {fnum(p['Ts'])} | {p['M']} | {pm(al, err)} | "
+          f"{x['fit_fmin']:.3g}..{x['fit_fmax']:.3g} | {fc} | {stats.verdict(al, err, dof, -2.0)} |")
+    w("")
+    context = []
+    for path in sorted(glob.glob(os.path.join(a.results, "dem_truncate_continuous",
+                                              "T*_H20_s1_M10", "summary.json"))):
+        s = json.load(open(path))
+        x = s["spectrum"]["x_top"]
+        err, _ = stats.segment_error(x["alpha_segment_sd"], x["segments"])
+        context.append((s["T"], x["alpha"], err))
+    big = []
+    for p in large:
+        if p["summary"]:
+            al, err, _ = alpha(p)
+            big.append((p["T"], al, err))
+    fig = figure_alpha_T([r for r in [("T_s = 10,000, M = 10 (the paper campaign)", "#1f4e9c",
+                                       sorted(context)),
+                                      ("T_s = 40,000, M = 4", "#b5371f", sorted(big))] if r[2]],
+                         os.path.join(img, "alpha_T.png"), img)
+    if fig:
+        w(f"![alpha against T]({rel(fig)})")
+        w("")
+
+    # ---- B: the floor width and the avalanche time scales
+    w("## B. What sets alpha: the floor width and the avalanche time scales")
+    w("")
+    w("The follow-up (C. Urabe, arXiv:0706.3432): alpha depends on T and on the floor width w; "
+      "the surface is characterised by the lifetime of an avalanche, T_a, and the time needed "
+      "to cause one, T_c; it is fluid-like when T_a ~ T_c, solid-like when T_a << T_c, and "
+      "alpha is a function of T_c/T_a alone. Avalanches are found in K_l + K_r by the rule of "
+      "[analysis.md](analysis.md) (start above 0.05, end below 0.025, quiet spells under 1 time "
+      "unit merged); T_c/T_a is the ratio of the means, its error from theirs.")
+    w("")
+    width = [p for p in points if p["group"] == "width"]
+    w("| w | T | alpha | avalanches | T_a | T_c | T_c / T_a | active |")
+    w("|---|---|---|---|---|---|---|---|")
+    coll = []
+    for p in sorted(width, key=lambda q: (q["floor"], q["T"])):
+        if not p["summary"]:
+            w(f"| {p['floor']} | {fnum(p['T'])} | not run yet | | | | | |")
+            continue
+        al, err, dof = alpha(p)
+        av = p["summary"].get("avalanches")
+        if not av:
+            w(f"| {p['floor']} | {fnum(p['T'])} | {pm(al, err)} | not analysed | | | | |")
+            continue
+        ta, tc = av["T_a"], av["T_c"]
+        w(f"| {p['floor']} | {fnum(p['T'])} | {pm(al, err)} | {av['n_avalanches']} | "
+          f"{pm(ta['mean'], ta['mean_stderr'], 2)} | {pm(tc['mean'], tc['mean_stderr'], 2)} | "
+          f"{pm(av['T_c_over_T_a'], av['T_c_over_T_a_stderr'], 2)} | "
+          f"{100 * av['active_fraction']:.0f} % |")
+        if av["T_c_over_T_a"] is not None and err:
+            coll.append(dict(floor=p["floor"], T=p["T"], alpha=al, alpha_err=err,
+                             ratio=av["T_c_over_T_a"], ratio_err=av["T_c_over_T_a_stderr"]))
+    w("")
+    widths = sorted({p["floor"] for p in coll})
+    if len(coll) >= 4 and len(widths) >= 2:
+        fig = figure_collapse(coll, os.path.join(img, "collapse.png"), img)
+        w(f"![alpha against T_c/T_a]({rel(fig)})")
+        w("")
+        xs = [math.log(p["ratio"]) for p in coll]
+        ys = [p["alpha"] for p in coll]
+        es = [p["alpha_err"] for p in coll]
+        deg = 2 if len(coll) >= 6 else 1
+        coef, chi2, dof = stats.weighted_fit(xs, ys, es, deg)
+        ts = [math.log(p["T"]) for p in coll]
+        coef_t, chi2_t, dof_t = stats.weighted_fit(ts, ys, es, deg)
+        w(f"**Collapse.** One curve, alpha = polynomial of degree {deg} in ln(T_c/T_a), through "
+          f"all {len(coll)} points ({len(widths)} widths): chi2 = {chi2:.1f} for {dof} degrees "
+          f"of freedom, {'consistent with one curve' if stats.consistent(chi2, dof) else 'not one curve'}"
+          f" (the rule: chi2 <= dof + 2 sqrt(2 dof)). The same fit in ln T instead: chi2 = "
+          f"{chi2_t:.1f} for {dof_t}, "
+          f"{'consistent' if stats.consistent(chi2_t, dof_t) else 'not one curve'}: "
+          + ("T_c/T_a orders the widths where T alone does not."
+             if stats.consistent(chi2, dof) and not stats.consistent(chi2_t, dof_t) else
+             "T_c/T_a does not collapse the widths better than T alone."
+             if not stats.consistent(chi2, dof) else
+             "both collapse the points; the data do not tell the two apart."))
+        w("")
+    else:
+        w("The collapse test needs at least 4 analysed points on 2 widths.")
+        w("")
+
+    w("## C. The LAMMPS path at paper length")
+    w("")
+    w("Not run yet: the LAMMPS points of workflow/paper.yaml extended to M = 10 on 2 ranks.")
+    w("")
+    with open(a.out + ".tmp", "w") as f:
+        f.write("\n".join(L))
+    os.replace(a.out + ".tmp", a.out)
+    print(f"beyond: {len(done)} of {len(points)} points -> {a.out}")
+
+
+if __name__ == "__main__":
+    main(sys.argv)

@@ -1,0 +1,94 @@
+"""The error rule and the verdict rules of the generated reports, written once.
+
+Error of a point (one run of M segments): SD of the M single-segment alphas / sqrt(M), the
+standard error of the mean over segments, with M - 1 degrees of freedom. A verdict compares
+ours with a reference value at 95 % coverage: the interval is t(0.975, dof) times the error
+(Student's t; t = 12.7 for dof = 1, 4.30 for 2, 3.18 for 3, 2.26 for 9, 1.96 for many), so
+that "agrees" means the same with 2 segments as with 10.
+"""
+
+import math
+
+# two-sided 95 % quantiles of Student's t, t(0.975, dof), dof = 1 .. 30
+_T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+         2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+         2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
+
+
+def t975(dof):
+    """t(0.975, dof); the normal 1.960 beyond 30 degrees of freedom (dof > 30: within 2 %)."""
+    if dof is None or dof < 1:
+        raise ValueError(f"degrees of freedom {dof}: need at least 1")
+    if dof > len(_T975):
+        return 1.960
+    return _T975[int(dof) - 1]
+
+
+def segment_error(segment_sd, segments):
+    """The error of a point: SD over its segments / sqrt(M), and its degrees of freedom M - 1."""
+    if segments < 2:
+        return None, 0
+    return segment_sd / math.sqrt(segments), segments - 1
+
+
+def verdict(ours, err, dof, reference, reference_err=0.0):
+    """'agrees', 'differs' or 'not resolved' with the numbers: ours against a reference value at
+    95 % coverage. 'not resolved' when the interval is wider than the whole scale the claim is
+    about (err_scale), which the caller decides by passing reference=None."""
+    if ours is None or err is None or dof < 1:
+        return "not run yet"
+    sigma = math.hypot(err, reference_err or 0.0)
+    if sigma == 0:
+        return "n/a"
+    t = t975(dof)
+    n = abs(ours - reference) / sigma
+    if n <= t:
+        return f"agrees ({n:.1f} σ, 95 % interval ±{t * sigma:.2f})"
+    return f"differs ({ours - reference:+.2f}, {n:.1f} σ; 95 % interval ±{t * sigma:.2f})"
+
+
+def difference_verdict(diff, err, dof):
+    """Whether a difference (e.g. alpha(80) - alpha(60)) is resolved at 95 %: 'resolved' with its
+    sign, or 'not resolved' when zero lies inside the interval."""
+    if diff is None or err is None or dof < 1:
+        return "not run yet"
+    t = t975(dof)
+    if abs(diff) <= t * err:
+        return f"not resolved ({diff:+.3f} ± {err:.3f}, 95 % interval ±{t * err:.3f})"
+    return f"resolved: {'negative' if diff < 0 else 'positive'} ({diff:+.3f} ± {err:.3f})"
+
+
+def weighted_fit(xs, ys, errs, degree):
+    """Weighted least-squares polynomial y = sum c_k x^k, k = 0..degree: coefficients, chi2 and
+    degrees of freedom (n - degree - 1). Plain normal equations (a few points, a low degree)."""
+    n = degree + 1
+    a = [[0.0] * n for _ in range(n)]
+    b = [0.0] * n
+    for x, y, e in zip(xs, ys, errs):
+        w = 1.0 / (e * e)
+        p = [x ** k for k in range(n)]
+        for i in range(n):
+            b[i] += w * p[i] * y
+            for j in range(n):
+                a[i][j] += w * p[i] * p[j]
+    # Gauss-Jordan elimination with partial pivoting
+    m = [row[:] + [b[i]] for i, row in enumerate(a)]
+    for c in range(n):
+        piv = max(range(c, n), key=lambda r: abs(m[r][c]))
+        if abs(m[piv][c]) < 1e-300:
+            raise ValueError("weighted_fit: singular system (too few distinct x)")
+        m[c], m[piv] = m[piv], m[c]
+        for r in range(n):
+            if r != c:
+                f = m[r][c] / m[c][c]
+                for k in range(c, n + 1):
+                    m[r][k] -= f * m[c][k]
+    coef = [m[i][n] / m[i][i] for i in range(n)]
+    chi2 = sum(((y - sum(c * x ** k for k, c in enumerate(coef))) / e) ** 2
+               for x, y, e in zip(xs, ys, errs))
+    return coef, chi2, len(xs) - n
+
+
+def consistent(chi2, dof):
+    """chi2 within dof + 2 sqrt(2 dof) (about the 95 % point for a few to tens of dof)."""
+    return dof >= 1 and chi2 <= dof + 2 * math.sqrt(2 * dof)
