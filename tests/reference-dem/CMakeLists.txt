@@ -16,3 +16,10 @@ add_dependencies(reference_dem_tests sandpile-dem)
 sandpile_set_warnings(reference_dem_tests)
 gtest_discover_tests(reference_dem_tests TEST_PREFIX "reference-dem." DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS reference-dem)
+
+# SIGTERM mid-run, then resume: byte-identical series (the real executable, a real signal).
+add_test(NAME reference-dem.SigtermThenResumeGivesTheSameSeries
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sigterm_resume.sh $<TARGET_FILE:sandpile-dem>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sigterm)
+set_tests_properties(reference-dem.SigtermThenResumeGivesTheSameSeries PROPERTIES
+  LABELS reference-dem TIMEOUT 300)

@@ -1,5 +1,6 @@
 // sandpile-dem: command-line front end of the reference DEM.
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <exception>
@@ -8,6 +9,7 @@
 
 #include "core/simulation.hpp"
 #include "io/binary.hpp"
+#include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/run_outputs.hpp"
 
@@ -18,6 +20,51 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// SIGTERM (a scheduler's time limit, scancel) or SIGINT (Ctrl-C): the run stops after the step
+// in progress, writes its checkpoint and the series so far, and says how to resume.
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void request_stop(int signo)
+{
+  stop_signal = signo;
+}
+
+void catch_stop_signals()
+{
+  struct sigaction sa {};
+  sa.sa_handler = request_stop;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGINT, &sa, nullptr);
+}
+
+// What a stopped run leaves: the checkpoint (if one is asked for) and the series so far under
+// .partial names. Returns the exit status, 128 + the signal, as a shell reports a killed command.
+int stopped(const sandpile::dem::Simulation &sim, int signo)
+{
+  using namespace sandpile::dem;
+  const char *name = signo == SIGTERM ? "SIGTERM" : signo == SIGINT ? "SIGINT" : "a signal";
+  const Parameters &p = sim.params();
+  char at[160];
+  std::snprintf(at, sizeof at, "stopped by %s at t = %.17g (step %ld of %ld)", name, sim.time(),
+                sim.steps_done(), sim.total_steps());
+  std::fprintf(stderr, "\nsandpile-dem: %s\n", at);
+  if (!p.checkpoint.empty()) {
+    save_checkpoint(sim, p.checkpoint);
+    std::fprintf(stderr,
+                 "sandpile-dem: checkpoint written to %s; resume with the same command and "
+                 "--restart %s (the workflow does this itself)\n",
+                 p.checkpoint.c_str(), p.checkpoint.c_str());
+  } else {
+    std::fprintf(stderr, "sandpile-dem: no --checkpoint was given: this run cannot be resumed\n");
+  }
+  for (const auto &f : write_partial_series(sim, at))
+    std::fprintf(stderr, "sandpile-dem: the series so far, marked incomplete: %s\n", f.c_str());
+  std::fprintf(stderr, "sandpile-dem: no outputs of a finished run were written\n");
+  return 128 + signo;
+}
 
 std::string hms(double seconds)
 {
@@ -96,10 +143,11 @@ int main(int argc, char **argv)
     const auto t0 = Clock::now();
     const std::clock_t c0 = std::clock();
     const long step0 = sim.steps_done();
-    if (progress)
-      sim.run([&line](const Simulation &s) { line(s); });
-    else
-      sim.run();
+    catch_stop_signals();
+    const bool finished =
+        progress ? sim.run_until(&stop_signal, [&line](const Simulation &s) { line(s); })
+                 : sim.run_until(&stop_signal);
+    if (!finished) return stopped(sim, stop_signal);
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     const double cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     write_run_outputs(sim);

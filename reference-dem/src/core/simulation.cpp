@@ -162,12 +162,22 @@ void Simulation::after_step()
 
 void Simulation::run(const std::function<void(const Simulation &)> &progress)
 {
+  run_until(nullptr, progress);
+}
+
+bool Simulation::run_until(const volatile std::sig_atomic_t *stop,
+                           const std::function<void(const Simulation &)> &progress)
+{
   if (progress) progress(*this);
   while (step_ < total_steps_) {
     step();
-    if (progress && (step_ & 1023) == 0) progress(*this);
+    if ((step_ & 1023) == 0) {
+      if (progress) progress(*this);
+      if (stop && *stop) return false;
+    }
   }
   if (progress) progress(*this);
+  return true;
 }
 
 double Simulation::kinetic_energy() const

@@ -9,6 +9,7 @@
 // (io/checkpoint.hpp). The files of the run are written by io/run_outputs.hpp.
 #pragma once
 
+#include <csignal>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -38,6 +39,10 @@ public:
   // Advance to the end of the run (params.duration). `progress` is called now and then with
   // the current step (for the progress line).
   void run(const std::function<void(const Simulation &)> &progress = {});
+  // The same, stopping early (after a whole step) once *stop is non-zero, checked every 1024
+  // steps (a signal handler sets it: SIGTERM from a scheduler). True if the run finished.
+  bool run_until(const volatile std::sig_atomic_t *stop,
+                 const std::function<void(const Simulation &)> &progress = {});
   void step();
 
   // Add a mobile disc (tests, state files). Returns its index.

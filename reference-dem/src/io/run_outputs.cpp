@@ -1,5 +1,6 @@
 #include "io/run_outputs.hpp"
 
+#include <cstdio>
 #include <sstream>
 
 #include <sandpile/number.hpp>
@@ -66,11 +67,41 @@ void write_run_outputs(const Simulation &sim)
         sandpile::write_series_hdf5(name + ".h5", s);
     }
   }
+  // a finished run supersedes the series an earlier, stopped, attempt left (.partial)
+  for (const char *kind : {".top", ".energy"})
+    for (const char *ext : {".txt", ".h5"})
+      std::remove((p.output + ".partial" + kind + ext).c_str());
   if (!p.save_state.empty()) save_checkpoint(sim, p.save_state);
   if (!p.write_final.empty()) write_state_text(sim, p.write_final);
   if (!p.write_lammps_data.empty())
     write_lammps_data(p.write_lammps_data, sim.discs(),
                       p.diameters == DiameterDistribution::classes ? 1 + p.classes : 2, sim.time());
+}
+
+std::vector<std::string> write_partial_series(const Simulation &sim, const std::string &reason)
+{
+  const Parameters &p = sim.params();
+  auto parameters = run_parameters(sim);
+  parameters.emplace_back("incomplete", reason);
+  std::vector<std::string> written;
+  std::stringstream fs(p.formats);
+  std::string f;
+  while (std::getline(fs, f, ',')) {
+    for (const sandpile::Series *series : {&sim.top_series(), &sim.energy_series()}) {
+      sandpile::Series s = *series;
+      s.parameters = parameters;
+      const std::string name =
+          p.output + ".partial" + (series == &sim.top_series() ? ".top" : ".energy");
+      if (f == "txt") {
+        sandpile::write_series_text(name + ".txt", s);
+        written.push_back(name + ".txt");
+      } else {
+        sandpile::write_series_hdf5(name + ".h5", s);
+        written.push_back(name + ".h5");
+      }
+    }
+  }
+  return written;
 }
 
 void write_state_text(const Simulation &sim, const std::string &path)

@@ -17,6 +17,11 @@ class Simulation;
 std::vector<std::pair<std::string, std::string>> run_parameters(const Simulation &sim);
 // Every file the parameters ask for, each written atomically.
 void write_run_outputs(const Simulation &sim);
+
+// A run stopped before its end (a signal): the series so far as <output>.partial.top.* and
+// <output>.partial.energy.* (never under the names of a finished run), each with the parameter
+// "incomplete: <reason>". Returns the paths written.
+std::vector<std::string> write_partial_series(const Simulation &sim, const std::string &reason);
 // The mobile discs as a text state file (io/state_text.hpp).
 void write_state_text(const Simulation &sim, const std::string &path);
 
