@@ -270,34 +270,53 @@ TEST(FastNumber, AgreesBitForBitWithFromChars)
 // overlaps that hold a lightly loaded top disc) at y ~ 17, where LAMMPS's default %g keeps 4
 // decimals. Written with %.10g the contact and the pile are right; written with %g the rounded
 // centres are exactly one diameter apart, the contact is lost and the top is another disc.
-// The reader must warn about the second file, and only about it.
+// 20 discs in flight (at positions that need all their digits) give the reader something to
+// judge the precision by. The reader must warn about the second file, and only about it.
+namespace {
+
+// `floor_only_first`: a first snapshot of the floor alone (as inputs/sandpile.in dumps at t = 0),
+// at exactly representable positions.
+void write_precision_dump(const std::string &path, const char *fmt, bool floor_only_first = false)
+{
+  char line[256];
+  std::string s;
+  const std::string box = "ITEM: BOX BOUNDS pp fm pp\n-40 40\n-5 100\n-0.5 0.5\n"
+                          "ITEM: ATOMS id type x y vx vy omegaz radius mass\n";
+  if (floor_only_first) {
+    s += "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n20\n" + box;
+    for (int k = 0; k < 20; ++k) {
+      std::snprintf(line, sizeof line, "%d 1 %.10g 0 0 0 0 0.5 1\n", k + 1, k - 39.5);
+      s += line;
+    }
+  }
+  s += "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n42\n" + box;
+  for (int k = 0; k < 20; ++k) { // floor discs, far from the discs below
+    std::snprintf(line, sizeof line, "%d 1 %.10g 0 0 0 0 0.5 1\n", k + 1, k - 39.5);
+    s += line;
+  }
+  const double xs[2] = {5.0, 5.0}, ys[2] = {16.12344, 17.12341};
+  const long types[2] = {1, 2};
+  const std::string xy = std::string(fmt) + " " + fmt;
+  for (int k = 0; k < 2; ++k) {
+    std::snprintf(line, sizeof line, ("%d %ld " + xy + " 0 0 0 0.5 1\n").c_str(), 21 + k, types[k],
+                  xs[k], ys[k]);
+    s += line;
+  }
+  for (int k = 0; k < 20; ++k) { // in flight, 3 apart, high above the pile
+    std::snprintf(line, sizeof line, ("%d 2 " + xy + " 0 -1.5 0 0.45 0.81\n").c_str(), 23 + k,
+                  -30.0 + 3.0 * k + 0.1234567891 * (k % 7), 60.0 + 0.9876543219 * (k % 5));
+    s += line;
+  }
+  write_text(path, s);
+}
+
+} // namespace
+
 TEST(Dump, DefaultPrecisionDumpsGetAWarningNamingTheFix)
 {
   const std::string dir = fresh_dir();
-  auto write = [&](const std::string &name, const char *fmt) {
-    std::string s = "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n22\n"
-                    "ITEM: BOX BOUNDS pp fm pp\n-40 40\n-5 100\n-0.5 0.5\n"
-                    "ITEM: ATOMS id type x y vx vy omegaz radius mass\n";
-    char line[256];
-    for (int k = 0; k < 20; ++k) { // floor discs, far from the two below
-      std::snprintf(line, sizeof line, "%d 1 %d 0 0 0 0 0.5 1\n", k + 1, k - 30);
-      s += line;
-    }
-    const double xs[2] = {5.0, 5.0}, ys[2] = {16.12344, 17.12341};
-    const long types[2] = {1, 2};
-    for (int k = 0; k < 2; ++k) {
-      std::string f = "%d %ld ";
-      f += fmt;
-      f += " ";
-      f += fmt;
-      f += " 0 0 0 0.5 1\n";
-      std::snprintf(line, sizeof line, f.c_str(), 21 + k, types[k], xs[k], ys[k]);
-      s += line;
-    }
-    write_text(dir + "/" + name, s);
-  };
-  write("exact.dump", "%.10g");
-  write("rounded.dump", "%g");
+  write_precision_dump(dir + "/exact.dump", "%.10g");
+  write_precision_dump(dir + "/rounded.dump", "%g");
 
   const RecomputedSeries exact = recompute_from_dumps({dir + "/exact.dump"}, RecomputeOptions{});
   EXPECT_TRUE(exact.warnings.empty());
@@ -317,6 +336,28 @@ TEST(Dump, DefaultPrecisionDumpsGetAWarningNamingTheFix)
       recompute_from_dumps({dir + "/exact.dump", dir + "/rounded.dump"}, RecomputeOptions{});
   ASSERT_EQ(both.warnings.size(), 1U);
   EXPECT_NE(both.warnings[0].find("rounded.dump"), std::string::npos);
+}
+
+// inputs/sandpile.in's own dump starts with the floor alone, at x = -39.5 ... 39.5, y = 0: three
+// significant digits in any format. The precision is judged on the first snapshot with 20 discs
+// that are not floor discs, so our %.10g dump gets no warning and a %g one still gets one.
+TEST(Dump, PrecisionIsJudgedOnDiscsThatNeedDigitsNotOnTheFloor)
+{
+  const std::string dir = fresh_dir();
+  write_precision_dump(dir + "/ours.dump", "%.10g", true);
+  write_precision_dump(dir + "/default.dump", "%g", true);
+  const RecomputedSeries ours = recompute_from_dumps({dir + "/ours.dump"}, RecomputeOptions{});
+  EXPECT_EQ(ours.top.rows(), 2U);
+  EXPECT_TRUE(ours.warnings.empty()) << ours.warnings.front();
+  const RecomputedSeries def = recompute_from_dumps({dir + "/default.dump"}, RecomputeOptions{});
+  ASSERT_EQ(def.warnings.size(), 1U);
+  EXPECT_NE(def.warnings[0].find("default.dump"), std::string::npos);
+  // a dump of the floor alone cannot be judged: no warning
+  write_text(dir + "/floor.dump", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n"
+                                  "ITEM: BOX BOUNDS pp fm pp\n-40 40\n-5 100\n-0.5 0.5\n"
+                                  "ITEM: ATOMS id type x y vx vy omegaz radius mass\n"
+                                  "1 1 -39.5 0 0 0 0 0.5 1\n");
+  EXPECT_TRUE(recompute_from_dumps({dir + "/floor.dump"}, RecomputeOptions{}).warnings.empty());
 }
 
 // Found while writing the dump fuzz target (tests/fuzz/fuzz_dump.cpp): the arrays were sized

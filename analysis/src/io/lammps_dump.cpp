@@ -54,10 +54,11 @@ struct DumpReader::Impl {
   std::string path;
   int floor_type = 1;
   std::optional<LineReader> lines;
-  // Precision of the coordinates as written, from the file's first snapshot.
-  bool first_snapshot_read = false;
+  // Precision of the coordinates as written, judged on the file's first snapshot with at least
+  // low_precision_min_atoms discs that are not floor discs: the floor (and a snapshot of it
+  // alone) sits at exactly representable positions (x = -39.5, y = 0) whatever the format.
+  bool precision_judged = false;
   int coordinate_digits = 0;
-  std::size_t first_snapshot_atoms = 0;
 
   [[noreturn]] void fail(const std::string &problem) const
   {
@@ -132,8 +133,7 @@ int DumpReader::coordinate_digits() const
 
 bool DumpReader::low_precision() const
 {
-  return impl_->first_snapshot_read && impl_->first_snapshot_atoms >= low_precision_min_atoms &&
-         impl_->coordinate_digits <= low_precision_digits;
+  return impl_->precision_judged && impl_->coordinate_digits <= low_precision_digits;
 }
 
 std::string low_precision_warning(const std::string &path, int digits)
@@ -274,6 +274,8 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
   size_arrays(std::min<std::size_t>(n, 1 << 16));
   static const char *field_name[] = {"id", "type",   "x",      "y",   "vx",
                                      "vy", "omegaz", "radius", "mass"};
+  int snapshot_digits = 0;         // most significant digits of a non-floor disc's x or y
+  std::size_t snapshot_mobile = 0; // non-floor discs
   for (std::size_t i = 0; i < n; ++i) {
     if (i == s.x.size()) size_arrays(std::min(n, 2 * i));
     if (!d.next_line(line))
@@ -285,6 +287,7 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
     const char *p = line.data(), *e = p + line.size();
     double mass = -1;
     long type = 0;
+    int atom_digits = 0;
     for (std::size_t k = 0; k < needed_fields; ++k) {
       while (p < e && is_blank(*p)) ++p;
       const char *b = p;
@@ -302,13 +305,11 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
         break;
       case F_X:
         s.x[i] = d.parse_double(b, p, field_name[F_X]);
-        if (!d.first_snapshot_read)
-          d.coordinate_digits = std::max(d.coordinate_digits, significant_digits(b, p));
+        if (!d.precision_judged) atom_digits = std::max(atom_digits, significant_digits(b, p));
         break;
       case F_Y:
         s.y[i] = d.parse_double(b, p, field_name[F_Y]);
-        if (!d.first_snapshot_read)
-          d.coordinate_digits = std::max(d.coordinate_digits, significant_digits(b, p));
+        if (!d.precision_judged) atom_digits = std::max(atom_digits, significant_digits(b, p));
         break;
       case F_VX:
         s.vx[i] = d.parse_double(b, p, field_name[F_VX]);
@@ -342,6 +343,10 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
     }
     snap.type[i] = type;
     s.fixed[i] = type == d.floor_type ? 1 : 0;
+    if (!s.fixed[i]) {
+      snapshot_digits = std::max(snapshot_digits, atom_digits);
+      ++snapshot_mobile;
+    }
     if (scaled_x) s.x[i] = box[0][0] + s.x[i] * (box[0][1] - box[0][0]);
     if (scaled_y) s.y[i] = box[1][0] + s.y[i] * (box[1][1] - box[1][0]);
     // The pile rule needs the positions' span to be a finite double (measure_pile refuses it
@@ -353,8 +358,10 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
              (scaled_x || scaled_y ? " (scaled coordinates times the box)" : ""));
     }
   }
-  if (!d.first_snapshot_read) d.first_snapshot_atoms = static_cast<std::size_t>(n);
-  d.first_snapshot_read = true;
+  if (!d.precision_judged && snapshot_mobile >= low_precision_min_atoms) {
+    d.precision_judged = true;
+    d.coordinate_digits = snapshot_digits;
+  }
   return true;
 }
 
@@ -375,6 +382,7 @@ bool DumpSequence::next(DumpSnapshot &snap)
     if (!reader_) {
       reader_ = std::make_unique<DumpReader>(paths_[file_], floor_type_);
       in_file_ = 0;
+      precision_warned_ = false;
     }
     if (!reader_->next(snap)) {
       if (in_file_ == 0) throw DumpError(paths_[file_] + ": no snapshot in the file");
@@ -385,8 +393,10 @@ bool DumpSequence::next(DumpSnapshot &snap)
       continue;
     }
     ++in_file_;
-    if (in_file_ == 1 && reader_->low_precision())
+    if (!precision_warned_ && reader_->low_precision()) {
       warnings_.push_back(low_precision_warning(paths_[file_], reader_->coordinate_digits()));
+      precision_warned_ = true;
+    }
     if (have_previous_ && snap.timestep == previous_) {
       ++skipped_duplicates_;
       continue;

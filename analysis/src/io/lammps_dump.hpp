@@ -54,10 +54,12 @@ public:
   std::size_t bytes() const;      // size of the file on disk
   std::size_t text_bytes() const; // dump text read so far (decompressed, for a gzip file)
   bool compressed() const;
-  // Most significant digits of an x or y value in the file's first snapshot (0 before it).
+  // Most significant digits of a non-floor disc's x or y in the file's first snapshot with at
+  // least low_precision_min_atoms non-floor discs (0 before such a snapshot is read). The floor
+  // discs do not count: they sit at exactly representable positions in any format.
   int coordinate_digits() const;
-  // The first snapshot holds at least low_precision_min_atoms atoms and no coordinate with
-  // more than low_precision_digits significant digits: written with LAMMPS's default %g.
+  // That snapshot has no such coordinate with more than low_precision_digits significant
+  // digits: written with LAMMPS's default %g. False until such a snapshot is read.
   bool low_precision() const;
   static constexpr int low_precision_digits = 6;
   static constexpr std::size_t low_precision_min_atoms = 20;
@@ -94,6 +96,7 @@ private:
   std::vector<std::string> paths_;
   int floor_type_;
   std::size_t file_ = 0, in_file_ = 0, snapshots_ = 0, skipped_duplicates_ = 0;
+  bool precision_warned_ = false; // the current file's precision warning is given
   std::size_t bytes_done_ = 0, text_bytes_done_ = 0;
   std::unique_ptr<DumpReader> reader_;
   bool have_previous_ = false;
