@@ -71,7 +71,8 @@ struct PaperContactLaw {
       // The same Theta, applied only to a change that would increase |u_t| (-slip of the sign
       // of u_t): a spring at the limit is held, and relaxes as soon as the slip reverses.
       // (| not ||: no branch, so that the pair loop vectorises)
-      const bool below = std::fabs(u_t)<u_limit, relaxing = u_t * slip> 0.0;
+      const bool below = std::fabs(u_t) < u_limit;
+      const bool relaxing = u_t * slip > 0.0;
       rate = (below | relaxing) ? -slip : 0.0;
     } else {
       // Cundall-Strack: the spring is cut back so that |f_t| <= mu |f_n|, and keeps sliding.
