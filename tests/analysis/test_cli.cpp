@@ -388,6 +388,21 @@ TEST(Cli, SweepTabulatesAlphaAgainstT)
   EXPECT_NE(slurp(dir + "/s/sweep.tsv").find("# T runs alpha_mean"), std::string::npos);
 }
 
+// One run per T: the spread over runs is undefined, and says so (null in sweep.json, not 0);
+// the segments used are printed (sweep splits each run into --segments M, 10 by default).
+TEST(Cli, SweepOfSingleRunsLeavesTheRunSpreadUndefined)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/a", 2.0, 11, 10000);
+  const Result r =
+      run(dir, "sweep '" + dir + "/a' --by T --segments 4 --no-plots --out '" + dir + "/s'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("SD over runs: undefined (one run)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("M = 4 segments of 2500 time units"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(slurp(dir + "/s/sweep.json"));
+  EXPECT_TRUE(j["rows"][0]["alpha_run_sd"].is_null());
+}
+
 TEST(Cli, RecomputeFromDumpsWritesSeries)
 {
   const std::string dir = fresh_dir();

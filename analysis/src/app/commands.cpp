@@ -435,9 +435,18 @@ int command_sweep(const std::vector<std::string> &argv)
     out.add(plot_sweep(rows, by, out.path("").substr(0, out.path("").size() - 1)));
   write_json(out.path("sweep.json"), sweep_json(by, rows, runs, o)); // last: marks a finished sweep
   out.add(out.path("sweep.json"));
-  for (const auto &r : rows)
-    std::printf("%s = %-8g runs = %zu  alpha = %+.4f  SD over runs = %.4f  mean stderr = %.4f\n",
-                by.c_str(), r.value, r.runs, r.alpha_mean, r.alpha_run_sd, r.alpha_stderr_mean);
+  for (const auto &r : rows) {
+    std::printf("%s = %-8g runs = %zu  alpha = %+.4f  ", by.c_str(), r.value, r.runs, r.alpha_mean);
+    if (r.runs > 1)
+      std::printf("SD over runs = %.4f", r.alpha_run_sd);
+    else
+      std::printf("SD over runs: undefined (one run)");
+    std::printf("  mean stderr = %.4f  segment SD = %.4f\n", r.alpha_stderr_mean,
+                r.alpha_segment_sd);
+  }
+  if (!runs.empty())
+    std::printf("each run split into M = %zu segments of %g time units (--segments)\n",
+                runs.front().x_top.spectrum.segments, runs.front().x_top.spectrum.segment_length);
   out.finish();
   return 0;
 }

@@ -7,6 +7,8 @@
 
 #include <cstdio>
 
+#include <cmath>
+
 namespace sandpile {
 
 void write_sweep_tsv(const std::string &path, const std::string &by, const std::string &column,
@@ -58,12 +60,14 @@ nlohmann::json sweep_json(const std::string &by, const std::vector<SweepRow> &ro
   j["rows"] = nlohmann::json::array();
   j["runs"] = nlohmann::json::array();
   for (const auto &r : rows)
-    j["rows"].push_back({{by, r.value},
-                         {"runs", r.runs},
-                         {"alpha_mean", r.alpha_mean},
-                         {"alpha_run_sd", r.alpha_run_sd},
-                         {"alpha_stderr_mean", r.alpha_stderr_mean},
-                         {"alpha_segment_sd", r.alpha_segment_sd}});
+    j["rows"].push_back(
+        {{by, r.value},
+         {"runs", r.runs},
+         {"alpha_mean", r.alpha_mean},
+         {"alpha_run_sd",
+          std::isfinite(r.alpha_run_sd) ? nlohmann::json(r.alpha_run_sd) : nlohmann::json(nullptr)},
+         {"alpha_stderr_mean", r.alpha_stderr_mean},
+         {"alpha_segment_sd", r.alpha_segment_sd}});
   for (const auto &r : runs) {
     nlohmann::json rj = spectrum_json(r.x_top, options);
     rj["top"] = r.top_path;

@@ -56,7 +56,7 @@ std::vector<SweepRow> sweep_table(const std::vector<SweepRun> &runs)
     row.alpha_segment_sd /= n;
     double var = 0;
     for (const auto *r : group) var += std::pow(r->x_top.fit.alpha - row.alpha_mean, 2);
-    row.alpha_run_sd = group.size() > 1 ? std::sqrt(var / (n - 1)) : 0.0;
+    row.alpha_run_sd = group.size() > 1 ? std::sqrt(var / (n - 1)) : std::nan("");
     rows.push_back(row);
   }
   return rows;

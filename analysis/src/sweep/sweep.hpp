@@ -22,7 +22,7 @@ struct SweepRow {
   double value = 0;
   std::size_t runs = 0;
   double alpha_mean = 0;
-  double alpha_run_sd = 0;      // SD over runs (0 for one run)
+  double alpha_run_sd = 0;      // SD over runs (NaN for one run: undefined)
   double alpha_stderr_mean = 0; // mean of the runs' fit standard errors
   double alpha_segment_sd = 0;  // mean of the runs' single-segment SDs
 };
