@@ -22,6 +22,9 @@ import sys
 
 import yaml
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import stats  # noqa: E402  (the error rule and the verdicts, written once)
+
 # The paper's claims (Urabe 2005): value, its uncertainty where the paper gives one.
 PAPER_PLATEAU = (-1.43, 0.03)  # 10 < T < 60
 SIGMAS_AGREE = 2.0
@@ -129,20 +132,15 @@ def find(points, **kw):
 
 
 def combine(ps):
-    """Mean alpha over runs of one point; error: max(segment error / sqrt(runs), run SD /
-    sqrt(runs)); also returns the run SD (None with one run)."""
-    vals = [alpha_err(p) for p in ps if p["summary"]]
-    vals = [v for v in vals if v[0] is not None]
-    if not vals:
-        return None, None, None, 0
-    a = [v[0] for v in vals]
-    e = [v[1] for v in vals]
-    mean = statistics.mean(a)
-    err = statistics.mean(e) / math.sqrt(len(a))
-    sd = statistics.stdev(a) if len(a) > 1 else None
-    if sd is not None:
-        err = max(err, sd / math.sqrt(len(a)))
-    return mean, err, sd, len(a)
+    """Mean alpha over the runs of one point with the error rule of stats.combine_runs: mean,
+    error, SD over runs (None with one run), runs, degrees of freedom of the error."""
+    runs = []
+    for p in ps:
+        x = spectrum(p)
+        if x and x["alpha"] is not None:
+            runs.append((x["alpha"], x["alpha_segment_sd"], x["segments"]))
+    mean, err, dof, sd, n = stats.combine_runs(runs)
+    return mean, err, sd, n, dof
 
 
 def constancy(vals):
@@ -155,17 +153,11 @@ def constancy(vals):
     return chi2, dof, chi2 <= dof + 2 * math.sqrt(2 * dof)
 
 
-def verdict(ours, err, paper, paper_err=0.0):
+def verdict(ours, err, paper, paper_err=0.0, dof=None):
+    """stats.verdict: 95 % coverage with Student's t for dof degrees of freedom (None: many)."""
     if ours is None:
         return "not run yet"
-    sigma = math.hypot(err or 0.0, paper_err or 0.0)
-    d = ours - paper
-    if sigma == 0:
-        return "n/a"
-    n = abs(d) / sigma
-    if n <= SIGMAS_AGREE:
-        return f"agrees ({n:.1f} σ)"
-    return f"differs by {n:.1f} σ ({d:+.2f})"
+    return stats.verdict(ours, err, dof if dof else 1000, paper, paper_err)
 
 
 # --- spectra in parts ------------------------------------------------------------------------
@@ -270,7 +262,7 @@ def figure_alpha(points, by, fixed, out, paper_lines):
         path = os.path.join(tmpdir, f".alpha_{by}_{setup}_{M}.dat")
         with open(path, "w") as f:
             for v, ps in sorted(vals.items()):
-                a, e, _, _ = combine(ps)
+                a, e, _, _, _ = combine(ps)
                 if a is not None:
                     f.write(f"{v} {a} {e}\n")
         files.append(path)
@@ -581,12 +573,18 @@ def main(argv):
       f"H = {cfg['pile']['dem']['H']}), discards a transient of {fnum(cfg['transient'])} time "
       f"units, then records M segments of T_s = {fnum(cfg['segment_length'])} (x_top every "
       "time unit, K_l and K_r every 0.1). alpha is the least-squares slope of log S against "
-      "log f over 5/T_s <= f <= 1/(2T). **Error bars** are the SD of the M single-segment "
-      "alphas divided by sqrt(M) (the error of the mean over segments); where a point has "
-      "several seeds, the larger of that and the SD over seeds divided by sqrt(seeds). A "
-      f"verdict *agrees* when ours and the paper's differ by at most {SIGMAS_AGREE:g} σ "
-      "(σ: ours and the paper's error in quadrature; the paper gives an error only for the "
-      "plateau, so elsewhere σ is ours alone).")
+      "log f over 5/T_s <= f <= 1/(2T). **Error bars** (one rule, `workflow/scripts/stats.py`, "
+      "also used by the tables): the SD of the M single-segment alphas divided by sqrt(M), the "
+      "error of the mean over segments, with M - 1 degrees of freedom; where a point has "
+      "several seeds, the error of the mean over all their segments (each run's error "
+      "combined in quadrature and divided by the number of runs), or the SD over seeds "
+      "divided by sqrt(seeds) with seeds - 1 degrees of freedom when that is larger. Beside "
+      "it the tables give the single-segment SD itself, which is what the paper's Fig. 4 "
+      "error bars are. A verdict *agrees* when ours and the paper's differ by no more than "
+      "the 95 % interval, t(0.975, dof) σ (Student's t: 12.7 σ for M = 2, 3.18 for M = 4, "
+      "2.26 for M = 10, 1.96 for many; σ: ours and the paper's error in quadrature; the paper "
+      "gives an error only for the plateau, so elsewhere σ is ours alone); *not resolved* "
+      "when a difference the claim is about lies inside its 95 % interval.")
     w("")
 
     # ---- the table of claims
@@ -611,12 +609,16 @@ def main(argv):
     def alpha_claim(T, H, paper, paper_err=0.0):
         cells = []
         for setup, _ in engines:
-            m, e, sd, n = point_alpha(setup, T, H)
+            m, e, sd, n, dof = point_alpha(setup, T, H)
             if m is None:
                 cells.append(absent(setup, (T, H)))
                 continue
-            runs = f", {n} seeds, SD {sd:.3f}" if n > 1 else ""
-            cells.append((pm(m, e) + runs, verdict(m, e, paper, paper_err)))
+            ps = [p for p in find(points, setup=setup, T=T, H=H) if p["summary"]]
+            M = ps[0]["M"] if ps else 0
+            seg_sd = spectrum(ps[0])["alpha_segment_sd"] if ps else None
+            runs = f", {n} seeds, SD over seeds {sd:.3f}" if n > 1 else ""
+            cells.append((pm(m, e) + f" (M = {M}, segment SD {fmt_num(seg_sd)}{runs})",
+                          verdict(m, e, paper, paper_err, dof)))
         return cells
 
     claim("alpha at T = 2, H = 20 (close to -1)", "≈ -1", alpha_claim(2, 20, -1.0))
@@ -626,32 +628,35 @@ def main(argv):
     # Fig. 3: at T = 80 (H = 110) the exponent is below -1
     cells = []
     for setup, _ in engines:
-        m, e, _, _ = point_alpha(setup, 80, 110)
+        m, e, _, _, dof = point_alpha(setup, 80, 110)
         if m is None:
             cells.append(absent(setup, (80, 110)))
             continue
-        cells.append((pm(m, e), "agrees" if m + 1 < -SIGMAS_AGREE * e else
-                      f"differs ({(m + 1) / e:+.1f} σ from -1)"))
+        t = stats.t975(dof)
+        cells.append((pm(m, e), f"agrees ({(m + 1) / e:+.1f} σ from -1)" if m + 1 < -t * e else
+                      f"not resolved ({(m + 1) / e:+.1f} σ from -1, inside t = {t:.2f})"
+                      if m + 1 < 0 else f"differs ({(m + 1) / e:+.1f} σ from -1)"))
     claim("alpha at T = 80, H = 110 below -1 (Fig. 3)", "< -1", cells)
     # decrease beyond 60
     cells = []
     for setup, _ in engines:
-        m60, e60, _, _ = point_alpha(setup, 60, 20)
-        m80, e80, _, _ = point_alpha(setup, 80, 20)
+        m60, e60, _, _, dof60 = point_alpha(setup, 60, 20)
+        m80, e80, _, _, dof80 = point_alpha(setup, 80, 20)
         if m60 is None or m80 is None:
             cells.append(absent(setup, (60, 20), (80, 20)))
             continue
         d, s = m80 - m60, math.hypot(e60, e80)
+        dv = stats.difference_verdict(d, s, min(dof60, dof80))
         cells.append((f"alpha(80) - alpha(60) = {pm(d, s)}",
-                      "agrees" if d < -SIGMAS_AGREE * s else
-                      f"differs (decrease {(-d / s):.1f} σ)" if d < 0 else "differs (no decrease)"))
+                      "agrees (a decrease resolved)" if dv.startswith("resolved: negative") else
+                      dv if dv.startswith("not resolved") else "differs (an increase)"))
     claim("alpha decreases beyond T = 60 (H = 20)", "decreases", cells)
     # insensitive to H
     cells = []
     for setup, _ in engines:
         vals = []
         for H in (20, 40, 60, 80, 110):
-            m, e, _, _ = point_alpha(setup, 2, H)
+            m, e, _, _, _ = point_alpha(setup, 2, H)
             if m is not None:
                 vals.append((H, m, e))
         if len(vals) < 2:
@@ -681,6 +686,10 @@ def main(argv):
                       "agrees" if constant else "differs (depends on H)"))
     claim("... at long times: alpha over 5/T_s..0.01 insensitive to H (T = 2)", "insensitive",
           cells)
+
+    def seed_note(ps):
+        """Rows that read one run of a point with several seeds say which."""
+        return f" (seed {ps[0]['seed']}, 1 of {len(ps)} seeds)" if len(ps) > 1 else ""
 
     def t2h(setup, H=20, M=None):
         ps = [p for p in find(points, setup=setup, T=2, H=H) if p["summary"]]
@@ -725,7 +734,7 @@ def main(argv):
                 continue
             sw = ps[0]["summary"]["switching"]
             v, e = sw.get(key), sw.get(err_key) if err_key else None
-            cells.append((pm(v, e), verdict(v, e, paper) if v is not None else "n/a"))
+            cells.append((pm(v, e) + seed_note(ps), verdict(v, e, paper) if v is not None else "n/a"))
         return cells
 
     cells = []
@@ -736,7 +745,8 @@ def main(argv):
             continue
         k = ps[0]["summary"]["spectrum"]["K"]
         e = k["alpha_segment_sd"] / math.sqrt(k["segments"])
-        cells.append((pm(k["alpha"], e), verdict(k["alpha"], e, -1.0)))
+        cells.append((pm(k["alpha"], e) + seed_note(ps),
+                      verdict(k["alpha"], e, -1.0, dof=k["segments"] - 1)))
     claim("alpha_K of K(t), T = 2, H = 20, over 5/T_s..1/(2T) (close to -1)", "≈ -1", cells)
     cells = []
     for setup, _ in engines:
@@ -746,8 +756,10 @@ def main(argv):
             cells.append(absent(setup, (2, 20)))
             continue
         b_, e_ = fit_slope(read_tsv(path), 5.0 / float(cfg["segment_length"]), 0.01)
-        cells.append((pm(b_, e_), verdict(b_, e_, -1.0) if b_ is not None else "n/a"))
-    claim("alpha_K of K(t) at long times, T = 2, H = 20: 5/T_s..0.01 (log-binned spectrum; "
+        cells.append((pm(b_, e_) + seed_note(ps),
+                      verdict(b_, e_, -1.0) if b_ is not None else "n/a"))
+    claim("alpha_K of K(t) at long times, T = 2, H = 20: 5/T_s..0.01 (log-binned spectrum, "
+          "least-squares error: no per-segment fit of a part of the range; "
           "\"-1 in the long time scale\")", "≈ -1", cells)
     # P(K=-1|x_top) increasing
     cells = []
@@ -769,9 +781,15 @@ def main(argv):
         my = sum(wi * y for wi, y in zip(wts, ys)) / sw_
         sxx = sum(wi * (x - mx) ** 2 for wi, x in zip(wts, xs))
         slope = sum(wi * (x - mx) * (y - my) for wi, x, y in zip(wts, xs, ys)) / sxx
-        se = 1 / math.sqrt(sxx)
-        cells.append((f"slope dP/dx_top = {pm(slope, se, 4)} over {len(bins)} bins",
-                      "agrees" if slope > SIGMAS_AGREE * se else "differs"))
+        # The bins' binomial errors treat the ~100,000 matched samples (one per time unit) as
+        # independent; K(t) holds its value for tens of time units, so the error is taken from
+        # blocks of the median-filter width W instead: counts / W, errors x sqrt(W).
+        width = ps[0]["summary"]["switching"]["median_filter_width"]
+        se = math.sqrt(width) / math.sqrt(sxx)
+        cells.append((f"slope dP/dx_top = {pm(slope, se, 3)} over {len(bins)} bins (error from "
+                      f"blocks of the median width, {width:g} time units){seed_note(ps)}",
+                      "agrees" if slope > stats.t975(len(bins) - 2) * se else
+                      "not resolved" if slope > 0 else "differs"))
     claim("P(K = -1 given x_top) increases with x_top (T = 2, H = 20)", "increases", cells)
     claim("D of p(tau'), median filter 60, T = 2, H = 40, least squares", "≈ -2",
           switching_claim(40, "D_lsq", "D_lsq_stderr", -2.0))
@@ -785,8 +803,12 @@ def main(argv):
         if not sw or sw.get("D_mle_ks_p_value") is None:
             cells.append(absent(setup, (2, 40)) if not ps else ("n/a", "—"))
             continue
-        txt = (f"KS p = {sw['D_mle_ks_p_value']:.2f} ({sw['D_mle_bootstrap_sets']} bootstrap "
-               f"sets; tail {sw.get('n_tail_mle')} of {sw.get('n_waiting_times')}, "
+        sets = sw["D_mle_bootstrap_sets"]
+        k_ = round(sw["D_mle_ks_p_value"] * sets)
+        digits = max(2, math.ceil(math.log10(sets))) if sets > 1 else 2
+        txt = (f"KS p = {sw['D_mle_ks_p_value']:.{digits}f} ({k_} of {sets} "
+               f"bootstrap sets at least as far; tail {sw.get('n_tail_mle')} of "
+               f"{sw.get('n_waiting_times')}, "
                f"tau' >= {fmt_num(sw.get('tau_min_mle'), 0)})")
         lr = []
         for alt in ("exponential", "lognormal"):
@@ -800,7 +822,8 @@ def main(argv):
                       "power law rejected (p <= 0.1)"))
     claim("p(tau') is a power law (T = 2, H = 40): KS bootstrap p-value, likelihood ratios "
           "(R > 0 favours the power law)", "power law", cells)
-    # alpha + D
+    # alpha + D: alpha_K over the whole fit range (error: segment SD / sqrt(M), the rule of
+    # alpha) and at long times (log-binned, least-squares error), each with D_lsq and D_mle
     cells = []
     for setup, _ in engines:
         ps = t2h(setup, 40)
@@ -808,17 +831,22 @@ def main(argv):
             cells.append(absent(setup, (2, 40)))
             continue
         sw = ps[0]["summary"]["switching"]
-        parts = []
-        verdicts = []
-        for label, a_key, d_key in (("alpha_K + D_lsq", "alpha_K", "D_lsq"),
-                                    ("alpha_K + D_mle", "alpha_K", "D_mle")):
-            av, dv = sw.get(a_key), sw.get(d_key)
-            if av is None or dv is None:
-                continue
-            e = math.hypot(sw.get(a_key + "_stderr") or 0, sw.get(d_key + "_stderr") or 0)
-            parts.append(f"{label} = {pm(av + dv, e)}")
-            verdicts.append(verdict(av + dv, e, -3.0))
-        cells.append(("; ".join(parts) or "n/a", "; ".join(verdicts) or "—"))
+        k = ps[0]["summary"]["spectrum"]["K"]
+        whole = (k["alpha"], k["alpha_segment_sd"] / math.sqrt(k["segments"]))
+        path = os.path.join(ps[0]["dir"], "spectrum_K.tsv")
+        longt = fit_slope(read_tsv(path), 5.0 / float(cfg["segment_length"]), 0.01) \
+            if os.path.exists(path) else (None, None)
+        parts, verdicts = [], []
+        for a_label, (av, ae) in (("alpha_K (whole range)", whole),
+                                  ("alpha_K (long times)", longt)):
+            for d_label, d_key in (("D_lsq", "D_lsq"), ("D_mle", "D_mle")):
+                dv = sw.get(d_key)
+                if av is None or dv is None:
+                    continue
+                e = math.hypot(ae or 0, sw.get(d_key + "_stderr") or 0)
+                parts.append(f"{a_label} {av:.3f} + {d_label} {dv:.3f} = {pm(av + dv, e)}")
+                verdicts.append(verdict(av + dv, e, -3.0))
+        cells.append(("; ".join(parts) + seed_note(ps) or "n/a", "; ".join(verdicts) or "—"))
     claim("alpha + D = -3 (T = 2, H = 40; alpha of K(t))", "-3", cells)
 
     w("## The paper's claims beside ours")
@@ -828,6 +856,12 @@ def main(argv):
     w("|" + "---|" * (2 + 2 * len(engines)))
     for text, paper, cells in rows:
         w(f"| {text} | {paper} |" + "".join(f" {c[0]} | {c[1]} |" for c in cells))
+    w("")
+    w("**alpha + D = -3.** With alpha_K over the paper's whole fit range the sum agrees with -3 "
+      "(least squares D) or nearly (MLE D), but that alpha_K is itself not the paper's -1 (the "
+      "alpha_K row above): the agreement comes from two deviations that cancel. With the "
+      "long-time alpha_K, the one that is close to -1 at T = 2, H = 20, the sums are about 4 σ "
+      "above -3.")
     w("")
     lam = [p for p in done if p["engine"] == "lammps"]
     if lam:

@@ -31,6 +31,30 @@ def segment_error(segment_sd, segments):
     return segment_sd / math.sqrt(segments), segments - 1
 
 
+def combine_runs(runs):
+    """Several independent runs of one point, each (alpha, segment_sd, M): the mean alpha, its
+    error, the error's degrees of freedom, the SD over runs (None for one run) and the number
+    of runs. The error is that of the mean over all the runs' segments, sqrt(sum e_i^2) / n
+    with e_i = segment_sd_i / sqrt(M_i) (sum of M_i - 1 degrees of freedom); with several runs,
+    the SD over runs / sqrt(n) (n - 1 degrees of freedom) when that is larger."""
+    runs = [r for r in runs if r[0] is not None]
+    n = len(runs)
+    if n == 0:
+        return None, None, 0, None, 0
+    mean = sum(r[0] for r in runs) / n
+    errs = [segment_error(sd, M)[0] for _, sd, M in runs]
+    if any(e is None for e in errs):
+        return mean, None, 0, None, n
+    err = math.sqrt(sum(e * e for e in errs)) / n
+    dof = sum(M - 1 for _, _, M in runs)
+    run_sd = None
+    if n > 1:
+        run_sd = math.sqrt(sum((r[0] - mean) ** 2 for r in runs) / (n - 1))
+        if run_sd / math.sqrt(n) > err:
+            err, dof = run_sd / math.sqrt(n), n - 1
+    return mean, err, dof, run_sd, n
+
+
 def verdict(ours, err, dof, reference, reference_err=0.0):
     """'agrees', 'differs' or 'not resolved' with the numbers: ours against a reference value at
     95 % coverage. 'not resolved' when the interval is wider than the whole scale the claim is

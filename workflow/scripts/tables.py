@@ -7,9 +7,10 @@ Reads every RESULTS/<setup>/<point>/summary.json, groups the runs of one setup (
 Coulomb rule, diameters), one number of segments M and one value of the other parameter,
 and writes one row per value of the swept one (T or H): the mean alpha over runs, the SD
 over runs (empty with one run), the mean least-squares standard error, the mean SD of the
-single-segment alphas and the error bar the report draws: the single-segment SD divided
-by sqrt(M) (the error of the mean of M segments), or the SD over runs divided by
-sqrt(runs) when there are several runs and that is larger. Groups with one value of the
+single-segment alphas and the error bar the report draws, stats.combine_runs: the
+single-segment SD divided by sqrt(M) (the error of the mean of M segments; with several
+runs, of the mean over all their segments), or the SD over runs divided by sqrt(runs) when
+there are several runs and that is larger. Groups with one value of the
 swept parameter are left out. The same grouping as `sandpile-analyze sweep`, read from the
 summaries so that the raw series are not needed. Written to OUT.tmp, then renamed.
 """
@@ -20,6 +21,9 @@ import math
 import os
 import statistics
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import stats  # noqa: E402  (the error rule, shared with the reports)
 
 
 def load(results):
@@ -50,11 +54,9 @@ def rows(runs, by):
             continue
         for v, rs in sorted(values.items()):
             a = [r["alpha"] for r in rs]
-            run_sd = statistics.stdev(a) if len(a) > 1 else None
             seg_sd = statistics.mean(r["segment_sd"] for r in rs)
-            err = seg_sd / math.sqrt(M)
-            if run_sd is not None:
-                err = max(err, run_sd / math.sqrt(len(a)))
+            _, err, _, run_sd, _ = stats.combine_runs(
+                [(r["alpha"], r["segment_sd"], r["M"]) for r in rs])
             out.append(dict(setup=setup, M=M, other=o, value=v, runs=len(a),
                             alpha=statistics.mean(a), run_sd=run_sd,
                             stderr=statistics.mean(r["stderr"] for r in rs),

@@ -22,6 +22,21 @@ class Stats(unittest.TestCase):
         self.assertEqual(stats.segment_error(0.2, 4), (0.1, 3))
         self.assertEqual(stats.segment_error(0.2, 1), (None, 0))
 
+    def test_combine_runs(self):
+        # one run: segment SD / sqrt(M), M - 1 dof, no run SD
+        self.assertEqual(stats.combine_runs([(-1.0, 0.2, 4)]), (-1.0, 0.1, 3, None, 1))
+        # two runs that agree: the error of the mean of their 20 segments, 18 dof
+        m, e, dof, sd, n = stats.combine_runs([(-1.0, 0.05, 10), (-1.02, 0.05, 10)])
+        self.assertAlmostEqual(m, -1.01)
+        self.assertAlmostEqual(e, 0.05 / math.sqrt(20))
+        self.assertEqual((dof, n), (18, 2))
+        self.assertAlmostEqual(sd, 0.02 / math.sqrt(2))
+        # two runs far apart: the spread over runs wins, 1 dof
+        m, e, dof, sd, n = stats.combine_runs([(-1.0, 0.05, 10), (-1.4, 0.05, 10)])
+        self.assertAlmostEqual(e, sd / math.sqrt(2))
+        self.assertEqual(dof, 1)
+        self.assertEqual(stats.combine_runs([]), (None, None, 0, None, 0))
+
     def test_verdict_uses_students_t(self):
         # 3 sigma off: differs with 10 segments (t = 2.26), agrees with 2 (t = 12.7)
         self.assertTrue(stats.verdict(-1.3, 0.1, 9, -1.0).startswith("differs"))
