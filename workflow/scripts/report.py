@@ -209,44 +209,68 @@ def figure_xtop(pa, pb, out):
         return None
     a = os.path.join(pa["dir"], "xtop_excerpt.tsv")
     b = os.path.join(pb["dir"], "xtop_excerpt.tsv")
+
+    def every(path):
+        """The excerpt's sampling interval (figure_data.py thins long excerpts)."""
+        t = [r[0] for r in read_tsv(path)[:2]]
+        return t[1] - t[0] if len(t) == 2 else 1.0
+
+    def title(p, path):
+        dt = every(path)
+        return (f"T = {fnum(p['T'])}" + (f" (x_{{top}} every {dt:g} time units)" if dt != 1 else
+                                         " (x_{top} every time unit)"))
+
     gnuplot(f"""
-set multiplot layout 1,2 title 'Fig. 2: x_{{top}}(t) at H = {fnum(pa['H'])}, 500 fed discs each'
-set xlabel 'x_{{top}}'; set ylabel 't'; set xrange [-12:12]; set grid
-set title 'T = {fnum(pa['T'])}'
+set multiplot layout 1,2 title 'Fig. 2: x_{{top}}(t) at H = {fnum(pa['H'])}, the first 500 fed discs after the transient'
+set xlabel 'x_{{top}}'; set ylabel 't'; set xrange [-12:12]; set grid; set autoscale yfix
+set title '{title(pa, a)}'
 plot '{a}' u 2:1 w l lw 1 lc rgb '#1f4e9c' notitle
-set title 'T = {fnum(pb['T'])}'
+set title '{title(pb, b)}'
 plot '{b}' u 2:1 w l lw 1 lc rgb '#b5371f' notitle
 unset multiplot""", out, 1000, 700)
     return out
 
 
-def figure_spectra(curves, title, out, refs=()):
+def figure_spectra(curves, title, out, refs=(), ranges=()):
     """curves: list of (tsv path, label, colour); refs: (exponent, f0, label[, curve]): a line
     f^exponent through 3 times that curve's S near f0 (default the first; drawn above the
-    data)."""
+    data), each reference in a style of its own; ranges: (fmin, fmax, colour, label): a fit
+    range, marked by two vertical lines in the curve's colour."""
     curves = [c for c in curves if c[0] and os.path.exists(c[0])]
     if not curves:
         return None
     data = [read_tsv(c[0]) for c in curves]
     plots = [f"'{path}' u 1:2 w l lw 1.5 lc rgb '{col}' t '{label}'" for path, label, col in curves]
-    for ref in refs:
+    ref_styles = [("black", 2), ("#8b008b", 4), ("#2e8b57", 5)]
+    for k, ref in enumerate(refs):
         e, f0, label = ref[:3]
         on = data[min(ref[3], len(data) - 1)] if len(ref) > 3 else data[0]
         near = sorted(s_ for f_, s_ in on if f0 / 1.5 <= f_ <= f0 * 1.5 and s_ > 0)
         if not near:
             continue
         s0 = 3 * near[len(near) // 2]
-        plots.append(f"{s0}*(x/{f0})**({e}) w l dt 2 lw 1.5 lc rgb 'black' t '{label}'")
+        col, dt = ref_styles[k % len(ref_styles)]
+        plots.append(f"{s0}*(x/{f0})**({e}) w l dt {dt} lw 2 lc rgb '{col}' t '{label}'")
+    marks = []
+    for k, (lo, hi, col, label) in enumerate(ranges):
+        for f_ in (lo, hi):
+            marks.append(f"set arrow from {f_}, graph 0 to {f_}, graph 1 nohead dt 3 lw 1.2 "
+                         f"lc rgb '{col}'")
+        plots.append(f"NaN w l dt 3 lw 1.2 lc rgb '{col}' t '{label}'")
     gnuplot(f"""
 set title '{title}'
 set logscale xy; set format y '10^{{%L}}'; set format x '10^{{%L}}'
 set xlabel 'f'; set ylabel 'S(f)'; set grid; set key bottom left
+{chr(10).join(marks)}
 plot {', '.join(plots)}""", out)
     return out
 
 
-def figure_alpha(points, by, fixed, out, paper_lines):
-    """alpha against T or H for each setup with error bars (segment SD / sqrt(M))."""
+def figure_alpha(points, by, fixed, out, paper_lines, cfg=None):
+    """alpha against T or H for each setup and M with error bars (stats.combine_runs), one
+    colour per setup and one symbol per M; lines join only a setup's full sweep (3 values or
+    more); with cfg, the long-time alpha (5/T_s..0.01) of the DEM points beside the whole-range
+    one. The y range follows the data and their error bars."""
     other = "H" if by == "T" else "T"
     series = {}
     for p in points:
@@ -254,31 +278,51 @@ def figure_alpha(points, by, fixed, out, paper_lines):
             continue
         series.setdefault((p["setup"], p["M"]), {}).setdefault(p[by], []).append(p)
     tmpdir = os.path.dirname(out)
-    plots, files = [], []
-    styles = {"dem_truncate_continuous": ("#1f4e9c", 7, "reference DEM, truncate"),
-              "dem_freeze-growth_continuous": ("#2e8b57", 9, "reference DEM, freeze-growth"),
-              "lammps_truncate_classes": ("#b5371f", 5, "LAMMPS path")}
+    plots, files, ys = [], [], []
+    colours = {"dem_truncate_continuous": ("#1f4e9c", "reference DEM, truncate"),
+               "dem_freeze-growth_continuous": ("#2e8b57", "reference DEM, freeze-growth"),
+               "lammps_truncate_classes": ("#b5371f", "LAMMPS path")}
+    symbols = {10: 7, 4: 5, 2: 9}
     for (setup, M), vals in sorted(series.items()):
         path = os.path.join(tmpdir, f".alpha_{by}_{setup}_{M}.dat")
+        n = 0
         with open(path, "w") as f:
             for v, ps in sorted(vals.items()):
                 a, e, _, _, _ = combine(ps)
                 if a is not None:
                     f.write(f"{v} {a} {e}\n")
+                    ys += [a - e, a + e]
+                    n += 1
         files.append(path)
-        col, pt, label = styles.get(setup, ("gray", 6, setup))
-        plots.append(f"'{path}' u 1:2:3 w yerrorlines pt {pt} ps 1.3 lw 1.5 lc rgb '{col}' "
-                     f"t '{label} (M = {M})'")
+        col, label = colours.get(setup, ("gray", setup))
+        style = "yerrorlines" if n >= 3 else "yerrorbars"
+        plots.append(f"'{path}' u 1:2:3 w {style} pt {symbols.get(M, 6)} ps 1.4 lw 1.5 "
+                     f"lc rgb '{col}' t '{label}, M = {M}'")
+        if cfg is not None and setup.startswith("dem_truncate") and n >= 3:
+            lpath = os.path.join(tmpdir, f".alpha_long_{by}_{setup}_{M}.dat")
+            with open(lpath, "w") as f:
+                for v, ps in sorted(vals.items()):
+                    parts = parts_of(sorted(ps, key=lambda q: str(q["seed"]))[0], cfg)
+                    if parts and parts[0][0] is not None:
+                        f.write(f"{v} {parts[0][0]} {parts[0][1]}\n")
+                        ys += [parts[0][0] - parts[0][1], parts[0][0] + parts[0][1]]
+            files.append(lpath)
+            plots.append(f"'{lpath}' u 1:2:3 w yerrorlines pt 6 ps 1.4 lw 1.2 dt 2 "
+                         f"lc rgb '{col}' t '{label}, M = {M}: long times, 5/T_s..min(0.01, 1/(2T)) "
+                         "(least-squares error)'")
     if not plots:
         return None
+    lo, hi = min(ys + [-1.0]), max(ys + [-1.0])
+    pad = 0.08 * (hi - lo) + 0.02
     script = f"""
-set title 'Fig. 4({"b" if by == "T" else "a"}): alpha against {by} at {other} = {fnum(fixed)}'
-set xlabel '{by}'; set ylabel 'alpha'; set grid; set key top right
-set yrange [-2.4:-0.6]
+set title 'Fig. 4({"b" if by == "T" else "a"}): alpha against {by} at {other} = {fnum(fixed)} (error bars: the error of the mean over segments)'
+set xlabel '{by}'; set ylabel 'alpha'; set grid
+set key outside below vertical maxrows 5
+set yrange [{lo - pad:.3f}:{hi + pad:.3f}]
 {"set logscale x; set xrange [1.5:120]" if by == "T" else "set xrange [0:130]"}
 {paper_lines}
 plot {', '.join(plots)}"""
-    gnuplot(script, out)
+    gnuplot(script, out, 900, 720)
     for f in files:
         os.remove(f)
     return out
@@ -295,20 +339,27 @@ def figure_waiting(p, out):
     # reference lines through the density at the fit's lower end
     t0 = s.get("D_lsq_tau_min") or rows[0][0]
     r0 = min(rows, key=lambda r: abs(math.log(r[0] / t0)))
-    plots = [f"'{path}' u 1:($5>0?$5:1/0) w p pt 7 ps 1.4 lc rgb '#1f4e9c' t 'p(tau'')'"]
+    plots = [f"'{path}' u 1:($5>0?$5:1/0):($5/sqrt($4)) w yerrorbars pt 7 ps 1.4 "
+             "lc rgb '#1f4e9c' t 'p(tau''), error bars: Poisson, density / sqrt(count)'"]
     if s.get("D_lsq") is not None:
         plots.append(f"(x >= {t0} ? {r0[4]}*(x/{r0[0]})**({s['D_lsq']}) : 1/0) w l lw 1.5 lc rgb '#b5371f' "
-                     f"t 'least squares D = {s['D_lsq']:.2f}'")
-    if s.get("D_mle") is not None and s.get("tau_min_mle"):
-        plots.append(f"(x >= {s['tau_min_mle']} ? {r0[4]}*(x/{r0[0]})**({s['D_mle']}) : 1/0) w l dt 2 lw 1.5 lc rgb 'black' "
-                     f"t 'MLE D = {s['D_mle']:.2f} (tau'' >= {s['tau_min_mle']:.0f})'")
-    plots.append(f"(x >= {t0} ? {r0[4]}*(x/{r0[0]})**(-2) : 1/0) w l dt 3 lw 1.5 lc rgb 'gray' "
+                     f"t 'least squares D = {s['D_lsq']:.2f} (through the bin at tau'' = {r0[0]:.0f})'")
+    if s.get("D_mle") is not None and s.get("tau_min_mle") and s.get("n_tail_mle"):
+        # the fitted density itself: the tail's share of the waiting times times the
+        # normalised power law (a - 1)/tau_min (tau/tau_min)^-a, on the histogram's scale
+        a_, tmin = -s["D_mle"], s["tau_min_mle"]
+        share = s["n_tail_mle"] / s["n_waiting_times"]
+        plots.append(f"(x >= {tmin} ? {share}*({a_} - 1)/{tmin}*(x/{tmin})**(-{a_}) : 1/0) "
+                     "w l dt 2 lw 2 lc rgb 'black' "
+                     f"t 'MLE D = {s['D_mle']:.2f}, tau'' >= {tmin:.0f} ({s['n_tail_mle']} of "
+                     f"{s['n_waiting_times']} waiting times)'")
+    plots.append(f"(x >= {t0} ? {r0[4]}*(x/{r0[0]})**(-2) : 1/0) w l dt 4 lw 2.5 lc rgb '#2e8b57' "
                  "t 'paper: D = -2'")
     gnuplot(f"""
 set title "Fig. 7: waiting times of the median-filtered K(t), T = {fnum(p['T'])}, H = {fnum(p['H'])}"
 set logscale xy; set format y '10^{{%L}}'; set xlabel "tau'"; set ylabel "p(tau')"
-set grid; set key top right; set samples 400
-plot {', '.join(plots)}""", out)
+set grid; set key outside below vertical; set samples 400
+plot {', '.join(plots)}""", out, 900, 720)
     return out
 
 
@@ -319,8 +370,9 @@ def figure_conditional(p, out):
     gnuplot(f"""
 set title 'P(K = -1 | x_{{top}}), T = {fnum(p['T'])}, H = {fnum(p['H'])}'
 set xlabel 'x_{{top}}'; set ylabel 'P(K = -1 | x_{{top}})'; set grid; set yrange [0:1]
+set key top left
 plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlines pt 7 lw 1.5 lc rgb '#1f4e9c' \\
-     t 'bins with >= 20 samples'""", out)
+     t 'bins with >= 20 samples (binomial errors of the samples)'""", out)
     return out
 
 
@@ -384,7 +436,8 @@ def parts_of(p, cfg):
         return None
     rows = read_tsv(path)
     fmin = 5.0 / float(cfg["segment_length"])
-    return fit_slope(rows, fmin, 0.01), fit_slope(rows, 0.05, 1 / (2 * float(p["T"])))
+    return (fit_slope(rows, fmin, min(0.01, 1 / (2 * float(p["T"])))),
+            fit_slope(rows, 0.05, 1 / (2 * float(p["T"]))))
 
 
 def observables(p):
@@ -922,19 +975,23 @@ def main(argv):
          (os.path.join(pb["dir"], "spectrum_x_top.tsv") if have(pb, "spectrum_x_top.tsv") else None,
           "T = 80", "#b5371f")],
         "Fig. 3: S(f) of x_{top} at H = 110", os.path.join(img, "fig3.png"),
-        refs=((-1, 2e-3, "f^{-1}", 0), (-2, 3e-3, "f^{-2}", 1)))
+        refs=((-1, 2e-3, "f^{-1}", 0), (-2, 3e-3, "f^{-2}", 1)),
+        ranges=[(x["fit_fmin"], x["fit_fmax"], col, f"fit range, T = {fnum(q['T'])}")
+                for q, col in ((pa, "#1f4e9c"), (pb, "#b5371f"))
+                if q and q["summary"] for x in [spectrum(q)]])
     w(f"![Fig. 3]({rel(f3)})" if f3 else "Fig. 3 (S(f) at H = 110): not run yet.")
     w("")
     f4a = figure_alpha(points, "H", 2, os.path.join(img, "fig4a.png"),
                        "set arrow from graph 0, first -1 to graph 1, first -1 nohead dt 2 lc rgb 'black'\n"
-                       "set label 'paper: alpha near -1 at T = 2, insensitive to H' at graph 0.02, first -0.95")
+                       "set label 'dashed line: the paper, alpha near -1 at T = 2, insensitive to H' at graph 0.02, graph 0.04",
+                       cfg)
     w(f"![Fig. 4(a)]({rel(f4a)})" if f4a else "Fig. 4(a): not run yet.")
     w("")
     f4b = figure_alpha(points, "T", 20, os.path.join(img, "fig4b.png"),
                        "set object 1 rect from 10, first -1.46 to 60, first -1.40 fc rgb '#dddddd' fs solid 0.6 noborder behind\n"
-                       "set label 'paper: plateau -1.43 ± 0.03 (10 < T < 60)' at 11, first -1.52\n"
+                       "set label 'grey band: the paper, plateau -1.43 ± 0.03 (10 < T < 60)' at graph 0.35, graph 0.05\n"
                        "set arrow from 2, first -1 to 3, first -1 nohead lw 2 lc rgb 'black'\n"
-                       "set label 'paper: -1' at 1.6, first -0.93")
+                       "set label 'paper: -1' at 1.6, first -0.93", cfg)
     w(f"![Fig. 4(b)]({rel(f4b)})" if f4b else "Fig. 4(b): not run yet.")
     w("")
     p5 = figs.get("fig5")
