@@ -153,6 +153,41 @@ TEST(SandpileInput, RestartSplitRunMatchesTheUnsplitRun)
   EXPECT_EQ(res_whole.substr(0, res_whole.find(';')), res_second.substr(0, res_second.find(';')));
 }
 
+// A restart file does not depend on the rank count that wrote it (LAMMPS restarts hold the atoms,
+// not their decomposition): written on 1 rank and continued on 2, and written on 2 and
+// continued on 1, the run goes on as the unsplit one (the same series, the same discs at the
+// end) and the feed's balance of inserted, removed and present discs holds. The workflow
+// relies on it: a LAMMPS point's chunks may run on any rank count (docs/workflow.md).
+TEST(SandpileInput, RestartAcrossRankCountsMatchesTheUnsplitRun)
+{
+  auto whole = run_sandpile("unsplit_ranks", "-var run 16");
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  auto e_whole = read_series(whole.dir + "/out.energy.txt");
+  auto top_whole = read_series(whole.dir + "/out.top.txt");
+  const auto balance = [](const std::string &out) {
+    const auto at = out.find("sandpile: inserted");
+    return at == std::string::npos ? std::string("(no balance line)")
+                                   : out.substr(at, out.find(';', at) - at);
+  };
+  for (auto [np_first, np_second] : {std::pair{1, 2}, std::pair{2, 1}}) {
+    SCOPED_TRACE("written on " + std::to_string(np_first) + " rank(s), continued on " +
+                 std::to_string(np_second));
+    std::string dir =
+        scratch_dir("ranks_" + std::to_string(np_first) + "_" + std::to_string(np_second));
+    auto first = run_sandpile("", "-var run 8 -var save 1", np_first, dir);
+    ASSERT_EQ(first.exit_code, 0) << first.output;
+    auto second =
+        run_sandpile("", "-var run 8 -var start pile -var pile out.end.restart -var prefix second",
+                     np_second, dir);
+    ASSERT_EQ(second.exit_code, 0) << second.output;
+    expect_same_series(top_whole, read_series(dir + "/second.top.txt"), 9);
+    expect_same_series(e_whole, read_series(dir + "/second.energy.txt"), 81);
+    expect_same_discs(read_last_snapshot(whole.dir + "/out.dump"),
+                      read_last_snapshot(dir + "/second.dump"));
+    EXPECT_EQ(balance(second.output), balance(whole.output));
+  }
+}
+
 // A run from a saved pile must not depend on what the allocator leaves in fresh memory: after
 // read_restart, LAMMPS 29 Sep 2021's pair granular has its history flags unset until
 // pair_style sets them (inputs/sandpile.in issues it again). glibc's MALLOC_PERTURB_ fills

@@ -23,3 +23,14 @@ add_test(NAME reference-dem.SigtermThenResumeGivesTheSameSeries
                  ${CMAKE_CURRENT_BINARY_DIR}/sigterm)
 set_tests_properties(reference-dem.SigtermThenResumeGivesTheSameSeries PROPERTIES
   LABELS reference-dem TIMEOUT 300)
+
+# The same bits from another compiler: GCC (this build) against Clang (a tree of its own),
+# when Clang is there (scripts/install-deps.sh installs it).
+find_program(SANDPILE_CLANGXX clang++)
+if(SANDPILE_CLANGXX AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_test(NAME reference-dem.GccAndClangGiveTheSameSeries
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compilers.sh $<TARGET_FILE:sandpile-dem>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/compilers)
+  set_tests_properties(reference-dem.GccAndClangGiveTheSameSeries PROPERTIES
+    LABELS reference-dem TIMEOUT 900)
+endif()
