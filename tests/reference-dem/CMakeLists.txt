@@ -34,3 +34,10 @@ if(SANDPILE_CLANGXX AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_tests_properties(reference-dem.GccAndClangGiveTheSameSeries PROPERTIES
     LABELS reference-dem TIMEOUT 900)
 endif()
+
+# A full disk: a run's outputs are all or nothing, and the message says so.
+add_test(NAME reference-dem.AFullDiskLeavesNoOutputAndSaysSo
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:sandpile-dem>
+                 ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+set_tests_properties(reference-dem.AFullDiskLeavesNoOutputAndSaysSo PROPERTIES
+  LABELS reference-dem TIMEOUT 120)

@@ -1,7 +1,11 @@
 #include "io/run_outputs.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
+#include <stdexcept>
+#include <unistd.h>
 
 #include <sandpile/number.hpp>
 #include <sandpile/series.hpp>
@@ -54,28 +58,70 @@ void write_run_outputs(const Simulation &sim)
 {
   const Parameters &p = sim.params();
   const auto parameters = run_parameters(sim);
-  std::stringstream fs(p.formats);
-  std::string f;
-  while (std::getline(fs, f, ',')) {
-    for (const sandpile::Series *series : {&sim.top_series(), &sim.energy_series()}) {
-      sandpile::Series s = *series;
-      s.parameters = parameters;
-      const std::string name = p.output + (series == &sim.top_series() ? ".top" : ".energy");
-      if (f == "txt")
-        sandpile::write_series_text(name + ".txt", s);
-      else
-        sandpile::write_series_hdf5(name + ".h5", s);
+  // All or nothing: every output is written under a staging name first (each of those atomically
+  // itself), and only when all are written are they renamed to their names (a rename needs no
+  // space). On a failure (a full disk) the staged files are removed and nothing of the run
+  // carries a final name, so a series is never found beside a missing one.
+  const std::string stage = ".staged." + std::to_string(::getpid());
+  std::vector<std::pair<std::string, std::string>> staged; // staging name, final name
+  const auto discard = [&staged] {
+    for (const auto &f : staged) std::remove(f.first.c_str());
+  };
+  try {
+    std::stringstream fs(p.formats);
+    std::string f;
+    while (std::getline(fs, f, ',')) {
+      for (const sandpile::Series *series : {&sim.top_series(), &sim.energy_series()}) {
+        sandpile::Series s = *series;
+        s.parameters = parameters;
+        const std::string name = p.output + (series == &sim.top_series() ? ".top" : ".energy") +
+                                 (f == "txt" ? ".txt" : ".h5");
+        staged.emplace_back(name + stage, name);
+        if (f == "txt")
+          sandpile::write_series_text(staged.back().first, s);
+        else
+          sandpile::write_series_hdf5(staged.back().first, s);
+      }
+    }
+    if (!p.save_state.empty()) {
+      staged.emplace_back(p.save_state + stage, p.save_state);
+      save_checkpoint(sim, staged.back().first);
+    }
+    if (!p.write_final.empty()) {
+      staged.emplace_back(p.write_final + stage, p.write_final);
+      write_state_text(sim, staged.back().first);
+    }
+    if (!p.write_lammps_data.empty()) {
+      staged.emplace_back(p.write_lammps_data + stage, p.write_lammps_data);
+      write_lammps_data(staged.back().first, sim.discs(),
+                        p.diameters == DiameterDistribution::classes ? 1 + p.classes : 2,
+                        sim.time());
+    }
+  } catch (const std::exception &e) {
+    discard();
+    std::string what = e.what();
+    // name the output by its final name, not the staging one
+    for (const auto &f : staged)
+      for (auto at = what.find(f.first); at != std::string::npos; at = what.find(f.first))
+        what.replace(at, f.first.size(), f.second);
+    throw std::runtime_error(
+        what + "; none of this run's outputs was written (they are written all or nothing)" +
+        (p.checkpoint.empty() ? std::string()
+                              : "; after freeing space, --restart " + p.checkpoint +
+                                    " resumes from the last checkpoint"));
+  }
+  for (const auto &[from, to] : staged) {
+    if (std::rename(from.c_str(), to.c_str()) != 0) {
+      const int err = errno;
+      discard();
+      throw std::runtime_error(to + ": cannot rename the written file into place (" +
+                               std::strerror(err) + ")");
     }
   }
   // a finished run supersedes the series an earlier, stopped, attempt left (.partial)
   for (const char *kind : {".top", ".energy"})
     for (const char *ext : {".txt", ".h5"})
       std::remove((p.output + ".partial" + kind + ext).c_str());
-  if (!p.save_state.empty()) save_checkpoint(sim, p.save_state);
-  if (!p.write_final.empty()) write_state_text(sim, p.write_final);
-  if (!p.write_lammps_data.empty())
-    write_lammps_data(p.write_lammps_data, sim.discs(),
-                      p.diameters == DiameterDistribution::classes ? 1 + p.classes : 2, sim.time());
 }
 
 std::vector<std::string> write_partial_series(const Simulation &sim, const std::string &reason)
