@@ -137,6 +137,7 @@ int main(int argc, char **argv)
                    "sandpile-dem: note: the literal Coulomb rule (--coulomb freeze) does not "
                    "hold a pile together; pile runs use --coulomb truncate (the "
                    "default) or freeze-growth (docs/reference-dem.md)\n");
+    check_outputs_writable(cl.params);
     Simulation sim(cl.params);
     const bool progress = cl.params.progress == 1 || (cl.params.progress < 0 && ::isatty(2));
     ProgressLine line;

@@ -54,6 +54,27 @@ std::vector<std::pair<std::string, std::string>> run_parameters(const Simulation
   return out;
 }
 
+void check_outputs_writable(const Parameters &p)
+{
+  std::vector<std::string> paths;
+  std::stringstream fs(p.formats);
+  std::string f;
+  while (std::getline(fs, f, ','))
+    for (const char *kind : {".top", ".energy"})
+      paths.push_back(p.output + kind + (f == "txt" ? ".txt" : ".h5"));
+  for (const std::string *q : {&p.checkpoint, &p.save_state, &p.write_final, &p.write_lammps_data})
+    if (!q->empty()) paths.push_back(*q);
+  for (const auto &path : paths) {
+    const std::string probe = path + ".probe." + std::to_string(::getpid());
+    std::FILE *file = std::fopen(probe.c_str(), "wb");
+    if (!file)
+      throw std::runtime_error(path + ": cannot be written (" + std::strerror(errno) +
+                               "): checked before the run, nothing was computed");
+    std::fclose(file);
+    std::remove(probe.c_str());
+  }
+}
+
 void write_run_outputs(const Simulation &sim)
 {
   const Parameters &p = sim.params();

@@ -10,11 +10,17 @@
 namespace sandpile::dem {
 
 class Simulation;
+struct Parameters;
 
 // The parameter lines of the series files: engine, version, commit, T, H, seed, dt, the contact
 // law and integrator, every other parameter except the file names, and the run's disc counts
 // and end time.
 std::vector<std::pair<std::string, std::string>> run_parameters(const Simulation &sim);
+// Before a run: every output the parameters name (series, checkpoint, end-of-run files) can be
+// created where it is to go (a file is created next to it and removed again). Throws
+// std::runtime_error naming the first one that cannot, so that a typo in a folder fails at the
+// start, not after the run.
+void check_outputs_writable(const Parameters &p);
 // Every file the parameters ask for, each written atomically.
 void write_run_outputs(const Simulation &sim);
 
