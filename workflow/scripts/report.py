@@ -902,6 +902,122 @@ def main(argv):
         cells.append(("; ".join(parts) + seed_note(ps) or "n/a", "; ".join(verdicts) or "—"))
     claim("alpha + D = -3 (T = 2, H = 40; alpha of K(t))", "-3", cells)
 
+    # ---- claims the paper makes in passing
+    # Fig. 3: above f = 1/T the spectrum is not the fitted power law (T = 80, H = 110)
+    cells = []
+    for setup, _ in engines:
+        ps = [p for p in find(points, setup=setup, T=80, H=110) if p["summary"]]
+        path = os.path.join(ps[0]["dir"], "spectrum_x_top.tsv") if ps else None
+        if not path or not os.path.exists(path):
+            cells.append(absent(setup, (80, 110)))
+            continue
+        a_, e_ = alpha_err(ps[0])
+        hi, hi_e = fit_slope(read_tsv(path), 1.0 / 80, 0.5)
+        d, de = hi - a_, math.hypot(hi_e or 0, e_ or 0)
+        dv = stats.difference_verdict(d, de, ps[0]["M"] - 1)
+        cells.append((f"above 1/T (1/80..0.5): {pm(hi, hi_e)}; fitted 5/T_s..1/(2T): {pm(a_, e_)}",
+                      "agrees (the exponent changes)" if dv.startswith("resolved") else dv))
+    claim("above f = 1/T the fitted power law does not hold (T = 80, H = 110, Fig. 3)",
+          "another exponent", cells)
+    # Fig. 3 at T = 2, H = 110: S ~ 1/f
+    cells = []
+    for setup, _ in engines:
+        ps = [p for p in find(points, setup=setup, T=2, H=110) if p["summary"]]
+        if not ps:
+            cells.append(absent(setup, (2, 110)))
+            continue
+        a_, e_ = alpha_err(ps[0])
+        parts = parts_of(ps[0], cfg)
+        lo = parts[0] if parts else (None, None)
+        cells.append((f"whole range {pm(a_, e_)}; long times 5/T_s..0.01 {pm(*lo)}",
+                      f"whole range: {verdict(a_, e_, -1.0, dof=ps[0]['M'] - 1)}; long times: "
+                      f"{verdict(lo[0], lo[1], -1.0) if lo[0] is not None else 'n/a'}"))
+    claim("S(f) of x_top ~ 1/f at T = 2, H = 110 (Fig. 3)", "≈ -1", cells)
+    # alpha_K ~ alpha of x_top (T = 2, H = 20), both at long times, from the same run
+    cells = []
+    for setup, _ in engines:
+        ps = t2h(setup)
+        pk = os.path.join(ps[0]["dir"], "spectrum_K.tsv") if ps else None
+        if not pk or not os.path.exists(pk):
+            cells.append(absent(setup, (2, 20)))
+            continue
+        fmin = 5.0 / float(cfg["segment_length"])
+        ak, ake = fit_slope(read_tsv(pk), fmin, 0.01)
+        parts = parts_of(ps[0], cfg)
+        ax, axe = parts[0] if parts else (None, None)
+        if ak is None or ax is None:
+            cells.append(("n/a", "—"))
+            continue
+        d, de = ak - ax, math.hypot(ake, axe)
+        dv = stats.difference_verdict(d, de, 1000)
+        cells.append((f"long times: alpha_K {pm(ak, ake)}, alpha of x_top {pm(ax, axe)}"
+                      + seed_note(ps), "agrees" if dv.startswith("not resolved") else
+                      f"differs ({d:+.2f} ± {de:.2f})"))
+    claim("alpha_K about the same as alpha of x_top (T = 2, H = 20, long times)", "≈", cells)
+    # switchings ill-defined as T grows: the filtered K switches about as often as discs are
+    # fed, i.e. a switching is one avalanche, no longer a collective mode
+    cells = []
+    for setup, _ in engines:
+        rows_sw = []
+        for T in (2, 3, 5, 10, 20, 40, 60, 80):
+            ps = [p for p in find(points, setup=setup, T=T, H=20) if p["summary"] and
+                  p["summary"].get("switching") and str(p["seed"]) == "1"]
+            if ps:
+                sw = ps[0]["summary"]["switching"]
+                rec = ps[0]["summary"]["spectrum"]["x_top"]["samples_used"]
+                rows_sw.append((T, sw["n_waiting_times"] / (rec / T)))
+        if len(rows_sw) < 3:
+            cells.append((f"{len(rows_sw)} values of T in the campaign: too few", "—"))
+            continue
+        txt = "; ".join(f"T = {fnum(T)}: {n:.3f}" for T, n in rows_sw)
+        first, last = rows_sw[0][1], rows_sw[-1][1]
+        ok = last > 10 * first and last > 0.5
+        cells.append(("switchings of the filtered K per fed disc: " + txt,
+                      f"agrees: from one switching per {1 / first:.0f} fed discs at T = "
+                      f"{fnum(rows_sw[0][0])} to one per {1 / last:.1f} at T = "
+                      f"{fnum(rows_sw[-1][0])}, where a switching is a single avalanche"
+                      if ok else "differs"))
+    claim("switchings become ill-defined as T grows (H = 20): avalanches come at intervals "
+          "comparable to the switchings'", "ill-defined", cells)
+    # the size of the pile stays about constant
+    cells = []
+    for setup, _ in engines:
+        vals = []
+        for p in points:
+            if p["setup"] != setup or not p["summary"]:
+                continue
+            obs = observables(p) or {}
+            if "n_pile" in obs:
+                vals.append((p["pid"].split("/")[1], obs["n_pile"]["mean"], obs["n_pile"]["sd"]))
+        if not vals:
+            cells.append(("no observables", "—"))
+            continue
+        worst = max(vals, key=lambda v: v[2] / v[1])
+        cells.append((f"{len(vals)} points: n_pile {min(v[1] for v in vals):.0f}..."
+                      f"{max(v[1] for v in vals):.0f}, SD within a run at most "
+                      f"{100 * worst[2] / worst[1]:.1f} % ({worst[0]})",
+                      "agrees" if worst[2] / worst[1] < 0.1 else "differs"))
+    claim("the size of the pile stays about constant", "constant", cells)
+    # restitution
+    claim("coefficient of restitution of a head-on collision about 0.2",
+          "≈ 0.2", [("0.298 analytic with the paper's Theta cut (no attractive force), 0.163 "
+                     "without it; measured 0.3106 (AB2, dt = 1e-3) and 0.2986 (dt = 1e-5) "
+                     "(`Collision.AnalyticRestitutionOfTheseParameters`)",
+                     "differs: the paper's parameters give 0.30 with its own Theta; its 0.2 "
+                     "lies between the cut and the uncut law"),
+                    ("not measured (the same contact law, granular hooke with limit_damping; "
+                     "velocity Verlet)", "—")])
+    claim("avalanches rarely occur on both slopes at once", "rare",
+          [("not measured on these points: it needs the energy series, which the committed "
+            "results do not hold (the avalanche analysis of the width campaign measures it, "
+            "docs/beyond.md)", "—"), ("not measured", "—")])
+    claim("K(t) looks like x_top(t) (small T)", "similar",
+          [("not drawn: an excerpt of K(t) is not among the committed results; P(K = -1 "
+            "given x_top) above measures the relation", "—"), ("not drawn", "—")])
+    claim("alpha -> -2 as T grows (Discussion)", "-> -2",
+          [("tested beyond the paper, T = 160 and 320 with T_s = 40,000: "
+            "[beyond.md](beyond.md)", "see there"), ("not in the campaign", "—")])
+
     w("## The paper's claims beside ours")
     w("")
     hdr = "| claim | paper |" + "".join(f" {name} | verdict |" for _, name in engines)
