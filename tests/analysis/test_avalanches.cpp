@@ -190,3 +190,26 @@ TEST(Avalanches, BadOptionsAndDataAreRefusedByName)
   EXPECT_EQ(message(threshold(1.0), t, {0, -1, 0}),
             "run.energy.txt: sample 1 (time 1): kinetic energy -1 is not a finite value >= 0");
 }
+
+// Both slopes: inside the avalanches, the fraction of samples with K_l and K_r both above E_off,
+// beside the product of the two fractions (what independent slopes would give). Two avalanches
+// of 10 samples each: the first on the left alone, the second on both slopes for its last 4.
+TEST(Avalanches, BothSlopesFractionCountsSamplesWithBothSlopesMoving)
+{
+  std::vector<double> t, kl, kr, e;
+  for (int i = 0; i < 100; ++i) {
+    t.push_back(i * 0.1);
+    double l = 0.001, r = 0.001;
+    if (i >= 20 && i < 30) l = 1.0;
+    if (i >= 60 && i < 70) r = 1.0;
+    if (i >= 66 && i < 70) l = 1.0;
+    kl.push_back(l);
+    kr.push_back(r);
+    e.push_back(l + r);
+  }
+  auto a = detect_avalanches(t, e, threshold(0.5));
+  ASSERT_EQ(a.events.size(), 2u);
+  measure_both_slopes(a, t, kl, kr);
+  EXPECT_DOUBLE_EQ(a.both_slopes, 4.0 / 20.0);
+  EXPECT_DOUBLE_EQ(a.both_slopes_independent, (14.0 / 20.0) * (10.0 / 20.0));
+}

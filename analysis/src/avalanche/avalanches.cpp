@@ -117,7 +117,29 @@ AvalancheStatistics detect_avalanches(const std::vector<double> &time,
   } else {
     r.ratio = r.ratio_stderr = std::nan("");
   }
+  r.both_slopes = r.both_slopes_independent = std::nan("");
   return r;
+}
+
+void measure_both_slopes(AvalancheStatistics &a, const std::vector<double> &time,
+                         const std::vector<double> &K_l, const std::vector<double> &K_r)
+{
+  a.both_slopes = a.both_slopes_independent = std::nan("");
+  if (K_l.size() != time.size() || K_r.size() != time.size()) return;
+  std::size_t inside = 0, left = 0, right = 0, both = 0, k = 0;
+  for (std::size_t i = 0; i < time.size() && k < a.events.size(); ++i) {
+    while (k < a.events.size() && time[i] >= a.events[k].end) ++k;
+    if (k == a.events.size() || time[i] < a.events[k].start) continue;
+    ++inside;
+    const bool l = K_l[i] > a.threshold_off, r = K_r[i] > a.threshold_off;
+    left += l;
+    right += r;
+    both += l && r;
+  }
+  if (inside == 0) return;
+  const double n = static_cast<double>(inside);
+  a.both_slopes = static_cast<double>(both) / n;
+  a.both_slopes_independent = (static_cast<double>(left) / n) * (static_cast<double>(right) / n);
 }
 
 } // namespace sandpile

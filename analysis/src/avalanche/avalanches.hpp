@@ -52,7 +52,15 @@ struct AvalancheStatistics {
   DurationStatistics T_a, T_c;
   // mean T_c / mean T_a and its error (the relative errors of the two means in quadrature)
   double ratio = 0, ratio_stderr = 0;
+  // Of the samples inside counted avalanches, the fraction in which both slopes move (K_l and
+  // K_r each above E_off), and what that fraction would be were the two slopes independent
+  // (the product of each one's fraction). NaN without the two slopes' series or avalanches.
+  double both_slopes = 0, both_slopes_independent = 0;
 };
+
+// Fills both_slopes and both_slopes_independent of `a` (detected on K_l + K_r at these times).
+void measure_both_slopes(AvalancheStatistics &a, const std::vector<double> &time,
+                         const std::vector<double> &K_l, const std::vector<double> &K_r);
 
 // `time` strictly increasing and uniformly sampled (sampling is checked by the series reader),
 // `energy` the same length, finite and >= 0. Throws std::invalid_argument naming `what` on bad

@@ -164,6 +164,8 @@ nlohmann::json avalanches_json(const AvalancheStatistics &a)
   j["T_c"] = duration_json(a.T_c);
   j["T_c_over_T_a"] = number_or_null(a.ratio);
   j["T_c_over_T_a_stderr"] = number_or_null(a.ratio_stderr);
+  j["both_slopes_fraction"] = number_or_null(a.both_slopes);
+  j["both_slopes_fraction_independent"] = number_or_null(a.both_slopes_independent);
   return j;
 }
 

@@ -26,8 +26,10 @@ AvalancheStatistics analyze_avalanches(const Series &energy, const AnalysisOptio
   const auto &kr = energy.column("K_r");
   std::vector<double> e(kl.size());
   for (std::size_t i = 0; i < e.size(); ++i) e[i] = kl[i] + kr[i];
-  return detect_avalanches(energy.column("time"), e, options.avalanche,
-                           energy.source + " (K_l + K_r)");
+  AvalancheStatistics a = detect_avalanches(energy.column("time"), e, options.avalanche,
+                                            energy.source + " (K_l + K_r)");
+  measure_both_slopes(a, energy.column("time"), kl, kr);
+  return a;
 }
 
 const SpectrumResult *RunResults::find(const std::string &name) const
