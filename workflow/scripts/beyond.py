@@ -59,7 +59,28 @@ def load(points, results):
     for p in points:
         path = os.path.join(results, p["pid"], "summary.json")
         p["summary"] = json.load(open(path)) if os.path.exists(path) else None
+        # the avalanche statistics at the default threshold and at the others analysed
+        p["avalanches"] = {}
+        if p["summary"] and p["summary"].get("avalanches"):
+            a = p["summary"]["avalanches"]
+            p["avalanches"][a["threshold_on"]] = a
+        for f in glob.glob(os.path.join(results, p["pid"], "avalanches_E*.json")):
+            a = json.load(open(f))
+            p["avalanches"][a["threshold_on"]] = a
     return points
+
+
+def collapse(coll, w):
+    """The collapse test of alpha against ln(T_c/T_a) (and, for comparison, ln T): a weighted
+    polynomial through every point; writes the verdict, returns whether it is one curve."""
+    xs = [math.log(p["ratio"]) for p in coll]
+    ys = [p["alpha"] for p in coll]
+    es = [p["alpha_err"] for p in coll]
+    deg = 2 if len(coll) >= 6 else 1
+    _, chi2, dof = stats.weighted_fit(xs, ys, es, deg)
+    _, chi2_t, dof_t = stats.weighted_fit([math.log(p["T"]) for p in coll], ys, es, deg)
+    one, one_t = stats.consistent(chi2, dof), stats.consistent(chi2_t, dof_t)
+    return deg, chi2, dof, one, chi2_t, dof_t, one_t
 
 
 def alpha(p):
@@ -217,51 +238,71 @@ def main(argv):
       "unit merged); T_c/T_a is the ratio of the means, its error from theirs.")
     w("")
     width = [p for p in points if p["group"] == "width"]
-    w("| w | T | alpha | avalanches | T_a | T_c | T_c / T_a | active |")
-    w("|---|---|---|---|---|---|---|---|")
-    coll = []
+    w("| w | T | alpha | avalanches | T_a | T_c | T_c / T_a | active | both slopes (independent) |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    thresholds = sorted({e for p in width for e in p["avalanches"]})
+    coll = {e: [] for e in thresholds}
     for p in sorted(width, key=lambda q: (q["floor"], q["T"])):
         if not p["summary"]:
-            w(f"| {p['floor']} | {fnum(p['T'])} | not run yet | | | | | |")
+            w(f"| {p['floor']} | {fnum(p['T'])} | not run yet | | | | | | |")
             continue
         al, err, dof = alpha(p)
         av = p["summary"].get("avalanches")
         if not av:
-            w(f"| {p['floor']} | {fnum(p['T'])} | {pm(al, err)} | not analysed | | | | |")
+            w(f"| {p['floor']} | {fnum(p['T'])} | {pm(al, err)} | not analysed | | | | | |")
             continue
         ta, tc = av["T_a"], av["T_c"]
+        both = av.get("both_slopes_fraction")
+        both_i = av.get("both_slopes_fraction_independent")
         w(f"| {p['floor']} | {fnum(p['T'])} | {pm(al, err)} | {av['n_avalanches']} | "
           f"{pm(ta['mean'], ta['mean_stderr'], 2)} | {pm(tc['mean'], tc['mean_stderr'], 2)} | "
           f"{pm(av['T_c_over_T_a'], av['T_c_over_T_a_stderr'], 2)} | "
-          f"{100 * av['active_fraction']:.0f} % |")
-        if av["T_c_over_T_a"] is not None and err:
-            coll.append(dict(floor=p["floor"], T=p["T"], alpha=al, alpha_err=err,
-                             ratio=av["T_c_over_T_a"], ratio_err=av["T_c_over_T_a_stderr"]))
+          f"{100 * av['active_fraction']:.0f} % | "
+          + (f"{100 * both:.0f} % ({100 * both_i:.0f} %)" if both is not None else "n/a") + " |")
+        for e, a_ in p["avalanches"].items():
+            if a_["T_c_over_T_a"] is not None and err:
+                coll[e].append(dict(floor=p["floor"], T=p["T"], alpha=al, alpha_err=err,
+                                    ratio=a_["T_c_over_T_a"],
+                                    ratio_err=a_["T_c_over_T_a_stderr"]))
     w("")
-    widths = sorted({p["floor"] for p in coll})
-    if len(coll) >= 4 and len(widths) >= 2:
-        fig = figure_collapse(coll, os.path.join(img, "collapse.png"), img)
+    w("Both slopes: the share of the avalanche time in which K_l and K_r are both above the end "
+      "threshold (in brackets: the product of the two slopes' own shares, what independent "
+      "slopes would give).")
+    w("")
+    default = 0.05
+    main = coll.get(default, [])
+    widths = sorted({p["floor"] for p in main})
+    if len(main) >= 4 and len(widths) >= 2:
+        fig = figure_collapse(main, os.path.join(img, "collapse.png"), img)
         w(f"![alpha against T_c/T_a]({rel(fig)})")
         w("")
-        xs = [math.log(p["ratio"]) for p in coll]
-        ys = [p["alpha"] for p in coll]
-        es = [p["alpha_err"] for p in coll]
-        deg = 2 if len(coll) >= 6 else 1
-        coef, chi2, dof = stats.weighted_fit(xs, ys, es, deg)
-        ts = [math.log(p["T"]) for p in coll]
-        coef_t, chi2_t, dof_t = stats.weighted_fit(ts, ys, es, deg)
-        w(f"**Collapse.** One curve, alpha = polynomial of degree {deg} in ln(T_c/T_a), through "
-          f"all {len(coll)} points ({len(widths)} widths): chi2 = {chi2:.1f} for {dof} degrees "
-          f"of freedom, {'consistent with one curve' if stats.consistent(chi2, dof) else 'not one curve'}"
-          f" (the rule: chi2 <= dof + 2 sqrt(2 dof)). The same fit in ln T instead: chi2 = "
-          f"{chi2_t:.1f} for {dof_t}, "
-          f"{'consistent' if stats.consistent(chi2_t, dof_t) else 'not one curve'}: "
-          + ("T_c/T_a orders the widths where T alone does not."
-             if stats.consistent(chi2, dof) and not stats.consistent(chi2_t, dof_t) else
-             "T_c/T_a does not collapse the widths better than T alone."
-             if not stats.consistent(chi2, dof) else
-             "both collapse the points; the data do not tell the two apart."))
+        w("**Collapse** (alpha as one polynomial in ln(T_c/T_a) through every point, against "
+          "the same fit in ln T; one curve when chi2 <= dof + 2 sqrt(2 dof)):")
         w("")
+        w("| avalanche threshold | points | fit in ln(T_c/T_a): chi2 / dof | one curve? | "
+          "fit in ln T: chi2 / dof | one curve? |")
+        w("|---|---|---|---|---|---|")
+        verdicts = []
+        for e in thresholds:
+            if len(coll[e]) < 4:
+                continue
+            deg, chi2, dof, one, chi2_t, dof_t, one_t = collapse(coll[e], w)
+            w(f"| {e:g}{' (default)' if e == default else ''} | {len(coll[e])} | {chi2:.1f} / {dof} "
+              f"| {'yes' if one else 'no'} | {chi2_t:.1f} / {dof_t} | {'yes' if one_t else 'no'} |")
+            verdicts.append((e, one, one_t))
+        w("")
+        if verdicts:
+            all_one = all(v[1] for v in verdicts)
+            t_one = all(v[2] for v in verdicts)
+            w("**Verdict.** " + (
+                "alpha is one function of T_c/T_a at every threshold" +
+                ("; so is T alone over these widths: the data do not tell the two apart."
+                 if t_one else ", where T alone does not order the widths: the follow-up's claim "
+                 "holds on these points.") if all_one else
+                "alpha is not one function of T_c/T_a at every threshold tried: the follow-up's "
+                "claim does not hold on these points" +
+                (" (nor is it one of T alone)." if not t_one else " (it is one of T alone).")))
+            w("")
     else:
         w("The collapse test needs at least 4 analysed points on 2 widths.")
         w("")
