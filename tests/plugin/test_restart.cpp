@@ -93,6 +93,14 @@ TEST(FeedRestart, ChangedSettingsAreReported)
 // continues (same next step, same random stream), atom IDs from the largest present.
 TEST(FeedRestart, VersionOneRestartFilesAreRead)
 {
+  // data/feed-v1.restart was written by LAMMPS 29 Sep 2021 (the version-1 state predates the
+  // newer LAMMPS versions this plugin supports), and a restart file is LAMMPS's own format:
+  // LAMMPS 4 Feb 2025 cannot read that file's pair granular section ("Illegal model type"),
+  // whatever the plugin does. The version-1 state is therefore checked with the LAMMPS that
+  // wrote it; the current state's restarts are checked on every version by the tests above.
+  if (SANDPILE_TEST_LAMMPS_VERSION_ID != 20210929)
+    GTEST_SKIP() << "data/feed-v1.restart is a LAMMPS 29 Sep 2021 restart file, which LAMMPS "
+                 << SANDPILE_TEST_LAMMPS_VERSION_ID << " cannot read (its pair granular section)";
   // the input that wrote data/feed-v1.restart, run on to the third insertion unsplit
   std::string generating = read_text(std::string(SANDPILE_TEST_DATA) + "/feed-v1.in");
   std::string unsplit_input = generating.substr(0, generating.find("run 3200")) +

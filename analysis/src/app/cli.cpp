@@ -1,3 +1,5 @@
+// sandpile-analyze's command-line parsing (CLI11): options, switches and positionals checked
+// against each subcommand's spec.
 #include "app/cli.hpp"
 
 #include <CLI/CLI.hpp>

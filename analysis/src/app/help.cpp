@@ -1,3 +1,4 @@
+// The --help texts of sandpile-analyze and of each subcommand.
 #include "app/help.hpp"
 
 namespace sandpile {

@@ -1,3 +1,4 @@
+// Avalanches of K_l + K_r: the hysteresis rule that finds them, T_a, T_c and their statistics.
 #include "avalanche/avalanches.hpp"
 
 #include <sandpile/number.hpp>

@@ -1,3 +1,4 @@
+// Ordinary least squares of a line with its standard errors.
 #include "fit/line_fit.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Averages of points on logarithmic bins of the abscissa.
 #include "fit/log_bins.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// The Lorentzian fit A / (1 + (f/f_c)^2) of a spectrum: a scan of f_c, then golden section.
 #include "fit/lorentzian_fit.hpp"
 
 #include "fit/log_bins.hpp"

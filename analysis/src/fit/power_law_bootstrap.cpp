@@ -1,3 +1,4 @@
+// The KS p-value of a fitted power-law tail by the semi-parametric bootstrap.
 #include "fit/power_law_bootstrap.hpp"
 
 #include <algorithm>

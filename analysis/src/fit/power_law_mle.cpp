@@ -1,3 +1,4 @@
+// The maximum-likelihood power-law tail with x_min chosen by the KS distance.
 #include "fit/power_law_mle.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// alpha of S(f) ~ f^alpha: the fit over the paper's range, its errors and the per-segment fits.
 #include "fit/spectrum_fit.hpp"
 
 #include <sandpile/number.hpp>

@@ -1,3 +1,4 @@
+// Likelihood-ratio tests of a power-law tail against exponential and log-normal tails.
 #include "fit/tail_likelihood_ratio.hpp"
 
 #include <sandpile/number.hpp>

@@ -1,3 +1,4 @@
+// The checked zlib reader under the gzip-compressed dumps.
 #include "io/gzip_file.hpp"
 
 #include <cerrno>

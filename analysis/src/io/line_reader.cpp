@@ -1,3 +1,4 @@
+// The lines of a plain (memory-mapped) or gzip-compressed text file, for the dump reader.
 #include "io/line_reader.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Finding and running gnuplot and ffmpeg.
 #include "plot/external_program.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// PNG plots through gnuplot: one-shot plots and a session for many frames.
 #include "plot/gnuplot.hpp"
 
 #include "plot/external_program.hpp"

@@ -1,3 +1,4 @@
+// One picture of the pile from a dump snapshot, every disc to scale.
 #include "plot/pile_frame.hpp"
 
 #include <algorithm>

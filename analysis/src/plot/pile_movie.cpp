@@ -1,3 +1,4 @@
+// The movie of the pile from dumps, with x_top(t) and K(t) under it.
 #include "plot/pile_movie.hpp"
 
 #include "io/lammps_dump.hpp"

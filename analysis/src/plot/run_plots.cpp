@@ -1,3 +1,4 @@
+// The PNG figures of one run and of a sweep.
 #include "plot/run_plots.hpp"
 
 #include "fit/log_bins.hpp"

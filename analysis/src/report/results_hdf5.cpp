@@ -1,3 +1,4 @@
+// analysis.h5: every array of an analysis, the summary's numbers as attributes.
 #include "report/results_hdf5.hpp"
 
 #include "switching/binary_series.hpp"

@@ -1,3 +1,4 @@
+// summary.json: the numbers of an analysis under stable keys (docs/analysis.md).
 #include "report/summary_json.hpp"
 
 #include "sandpile_git_commit.hpp"

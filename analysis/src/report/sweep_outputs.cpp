@@ -1,3 +1,4 @@
+// The sweep's table as TSV, HDF5 and JSON.
 #include "report/sweep_outputs.hpp"
 
 #include "report/summary_json.hpp"

@@ -1,3 +1,4 @@
+// The full analysis of one run: loading, spectra, fits, switching, avalanches, P(K = -1 | x_top).
 #include "run/run_analysis.hpp"
 
 #include <sandpile/number.hpp>

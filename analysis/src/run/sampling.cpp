@@ -1,3 +1,4 @@
+// Checks on a loaded series: uniform sampling, numeric parameters, --skip.
 #include "run/sampling.hpp"
 
 #include <sandpile/io/read_file.hpp>

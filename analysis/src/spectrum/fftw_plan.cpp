@@ -1,3 +1,4 @@
+// The owner of one FFTW real-to-complex plan and its aligned buffers.
 #include "spectrum/fftw_plan.hpp"
 
 #include <climits>

@@ -1,3 +1,4 @@
+// The paper's power spectrum S(f), averaged over M segments.
 #include "spectrum/spectrum.hpp"
 
 #include "spectrum/fftw_plan.hpp"

@@ -1,3 +1,4 @@
+// Several runs at once: alpha of each, then alpha(T) or alpha(H) with the spread over runs.
 #include "sweep/sweep.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// K(t), its median filter and the waiting times between switchings.
 #include "switching/binary_series.hpp"
 
 #include <stdexcept>

@@ -1,3 +1,4 @@
+// P(K = -1 | x_top) on bins of x_top.
 #include "switching/conditional_probability.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// p(tau) on logarithmic bins and its least-squares exponent D.
 #include "switching/waiting_time_density.hpp"
 
 #include "fit/line_fit.hpp"

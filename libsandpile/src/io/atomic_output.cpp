@@ -1,3 +1,4 @@
+// Write-then-rename: a half-written file never carries its final name.
 #include <sandpile/io/atomic_output.hpp>
 
 #include <cerrno>

@@ -1,3 +1,4 @@
+// Checked wrappers of the HDF5 C API: every failure names the file and the object.
 #include <sandpile/io/hdf5_file.hpp>
 
 #include <sandpile/number.hpp>

@@ -1,3 +1,4 @@
+// A read-only memory map of a whole file.
 #include <sandpile/io/mapped_file.hpp>
 
 #include <cerrno>

@@ -1,3 +1,4 @@
+// Whole-file reads with errors that name the file.
 #include <sandpile/io/read_file.hpp>
 
 #include <cerrno>

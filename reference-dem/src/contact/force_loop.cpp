@@ -1,3 +1,4 @@
+// The contact forces of all listed pairs: geometry, the law, accumulation into the discs.
 #include "contact/force_loop.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The per-pair differences of the disc states that the pair loop starts from.
 #include "contact/pair_differences.hpp"
 
 #if defined(__AVX512F__)

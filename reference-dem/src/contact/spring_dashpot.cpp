@@ -1,3 +1,4 @@
+// Physics of the linear spring-dashpot: restitution and damping, collision time and time step.
 #include "contact/spring_dashpot.hpp"
 
 #include <cmath>

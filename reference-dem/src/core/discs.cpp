@@ -1,3 +1,4 @@
+// The discs, structure of arrays: floor first, mobile discs in insertion order.
 #include "core/discs.hpp"
 
 #include "core/parameters.hpp"

@@ -1,3 +1,4 @@
+// The parameters of a run: names, defaults, checks and their text form.
 #include "core/parameters.hpp"
 
 #include <sandpile/number.hpp>

@@ -1,3 +1,4 @@
+// The discs and their pair list kept consistent through insertions and removals.
 #include "core/population.hpp"
 
 #include <limits>

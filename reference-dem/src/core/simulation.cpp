@@ -1,3 +1,4 @@
+// One run of the experiment: the steps, feeding, removal, the series and the checkpoints.
 #include "core/simulation.hpp"
 
 #include <cmath>

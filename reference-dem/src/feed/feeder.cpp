@@ -1,3 +1,4 @@
+// Feeding: one disc every T, released at rest H above the top.
 #include "feed/feeder.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// One step of the LAMMPS-equivalent mode (velocity Verlet, LAMMPS's order).
 #include "integrate/lammps_step.hpp"
 
 #include "integrate/velocity_verlet.hpp"

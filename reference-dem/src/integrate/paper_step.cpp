@@ -1,3 +1,4 @@
+// One step of paper mode (Adams-Bashforth 2).
 #include "integrate/paper_step.hpp"
 
 #include "integrate/adams_bashforth.hpp"

@@ -1,3 +1,4 @@
+// The checkpoint payload: the complete state of a run, written and restored.
 #include "io/checkpoint.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// The checkpoint container: magic, version, length, checksum, atomic write.
 #include "io/checkpoint_file.hpp"
 
 #include <cerrno>

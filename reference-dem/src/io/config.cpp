@@ -1,3 +1,4 @@
+// sandpile-dem's command line and config file (CLI11).
 #include "io/config.hpp"
 
 #include <CLI/CLI.hpp>

@@ -1,3 +1,4 @@
+// Snapshots in LAMMPS's text dump format, so that one reader serves both engines.
 #include "io/dump_file.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// A LAMMPS data file of a state, for LAMMPS to start from exactly these discs.
 #include "io/lammps_data.hpp"
 
 #include <algorithm>

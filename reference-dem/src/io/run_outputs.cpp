@@ -1,3 +1,5 @@
+// The files a run writes (all or nothing at its end, .partial when stopped) and their parameter
+// lines.
 #include "io/run_outputs.hpp"
 
 #include <cerrno>

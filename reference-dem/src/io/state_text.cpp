@@ -1,3 +1,4 @@
+// Text state files: the mobile discs of one instant.
 #include "io/state_text.hpp"
 
 #include <cmath>

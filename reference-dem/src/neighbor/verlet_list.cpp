@@ -1,3 +1,4 @@
+// The Verlet pair list, built with a cell list, with per-pair contact history.
 #include "neighbor/verlet_list.hpp"
 
 #include <algorithm>
