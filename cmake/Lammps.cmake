@@ -128,6 +128,9 @@ endif()
 math(EXPR _mi "${_mi} + 1")
 math(EXPR SANDPILE_LAMMPS_VERSION_ID "${_year} * 10000 + ${_mi} * 100 + ${_day}")
 set(SANDPILE_LAMMPS_VERSION_STRING "${_day} ${_mon} ${_year}")
+# visible to the other folders (the plugin tests tell the LAMMPS versions apart)
+set(SANDPILE_LAMMPS_VERSION_ID ${SANDPILE_LAMMPS_VERSION_ID} CACHE INTERNAL
+    "LAMMPS version of the plugin's build, e.g. 20210929")
 message(STATUS "LAMMPS for the plugin: ${SANDPILE_LAMMPS_VERSION_STRING} (${SANDPILE_LAMMPS_VERSION_ID}), lmp: ${SANDPILE_LMP}")
 
 # Headers and compile definitions a plugin needs (after examples/plugins/LAMMPSInterfaceCXX.cmake).

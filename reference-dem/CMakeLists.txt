@@ -1,25 +1,33 @@
 # Reference DEM: the engine library (sandpile_dem) and the `sandpile-dem` executable.
-# Folder per job under src/: core (parameters, disc storage, insertion and removal, the run),
-# contact (contact laws and the pair loop), neighbor (cell/Verlet list), integrate (AB2, velocity
-# Verlet, the step order of each mode), feed, io (files, checkpoints, run outputs), app.
+# Folder per job under src/, each including only folders listed above it:
+#   model      the model's data types: the parameters of a run, the disc storage, and the
+#              spring-dashpot's physics (restitution, collision time)
+#   neighbor   the cell/Verlet pair list
+#   feed       feeding: where and what to drop
+#   io         file formats: config, dumps, LAMMPS data, state text, the checkpoint container
+#   contact    the contact laws and the pair loop
+#   state      the discs and their pair list kept consistent (Population)
+#   integrate  AB2, velocity Verlet, the step order of each mode
+#   engine     the run (Simulation), its checkpoint payload and its outputs
+#   app        the executable
 add_library(sandpile_dem
-  src/core/parameters.cpp
-  src/core/discs.cpp
-  src/core/population.cpp
-  src/core/simulation.cpp
+  src/model/parameters.cpp
+  src/model/discs.cpp
+  src/model/spring_dashpot.cpp
+  src/state/population.cpp
+  src/engine/simulation.cpp
+  src/engine/checkpoint.cpp
+  src/engine/run_outputs.cpp
   src/contact/force_loop.cpp
-  src/contact/spring_dashpot.cpp
   src/contact/pair_differences.cpp
   src/neighbor/verlet_list.cpp
   src/integrate/paper_step.cpp
   src/integrate/lammps_step.cpp
   src/feed/feeder.cpp
-  src/io/checkpoint.cpp
   src/io/checkpoint_file.cpp
   src/io/config.cpp
   src/io/dump_file.cpp
   src/io/lammps_data.cpp
-  src/io/run_outputs.cpp
   src/io/state_text.cpp)
 add_library(sandpile::dem ALIAS sandpile_dem)
 target_include_directories(sandpile_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/simulation.hpp"
+#include "engine/simulation.hpp"
 #include "io/lammps_data.hpp"
 #include "io/lammps_dump.hpp"
 

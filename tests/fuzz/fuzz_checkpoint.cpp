@@ -10,7 +10,7 @@
 // when the input has the magic and a whole header, the length and checksum fields are set to
 // those of the payload before the file is written, so the fuzzer explores the payload. (The
 // container checks themselves are tested in tests/reference-dem/test_checkpoint.cpp.)
-#include "core/simulation.hpp"
+#include "engine/simulation.hpp"
 #include "io/checkpoint_file.hpp"
 
 #include "fuzz_input.hpp"

@@ -5,7 +5,7 @@
 // and the checkpoints write them) are read back by Parameters::set to the same parameters,
 // and a run on them takes two steps. File names in the config are cleared before the run (the
 // fuzzer must not read or write files of its choice), and the floor is capped at 100 discs.
-#include "core/simulation.hpp"
+#include "engine/simulation.hpp"
 #include "io/config.hpp"
 
 #include "fuzz_input.hpp"

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "contact/spring_dashpot.hpp"
+#include "model/spring_dashpot.hpp"
 #include "test_support.hpp"
 
 using namespace sandpile::dem;

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <sandpile/series.hpp>
 
-#include "io/run_outputs.hpp"
+#include "engine/run_outputs.hpp"
 #include "test_support.hpp"
 
 using namespace sandpile::dem;

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "core/parameters.hpp"
-#include "core/simulation.hpp"
+#include "engine/simulation.hpp"
+#include "model/parameters.hpp"
 
 namespace sandpile::dem::test {
 

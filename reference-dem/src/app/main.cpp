@@ -7,11 +7,11 @@
 #include <iostream>
 #include <unistd.h>
 
-#include "core/simulation.hpp"
+#include "engine/checkpoint.hpp"
+#include "engine/run_outputs.hpp"
+#include "engine/simulation.hpp"
 #include "io/binary.hpp"
-#include "io/checkpoint.hpp"
 #include "io/config.hpp"
-#include "io/run_outputs.hpp"
 
 #ifndef SANDPILE_VERSION
 #define SANDPILE_VERSION "unknown"

@@ -11,7 +11,7 @@
 #include "contact/lammps_law.hpp"
 #include "contact/pair_differences.hpp"
 #include "contact/paper_law.hpp"
-#include "core/discs.hpp"
+#include "model/discs.hpp"
 #include "neighbor/verlet_list.hpp"
 
 namespace sandpile::dem {

@@ -20,7 +20,7 @@
 
 #include <cmath>
 
-#include "core/parameters.hpp"
+#include "model/parameters.hpp"
 
 namespace sandpile::dem {
 

@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/discs.hpp"
+#include "model/discs.hpp"
 #include "neighbor/verlet_list.hpp"
 
 namespace sandpile::dem {

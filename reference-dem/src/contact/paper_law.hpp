@@ -18,7 +18,7 @@
 
 #include <cmath>
 
-#include "core/parameters.hpp"
+#include "model/parameters.hpp"
 
 namespace sandpile::dem {
 

@@ -4,8 +4,8 @@
 // Random numbers per fed disc, in this order: one for the diameter, one for the x offset.
 #pragma once
 
-#include "core/parameters.hpp"
 #include "feed/random.hpp"
+#include "model/parameters.hpp"
 
 namespace sandpile::dem {
 

@@ -10,8 +10,8 @@
 
 #include "contact/force_loop.hpp"
 #include "contact/lammps_law.hpp"
-#include "core/parameters.hpp"
-#include "core/population.hpp"
+#include "model/parameters.hpp"
+#include "state/population.hpp"
 
 namespace sandpile::dem {
 
@@ -28,7 +28,7 @@ public:
   void new_start() { setup_done_ = false; }
 
 private:
-  friend struct CheckpointCodec; // io/checkpoint.cpp: the checkpoint format
+  friend struct CheckpointCodec; // engine/checkpoint.cpp: the checkpoint format
 
   LammpsContactLaw law_;
   double dt_;

@@ -9,8 +9,8 @@
 
 #include "contact/force_loop.hpp"
 #include "contact/paper_law.hpp"
-#include "core/parameters.hpp"
-#include "core/population.hpp"
+#include "model/parameters.hpp"
+#include "state/population.hpp"
 
 namespace sandpile::dem {
 
@@ -29,7 +29,7 @@ public:
   void new_start() { all_fresh_ = true; }
 
 private:
-  friend struct CheckpointCodec; // io/checkpoint.cpp: the checkpoint format
+  friend struct CheckpointCodec; // engine/checkpoint.cpp: the checkpoint format
 
   PaperContactLaw law_;
   double dt_;

@@ -7,7 +7,7 @@
 
 #include <cstddef>
 
-#include "core/discs.hpp"
+#include "model/discs.hpp"
 
 namespace sandpile::dem {
 

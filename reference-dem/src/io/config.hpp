@@ -1,5 +1,5 @@
 // Command line and config file of sandpile-dem, parsed by CLI11. Every parameter key of
-// core/parameters.hpp is an option `--key value` or `--key=value` (written with dashes;
+// model/parameters.hpp is an option `--key value` or `--key=value` (written with dashes;
 // underscores are accepted too), and a line `key = value` of the config file given with
 // `--config FILE` ('#' starts a comment; one key = value per line, values taken verbatim).
 // Options given on the command line win over the config file, wherever --config stands.
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/parameters.hpp"
+#include "model/parameters.hpp"
 
 namespace sandpile::dem {
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "core/discs.hpp"
+#include "model/discs.hpp"
 
 namespace sandpile::dem {
 

@@ -22,7 +22,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/discs.hpp"
+#include "model/discs.hpp"
 
 namespace sandpile::dem {
 

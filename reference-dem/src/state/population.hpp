@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/discs.hpp"
 #include "feed/feeder.hpp"
+#include "model/discs.hpp"
 #include "neighbor/verlet_list.hpp"
 
 namespace sandpile::dem {
@@ -58,7 +58,7 @@ public:
   const RunCounters &counters() const { return counters_; }
 
 private:
-  friend struct CheckpointCodec; // io/checkpoint.cpp: the checkpoint format
+  friend struct CheckpointCodec; // engine/checkpoint.cpp: the checkpoint format
 
   Discs discs_;
   VerletList list_;

@@ -1,5 +1,5 @@
 // The checkpoint payload: the complete state of a run, written and restored.
-#include "io/checkpoint.hpp"
+#include "engine/checkpoint.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/simulation.hpp"
+#include "engine/simulation.hpp"
 #include "io/binary.hpp"
 #include "io/checkpoint_file.hpp"
 

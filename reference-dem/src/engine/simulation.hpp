@@ -6,7 +6,7 @@
 // After each step: every energy_interval the discs below removal_y are removed (and counted)
 // and the samples are recorded (t > transient); every T the top is measured and a disc is
 // queued for release at y_top + H; every checkpoint_interval a checkpoint is written
-// (io/checkpoint.hpp). The files of the run are written by io/run_outputs.hpp.
+// (engine/checkpoint.hpp). The files of the run are written by engine/run_outputs.hpp.
 #pragma once
 
 #include <csignal>
@@ -20,14 +20,14 @@
 #include <sandpile/series.hpp>
 
 #include "contact/force_loop.hpp"
-#include "core/discs.hpp"
-#include "core/parameters.hpp"
-#include "core/population.hpp"
 #include "feed/feeder.hpp"
 #include "integrate/lammps_step.hpp"
 #include "integrate/paper_step.hpp"
 #include "io/dump_file.hpp"
+#include "model/discs.hpp"
+#include "model/parameters.hpp"
 #include "neighbor/verlet_list.hpp"
+#include "state/population.hpp"
 
 namespace sandpile::dem {
 
@@ -70,7 +70,7 @@ public:
   double potential_energy() const;
 
 private:
-  friend struct CheckpointCodec; // io/checkpoint.cpp: the checkpoint format
+  friend struct CheckpointCodec; // engine/checkpoint.cpp: the checkpoint format
 
   void load_initial(const std::string &path);
   void after_step();

@@ -1,11 +1,11 @@
 // One run of the experiment: the steps, feeding, removal, the series and the checkpoints.
-#include "core/simulation.hpp"
+#include "engine/simulation.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-#include "io/checkpoint.hpp"
+#include "engine/checkpoint.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/state_text.hpp"
 

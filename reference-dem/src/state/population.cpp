@@ -1,10 +1,10 @@
 // The discs and their pair list kept consistent through insertions and removals.
-#include "core/population.hpp"
+#include "state/population.hpp"
 
 #include <limits>
 #include <string>
 
-#include "core/parameters.hpp"
+#include "model/parameters.hpp"
 
 #include <sandpile/disc.hpp>
 #include <sandpile/pile_rule.hpp>

@@ -1,5 +1,5 @@
 // Physics of the linear spring-dashpot: restitution and damping, collision time and time step.
-#include "contact/spring_dashpot.hpp"
+#include "model/spring_dashpot.hpp"
 
 #include <cmath>
 

@@ -1,9 +1,9 @@
 // The parameters of a run: names, defaults, checks and their text form.
-#include "core/parameters.hpp"
+#include "model/parameters.hpp"
 
 #include <sandpile/number.hpp>
 
-#include "contact/spring_dashpot.hpp"
+#include "model/spring_dashpot.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,6 +1,6 @@
 // The files a run writes (all or nothing at its end, .partial when stopped) and their parameter
 // lines.
-#include "io/run_outputs.hpp"
+#include "engine/run_outputs.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -12,8 +12,8 @@
 #include <sandpile/number.hpp>
 #include <sandpile/series.hpp>
 
-#include "core/simulation.hpp"
-#include "io/checkpoint.hpp"
+#include "engine/checkpoint.hpp"
+#include "engine/simulation.hpp"
 #include "io/lammps_data.hpp"
 #include "io/state_text.hpp"
 #include "sandpile_git_commit.hpp"

@@ -1,7 +1,7 @@
 // The discs, structure of arrays: floor first, mobile discs in insertion order.
-#include "core/discs.hpp"
+#include "model/discs.hpp"
 
-#include "core/parameters.hpp"
+#include "model/parameters.hpp"
 
 #include <sandpile/disc.hpp>
 
