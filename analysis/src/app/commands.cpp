@@ -25,6 +25,8 @@
 #include <iostream>
 #include <unistd.h>
 
+#include <sandpile/series_schema.hpp>
+
 namespace sandpile {
 
 namespace {
@@ -278,7 +280,7 @@ int command_spectrum(const std::vector<std::string> &argv)
   const std::string file = a.positional().front();
   const AnalysisOptions o = options_from(a);
   Series s = read_series(file);
-  s.column("time");
+  read_column(s, TopColumn::time);
   const std::string column = o.x_column;
   s.column(column);
   RunInput in;

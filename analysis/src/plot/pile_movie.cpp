@@ -9,6 +9,7 @@
 #include <sandpile/io/atomic_output.hpp>
 #include <sandpile/io/read_file.hpp>
 #include <sandpile/series.hpp>
+#include <sandpile/series_schema.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -147,10 +148,10 @@ void read_filtered_K(const std::string &path, double median_width, Timeline &tl)
 {
   const Series s = read_series(path);
   const double dt = uniform_sample_interval(s);
-  const auto &t = s.column("time");
+  const auto &t = read_column(s, EnergyColumn::time);
   const std::vector<std::int8_t> K = median_filter_binary(
-      binarize(s.column("K_l"), s.column("K_r")),
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(median_width / dt))));
+      binarize(read_column(s, EnergyColumn::K_l), read_column(s, EnergyColumn::K_r)),
+      median_width_samples(median_width, dt));
   for (std::size_t i = 0; i < K.size(); ++i)
     if (i == 0 || K[i] != K[i - 1]) {
       tl.k_time.push_back(t[i]);

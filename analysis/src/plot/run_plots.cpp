@@ -8,6 +8,8 @@
 
 #include <cmath>
 
+#include <sandpile/series_schema.hpp>
+
 namespace sandpile {
 
 namespace {
@@ -147,7 +149,7 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
     job.output_png = dir + "/timeseries.png";
     job.height = r.switching ? 800 : 500;
     const std::string xname = r.spectra.front().name;
-    job.data = {thin(in.top.column("time"), in.top.column(xname), 20000)};
+    job.data = {thin(read_column(in.top, TopColumn::time), in.top.column(xname), 20000)};
     std::string script = "set grid\nset xlabel 't'\n";
     if (r.switching) {
       job.data.push_back(thin(r.switching->time, to_double(r.switching->K_filtered), 20000));

@@ -1,6 +1,8 @@
 // The sweep's table as TSV, HDF5 and JSON.
 #include "report/sweep_outputs.hpp"
 
+#include <sandpile/number.hpp>
+
 #include "report/summary_json.hpp"
 
 #include <sandpile/io/atomic_output.hpp>
@@ -17,12 +19,11 @@ void write_sweep_tsv(const std::string &path, const std::string &by, const std::
 {
   std::string tsv = "# sandpile-analyze sweep: alpha of " + column + " against " + by + "\n# " +
                     by + " runs alpha_mean alpha_run_sd alpha_stderr_mean alpha_segment_sd\n";
-  char line[256];
-  for (const auto &r : rows) {
-    std::snprintf(line, sizeof line, "%.17g %zu %.17g %.17g %.17g %.17g\n", r.value, r.runs,
-                  r.alpha_mean, r.alpha_run_sd, r.alpha_stderr_mean, r.alpha_segment_sd);
-    tsv += line;
-  }
+  const auto num = format_number; // sandpile/number.hpp: the shortest text that reads back
+  for (const auto &r : rows)
+    tsv += num(r.value) + " " + std::to_string(r.runs) + " " + num(r.alpha_mean) + " " +
+           num(r.alpha_run_sd) + " " + num(r.alpha_stderr_mean) + " " + num(r.alpha_segment_sd) +
+           "\n";
   write_file_atomically(path, tsv);
 }
 

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <sandpile/series_schema.hpp>
+
 namespace sandpile {
 
 AvalancheOptions default_avalanche_options()
@@ -23,13 +25,13 @@ AvalancheOptions default_avalanche_options()
 
 AvalancheStatistics analyze_avalanches(const Series &energy, const AnalysisOptions &options)
 {
-  const auto &kl = energy.column("K_l");
-  const auto &kr = energy.column("K_r");
+  const auto &kl = read_column(energy, EnergyColumn::K_l);
+  const auto &kr = read_column(energy, EnergyColumn::K_r);
   std::vector<double> e(kl.size());
   for (std::size_t i = 0; i < e.size(); ++i) e[i] = kl[i] + kr[i];
-  AvalancheStatistics a = detect_avalanches(energy.column("time"), e, options.avalanche,
-                                            energy.source + " (K_l + K_r)");
-  measure_both_slopes(a, energy.column("time"), kl, kr);
+  AvalancheStatistics a = detect_avalanches(read_column(energy, EnergyColumn::time), e,
+                                            options.avalanche, energy.source + " (K_l + K_r)");
+  measure_both_slopes(a, read_column(energy, EnergyColumn::time), kl, kr);
   return a;
 }
 
@@ -71,7 +73,7 @@ RunInput load_run(const std::string &top_path, const std::string &energy_path,
   RunInput in;
   if (!top_path.empty()) {
     in.top = read_series(top_path);
-    in.top.column("time");
+    read_column(in.top, TopColumn::time);
     in.top.column(options.x_column);
     in.top_dt = uniform_sample_interval(in.top);
     // The sampling is checked on the whole file (so errors name its lines), the interval is
@@ -81,9 +83,9 @@ RunInput load_run(const std::string &top_path, const std::string &energy_path,
   }
   if (!energy_path.empty()) {
     in.energy = read_series(energy_path);
-    in.energy.column("time");
-    in.energy.column("K_l");
-    in.energy.column("K_r");
+    read_column(in.energy, EnergyColumn::time);
+    read_column(in.energy, EnergyColumn::K_l);
+    read_column(in.energy, EnergyColumn::K_r);
     in.energy_dt = uniform_sample_interval(in.energy);
     in.energy_skipped = skip_leading_time(in.energy, options.skip);
     if (in.energy_skipped > 0) in.energy_dt = sample_interval(in.energy);
@@ -136,11 +138,10 @@ SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequ
 SwitchingResult analyze_switching(const Series &energy, double dt, const AnalysisOptions &options)
 {
   SwitchingResult r;
-  r.time = energy.column("time");
-  r.K = binarize(energy.column("K_l"), energy.column("K_r"));
+  r.time = read_column(energy, EnergyColumn::time);
+  r.K = binarize(read_column(energy, EnergyColumn::K_l), read_column(energy, EnergyColumn::K_r));
   r.median_width = options.median_width;
-  r.median_width_samples =
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(options.median_width / dt)));
+  r.median_width_samples = median_width_samples(options.median_width, dt);
   r.K_filtered = median_filter_binary(r.K, r.median_width_samples);
   r.waiting_times = waiting_times(r.K_filtered, dt);
   r.waiting_times_raw = waiting_times(r.K, dt);
@@ -206,8 +207,8 @@ RunResults analyze_run(const RunInput &in, const AnalysisOptions &options)
     out.avalanches = analyze_avalanches(in.energy, options);
     if (in.top.rows() > 0)
       out.conditional = probability_K_minus_given_x_top(
-          in.top.column("time"), in.top.column(options.x_column), out.switching->time,
-          out.switching->K, options.x_top_bins);
+          read_column(in.top, TopColumn::time), in.top.column(options.x_column),
+          out.switching->time, out.switching->K, options.x_top_bins);
   }
   return out;
 }

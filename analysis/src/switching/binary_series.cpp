@@ -1,6 +1,9 @@
 // K(t), its median filter and the waiting times between switchings.
 #include "switching/binary_series.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <stdexcept>
 
 namespace sandpile {
@@ -58,6 +61,11 @@ std::vector<double> waiting_times(const std::vector<std::int8_t> &k, double dt)
 std::vector<double> to_double(const std::vector<std::int8_t> &k)
 {
   return std::vector<double>(k.begin(), k.end());
+}
+
+std::size_t median_width_samples(double width, double dt)
+{
+  return std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(width / dt)));
 }
 
 } // namespace sandpile

@@ -19,6 +19,10 @@ namespace sandpile {
 
 std::vector<std::int8_t> binarize(const std::vector<double> &K_l, const std::vector<double> &K_r);
 
+// The median filter's width in samples for a width in time units at sampling interval dt: the
+// nearest whole number of samples, at least 1 (the one rule, for the analysis and the movie).
+std::size_t median_width_samples(double width, double dt);
+
 // width_samples >= 1; 1 returns the input unchanged.
 std::vector<std::int8_t> median_filter_binary(const std::vector<std::int8_t> &k,
                                               std::size_t width_samples);

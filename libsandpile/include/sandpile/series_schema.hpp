@@ -52,6 +52,17 @@ inline Series energy_series()
   return s;
 }
 
+// Readers: column c of a series read from a file, found by its name (Series::column throws
+// SeriesError naming the file if it is missing).
+inline const std::vector<double> &read_column(const Series &s, TopColumn c)
+{
+  return s.column(column_name(c));
+}
+inline const std::vector<double> &read_column(const Series &s, EnergyColumn c)
+{
+  return s.column(column_name(c));
+}
+
 // The values of column c of a series made by top_series() (energy_series()).
 inline std::vector<double> &column(Series &s, TopColumn c)
 {

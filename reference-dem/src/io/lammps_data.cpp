@@ -1,6 +1,8 @@
 // A LAMMPS data file of a state, for LAMMPS to start from exactly these discs.
 #include "io/lammps_data.hpp"
 
+#include <sandpile/number.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
@@ -19,26 +21,25 @@ void write_lammps_data(const std::string &path, const Discs &d, int atom_types, 
     ylo = std::min(ylo, d.y[k] - 2.0);
     yhi = std::max(yhi, d.y[k] + 2.0);
   }
+  // numbers as the project writes them (sandpile/number.hpp: the shortest text that reads back
+  // exactly)
+  const auto num = sandpile::format_number;
   std::ostringstream os;
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "LAMMPS data file: sandpile-dem state at t = %.17g\n\n%zu atoms\n%d atom types\n\n"
-                "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n",
-                time, d.size(), atom_types, xlo, xhi, ylo, yhi);
-  os << buf;
+  os << "LAMMPS data file: sandpile-dem state at t = " << num(time) << "\n\n"
+     << d.size() << " atoms\n"
+     << atom_types << " atom types\n\n"
+     << num(xlo) << ' ' << num(xhi) << " xlo xhi\n"
+     << num(ylo) << ' ' << num(yhi) << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
   for (std::size_t k = 0; k < d.size(); ++k) {
     const double r = d.radius[k];
     const double density = d.mass[k] / (4.0 * pi / 3.0 * r * r * r);
-    std::snprintf(buf, sizeof buf, "%ld %d %.17g %.17g %.17g %.17g 0\n", d.id[k], d.type[k],
-                  2.0 * r, density, d.x[k], d.y[k]);
-    os << buf;
+    os << d.id[k] << ' ' << d.type[k] << ' ' << num(2.0 * r) << ' ' << num(density) << ' '
+       << num(d.x[k]) << ' ' << num(d.y[k]) << " 0\n";
   }
   os << "\nVelocities\n\n";
-  for (std::size_t k = 0; k < d.size(); ++k) {
-    std::snprintf(buf, sizeof buf, "%ld %.17g %.17g 0 0 0 %.17g\n", d.id[k], d.vx[k], d.vy[k],
-                  d.omega[k]);
-    os << buf;
-  }
+  for (std::size_t k = 0; k < d.size(); ++k)
+    os << d.id[k] << ' ' << num(d.vx[k]) << ' ' << num(d.vy[k]) << " 0 0 0 " << num(d.omega[k])
+       << '\n';
   write_file_atomically(path, os.str());
 }
 

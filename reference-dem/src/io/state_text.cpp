@@ -1,6 +1,8 @@
 // Text state files: the mobile discs of one instant.
 #include "io/state_text.hpp"
 
+#include <sandpile/number.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -103,15 +105,14 @@ std::vector<StateDisc> read_state_text(const std::string &path)
 void write_state_text_file(const std::string &path, const std::vector<StateDisc> &discs,
                            double time)
 {
+  // numbers as the project writes them (sandpile/number.hpp: the shortest text that reads back
+  // exactly)
+  const auto num = sandpile::format_number;
   std::ostringstream os;
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "# sandpile-dem state\n# time: %.17g\n", time);
-  os << buf << "# id type x y vx vy omega diameter\n";
-  for (const StateDisc &d : discs) {
-    std::snprintf(buf, sizeof buf, "%ld %d %.17g %.17g %.17g %.17g %.17g %.17g\n", d.id, d.type,
-                  d.x, d.y, d.vx, d.vy, d.omega, d.diameter);
-    os << buf;
-  }
+  os << "# sandpile-dem state\n# time: " << num(time) << "\n# id type x y vx vy omega diameter\n";
+  for (const StateDisc &d : discs)
+    os << d.id << ' ' << d.type << ' ' << num(d.x) << ' ' << num(d.y) << ' ' << num(d.vx) << ' '
+       << num(d.vy) << ' ' << num(d.omega) << ' ' << num(d.diameter) << '\n';
   write_file_atomically(path, os.str());
 }
 
