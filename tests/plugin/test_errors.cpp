@@ -65,8 +65,10 @@ const BadInput bad_inputs[] = {
      "compute sandpile/top: strip half-width = -1 must be >= 0"},
     {"ComputeUnknownKeyword", "compute top2 mobile sandpile/top width 2",
      "compute sandpile/top: unknown keyword width"},
-    {"CentreNotFinite", "compute top2 mobile sandpile/top x0 1e400",
-     "compute sandpile/top: x0 = 1e400 must be a finite number"},
+    // LAMMPS 29 Sep 2021 reads 1e400 as inf and the compute refuses it ("x0 = 1e400 must be a
+    // finite number"); LAMMPS 4 Feb 2025 refuses it itself ("Floating point number 1e400 ... is
+    // out of range"): either way an ERROR naming the value
+    {"CentreNotFinite", "compute top2 mobile sandpile/top x0 1e400", "1e400"},
     {"CentreWithoutValue", "compute top2 mobile sandpile/top x0",
      "compute sandpile/top: keyword x0 needs a value"},
     {"NumberAWord", "sandpile/number run abc", "-var run abc: not a number"},
