@@ -369,6 +369,7 @@ V "\`-var start grow -var chunk 0\`" -var start grow -var chunk 0
 V "\`-var start grow -var grow_max -1\`" -var start grow -var grow_max -1
 V "\`-var thermo -1\`" -var thermo -1
 V "\`-var dump -1\`" -var dump -1
+V "\`-var walltime -5\`" -var walltime -5
 V "\`-var dump_gz 2\`" -var dump 1 -var dump_gz 2
 V "\`-var variant mixed\`" -var variant mixed
 V "\`-var K 0\`" -var K 0

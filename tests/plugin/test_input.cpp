@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <string>
 
 using namespace plugin_test;
@@ -97,4 +99,36 @@ TEST(SandpileInput, FloorVariableLaysThatManyDiscsCentredOnZero)
     EXPECT_DOUBLE_EQ(lo, -0.5 * floor + 0.5);
     EXPECT_DOUBLE_EQ(hi, 0.5 * floor - 0.5);
   }
+}
+
+// -var walltime: LAMMPS's timer stops the run at the limit; the input then keeps the state
+// (out.timeout.restart), leaves the series under their .tmp names, says so and exits 3; the
+// state continues as any saved pile does, with the disc balance holding.
+TEST(SandpileInput, WalltimeStopsTheRunKeepingItsState)
+{
+  std::string dir = scratch_dir("input_walltime");
+  // 2000 time units (2e6 steps) cannot finish in 1 s
+  auto r = run_input(dir, "-var T 2 -var H 5 -var seed 3 -var run 2000 -var walltime 1");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(
+      error_line(r.output).find("ERROR: -var walltime 1: the time limit stopped the run at step"),
+      std::string::npos)
+      << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out.timeout.restart")) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.top.txt"))
+      << "an incomplete series under its final name";
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out.top.txt.tmp"));
+  auto next = run_lmp(dir, read_text(input_file), 1,
+                      "-var prefix next -var T 2 -var H 5 -var seed 3 -var run 4 -var start pile "
+                      "-var pile out.timeout.restart");
+  ASSERT_EQ(next.exit_code, 0) << next.output;
+  const auto at = next.output.find("sandpile: inserted ");
+  ASSERT_NE(at, std::string::npos) << next.output;
+  long inserted = 0, removed = 0, present = 0;
+  ASSERT_EQ(std::sscanf(next.output.c_str() + at,
+                        "sandpile: inserted %ld, removed %ld, present %ld", &inserted, &removed,
+                        &present),
+            3);
+  EXPECT_GT(inserted, 0);
+  EXPECT_EQ(inserted, removed + present);
 }

@@ -68,6 +68,9 @@ latency-wait: 60                  # seconds to wait for outputs to appear on the
 # A job killed at its time limit is submitted once more: the reference DEM resumes from its
 # checkpoint, a LAMMPS run from its last finished chunk.
 restart-times: 1
+# LAMMPS chunks stop 3 minutes before their job's limit (-var walltime), writing their state
+config:
+  - lammps_timeout=true
 rerun-incomplete: true
 keep-going: true
 printshellcmds: true
