@@ -16,7 +16,9 @@ set_target_properties(ZLIB::ZLIB PROPERTIES IMPORTED_GLOBAL TRUE) # also used by
 add_library(sandpile_dump
   src/io/gzip_file.cpp
   src/io/line_reader.cpp
-  src/io/lammps_dump.cpp)
+  src/io/lammps_dump.cpp
+  src/io/dump_sequence.cpp
+  src/io/dump_recompute.cpp)
 add_library(sandpile::dump ALIAS sandpile_dump)
 target_include_directories(sandpile_dump PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sandpile_dump PUBLIC sandpile::series sandpile::pile PRIVATE ZLIB::ZLIB)

@@ -1,6 +1,8 @@
 // LAMMPS dump reader and the recomputation of the pile observables from snapshots: a
 // hand-built snapshot whose x_top, y_top, n_pile, K_l, K_r are worked out here, columns in an
 // unusual order with extra columns, several snapshots and files, and every malformed input.
+#include "io/dump_recompute.hpp"
+#include "io/dump_sequence.hpp"
 #include "io/fast_number.hpp"
 #include "io/lammps_dump.hpp"
 

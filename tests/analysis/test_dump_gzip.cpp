@@ -3,6 +3,8 @@
 // and the same errors (line numbers included) as the plain file. The gzip files here are
 // written by zlib's gzwrite and by the gzip program; a truncated file is checked against the
 // lines an independent decoder (zlib's raw inflate) can recover from it.
+#include "io/dump_recompute.hpp"
+#include "io/dump_sequence.hpp"
 #include "io/lammps_dump.hpp"
 #include "io/line_reader.hpp"
 

@@ -5,6 +5,7 @@
 // scale and origin are found from the floor itself (80 discs of diameter 1 centred at
 // x = -39.5 .. 39.5, y = 0), so the test does not depend on gnuplot's margins. The movie of a
 // few snapshots has the number of frames ffprobe counts, and leaves no temporary files.
+#include "io/dump_sequence.hpp"
 #include "io/lammps_dump.hpp"
 #include "plot/pile_frame.hpp"
 

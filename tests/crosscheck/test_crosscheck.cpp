@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include "engine/simulation.hpp"
+#include "io/dump_recompute.hpp"
+#include "io/dump_sequence.hpp"
 #include "io/lammps_data.hpp"
 #include "io/lammps_dump.hpp"
 

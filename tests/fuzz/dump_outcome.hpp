@@ -5,6 +5,8 @@
 // the same outcome.
 #pragma once
 
+#include "io/dump_recompute.hpp"
+#include "io/dump_sequence.hpp"
 #include "io/lammps_dump.hpp"
 
 #include "fuzz_input.hpp"

@@ -3,6 +3,7 @@
 // sandpile::read_series).
 #pragma once
 
+#include "io/dump_sequence.hpp"
 #include "io/lammps_dump.hpp"
 
 #include <cstddef>

@@ -5,6 +5,8 @@
 #include "app/commands.hpp"
 
 #include "app/cli.hpp"
+#include "io/dump_recompute.hpp"
+#include "io/dump_sequence.hpp"
 #include "io/lammps_dump.hpp"
 #include "plot/pile_frame.hpp"
 #include "plot/pile_movie.hpp"

@@ -1,6 +1,6 @@
-// The dump reader (snapshots of `dump custom`, plain or gzipped, columns by name) and the
-// recomputation of the series from dumps. Over 400 lines on purpose: the recomputation is the
-// reader's only caller inside the library and shares its snapshot checks; one format, one file.
+// The dump reader: the snapshots of one `dump custom` file, plain or gzipped, columns by name,
+// each snapshot checked as it is read (docs/analysis.md, "Dumps"). The sequence of several
+// files is dump_sequence.cpp, the recomputation of the series from them dump_recompute.cpp.
 #include "io/lammps_dump.hpp"
 
 #include "io/fast_number.hpp"
@@ -28,6 +28,14 @@ namespace {
 constexpr double max_coordinate = 1e300;
 
 enum Field { F_ID, F_TYPE, F_X, F_Y, F_VX, F_VY, F_OMEGA, F_RADIUS, F_MASS, F_SKIP };
+
+// The columns of a snapshot's ITEM: ATOMS line.
+struct AtomColumns {
+  std::vector<Field> fields; // per column, F_SKIP for the ones not read
+  bool have[F_SKIP] = {};    // which fields are there
+  bool scaled_x = false, scaled_y = false, diameter = false;
+  std::size_t needed = 0; // columns the line parser reads (up to the last needed one)
+};
 
 inline bool is_blank(char c)
 {
@@ -95,6 +103,104 @@ struct DumpReader::Impl {
            "' is not finite");
     return v;
   }
+
+  // The lines of a snapshot's header after ITEM: TIMESTEP, up to ITEM: ATOMS (left in `line`):
+  // ITEM: TIME into snap, the box bounds into box; returns NUMBER OF ATOMS.
+  long read_header(DumpSnapshot &snap, std::string_view &line, double box[3][2])
+  {
+    auto starts = [](std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; };
+    long natoms = -1;
+    while (true) {
+      require_line(line, "an ITEM: line");
+      if (starts(line, "ITEM: TIME")) {
+        require_line(line, "the time");
+        std::string_view t = line;
+        while (!t.empty() && is_blank(t.back())) t.remove_suffix(1);
+        while (!t.empty() && is_blank(t.front())) t.remove_prefix(1);
+        snap.time = parse_double(t.data(), t.data() + t.size(), "TIME");
+        snap.has_time = true;
+      } else if (starts(line, "ITEM: UNITS")) {
+        require_line(line, "the units");
+      } else if (starts(line, "ITEM: NUMBER OF ATOMS")) {
+        require_line(line, "the number of atoms");
+        natoms = parse_long(line, "number of atoms");
+        if (natoms < 0) fail("negative number of atoms");
+      } else if (starts(line, "ITEM: BOX BOUNDS")) {
+        for (int k = 0; k < 3; ++k) {
+          require_line(line, "a box bounds line");
+          const char *p = line.data(), *e = p + line.size();
+          for (int m = 0; m < 2; ++m) {
+            while (p < e && is_blank(*p)) ++p;
+            const char *s = p;
+            while (p < e && !is_blank(*p)) ++p;
+            if (s == p) fail("box bounds line needs at least 2 numbers");
+            box[k][m] = parse_double(s, p, "BOX BOUNDS");
+          }
+        }
+      } else if (starts(line, "ITEM: ATOMS")) {
+        break;
+      } else {
+        fail("unexpected line '" + quoted_input(line) + "' in a snapshot header");
+      }
+    }
+    if (natoms < 0) fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS");
+    return natoms;
+  }
+
+  // The column map of an ITEM: ATOMS line: which field each column is, and which the line
+  // parser needs (trailing skipped columns dropped).
+  AtomColumns atom_columns(std::string_view line) const
+  {
+    AtomColumns c;
+    {
+      std::string_view cols = line.substr(std::string_view("ITEM: ATOMS").size());
+      const char *p = cols.data(), *e = p + cols.size();
+      while (p < e) {
+        while (p < e && is_blank(*p)) ++p;
+        const char *s = p;
+        while (p < e && !is_blank(*p)) ++p;
+        if (s == p) break;
+        const std::string_view name(s, static_cast<std::size_t>(p - s));
+        Field f = F_SKIP;
+        if (name == "id")
+          f = F_ID;
+        else if (name == "type")
+          f = F_TYPE;
+        else if (name == "x" || name == "xu")
+          f = F_X;
+        else if (name == "xs" || name == "xsu")
+          f = F_X, c.scaled_x = true;
+        else if (name == "y" || name == "yu")
+          f = F_Y;
+        else if (name == "ys" || name == "ysu")
+          f = F_Y, c.scaled_y = true;
+        else if (name == "vx")
+          f = F_VX;
+        else if (name == "vy")
+          f = F_VY;
+        else if (name == "omegaz")
+          f = F_OMEGA;
+        else if (name == "radius")
+          f = F_RADIUS;
+        else if (name == "diameter")
+          f = F_RADIUS, c.diameter = true;
+        else if (name == "mass")
+          f = F_MASS;
+        if (f != F_SKIP) {
+          if (c.have[f]) fail("column '" + std::string(name) + "' duplicates another column");
+          c.have[f] = true;
+        }
+        c.fields.push_back(f);
+      }
+      const char *names[] = {"id", "type", "x", "y", "vx", "vy", "omegaz", "radius or diameter"};
+      for (int f = F_ID; f <= F_RADIUS; ++f)
+        if (!c.have[f]) fail(std::string("ITEM: ATOMS header lacks the column ") + names[f]);
+    }
+    // Drop trailing skipped columns: the line parser stops after the last needed field.
+    c.needed = c.fields.size();
+    while (c.needed > 0 && c.fields[c.needed - 1] == F_SKIP) --c.needed;
+    return c;
+  }
 };
 
 DumpReader::DumpReader(const std::string &path, int floor_type) : impl_(std::make_unique<Impl>())
@@ -136,15 +242,6 @@ bool DumpReader::low_precision() const
   return impl_->precision_judged && impl_->coordinate_digits <= low_precision_digits;
 }
 
-std::string low_precision_warning(const std::string &path, int digits)
-{
-  return path + ": the coordinates have at most " + std::to_string(digits) +
-         " significant digits (LAMMPS's default dump format %g): a resting contact overlaps by "
-         "about 1e-4, the size of that rounding, so contacts, the pile and its top computed "
-         "from this dump can be wrong; write dumps with 'dump_modify <dump-ID> format float "
-         "%.10g' (as inputs/sandpile.in does)";
-}
-
 bool DumpReader::next(DumpSnapshot &snap)
 {
   try {
@@ -171,94 +268,15 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
   snap.timestep = d.parse_long(line, "timestep");
   snap.has_time = false;
 
-  long natoms = -1;
   double box[3][2] = {{0, 0}, {0, 0}, {0, 0}};
-  while (true) {
-    d.require_line(line, "an ITEM: line");
-    if (starts(line, "ITEM: TIME")) {
-      d.require_line(line, "the time");
-      std::string_view t = line;
-      while (!t.empty() && is_blank(t.back())) t.remove_suffix(1);
-      while (!t.empty() && is_blank(t.front())) t.remove_prefix(1);
-      snap.time = d.parse_double(t.data(), t.data() + t.size(), "TIME");
-      snap.has_time = true;
-    } else if (starts(line, "ITEM: UNITS")) {
-      d.require_line(line, "the units");
-    } else if (starts(line, "ITEM: NUMBER OF ATOMS")) {
-      d.require_line(line, "the number of atoms");
-      natoms = d.parse_long(line, "number of atoms");
-      if (natoms < 0) d.fail("negative number of atoms");
-    } else if (starts(line, "ITEM: BOX BOUNDS")) {
-      for (int k = 0; k < 3; ++k) {
-        d.require_line(line, "a box bounds line");
-        const char *p = line.data(), *e = p + line.size();
-        for (int m = 0; m < 2; ++m) {
-          while (p < e && is_blank(*p)) ++p;
-          const char *s = p;
-          while (p < e && !is_blank(*p)) ++p;
-          if (s == p) d.fail("box bounds line needs at least 2 numbers");
-          box[k][m] = d.parse_double(s, p, "BOX BOUNDS");
-        }
-      }
-    } else if (starts(line, "ITEM: ATOMS")) {
-      break;
-    } else {
-      d.fail("unexpected line '" + quoted_input(line) + "' in a snapshot header");
-    }
-  }
+  const long natoms = d.read_header(snap, line, box);
   if (natoms < 0) d.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS");
 
-  // Column map from the header.
-  std::vector<Field> fields;
-  bool have[F_SKIP] = {};
-  bool scaled_x = false, scaled_y = false, diameter = false;
-  {
-    std::string_view cols = line.substr(std::string_view("ITEM: ATOMS").size());
-    const char *p = cols.data(), *e = p + cols.size();
-    while (p < e) {
-      while (p < e && is_blank(*p)) ++p;
-      const char *s = p;
-      while (p < e && !is_blank(*p)) ++p;
-      if (s == p) break;
-      const std::string_view name(s, static_cast<std::size_t>(p - s));
-      Field f = F_SKIP;
-      if (name == "id")
-        f = F_ID;
-      else if (name == "type")
-        f = F_TYPE;
-      else if (name == "x" || name == "xu")
-        f = F_X;
-      else if (name == "xs" || name == "xsu")
-        f = F_X, scaled_x = true;
-      else if (name == "y" || name == "yu")
-        f = F_Y;
-      else if (name == "ys" || name == "ysu")
-        f = F_Y, scaled_y = true;
-      else if (name == "vx")
-        f = F_VX;
-      else if (name == "vy")
-        f = F_VY;
-      else if (name == "omegaz")
-        f = F_OMEGA;
-      else if (name == "radius")
-        f = F_RADIUS;
-      else if (name == "diameter")
-        f = F_RADIUS, diameter = true;
-      else if (name == "mass")
-        f = F_MASS;
-      if (f != F_SKIP) {
-        if (have[f]) d.fail("column '" + std::string(name) + "' duplicates another column");
-        have[f] = true;
-      }
-      fields.push_back(f);
-    }
-    const char *names[] = {"id", "type", "x", "y", "vx", "vy", "omegaz", "radius or diameter"};
-    for (int f = F_ID; f <= F_RADIUS; ++f)
-      if (!have[f]) d.fail(std::string("ITEM: ATOMS header lacks the column ") + names[f]);
-  }
-  // Drop trailing skipped columns: the line parser stops after the last needed field.
-  std::size_t needed_fields = fields.size();
-  while (needed_fields > 0 && fields[needed_fields - 1] == F_SKIP) --needed_fields;
+  const AtomColumns columns = d.atom_columns(line);
+  const std::vector<Field> &fields = columns.fields;
+  const bool *have = columns.have;
+  const bool scaled_x = columns.scaled_x, scaled_y = columns.scaled_y, diameter = columns.diameter;
+  const std::size_t needed_fields = columns.needed;
 
   DiscState &s = snap.discs;
   const auto n = static_cast<std::size_t>(natoms);
@@ -363,190 +381,6 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
     d.coordinate_digits = snapshot_digits;
   }
   return true;
-}
-
-double snapshot_time(const DumpSnapshot &snap, double timestep_size)
-{
-  return snap.has_time ? snap.time : static_cast<double>(snap.timestep) * timestep_size;
-}
-
-DumpSequence::DumpSequence(std::vector<std::string> paths, int floor_type)
-    : paths_(std::move(paths)), floor_type_(floor_type)
-{
-  if (paths_.empty()) throw DumpError("no dump files given");
-}
-
-bool DumpSequence::next(DumpSnapshot &snap)
-{
-  while (file_ < paths_.size()) {
-    if (!reader_) {
-      reader_ = std::make_unique<DumpReader>(paths_[file_], floor_type_);
-      in_file_ = 0;
-      precision_warned_ = false;
-    }
-    if (!reader_->next(snap)) {
-      if (in_file_ == 0) throw DumpError(paths_[file_] + ": no snapshot in the file");
-      bytes_done_ += reader_->bytes();
-      text_bytes_done_ += reader_->text_bytes();
-      reader_.reset();
-      ++file_;
-      continue;
-    }
-    ++in_file_;
-    if (!precision_warned_ && reader_->low_precision()) {
-      warnings_.push_back(low_precision_warning(paths_[file_], reader_->coordinate_digits()));
-      precision_warned_ = true;
-    }
-    if (have_previous_ && snap.timestep == previous_) {
-      ++skipped_duplicates_;
-      continue;
-    }
-    if (have_previous_ && snap.timestep < previous_)
-      throw DumpError(paths_[file_] + ": snapshot " + std::to_string(in_file_) + " has timestep " +
-                      std::to_string(snap.timestep) + ", smaller than the previous " +
-                      std::to_string(previous_) + " (give the files in time order)");
-    previous_ = snap.timestep;
-    have_previous_ = true;
-    ++snapshots_;
-    return true;
-  }
-  return false;
-}
-
-const std::string &DumpSequence::path() const
-{
-  return paths_[std::min(file_, paths_.size() - 1)];
-}
-
-std::size_t DumpSequence::bytes() const
-{
-  return bytes_done_ + (reader_ ? reader_->bytes() : 0);
-}
-
-std::size_t DumpSequence::text_bytes() const
-{
-  return text_bytes_done_ + (reader_ ? reader_->text_bytes() : 0);
-}
-
-std::string DumpSequence::describe() const
-{
-  std::string s;
-  for (const auto &p : paths_) s += (s.empty() ? "" : ", ") + p;
-  return s;
-}
-
-ChosenSnapshot choose_snapshot(const std::vector<std::string> &paths, const SnapshotChoice &choice)
-{
-  DumpSequence sequence(paths, choice.floor_type);
-  ChosenSnapshot out;
-  DumpSnapshot snap;
-  bool found = false;
-  long first_step = 0, last_step = 0;
-  double first_time = 0, last_time = 0;
-  while (sequence.next(snap)) {
-    const double t = snapshot_time(snap, choice.timestep_size);
-    if (sequence.snapshots() == 1) first_step = snap.timestep, first_time = t;
-    last_step = snap.timestep;
-    last_time = t;
-    const bool match =
-        choice.timestep ? snap.timestep == *choice.timestep
-        : choice.time   ? std::abs(t - *choice.time) <= 1e-6 * std::max(1.0, std::abs(*choice.time))
-                        : true;
-    if (!match) continue;
-    std::swap(out.snapshot, snap); // keeps the arrays of both for the next read
-    out.time = t;
-    out.path = sequence.path();
-    out.index = sequence.snapshots() - 1;
-    found = true;
-    if (choice.timestep || choice.time) break;
-  }
-  out.snapshots = sequence.snapshots();
-  out.warnings = sequence.warnings();
-  if (!found) {
-    char range[160];
-    std::snprintf(range, sizeof range, "%zu snapshots: timesteps %ld to %ld, times %g to %g",
-                  sequence.snapshots(), first_step, last_step, first_time, last_time);
-    char wanted[64];
-    if (choice.timestep)
-      std::snprintf(wanted, sizeof wanted, "at timestep %ld", *choice.timestep);
-    else
-      std::snprintf(wanted, sizeof wanted, "at time %.10g", *choice.time);
-    throw DumpError(sequence.describe() + ": no snapshot " + wanted + " (" + range + ")");
-  }
-  return out;
-}
-
-std::string neighbour_series_path(const std::string &dump_path)
-{
-  std::string prefix = dump_path;
-  auto strip_suffix = [&prefix](const std::string &suffix) {
-    if (prefix.size() > suffix.size() &&
-        prefix.compare(prefix.size() - suffix.size(), suffix.size(), suffix) == 0)
-      prefix.erase(prefix.size() - suffix.size());
-  };
-  strip_suffix(".gz");
-  const auto slash = prefix.find_last_of('/');
-  const auto dot = prefix.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot == 0 ||
-      dot == slash + 1)
-    return "";
-  prefix.erase(dot);
-  for (const char *suffix : {".top.txt", ".top.h5", ".energy.txt", ".energy.h5"}) {
-    std::FILE *f = std::fopen((prefix + suffix).c_str(), "rb");
-    if (f) {
-      std::fclose(f);
-      return prefix + suffix;
-    }
-  }
-  return "";
-}
-
-RecomputedSeries recompute_from_dumps(const std::vector<std::string> &paths,
-                                      const RecomputeOptions &options)
-{
-  if (paths.empty()) throw DumpError("recompute: no dump files given");
-  RecomputedSeries out;
-  // The LAMMPS path's columns: no n_removed (a dump does not tell which discs were removed).
-  out.top = top_series(TopColumn::top_id);
-  out.energy = energy_series();
-  auto keep = [](double t, double interval) {
-    if (interval <= 0) return true;
-    const double r = t / interval;
-    return std::abs(r - std::round(r)) < 1e-6;
-  };
-  DumpSequence sequence(paths, options.floor_type);
-  DumpSnapshot snap;
-  while (sequence.next(snap)) {
-    const double t = snapshot_time(snap, options.timestep_size);
-    const PileObservables obs = measure_pile(snap.discs, options.strip_half_width);
-    if (keep(t, options.top_interval)) {
-      column(out.top, TopColumn::time).push_back(t);
-      column(out.top, TopColumn::x_top).push_back(obs.x_top);
-      column(out.top, TopColumn::y_top).push_back(obs.y_top);
-      column(out.top, TopColumn::n_pile).push_back(static_cast<double>(obs.n_pile));
-      column(out.top, TopColumn::top_id).push_back(static_cast<double>(obs.top_id));
-    }
-    if (keep(t, options.energy_interval)) {
-      column(out.energy, EnergyColumn::time).push_back(t);
-      column(out.energy, EnergyColumn::K_l).push_back(obs.K_l);
-      column(out.energy, EnergyColumn::K_r).push_back(obs.K_r);
-    }
-  }
-  out.snapshots = sequence.snapshots();
-  out.warnings = sequence.warnings();
-  out.skipped_duplicates = sequence.skipped_duplicates();
-  out.bytes = sequence.bytes();
-  out.text_bytes = sequence.text_bytes();
-  std::string sources;
-  for (const auto &p : paths) sources += (sources.empty() ? "" : " ") + p;
-  for (Series *s : {&out.top, &out.energy}) {
-    s->parameters = options.parameters;
-    s->parameters.emplace_back("source", "lammps-dump");
-    s->parameters.emplace_back("dump_files", sources);
-    s->parameters.emplace_back("floor_type", std::to_string(options.floor_type));
-    s->parameters.emplace_back("strip_half_width", format_number(options.strip_half_width));
-  }
-  return out;
 }
 
 } // namespace sandpile

@@ -1,6 +1,7 @@
 // The movie of the pile from dumps, with x_top(t) and K(t) under it.
 #include "plot/pile_movie.hpp"
 
+#include "io/dump_sequence.hpp"
 #include "io/lammps_dump.hpp"
 #include "plot/external_program.hpp"
 #include "run/sampling.hpp"
