@@ -1,5 +1,6 @@
 # Beyond the paper: what the paper and its follow-up (C. Urabe, arXiv:0706.3432) leave open.
-#   snakemake --cores 2 --configfile workflow/beyond.yaml            (one machine)
+#   snakemake --cores 1 --configfile workflow/beyond.yaml --notemp   (one machine, one core;
+#                                             --notemp keeps the series for later analyses)
 #   snakemake --profile workflow/profiles/slurm --configfile workflow/beyond.yaml   (SLURM)
 # The protocol, the piles and the names are those of workflow/paper.yaml; two keys are new
 # per group: `floor` (a list of floor widths in discs; a setup with a floor other than the
@@ -10,6 +11,7 @@ build: build
 runs: runs
 results: results
 report: docs/beyond.md
+report_script: beyond.py  # workflow/scripts/beyond.py writes the report of this campaign
 
 transient: 2000
 segment_length: 10000
