@@ -16,22 +16,17 @@ import itertools
 import json
 import math
 import os
-import subprocess
 import sys
 
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import stats  # noqa: E402
+from report import fnum, gnuplot  # noqa: E402  (number names and the gnuplot driver, shared)
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 FLOOR = 80
 COLOURS = {40: "#1f77b4", 80: "#2ca02c", 160: "#d62728", 320: "#9467bd"}
-
-
-def fnum(v):
-    f = float(v)
-    return str(int(f)) if f.is_integer() else repr(f)
 
 
 def expand(cfg):
@@ -94,13 +89,6 @@ def pm(v, e, d=3):
     if v is None or (isinstance(v, float) and not math.isfinite(v)):
         return "n/a"
     return f"{v:.{d}f}" if e is None else f"{v:.{d}f} ± {e:.{d}f}"
-
-
-def gnuplot(script, out_png, width=900, height=620):
-    full = (f"set terminal pngcairo size {width},{height} font 'Sans,12'\n"
-            f"set output '{out_png}.tmp'\n" + script + "\nunset output\n")
-    subprocess.run(["gnuplot"], input=full, text=True, check=True)
-    os.replace(out_png + ".tmp", out_png)
 
 
 def write_data(path, rows):

@@ -56,6 +56,35 @@ std::vector<std::pair<std::string, std::string>> run_parameters(const Simulation
   return out;
 }
 
+namespace {
+
+// Writes the run's two series with `parameters`, in every format the run asks for, to the
+// names `path_of(prefix_kind, extension)` gives (prefix_kind: <output>[.partial].top|.energy);
+// calls `written` with each path once its file is complete.
+template <class PathOf, class Written>
+void write_series_files(const Simulation &sim, const std::string &prefix,
+                        const std::vector<std::pair<std::string, std::string>> &parameters,
+                        PathOf path_of, Written written)
+{
+  std::stringstream fs(sim.params().formats);
+  std::string f;
+  while (std::getline(fs, f, ',')) {
+    for (const sandpile::Series *series : {&sim.top_series(), &sim.energy_series()}) {
+      sandpile::Series s = *series;
+      s.parameters = parameters;
+      const std::string name = prefix + (series == &sim.top_series() ? ".top" : ".energy");
+      const std::string path = path_of(name, f == "txt" ? ".txt" : ".h5");
+      if (f == "txt")
+        sandpile::write_series_text(path, s);
+      else
+        sandpile::write_series_hdf5(path, s);
+      written(path);
+    }
+  }
+}
+
+} // namespace
+
 void check_outputs_writable(const Parameters &p)
 {
   std::vector<std::string> paths;
@@ -91,21 +120,13 @@ void write_run_outputs(const Simulation &sim)
     for (const auto &f : staged) std::remove(f.first.c_str());
   };
   try {
-    std::stringstream fs(p.formats);
-    std::string f;
-    while (std::getline(fs, f, ',')) {
-      for (const sandpile::Series *series : {&sim.top_series(), &sim.energy_series()}) {
-        sandpile::Series s = *series;
-        s.parameters = parameters;
-        const std::string name = p.output + (series == &sim.top_series() ? ".top" : ".energy") +
-                                 (f == "txt" ? ".txt" : ".h5");
-        staged.emplace_back(name + stage, name);
-        if (f == "txt")
-          sandpile::write_series_text(staged.back().first, s);
-        else
-          sandpile::write_series_hdf5(staged.back().first, s);
-      }
-    }
+    write_series_files(
+        sim, p.output, parameters,
+        [&staged, &stage](const std::string &name, const char *ext) {
+          staged.emplace_back(name + ext + stage, name + ext);
+          return staged.back().first;
+        },
+        [](const std::string &) {});
     if (!p.save_state.empty()) {
       staged.emplace_back(p.save_state + stage, p.save_state);
       save_checkpoint(sim, staged.back().first);
@@ -153,23 +174,10 @@ std::vector<std::string> write_partial_series(const Simulation &sim, const std::
   auto parameters = run_parameters(sim);
   parameters.emplace_back("incomplete", reason);
   std::vector<std::string> written;
-  std::stringstream fs(p.formats);
-  std::string f;
-  while (std::getline(fs, f, ',')) {
-    for (const sandpile::Series *series : {&sim.top_series(), &sim.energy_series()}) {
-      sandpile::Series s = *series;
-      s.parameters = parameters;
-      const std::string name =
-          p.output + ".partial" + (series == &sim.top_series() ? ".top" : ".energy");
-      if (f == "txt") {
-        sandpile::write_series_text(name + ".txt", s);
-        written.push_back(name + ".txt");
-      } else {
-        sandpile::write_series_hdf5(name + ".h5", s);
-        written.push_back(name + ".h5");
-      }
-    }
-  }
+  write_series_files(
+      sim, p.output + ".partial", parameters,
+      [](const std::string &name, const char *ext) { return name + ext; },
+      [&written](const std::string &path) { written.push_back(path); });
   return written;
 }
 
