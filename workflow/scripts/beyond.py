@@ -107,7 +107,7 @@ def figure_alpha_T(rows, out, data_dir):
         write_data(path, pts)
         series.append(f"'{path}' u 1:2:3 w yerrorbars pt 7 ps 1.2 lc rgb '{colour}' t '{name}'")
     gnuplot(f"""
-set title 'alpha of x_top against T (H = 20, reference DEM, paper mode); error bars: segment SD / sqrt(M)'
+set title 'alpha of x_{{top}} against T (H = 20, reference DEM, paper mode, seed 1); error bars: segment SD / sqrt(M)'
 set logscale x; set xrange [1.5:450]; set yrange [-2.3:-0.7]; set grid
 set xlabel 'T'; set ylabel 'alpha'; set key bottom left
 plot {', '.join(series)}, -2 w l dt 2 lc rgb 'black' t 'alpha = -2 (the conjecture)', \\
