@@ -239,6 +239,11 @@ def main(argv):
         if not av:
             w(f"| {p['floor']} | {fnum(p['T'])} | {pm(al, err)} | not analysed | | | | | |")
             continue
+        if av["n_avalanches"] == 0:
+            w(f"| {p['floor']} | {fnum(p['T'])} | {pm(al, err)} | no complete avalanche: the pile is "
+              f"almost never quiet (K_l + K_r stays above {av['threshold_off']:g}) | | | -> 0 (fluid-like "
+              "limit) | 100 % | |")
+            continue
         ta, tc = av["T_a"], av["T_c"]
         both = av.get("both_slopes_fraction")
         both_i = av.get("both_slopes_fraction_independent")
