@@ -281,21 +281,16 @@ int command_spectrum(const std::vector<std::string> &argv)
   if (a.positional().size() != 1) throw cli::UsageError("spectrum takes one series FILE");
   const std::string file = a.positional().front();
   const AnalysisOptions o = options_from(a);
-  Series s = read_series(file);
-  read_column(s, TopColumn::time);
   const std::string column = o.x_column;
-  s.column(column);
+  CheckedSeries c = load_checked_series(file, {column}, o.skip);
+  const Series &s = c.series;
   RunInput in;
-  in.top_dt = uniform_sample_interval(s);
-  in.top_skipped = skip_leading_time(s, o.skip);
-  if (in.top_skipped > 0) in.top_dt = sample_interval(s);
+  in.top_dt = c.dt;
+  in.top_skipped = c.skipped;
   in.top = s;
   RunResults r;
   r.parameters = s.parameters;
-  r.feed_interval = o.feed_interval ? o.feed_interval : numeric_parameter(s, "T");
-  if (r.feed_interval && !(*r.feed_interval > 0))
-    throw SeriesError(file + ": feed interval T must be > 0, got " +
-                      format_number(*r.feed_interval));
+  r.feed_interval = feed_interval_of(o.feed_interval, s, Series{}, file);
   r.drop_height = o.drop_height ? o.drop_height : numeric_parameter(s, "H");
   const std::size_t n = (column == "K_l" || column == "K_r") && o.energy_samples_per_segment > 0
                             ? o.energy_samples_per_segment

@@ -4,6 +4,7 @@
 #include "io/dump_sequence.hpp"
 #include "io/lammps_dump.hpp"
 #include "plot/external_program.hpp"
+#include "run/run_analysis.hpp"
 #include "run/sampling.hpp"
 #include "switching/binary_series.hpp"
 
@@ -147,8 +148,11 @@ void read_timeline(const std::vector<std::string> &dumps, const MovieOptions &o,
 // units), reduced to the samples where it changes.
 void read_filtered_K(const std::string &path, double median_width, Timeline &tl)
 {
-  const Series s = read_series(path);
-  const double dt = uniform_sample_interval(s);
+  // checked as the analysis checks an energy series (columns, uniform sampling)
+  const CheckedSeries c = load_checked_series(
+      path, {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)}, 0.0);
+  const Series &s = c.series;
+  const double dt = c.dt;
   const auto &t = read_column(s, EnergyColumn::time);
   const std::vector<std::int8_t> K = median_filter_binary(
       binarize(read_column(s, EnergyColumn::K_l), read_column(s, EnergyColumn::K_r)),

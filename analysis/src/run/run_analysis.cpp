@@ -67,34 +67,49 @@ std::optional<double> pick(std::optional<double> given, const Series &a, const S
 
 } // namespace
 
+CheckedSeries load_checked_series(const std::string &path, const std::vector<std::string> &columns,
+                                  double skip)
+{
+  CheckedSeries c;
+  c.series = read_series(path);
+  read_column(c.series, TopColumn::time);
+  for (const auto &name : columns) c.series.column(name);
+  c.dt = uniform_sample_interval(c.series);
+  c.skipped = skip_leading_time(c.series, skip);
+  if (c.skipped > 0) c.dt = sample_interval(c.series);
+  return c;
+}
+
+std::optional<double> feed_interval_of(std::optional<double> given, const Series &a,
+                                       const Series &b, const std::string &what)
+{
+  const auto T = pick(given, a, b, "T");
+  if (T && !(*T > 0))
+    throw SeriesError(what + ": feed interval T must be > 0, got " + format_number(*T));
+  return T;
+}
+
 RunInput load_run(const std::string &top_path, const std::string &energy_path,
                   const AnalysisOptions &options)
 {
   RunInput in;
   if (!top_path.empty()) {
-    in.top = read_series(top_path);
-    read_column(in.top, TopColumn::time);
-    in.top.column(options.x_column);
-    in.top_dt = uniform_sample_interval(in.top);
-    // The sampling is checked on the whole file (so errors name its lines), the interval is
-    // that of the samples analysed.
-    in.top_skipped = skip_leading_time(in.top, options.skip);
-    if (in.top_skipped > 0) in.top_dt = sample_interval(in.top);
+    auto c = load_checked_series(top_path, {options.x_column}, options.skip);
+    in.top = std::move(c.series);
+    in.top_dt = c.dt;
+    in.top_skipped = c.skipped;
   }
   if (!energy_path.empty()) {
-    in.energy = read_series(energy_path);
-    read_column(in.energy, EnergyColumn::time);
-    read_column(in.energy, EnergyColumn::K_l);
-    read_column(in.energy, EnergyColumn::K_r);
-    in.energy_dt = uniform_sample_interval(in.energy);
-    in.energy_skipped = skip_leading_time(in.energy, options.skip);
-    if (in.energy_skipped > 0) in.energy_dt = sample_interval(in.energy);
+    auto c = load_checked_series(energy_path,
+                                 {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)},
+                                 options.skip);
+    in.energy = std::move(c.series);
+    in.energy_dt = c.dt;
+    in.energy_skipped = c.skipped;
   }
-  in.feed_interval = pick(options.feed_interval, in.top, in.energy, "T");
+  in.feed_interval = feed_interval_of(options.feed_interval, in.top, in.energy,
+                                      top_path.empty() ? energy_path : top_path);
   in.drop_height = pick(options.drop_height, in.top, in.energy, "H");
-  if (in.feed_interval && !(*in.feed_interval > 0))
-    throw SeriesError((top_path.empty() ? energy_path : top_path) +
-                      ": feed interval T must be > 0, got " + format_number(*in.feed_interval));
   return in;
 }
 

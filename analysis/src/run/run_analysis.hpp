@@ -87,6 +87,22 @@ struct RunResults {
   const SpectrumResult *find(const std::string &name) const;
 };
 
+// One series read and checked for an analysis: the time column and `columns` present, the
+// sampling uniform (checked on the whole file, so that errors name its lines), then the first
+// `skip` time units dropped; dt is the interval of the samples kept. Throws SeriesError.
+struct CheckedSeries {
+  Series series;
+  double dt = 0;
+  std::size_t skipped = 0;
+};
+CheckedSeries load_checked_series(const std::string &path, const std::vector<std::string> &columns,
+                                  double skip);
+
+// The feed interval T of a run: `given` if set, else the series' parameter T (either series);
+// throws SeriesError naming `what` if it is not > 0.
+std::optional<double> feed_interval_of(std::optional<double> given, const Series &a,
+                                       const Series &b, const std::string &what);
+
 // Reads and checks `<prefix>.top.txt|.h5` and `<prefix>.energy.txt|.h5` (explicit paths win;
 // an empty path skips that series), then drops each series' first options.skip time units.
 // Throws SeriesError on any bad input.
