@@ -76,6 +76,19 @@ cli::Spec spec_with(std::vector<std::string> valued, std::vector<std::string> fl
   return s;
 }
 
+// --param KEY=VALUE pairs, in order.
+std::vector<std::pair<std::string, std::string>> parameters_from(const cli::Args &a)
+{
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto &kv : a.values("param")) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw cli::UsageError("--param wants KEY=VALUE, got '" + kv + "'");
+    out.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  return out;
+}
+
 AnalysisOptions options_from(const cli::Args &a)
 {
   AnalysisOptions o;
@@ -375,12 +388,7 @@ int command_recompute(const std::vector<std::string> &argv)
   if (auto v = a.number("energy-interval")) o.energy_interval = *v;
   const std::string format = a.value("format").value_or("txt");
   if (format != "txt" && format != "h5") throw cli::UsageError("--format must be txt or h5");
-  for (const auto &kv : a.values("param")) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw cli::UsageError("--param wants KEY=VALUE, got '" + kv + "'");
-    o.parameters.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-  }
+  o.parameters = parameters_from(a);
   o.parameters.emplace_back("dt", format_number(o.timestep_size));
   const RecomputedSeries rs = recompute_from_dumps(a.positional(), o);
   for (const auto &w : rs.warnings)
@@ -451,19 +459,6 @@ int command_sweep(const std::vector<std::string> &argv)
 }
 
 namespace {
-
-// --param KEY=VALUE pairs, in order.
-std::vector<std::pair<std::string, std::string>> parameters_from(const cli::Args &a)
-{
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto &kv : a.values("param")) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw cli::UsageError("--param wants KEY=VALUE, got '" + kv + "'");
-    out.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-  }
-  return out;
-}
 
 // The options of `snapshot` and `movie` that say what a frame looks like.
 const std::vector<std::string> frame_valued = {
