@@ -23,7 +23,8 @@ add_library(sandpile_series
   src/io/read_file.cpp
   src/io/series.cpp
   src/io/series_text.cpp
-  src/io/series_hdf5.cpp)
+  src/io/series_hdf5.cpp
+  src/io/series_archive.cpp)
 add_library(sandpile::series ALIAS sandpile_series)
 target_include_directories(sandpile_series
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -8,6 +8,7 @@
 #include "io/dump_recompute.hpp"
 #include "io/dump_sequence.hpp"
 #include "io/lammps_dump.hpp"
+#include "io/run_archive.hpp"
 #include "plot/pile_frame.hpp"
 #include "plot/pile_movie.hpp"
 #include "plot/run_plots.hpp"
@@ -365,6 +366,35 @@ int command_avalanches(const std::vector<std::string> &argv)
   out.add(out.path("avalanches.json"));
   print_avalanches(av);
   out.finish();
+  return 0;
+}
+
+int command_archive(const std::vector<std::string> &argv)
+{
+  cli::Spec spec;
+  spec.valued = {"top", "energy", "out", "energy-bits"};
+  const cli::Args a(argv, spec);
+  if (a.positional().size() > 1) throw cli::UsageError("archive takes one PREFIX");
+  const std::string prefix = a.positional().empty() ? "" : a.positional().front();
+  if (prefix.empty() && (!a.value("top") || !a.value("energy")))
+    throw cli::UsageError("give a run PREFIX, or both --top and --energy");
+  if (!a.value("out")) throw cli::UsageError("--out OUTPREFIX is required");
+  ArchiveOptions o;
+  if (auto v = a.count("energy-bits")) {
+    if (*v < 1 || *v > 23) throw cli::UsageError("--energy-bits must be 1 to 23");
+    o.energy_mantissa_bits = static_cast<int>(*v);
+  }
+  const std::string top = a.value("top") ? *a.value("top") : series_path_for(prefix, "top");
+  const std::string energy =
+      a.value("energy") ? *a.value("energy") : series_path_for(prefix, "energy");
+  for (const ArchivedSeries &s : archive_run(top, energy, *a.value("out"), o)) {
+    std::printf("wrote %s: %zu rows, %.2f MB (%s: %.2f MB)\n", s.path.c_str(), s.rows,
+                static_cast<double>(s.archive_bytes) / 1e6, s.source.c_str(),
+                static_cast<double>(s.source_bytes) / 1e6);
+    for (std::size_t c = 0; c < s.storage.size(); ++c)
+      std::printf("  %-44s largest relative error %.2e\n", s.storage[c].describe().c_str(),
+                  s.largest_relative_error[c]);
+  }
   return 0;
 }
 

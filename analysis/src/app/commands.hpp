@@ -11,6 +11,7 @@ int command_all(const std::vector<std::string> &args);
 int command_spectrum(const std::vector<std::string> &args);
 int command_switching(const std::vector<std::string> &args);
 int command_avalanches(const std::vector<std::string> &args);
+int command_archive(const std::vector<std::string> &args);
 int command_recompute(const std::vector<std::string> &args);
 int command_sweep(const std::vector<std::string> &args);
 int command_snapshot(const std::vector<std::string> &args);

@@ -78,6 +78,8 @@ Commands:
                      with --top TOPFILE also P(K = -1 | x_top)
   avalanches FILE    avalanches of K_l + K_r of an energy series: each one's start and end,
                      the lifetime T_a, the quiet time T_c that causes the next, T_c/T_a
+  archive PREFIX     a run's two series as a compact HDF5 archive (OUT.top.h5, OUT.energy.h5)
+                     that `all OUT` analyses: what results/ keeps of every point
   recompute DUMP...  LAMMPS 'dump custom' files -> PREFIX.top.txt and PREFIX.energy.txt,
                      x_top, y_top, n_pile, K_l, K_r recomputed with the SPEC section 2 rules
   sweep RUN...       several runs (prefixes or top files): table alpha(T) or alpha(H) with the
@@ -170,6 +172,29 @@ DIR/avalanches.json (DIR = --out, default ENERGYFILE.avalanches).
 )"
                        "\n") +
            common_options;
+  if (command == "archive")
+    return R"(Usage: sandpile-analyze archive PREFIX --out OUTPREFIX [--energy-bits B]
+       sandpile-analyze archive --top TOPFILE --energy ENERGYFILE --out OUTPREFIX
+
+Writes a run's top and energy series as OUTPREFIX.top.h5 and OUTPREFIX.energy.h5: the HDF5
+series format every command reads (and any HDF5 reader: each column comes back as doubles),
+chunked, with HDF5's shuffle and deflate filters, each column kept as compactly as the
+analysis allows:
+  time                        float64            exact
+  n_pile, top_id, n_removed   int32              exact (each value checked to be an integer)
+  x_top, y_top                float32            relative error <= 6e-8
+  K_l, K_r                    float32, B bits    relative error <= 2^-(B+1)  (B = 12: 1.2e-4)
+  other columns               float64            exact
+The root attribute 'archive' says so in the file. Both files are read back and every value
+checked against its bound before they take their names, both or neither. Prints each file's
+size beside its source's and the largest relative error found per column.
+`sandpile-analyze all OUTPREFIX` then analyses the archive; docs/archive.md shows that the
+reductions change no number the report prints.
+
+  --top FILE, --energy FILE    explicit series files instead of PREFIX.{top,energy}.{txt,h5}
+  --out OUTPREFIX              where to write (required)
+  --energy-bits B              mantissa bits kept of K_l and K_r, 1 to 23        [12]
+)";
   if (command == "recompute")
     return R"(Usage: sandpile-analyze recompute DUMP... --prefix PREFIX [options]
 

@@ -41,6 +41,7 @@ int main(int argc, char **argv)
       {"spectrum", command_spectrum},
       {"switching", command_switching},
       {"avalanches", command_avalanches},
+      {"archive", command_archive},
       {"recompute", command_recompute},
       {"sweep", command_sweep},
       {"snapshot", command_snapshot},

@@ -3,6 +3,7 @@
 
 #include <sandpile/number.hpp>
 
+#include <algorithm>
 #include <fstream>
 
 namespace sandpile::hdf5 {
@@ -146,6 +147,35 @@ void Location::write(const std::string &name, const std::vector<std::int8_t> &va
 {
   const QuietErrors quiet;
   write_1d(*this, name, values, H5T_NATIVE_INT8, H5T_STD_I8LE, where(name));
+}
+
+void Location::write_compressed(const std::string &name, const std::vector<double> &values,
+                                StoredType type) const
+{
+  const QuietErrors quiet;
+  const std::string at = where(name);
+  if (values.empty()) throw Hdf5Error(at + ": a compressed dataset needs at least one value");
+  for (const H5Z_filter_t filter : {H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE})
+    if (H5Zfilter_avail(filter) <= 0)
+      throw Hdf5Error(at + ": this HDF5 library has no " +
+                      (filter == H5Z_FILTER_SHUFFLE ? "shuffle" : "deflate") + " filter");
+  const hid_t file_type = type == StoredType::float64   ? H5T_IEEE_F64LE
+                          : type == StoredType::float32 ? H5T_IEEE_F32LE
+                                                        : H5T_STD_I32LE;
+  // 64 Ki values a chunk: large enough for deflate to find the repeats, small enough that a
+  // reader of a slice decompresses little
+  const hsize_t dims[1] = {static_cast<hsize_t>(values.size())};
+  const hsize_t chunk[1] = {std::min<hsize_t>(dims[0], 65536)};
+  Handle space(check(H5Screate_simple(1, dims, nullptr), at + ": H5Screate_simple failed"));
+  Handle dcpl(check(H5Pcreate(H5P_DATASET_CREATE), at + ": H5Pcreate failed"));
+  check_status(H5Pset_chunk(dcpl.id(), 1, chunk), at + ": H5Pset_chunk failed");
+  check_status(H5Pset_shuffle(dcpl.id()), at + ": H5Pset_shuffle failed");
+  check_status(H5Pset_deflate(dcpl.id(), 9), at + ": H5Pset_deflate failed");
+  Handle dset(check(
+      H5Dcreate2(id(), name.c_str(), file_type, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT),
+      at + ": cannot create dataset"));
+  check_status(H5Dwrite(dset.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+               at + ": cannot write dataset");
 }
 
 void Location::write_attribute(const std::string &name, const std::string &value) const

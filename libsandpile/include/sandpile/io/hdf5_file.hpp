@@ -47,6 +47,10 @@ private:
   hid_t id_ = -1;
 };
 
+// The type a column of doubles is stored as by Location::write_compressed. HDF5 converts it
+// back to double on every read (read_doubles), so readers need not know which was chosen.
+enum class StoredType { float64, float32, int32 };
+
 // A file or a group: something that holds datasets, groups and attributes.
 class Location {
 public:
@@ -62,6 +66,11 @@ public:
   void write(const std::string &name, const std::vector<double> &values) const;
   void write(const std::string &name, const std::vector<long> &values) const;
   void write(const std::string &name, const std::vector<std::int8_t> &values) const;
+  // A chunked dataset with HDF5's shuffle and deflate (level 9) filters, stored as `type`.
+  // The values must already be exact in that type (the caller rounds, and checks integers):
+  // HDF5's own conversion would clamp an out-of-range integer without a word.
+  void write_compressed(const std::string &name, const std::vector<double> &values,
+                        StoredType type) const;
   void write_attribute(const std::string &name, const std::string &value) const;
   void write_attribute(const std::string &name, double value) const;
 

@@ -1,0 +1,79 @@
+// archive_run: the two series of a run written as an archive, checked, then renamed together.
+#include "io/run_archive.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+namespace sandpile {
+
+namespace {
+
+// The largest relative error of each column of `back` against `s`, checked against the
+// column's bound (an exact column must come back bit for bit).
+std::vector<double> check_read_back(const Series &s, const Series &back,
+                                    const std::vector<ColumnStorage> &storage)
+{
+  if (back.names != s.names || back.rows() != s.rows())
+    throw SeriesError(back.source + ": read back with other columns or rows than " + s.source);
+  std::vector<double> largest(s.names.size(), 0.0);
+  for (std::size_t c = 0; c < s.names.size(); ++c)
+    for (std::size_t i = 0; i < s.rows(); ++i) {
+      const double v = s.columns[c][i], w = back.columns[c][i];
+      const double err = v == w ? 0.0 : std::fabs(w - v) / std::fabs(v);
+      if (err > storage[c].max_relative_error)
+        throw SeriesError(back.source + ": column '" + s.names[c] + "' row " + std::to_string(i) +
+                          " reads back as " + std::to_string(w) + " for " + std::to_string(v) +
+                          ", beyond its storage's bound (" + storage[c].describe() + ")");
+      largest[c] = std::max(largest[c], err);
+    }
+  return largest;
+}
+
+} // namespace
+
+std::vector<ArchivedSeries> archive_run(const std::string &top, const std::string &energy,
+                                        const std::string &out_prefix,
+                                        const ArchiveOptions &options)
+{
+  namespace fs = std::filesystem;
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {top, out_prefix + ".top.h5"}, {energy, out_prefix + ".energy.h5"}};
+  std::vector<ArchivedSeries> done;
+  std::vector<std::string> staged;
+  const auto remove_staged = [&staged] {
+    std::error_code ec;
+    for (const auto &p : staged) fs::remove(p, ec);
+  };
+  try {
+    for (const auto &[source, path] : pairs) {
+      const Series s = read_series(source);
+      ArchivedSeries a;
+      a.source = source;
+      a.path = path;
+      a.rows = s.rows();
+      // staged beside the final name, renamed with the other once both are whole and checked
+      const std::string stage = path + ".staged.h5";
+      staged.push_back(stage);
+      a.storage = write_series_archive(stage, s, options);
+      a.largest_relative_error = check_read_back(s, read_series(stage), a.storage);
+      a.source_bytes = fs::file_size(source);
+      a.archive_bytes = fs::file_size(stage);
+      done.push_back(std::move(a));
+    }
+    for (std::size_t k = 0; k < done.size(); ++k) {
+      std::error_code ec;
+      fs::rename(staged[k], done[k].path, ec);
+      if (ec) {
+        for (std::size_t j = 0; j < k; ++j) fs::remove(done[j].path, ec); // both or neither
+        throw SeriesError(done[k].path + ": cannot rename the archive into place: " + ec.message());
+      }
+    }
+  } catch (...) {
+    remove_staged();
+    throw;
+  }
+  return done;
+}
+
+} // namespace sandpile
