@@ -61,6 +61,14 @@ def log_binned(f, s, per_decade):
 
 
 def read_top(path):
+    """The columns (by name) and parameters of a top series, text or HDF5 (an archive)."""
+    if path.endswith((".h5", ".hdf5")):
+        with h5py.File(path, "r") as h5:
+            params = {k: (v.decode() if isinstance(v, bytes) else str(v))
+                      for k, v in h5.attrs.items() if k != "columns"}
+            names = h5.attrs["columns"]
+            names = (names.decode() if isinstance(names, bytes) else str(names)).split()
+            return {n: h5[n][()].astype(float) for n in names}, params
     names, rows, params = None, [], {}
     with open(path) as f:
         for line in f:
