@@ -21,6 +21,8 @@ option(SANDPILE_WITH_LAMMPS "Build the LAMMPS plugin, the inputs' demo and their
 option(SANDPILE_BUILD_TESTS "Build the Google Test suite (run with ctest)" ON)
 option(SANDPILE_BUILD_BENCH "Build the benchmarks under bench/" ON)
 option(SANDPILE_WERROR "Treat compiler warnings as errors" OFF)
+option(SANDPILE_PYTHON "Build the Python module sandpile (pybind11; skipped with a message if \
+pybind11 or Python's development files are not found; docs/python.md)" ON)
 set(SANDPILE_SANITIZE "" CACHE STRING "Build everything with these sanitizers, e.g. \
 address,undefined (a tree of its own: scripts/sanitize.sh, docs/hardening.md#sanitizers)")
 
@@ -53,6 +55,9 @@ add_subdirectory(analysis)
 add_subdirectory(reference-dem)
 if(SANDPILE_WITH_LAMMPS)
   add_subdirectory(lammps-plugin)
+endif()
+if(SANDPILE_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(SANDPILE_BUILD_TESTS)

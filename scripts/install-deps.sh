@@ -11,6 +11,7 @@ packages=(
   googletest libgtest-dev libplfit-dev libpng-dev libjpeg-dev
   gnuplot-nox ffmpeg time python3-h5py python3-yaml
   snakemake
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest # the Python module
   clang-format
   clang libclang-rt-dev llvm # the fuzz targets (libFuzzer, sanitizers, llvm-symbolizer)
 )

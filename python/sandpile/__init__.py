@@ -1,0 +1,181 @@
+"""sandpile: the sandpile-top analysis from Python (docs/python.md).
+
+A thin layer over the project's C++ libraries (libsandpile and the analysis library
+behind ``sandpile-analyze``): every number is computed by the same code as the command
+line, and the results are the dicts of its summary.json plus the arrays behind them.
+
+Series files (text or HDF5, SPEC section 5)
+    read_series(path) -> Series       columns as numpy arrays (views, no copy), parameters
+    write_series(path, data, parameters=None)
+    Series(columns, parameters=None)  a series made from numpy arrays
+LAMMPS dumps (plain or gzipped) and the pile observables (SPEC section 2)
+    DumpReader(path, floor_type=1)    iterates over Snapshot objects (numpy arrays per column)
+    measure_pile(snapshot | arrays)   x_top, y_top, K_l, K_r, n_pile, top_id (the one pile rule)
+    pile_membership(snapshot | arrays)
+Analysis (SPEC section 4; the options are sandpile-analyze's, see ANALYSIS_OPTIONS)
+    spectrum(data, column=..., **options)       S(f), alpha and its errors
+    switching(energy, top=None, **options)      K(t), filtered K, waiting times, D
+    avalanches(energy, **options)               avalanches of K_l + K_r: T_a, T_c
+    analyze(prefix, top=None, energy=None, **options)  what `sandpile-analyze all` writes
+                                                       to summary.json, as a dict
+
+Errors are Python exceptions with the library's message, the one the command line prints
+(file, line, problem): SeriesError and DumpError (both ValueError) for bad files, ValueError
+for bad values, TypeError for unknown options.
+"""
+
+import os as _os
+
+from . import _core
+from ._core import (DumpError, DumpReader, Hdf5Error, PileObservables, Series, SeriesError,
+                    Snapshot, __version__, measure_pile, pile_membership)
+
+__all__ = [
+    "ANALYSIS_OPTIONS", "DumpError", "DumpReader", "Hdf5Error", "PileObservables", "Series",
+    "SeriesError", "Snapshot", "analyze", "avalanches", "measure_pile", "pile_membership",
+    "read_series", "spectrum", "switching", "write_series", "__version__",
+]
+
+ANALYSIS_OPTIONS = """
+Options (keyword arguments; sandpile-analyze's options with _ for -; None or absent: the
+default in brackets, the same as the command line's):
+  Input:
+    skip=TIME                drop the samples with time < (first time + TIME) of every
+                             series read, before segmenting                         [0]
+  Spectrum (S(f) of SPEC section 4, eqs. Sm and S of the paper):
+    segments=M               number of segments M                                  [10]
+    segment_samples=N        samples per segment N of x_top                   [rows / M]
+    energy_segment_samples=N samples per segment of K_l, K_r, K               [rows / M]
+    hann=True                apply a Hann window (S rescaled by 1/mean(w^2))        [off]
+    remove_mean=True         subtract each segment's mean                           [off]
+    T=VALUE                  feed interval T (else the files' '# T:' parameter)
+    H=VALUE                  drop height H (else the files' '# H:' parameter)
+    fmin=F, fmax=F           alpha fit range                           [5/T_s, 1/(2T)]
+    log_bins=B               also fit on B log bins per decade (0 = off)            [10]
+  Switching:
+    median_width=W           median filter width in time units                     [60]
+    density_bins=B           log bins per decade of p(tau')                          [5]
+    tau_fit_min=TAU          least-squares D on bins with tau' >= TAU       [median width]
+    tau_min=TAU              fix x_min of the MLE instead of the KS scan
+    mle_min_tail=N           smallest tail the KS scan may choose                   [10]
+    bootstrap=N              synthetic sets for the KS p-value of the MLE power law
+                             (0 = off)                                             [500]
+    bootstrap_seed=S         seed of the bootstrap (same seed, same p-value)         [1]
+    x_bins=B                 bins of x_top for P(K=-1|x_top)                        [20]
+    lorentz_fmin=F, lorentz_fmax=F   Lorentzian fit range          [first f, Nyquist]
+  Avalanches (E = K_l + K_r; docs/analysis.md, "Avalanches"):
+    avalanche_threshold=E    an avalanche starts when E rises above E             [0.05]
+    avalanche_end_fraction=F and ends when E falls below F x E (hysteresis)       [0.5]
+    avalanche_merge_gap=G    quiet spells shorter than G time units do not end one   [1]
+"""
+
+
+def _with_options(function):
+    function.__doc__ += ANALYSIS_OPTIONS
+    return function
+
+
+def read_series(path):
+    """Read a series file: text, or HDF5 if the name ends in .h5 or .hdf5.
+
+    Returns a Series: ``s.parameters`` (dict of str, the '# key: value' lines or the HDF5
+    attributes, in order), ``s.names`` (the columns in order), ``s["x_top"]`` or
+    ``s.columns["x_top"]`` (a numpy float64 array viewing the Series' own storage: no copy),
+    ``len(s)`` rows, ``s.source`` the path.
+
+    Raises SeriesError (a ValueError) naming the file, the line and the problem: a missing or
+    empty file, no header, duplicate column names, ragged rows, non-numeric fields, NaN or
+    infinite values, no data rows.
+    """
+    return _core.read_series(path)
+
+
+def write_series(path, data, parameters=None):
+    """Write a series file, text or HDF5 by the extension (as read_series reads it).
+
+    ``data`` is a Series or a mapping column name -> 1-D array (in the mapping's order; the
+    analysis wants a "time" column). ``parameters`` (a mapping key -> str or number; numbers
+    are written in the shortest form that reads back to the same double) replaces the
+    Series' own. The file is written under a temporary name and renamed when complete;
+    doubles read back bit for bit.
+    """
+    if not isinstance(data, Series):
+        data = dict(data)
+    if parameters is not None:
+        parameters = dict(parameters)
+    _core.write_series(path, data, parameters)
+
+
+@_with_options
+def spectrum(data, column=None, *, lorentzian=False, dt=None, **options):
+    """Power spectrum S(f) of one column of a series and its exponent alpha, as
+    `sandpile-analyze spectrum FILE --column NAME` computes them.
+
+    ``data``: a series file (path), a Series, or a 1-D array sampled every ``dt``.
+    ``column``: the column to analyse [x_top]; for an array, its name in the result.
+    S(f) over M segments of N samples, alpha by least squares over [fmin, fmax] (default
+    [5/T_s, 1/(2T)]; without T up to the Nyquist frequency), with its standard error and
+    the SD over single-segment fits; ``lorentzian=True`` also fits A / (1 + (f/f_c)^2).
+
+    Returns a dict: the keys of summary.json's "spectrum" entry (alpha, alpha_stderr,
+    alpha_segment_sd, fit_fmin, fit_fmax, n_fit_points, log_binned, lorentzian, ...;
+    docs/analysis.md), and the arrays f, S (S(f_j), j = 0 .. N/2), S_segments (M x (N/2+1)),
+    segment_alpha, fit_f and fit_S (the points fitted; also in log_binned), with name and T
+    (the feed interval used, or None).
+    """
+    if column is not None:
+        options["column"] = column
+    return _core.spectrum(data, lorentzian, dt, options)
+
+
+@_with_options
+def switching(energy, top=None, **options):
+    """The switching statistics of an energy series, as `sandpile-analyze switching
+    ENERGYFILE [--top TOPFILE]` computes them.
+
+    ``energy`` (and ``top``): a series file (path) or a Series. K(t) = +1 if K_l < K_r else
+    -1, its median filter over median_width time units, the waiting times between successive
+    switchings, p(tau') on log bins, D by least squares (D_lsq) and by maximum likelihood with
+    x_min from the KS distance (D_mle), the KS p-value of the MLE fit, likelihood ratios
+    against exponential and log-normal tails, alpha_K and alpha + D. With ``top`` also
+    P(K = -1 | x_top).
+
+    Returns a dict: the keys of summary.json's "switching" entry (docs/analysis.md) and
+    "conditional" (None without top), and the arrays time, K, K_filtered (int8, +-1),
+    waiting_times, waiting_times_unfiltered, and density (the waiting-time density p(tau'):
+    a dict of arrays bin_lower, bin_upper, bin_centre, density, count), named as in
+    analysis.h5's switching group.
+    """
+    return _core.switching(energy, top, options)
+
+
+@_with_options
+def avalanches(energy, **options):
+    """The avalanches of the pile's kinetic energy E = K_l + K_r of an energy series, as
+    `sandpile-analyze avalanches ENERGYFILE` finds them.
+
+    ``energy``: a series file (path) or a Series. An avalanche starts at the first sample
+    with E above avalanche_threshold after a quiet spell and ends at the first sample below
+    avalanche_end_fraction times it; quiet spells shorter than avalanche_merge_gap do not end
+    it. T_a = its lifetime, T_c = the quiet time to the next one.
+
+    Returns a dict: the keys of avalanches.json (T_a, T_c, T_c_over_T_a, ...; docs/analysis.md),
+    and the arrays events (a dict of start, end, peak, work), lifetimes and causing (T_c).
+    """
+    return _core.avalanches(energy, options)
+
+
+@_with_options
+def analyze(prefix=None, top=None, energy=None, **options):
+    """The full analysis of one run: what `sandpile-analyze all PREFIX` writes to
+    summary.json, as a dict (no file is written).
+
+    Reads PREFIX.top.txt and PREFIX.energy.txt (or their .h5 / .hdf5 versions), or the files
+    ``top`` and ``energy``. Spectrum and alpha of x_top; spectra of K_l and K_r with
+    Lorentzian fits; K(t), its median filter, waiting times, D_lsq, D_mle with its KS
+    p-value, alpha_K, alpha + D; P(K = -1 | x_top); the avalanches of K_l + K_r.
+    ``column=NAME`` picks the top-location column [x_top].
+
+    Example: ``sandpile.analyze("runs/T2-H20-s7")["spectrum"]["x_top"]["alpha"]``.
+    """
+    return _core.analyze(prefix, top, energy, options)

@@ -1,0 +1,245 @@
+// spectrum, switching, avalanches and analyze: the analysis library's functions as
+// sandpile-analyze's subcommands call them (analysis/src/app/commands.cpp), their results as
+// the dicts of summary.json (report/summary_json.hpp, the same code) plus the arrays behind
+// them. Series come from files (paths), from Series objects, or, for spectrum, from an array.
+#include "analysis_options.hpp"
+#include "bindings.hpp"
+#include "to_python.hpp"
+
+#include "report/summary_json.hpp"
+#include "run/run_analysis.hpp"
+#include "run/sampling.hpp"
+#include "switching/binary_series.hpp"
+
+#include <sandpile/series_schema.hpp>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+namespace py = pybind11;
+
+namespace sandpile::python {
+
+namespace {
+
+// A series given as a path is read and checked by load_checked_series; a Series object is
+// checked the same way (the time column and `columns` present, uniform sampling, then the
+// first `skip` time units dropped).
+CheckedSeries checked_series(py::handle data, const std::vector<std::string> &columns, double skip)
+{
+  if (is_path(data)) return load_checked_series(path_string(data), columns, skip);
+  CheckedSeries c;
+  c.series = data.cast<Series>();
+  read_column(c.series, TopColumn::time);
+  for (const auto &name : columns) c.series.column(name);
+  c.dt = uniform_sample_interval(c.series);
+  c.skipped = skip_leading_time(c.series, skip);
+  if (c.skipped > 0) c.dt = sample_interval(c.series);
+  return c;
+}
+
+// How messages name a series: its file, or "series" for one made in memory.
+std::string name_of(const Series &s)
+{
+  return s.source.empty() ? "series" : s.source;
+}
+
+// The series of a run, as load_run reads them from paths (either may be None): with paths only,
+// load_run itself; with a Series object, the same steps on it.
+RunInput run_input(py::handle top, py::handle energy, const AnalysisOptions &o)
+{
+  const auto path_or_empty = [](py::handle p) { return p.is_none() ? "" : path_string(p); };
+  if ((top.is_none() || is_path(top)) && (energy.is_none() || is_path(energy)))
+    return load_run(path_or_empty(top), path_or_empty(energy), o);
+  RunInput in;
+  if (!top.is_none()) {
+    auto c = checked_series(top, {o.x_column}, o.skip);
+    in.top = std::move(c.series);
+    in.top_dt = c.dt;
+    in.top_skipped = c.skipped;
+  }
+  if (!energy.is_none()) {
+    auto c = checked_series(
+        energy, {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)}, o.skip);
+    in.energy = std::move(c.series);
+    in.energy_dt = c.dt;
+    in.energy_skipped = c.skipped;
+  }
+  in.feed_interval = feed_interval_of(o.feed_interval, in.top, in.energy,
+                                      name_of(top.is_none() ? in.energy : in.top));
+  in.drop_height = o.drop_height;
+  for (const Series *s : {&in.top, &in.energy})
+    if (!in.drop_height && s->rows() > 0) in.drop_height = numeric_parameter(*s, "H");
+  return in;
+}
+
+// The summary's "inputs" as sandpile-analyze writes them: each file read (role -> path, a
+// Series object by its source), the skip time and the samples it dropped from each.
+nlohmann::json inputs_json(const std::vector<std::pair<std::string, const Series *>> &files,
+                           const std::vector<std::size_t> &skipped, const AnalysisOptions &o)
+{
+  nlohmann::json j = nlohmann::json::object();
+  nlohmann::json dropped = nlohmann::json::object();
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    j[files[i].first] = name_of(*files[i].second);
+    dropped[files[i].first] = skipped[i];
+  }
+  j["skip"] = o.skip;
+  j["skipped_samples"] = dropped;
+  return j;
+}
+
+py::array_t<double> matrix_copy(const std::vector<std::vector<double>> &rows)
+{
+  const std::size_t n = rows.size(), m = rows.empty() ? 0 : rows.front().size();
+  py::array_t<double> out({n, m});
+  auto a = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < m; ++k)
+      a(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(k)) = rows[i][k];
+  return out;
+}
+
+// spectrum_json's entries with the spectrum and the fitted points (raw and log-binned) as
+// arrays, named as in analysis.h5's spectrum groups.
+py::dict spectrum_dict(const SpectrumResult &r, const AnalysisOptions &o)
+{
+  py::dict d = to_python(spectrum_json(r, o));
+  d["name"] = r.name;
+  d["f"] = array_copy(r.spectrum.frequency);
+  d["S"] = array_copy(r.spectrum.power);
+  d["S_segments"] = matrix_copy(r.spectrum.segment_power);
+  d["segment_alpha"] = array_copy(r.fit.segment_alpha);
+  d["fit_f"] = array_copy(r.fit.fit_frequency);
+  d["fit_S"] = array_copy(r.fit.fit_power);
+  if (r.log_binned_fit) {
+    py::dict binned = d["log_binned"];
+    binned["fit_f"] = array_copy(r.log_binned_fit->fit_frequency);
+    binned["fit_S"] = array_copy(r.log_binned_fit->fit_power);
+  }
+  return d;
+}
+
+// As command_spectrum: one column of a series, or an array sampled every dt.
+py::dict spectrum(py::handle data, bool lorentzian, std::optional<double> dt,
+                  const py::dict &options)
+{
+  const AnalysisOptions o = analysis_options_from(options);
+  const std::string &column = o.x_column;
+  const std::size_t n = (column == "K_l" || column == "K_r") && o.energy_samples_per_segment > 0
+                            ? o.energy_samples_per_segment
+                            : o.spectrum.samples_per_segment;
+  SpectrumResult r;
+  std::optional<double> T;
+  if (!is_path(data) && !py::isinstance<Series>(data)) {
+    if (!dt) throw py::type_error("spectrum of an array needs its sampling interval dt");
+    if (!(*dt > 0)) throw std::invalid_argument("dt must be > 0");
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(data);
+    if (!a || a.ndim() != 1)
+      throw py::type_error("spectrum wants a series file, a Series or a 1-D array of numbers");
+    T = o.feed_interval;
+    SpectrumRequest request{column, "array", *dt, n, T};
+    request.lorentzian = lorentzian;
+    r = analyze_spectrum(std::vector<double>(a.data(), a.data() + a.size()), request, o);
+  } else {
+    if (dt) throw py::type_error("dt is for an array: a series has its own time column");
+    const CheckedSeries c = checked_series(data, {column}, o.skip);
+    const std::string file = name_of(c.series);
+    T = feed_interval_of(o.feed_interval, c.series, Series{}, file);
+    SpectrumRequest request{column, file + " column " + column, c.dt, n, T};
+    request.lorentzian = lorentzian;
+    r = analyze_spectrum(c.series.column(column), request, o);
+  }
+  py::dict d = spectrum_dict(r, o);
+  d["T"] = T ? py::object(py::float_(*T)) : py::object(py::none());
+  return d;
+}
+
+// switching_json's entries (and "conditional" with a top series) with the series behind them.
+py::dict switching(py::handle energy, py::handle top, const py::dict &options)
+{
+  const AnalysisOptions o = analysis_options_from(options);
+  RunInput in = run_input(top, energy, o);
+  RunResults r = analyze_run(in, o);
+  std::vector<std::pair<std::string, const Series *>> files = {{"energy", &in.energy}};
+  std::vector<std::size_t> skipped = {in.energy_skipped};
+  if (!top.is_none()) {
+    files.emplace_back("top", &in.top);
+    skipped.push_back(in.top_skipped);
+  }
+  const nlohmann::json summary = run_summary_json(r, o, inputs_json(files, skipped, o));
+  py::dict d = to_python(summary.at("switching"));
+  d["conditional"] = to_python(summary.at("conditional"));
+  SwitchingResult &w = *r.switching;
+  d["time"] = array_from(std::move(w.time));
+  d["K"] = array_from(std::move(w.K));
+  d["K_filtered"] = array_from(std::move(w.K_filtered));
+  d["waiting_times"] = array_from(std::move(w.waiting_times));
+  d["waiting_times_unfiltered"] = array_from(std::move(w.waiting_times_raw));
+  py::dict density;
+  density["bin_lower"] = array_from(std::move(w.density.bin_lower));
+  density["bin_upper"] = array_from(std::move(w.density.bin_upper));
+  density["bin_centre"] = array_from(std::move(w.density.bin_centre));
+  density["density"] = array_from(std::move(w.density.density));
+  density["count"] = array_from(std::move(w.density.count));
+  d["density"] = density;
+  return d;
+}
+
+// As command_avalanches: avalanches.json's entries with the events as arrays.
+py::dict avalanches(py::handle energy, const py::dict &options)
+{
+  const AnalysisOptions o = analysis_options_from(options);
+  const RunInput in = run_input(py::none(), energy, o);
+  const AvalancheStatistics a = analyze_avalanches(in.energy, o);
+  nlohmann::json j = avalanches_json(a);
+  j["inputs"] = inputs_json({{"energy", &in.energy}}, {in.energy_skipped}, o);
+  py::dict d = to_python(j);
+  std::vector<double> start, end, peak, work;
+  for (const auto &e : a.events) {
+    start.push_back(e.start);
+    end.push_back(e.end);
+    peak.push_back(e.peak);
+    work.push_back(e.work);
+  }
+  py::dict events;
+  events["start"] = array_from(std::move(start));
+  events["end"] = array_from(std::move(end));
+  events["peak"] = array_from(std::move(peak));
+  events["work"] = array_from(std::move(work));
+  d["events"] = events;
+  d["lifetimes"] = array_copy(a.lifetimes);
+  d["causing"] = array_copy(a.causing);
+  return d;
+}
+
+// As command_all: the summary.json it writes for the same files and options.
+py::object analyze(py::handle prefix, py::handle top, py::handle energy, const py::dict &options)
+{
+  if (prefix.is_none() && (top.is_none() || energy.is_none()))
+    throw py::type_error("give a run prefix, or both top and energy");
+  const AnalysisOptions o = analysis_options_from(options);
+  const std::string p = prefix.is_none() ? "" : path_string(prefix);
+  const std::string top_path = top.is_none() ? series_path_for(p, "top") : path_string(top);
+  const std::string energy_path =
+      energy.is_none() ? series_path_for(p, "energy") : path_string(energy);
+  const RunInput in = load_run(top_path, energy_path, o);
+  const RunResults r = analyze_run(in, o);
+  return to_python(run_summary_json(r, o,
+                                    inputs_json({{"top", &in.top}, {"energy", &in.energy}},
+                                                {in.top_skipped, in.energy_skipped}, o)));
+}
+
+} // namespace
+
+void bind_analysis(py::module_ &m)
+{
+  m.def("spectrum", &spectrum, py::arg("data"), py::arg("lorentzian"), py::arg("dt"),
+        py::arg("options"));
+  m.def("switching", &switching, py::arg("energy"), py::arg("top"), py::arg("options"));
+  m.def("avalanches", &avalanches, py::arg("energy"), py::arg("options"));
+  m.def("analyze", &analyze, py::arg("prefix"), py::arg("top"), py::arg("energy"),
+        py::arg("options"));
+}
+
+} // namespace sandpile::python

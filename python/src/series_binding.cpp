@@ -1,0 +1,131 @@
+// sandpile.Series, read_series and write_series: libsandpile's time-series files (SPEC
+// section 5, text or HDF5) as numpy columns. The columns of a Series are views of its own
+// storage (no copy); a Series made from Python arrays copies them once.
+#include "bindings.hpp"
+#include "to_python.hpp"
+
+#include <sandpile/number.hpp>
+#include <sandpile/series.hpp>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+namespace py = pybind11;
+
+namespace sandpile::python {
+
+namespace {
+
+using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// A parameter value as the files hold it: a str as it is, a number in the project's one number
+// format (sandpile/number.hpp: the shortest text that reads back to the same double).
+std::string parameter_text(const std::string &key, py::handle value)
+{
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::bool_>(value))
+    throw py::type_error("parameter '" + key + "': a bool is not a parameter value (give a str)");
+  if (py::isinstance<py::int_>(value)) return py::str(value).cast<std::string>();
+  if (py::isinstance<py::float_>(value)) return format_number(value.cast<double>());
+  throw py::type_error("parameter '" + key + "': give a str or a number, not " +
+                       py::str(py::type::of(value).attr("__name__")).cast<std::string>());
+}
+
+std::vector<std::pair<std::string, std::string>> parameters_from(py::handle parameters)
+{
+  std::vector<std::pair<std::string, std::string>> out;
+  if (parameters.is_none()) return out;
+  for (const auto &[key, value] : parameters.cast<py::dict>()) {
+    const std::string k = py::str(key).cast<std::string>();
+    out.emplace_back(k, parameter_text(k, value));
+  }
+  return out;
+}
+
+// A Series from a mapping name -> 1-D array-like (in the mapping's order) and parameters.
+Series series_from(const py::dict &columns, py::handle parameters)
+{
+  Series s;
+  for (const auto &[key, value] : columns) {
+    const std::string name = py::str(key).cast<std::string>();
+    const auto a = Doubles::ensure(value);
+    if (!a) throw py::type_error("column '" + name + "' is not an array of numbers");
+    if (a.ndim() != 1)
+      throw std::invalid_argument("column '" + name + "' has " + std::to_string(a.ndim()) +
+                                  " dimensions, not 1");
+    s.names.push_back(name);
+    s.columns.emplace_back(a.data(), a.data() + a.size());
+    if (s.columns.back().size() != s.columns.front().size())
+      throw std::invalid_argument("column '" + name + "' has " + std::to_string(a.size()) +
+                                  " values, column '" + s.names.front() + "' " +
+                                  std::to_string(s.columns.front().size()));
+  }
+  s.parameters = parameters_from(parameters);
+  return s;
+}
+
+py::dict parameters_dict(const Series &s)
+{
+  py::dict d;
+  for (const auto &[k, v] : s.parameters) d[py::str(k)] = py::str(v);
+  return d;
+}
+
+std::string describe(const Series &s)
+{
+  std::string names;
+  for (const auto &n : s.names) names += (names.empty() ? "" : " ") + n;
+  return "<sandpile.Series " + (s.source.empty() ? std::string("(in memory)") : s.source) + ": " +
+         std::to_string(s.rows()) + " rows of " + names + ">";
+}
+
+} // namespace
+
+void bind_series(py::module_ &m)
+{
+  py::class_<Series>(m, "Series")
+      .def(py::init([](const py::dict &columns, py::object parameters) {
+             return series_from(columns, parameters);
+           }),
+           py::arg("columns"), py::arg("parameters") = py::none())
+      .def_property_readonly("names", [](const Series &s) { return s.names; })
+      .def_property(
+          "parameters", &parameters_dict,
+          [](Series &s, py::object parameters) { s.parameters = parameters_from(parameters); })
+      .def_property_readonly("columns",
+                             [](py::object self) {
+                               const Series &s = self.cast<const Series &>();
+                               py::dict d;
+                               for (std::size_t c = 0; c < s.names.size(); ++c)
+                                 d[py::str(s.names[c])] = array_view(s.columns[c], self);
+                               return d;
+                             })
+      .def_readonly("source", &Series::source)
+      .def_property_readonly("rows", &Series::rows)
+      .def("__len__", &Series::rows)
+      .def("__contains__", &Series::has)
+      .def("__getitem__",
+           [](py::object self, const std::string &name) {
+             return array_view(self.cast<const Series &>().column(name), self);
+           })
+      .def("__repr__", &describe);
+
+  m.def(
+      "read_series", [](py::handle path) { return read_series(path_string(path)); },
+      py::arg("path"));
+  m.def(
+      "write_series",
+      [](py::handle path, py::handle data, py::object parameters) {
+        if (py::isinstance<Series>(data)) {
+          if (parameters.is_none())
+            return write_series(path_string(path), data.cast<const Series &>());
+          Series s = data.cast<Series>();
+          s.parameters = parameters_from(parameters);
+          return write_series(path_string(path), s);
+        }
+        write_series(path_string(path), series_from(data.cast<py::dict>(), parameters));
+      },
+      py::arg("path"), py::arg("data"), py::arg("parameters") = py::none());
+}
+
+} // namespace sandpile::python
