@@ -1,0 +1,112 @@
+"""Bad input raises a ValueError (SeriesError, DumpError) carrying the message
+sandpile-analyze prints for the same file (file, line, problem); bad values raise ValueError,
+unknown options TypeError."""
+
+import numpy as np
+import pytest
+
+import sandpile
+from conftest import cli_error, write_text_series
+
+
+def raised(call, *args, **kwargs):
+    with pytest.raises(ValueError) as info:
+        call(*args, **kwargs)
+    return info.value
+
+
+def test_ragged_row_names_file_and_line(tmp_path, analyze_cli):
+    path = tmp_path / "ragged.top.txt"
+    path.write_text("# T: 2\n# time x_top\n0 1\n1 2\n2\n3 4\n")
+    error = raised(sandpile.read_series, path)
+    assert isinstance(error, sandpile.SeriesError)
+    assert str(error).startswith(f"{path}:5:")
+    assert str(error) == cli_error(analyze_cli, "spectrum", path)
+    assert str(raised(sandpile.spectrum, path)) == str(error)
+
+
+@pytest.mark.parametrize("content", [
+    "",                                             # empty file
+    "# T: 2\n# time x_top\n0 1\n1 nan\n",            # not finite
+    "# T: 2\n# time x_top\n0 1\n1 1O\n",             # not a number
+    "# T: 2\n# time x_top x_top\n0 1 2\n",           # duplicate column
+    "# T: 2\n# time x_top\n",                        # no data rows
+    "# T: 2\n# time x_top\n0 1\n1 2\n3 3\n4 4\n",    # non-uniform sampling
+    "# T: -2\n# time x_top\n0 1\n1 2\n2 3\n",        # feed interval
+    "# T: 2\n# time y_top\n0 1\n1 2\n2 3\n",         # no x_top column
+])
+def test_bad_series_gives_the_command_line_message(tmp_path, analyze_cli, content):
+    path = tmp_path / "bad.top.txt"
+    path.write_text(content)
+    error = raised(sandpile.spectrum, path)
+    assert str(path) in str(error)
+    assert str(error) == cli_error(analyze_cli, "spectrum", path)
+
+
+def test_missing_and_broken_files(tmp_path, analyze_cli):
+    missing = tmp_path / "nothing.top.txt"
+    error = raised(sandpile.read_series, missing)
+    assert str(missing) in str(error)
+    assert str(error) == cli_error(analyze_cli, "spectrum", missing)
+
+    broken = tmp_path / "broken.top.h5"
+    broken.write_bytes(b"\x89HDF\r\n\x1a\n" + b"\0" * 40)
+    error = raised(sandpile.read_series, broken)
+    assert isinstance(error, sandpile.SeriesError) and str(broken) in str(error)
+    assert str(error) == cli_error(analyze_cli, "spectrum", broken)
+
+    prefix = tmp_path / "no-run"
+    error = raised(sandpile.analyze, prefix)
+    assert str(error) == cli_error(analyze_cli, "all", prefix, "--no-plots")
+    assert f"{prefix}.top.txt" in str(error)
+
+
+def test_bad_energy_series_in_a_run(tmp_path, analyze_cli):
+    prefix = str(tmp_path / "run")
+    t = np.arange(100.0)
+    write_text_series(prefix + ".top.txt", {"T": 2}, ["time", "x_top"], [t, np.sin(t)])
+    with open(prefix + ".energy.txt", "w") as f:
+        f.write("# T: 2\n# time K_l\n0 1\n0.1 2\n")
+    error = raised(sandpile.analyze, prefix)
+    assert "missing column 'K_r'" in str(error) and prefix + ".energy.txt" in str(error)
+    assert str(error) == cli_error(analyze_cli, "all", prefix, "--no-plots")
+    assert str(raised(sandpile.switching, prefix + ".energy.txt")) == \
+        cli_error(analyze_cli, "switching", prefix + ".energy.txt", "--no-plots")
+
+
+def test_bad_dump_names_file_and_line(tmp_path, analyze_cli):
+    path = tmp_path / "bad.dump"
+    path.write_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n"
+                    "-1 1\n-1 1\n-1 1\nITEM: ATOMS id type x y vx vy omegaz radius\n"
+                    "1 1 0 0 0 0 0 0.5\n2 2 0 1 0 0 0 -0.5\n")
+    with pytest.raises(ValueError) as info:
+        list(sandpile.DumpReader(path))
+    error = info.value
+    assert isinstance(error, sandpile.DumpError) and str(error).startswith(f"{path}:11:")
+    assert str(error) == cli_error(analyze_cli, "recompute", path, "--prefix", tmp_path / "x")
+    with pytest.raises(ValueError, match="nothing.dump"):
+        sandpile.DumpReader(tmp_path / "nothing.dump")
+
+
+def test_bad_values_and_unknown_options(tmp_path):
+    path = tmp_path / "ok.top.txt"
+    t = np.arange(200.0)
+    write_text_series(path, {"T": 2}, ["time", "x_top"], [t, np.cos(t / 7)])
+    with pytest.raises(ValueError, match="segments must be >= 1"):
+        sandpile.spectrum(path, segments=0)
+    with pytest.raises(ValueError, match="T must be > 0"):
+        sandpile.spectrum(path, T=-1)
+    with pytest.raises(ValueError, match="skip must be >= 0"):
+        sandpile.analyze(tmp_path / "ok", skip=-3)
+    with pytest.raises(ValueError, match="200 samples, but 150 segments of 2 samples need 300"):
+        sandpile.spectrum(path, segments=150)
+    with pytest.raises(TypeError, match="unknown option 'segmnets'"):
+        sandpile.spectrum(path, segmnets=4)
+    with pytest.raises(TypeError, match="segments wants an integer"):
+        sandpile.spectrum(path, segments=2.5)
+    with pytest.raises(TypeError, match="dt"):
+        sandpile.spectrum(np.zeros(100))
+    with pytest.raises(ValueError, match="y has 2 values, x 3"):
+        sandpile.measure_pile([0, 1, 2], [0, 1], [0] * 3, [0] * 3, [0] * 3, [0.5] * 3, [1] * 3)
+    with pytest.raises(ValueError, match="radius"):
+        sandpile.measure_pile([0.0], [0.0], [0.0], [0.0], [0.0], [0.0], [1.0])
