@@ -1,5 +1,6 @@
 # Reference DEM: the engine library (sandpile_dem) and the `sandpile-dem` executable.
 # Folder per job under src/, each including only folders listed above it:
+#   archive    the byte buffer each component writes its checkpoint state into and reads it from
 #   model      the model's data types: the parameters of a run, the disc storage, and the
 #              spring-dashpot's physics (restitution, collision time)
 #   neighbor   the cell/Verlet pair list
@@ -8,7 +9,8 @@
 #   contact    the contact laws and the pair loop
 #   state      the discs and their pair list kept consistent (Population)
 #   integrate  AB2, velocity Verlet, the step order of each mode
-#   engine     the run (Simulation), its checkpoint payload and its outputs
+#   engine     the run (Simulation), its checkpoint payload (the components' parts in order) and
+#              its outputs
 #   app        the executable
 add_library(sandpile_dem
   src/model/parameters.cpp

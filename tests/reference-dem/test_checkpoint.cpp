@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "archive/binary.hpp"
 #include "engine/checkpoint.hpp"
-#include "io/binary.hpp"
 #include "test_support.hpp"
 
 using namespace sandpile::dem;

@@ -7,10 +7,10 @@
 #include <iostream>
 #include <unistd.h>
 
+#include "archive/binary.hpp"
 #include "engine/checkpoint.hpp"
 #include "engine/run_outputs.hpp"
 #include "engine/simulation.hpp"
-#include "io/binary.hpp"
 #include "io/config.hpp"
 
 #ifndef SANDPILE_VERSION

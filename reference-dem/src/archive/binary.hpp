@@ -1,8 +1,11 @@
-// Little binary buffer for checkpoints: PODs and vectors appended to / read from a byte
-// string, every read bounds-checked (a truncated payload is an error, never a crash).
+// The byte buffer of checkpoints: PODs and vectors appended to / read from a byte string, every
+// read bounds-checked (a truncated payload is an error, never a crash). Each component of a run
+// writes its own state into a BinaryWriter and reads it back from a BinaryReader, checking what
+// it reads (engine/checkpoint.cpp lists the components in the order of the format).
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -15,6 +18,14 @@ class CheckpointError : public std::runtime_error {
 public:
   using runtime_error::runtime_error;
 };
+
+// A double as a message shows it ("%g").
+inline std::string number_text(double v)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 class BinaryWriter {
 public:
@@ -67,6 +78,17 @@ public:
     return s;
   }
   bool at_end() const { return pos_ == data_.size(); }
+  // Every value in [low, high] (NaN is in no range), else fail with "<entry> <k>: <name> = <value>
+  // is not a finite number in [low, high]".
+  void check_range(const std::vector<double> &values, const char *entry, const char *name,
+                   double low, double high) const
+  {
+    for (std::size_t k = 0; k < values.size(); ++k)
+      if (!(values[k] >= low && values[k] <= high))
+        fail(std::string(entry) + " " + std::to_string(k) + ": " + name + " = " +
+             number_text(values[k]) + " is not a finite number in [" + number_text(low) + ", " +
+             number_text(high) + "]");
+  }
   [[noreturn]] void fail(const std::string &why) const
   {
     throw CheckpointError(what_ + ": " + why);

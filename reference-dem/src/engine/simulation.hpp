@@ -19,6 +19,7 @@
 #include <sandpile/pile.hpp>
 #include <sandpile/series.hpp>
 
+#include "archive/binary.hpp"
 #include "contact/force_loop.hpp"
 #include "feed/feeder.hpp"
 #include "integrate/lammps_step.hpp"
@@ -69,9 +70,22 @@ public:
   double kinetic_energy() const;
   double potential_energy() const;
 
-private:
-  friend struct CheckpointCodec; // engine/checkpoint.cpp: the checkpoint format
+  // The components, read-only (tests compare them component by component).
+  const Population &population() const { return population_; }
+  const std::variant<PaperStepper, LammpsStepper> &stepper() const { return stepper_; }
+  const Feeder &feeder() const { return feeder_; }
 
+  // The checkpoint's blocks, each component writing and reading its own part (the format and
+  // the file are in engine/checkpoint.{hpp,cpp}): the state block and the run block.
+  void write_checkpoint(BinaryWriter &w) const;
+  // Resume: both blocks.
+  void read_checkpoint(BinaryReader &r);
+  // A saved pile: the state block only; the run (time, series, counters, random numbers) starts
+  // afresh and the list is rebuilt on the first step.
+  void read_saved_pile(BinaryReader &r);
+
+private:
+  void read_state_block(BinaryReader &r);
   void load_initial(const std::string &path);
   void after_step();
   void remove_fallen();

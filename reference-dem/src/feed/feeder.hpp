@@ -4,6 +4,9 @@
 // Random numbers per fed disc, in this order: one for the diameter, one for the x offset.
 #pragma once
 
+#include <cstdint>
+
+#include "archive/binary.hpp"
 #include "feed/random.hpp"
 #include "model/parameters.hpp"
 
@@ -23,6 +26,16 @@ public:
   double class_diameter(int c) const;
   Random &random() { return random_; }
   const Random &random() const { return random_; }
+
+  // The checkpoint's run block holds the random generator's 4 words.
+  void write_run(BinaryWriter &w) const
+  {
+    for (std::uint64_t s : random_.state) w.put(s);
+  }
+  void read_run(BinaryReader &r)
+  {
+    for (std::uint64_t &s : random_.state) s = r.get<std::uint64_t>();
+  }
 
 private:
   Parameters params_;

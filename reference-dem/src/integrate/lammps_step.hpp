@@ -8,8 +8,10 @@
 #include <cstddef>
 #include <vector>
 
+#include "archive/binary.hpp"
 #include "contact/force_loop.hpp"
 #include "contact/lammps_law.hpp"
+#include "integrate/stepper_flags.hpp"
 #include "model/parameters.hpp"
 #include "state/population.hpp"
 
@@ -27,9 +29,17 @@ public:
   void discs_compacted(const std::vector<std::size_t> &) {}
   void new_start() { setup_done_ = false; }
 
-private:
-  friend struct CheckpointCodec; // engine/checkpoint.cpp: the checkpoint format
+  // The checkpoint (integrate/stepper_flags.hpp): whether the setup() evaluation is done, for a
+  // run of `discs` discs.
+  void write_state(BinaryWriter &w) const { StepperFlags{{}, false, setup_done_}.write(w); }
+  void read_state(BinaryReader &r, std::size_t discs)
+  {
+    StepperFlags flags;
+    flags.read(r, discs);
+    setup_done_ = flags.setup_done;
+  }
 
+private:
   LammpsContactLaw law_;
   double dt_;
   bool setup_done_ = false; // the setup() force evaluation is done

@@ -5,10 +5,13 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
+#include "archive/binary.hpp"
 #include "contact/force_loop.hpp"
 #include "contact/paper_law.hpp"
+#include "integrate/stepper_flags.hpp"
 #include "model/parameters.hpp"
 #include "state/population.hpp"
 
@@ -28,9 +31,18 @@ public:
   // a saved pile as a new start: every disc starts with an Euler step
   void new_start() { all_fresh_ = true; }
 
-private:
-  friend struct CheckpointCodec; // engine/checkpoint.cpp: the checkpoint format
+  // The checkpoint (integrate/stepper_flags.hpp): the discs waiting for their Euler start and
+  // whether every disc starts, for a run of `discs` discs.
+  void write_state(BinaryWriter &w) const { StepperFlags{fresh_, all_fresh_, false}.write(w); }
+  void read_state(BinaryReader &r, std::size_t discs)
+  {
+    StepperFlags flags;
+    flags.read(r, discs);
+    fresh_ = std::move(flags.fresh);
+    all_fresh_ = flags.all_fresh;
+  }
 
+private:
   PaperContactLaw law_;
   double dt_;
   std::vector<std::size_t> fresh_; // discs whose next step is an Euler start

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "io/binary.hpp"
+#include "archive/binary.hpp"
 
 namespace sandpile::dem {
 

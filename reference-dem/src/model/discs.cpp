@@ -1,6 +1,9 @@
 // The discs, structure of arrays: floor first, mobile discs in insertion order.
 #include "model/discs.hpp"
 
+#include <limits>
+#include <utility>
+
 #include "model/parameters.hpp"
 
 #include <sandpile/disc.hpp>
@@ -8,7 +11,8 @@
 namespace sandpile::dem {
 
 namespace {
-template <class F> void for_each_array(Discs &d, F &&f)
+// Every array of the discs, in the order of their declaration (and of the checkpoint).
+template <class D, class F> void for_each_array(D &d, F &&f)
 {
   f(d.x), f(d.y), f(d.vx), f(d.vy), f(d.omega), f(d.fx), f(d.fy), f(d.torque);
   f(d.vx_prev), f(d.vy_prev), f(d.ax_prev), f(d.ay_prev), f(d.alpha_prev);
@@ -54,6 +58,44 @@ std::vector<std::size_t> Discs::compact(const std::vector<char> &keep)
     v.resize(old_of_new.size());
   });
   return old_of_new;
+}
+
+void Discs::write_state(BinaryWriter &w) const
+{
+  w.put<std::uint64_t>(n_fixed);
+  for_each_array(*this, [&w](const auto &v) { w.put(v); });
+}
+
+void Discs::read_state(BinaryReader &r)
+{
+  n_fixed = r.get<std::uint64_t>();
+  for_each_array(*this, [&r](auto &v) { r.get(v); });
+  for_each_array(*this, [this, &r](const auto &v) {
+    if (v.size() != x.size()) r.fail("disc arrays of unequal length");
+  });
+  if (n_fixed > size()) r.fail("more floor discs than discs");
+  constexpr double max_coordinate = 1e300;
+  const double any = std::numeric_limits<double>::max();
+  const double tiny = std::numeric_limits<double>::min();
+  r.check_range(x, "disc", "x", -max_coordinate, max_coordinate);
+  r.check_range(y, "disc", "y", -max_coordinate, max_coordinate);
+  const std::pair<const std::vector<double> *, const char *> rates[] = {
+      {&vx, "vx"},
+      {&vy, "vy"},
+      {&omega, "omega"},
+      {&fx, "fx"},
+      {&fy, "fy"},
+      {&torque, "torque"},
+      {&vx_prev, "vx_prev"},
+      {&vy_prev, "vy_prev"},
+      {&ax_prev, "ax_prev"},
+      {&ay_prev, "ay_prev"},
+      {&alpha_prev, "alpha_prev"}};
+  for (const auto &[v, name] : rates) r.check_range(*v, "disc", name, -any, any);
+  r.check_range(radius, "disc", "radius", tiny, 0.5);
+  r.check_range(mass, "disc", "mass", tiny, any);
+  r.check_range(inv_mass, "disc", "inv_mass", tiny, any);
+  r.check_range(inv_inertia, "disc", "inv_inertia", tiny, any);
 }
 
 } // namespace sandpile::dem

@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "archive/binary.hpp"
+
 namespace sandpile::dem {
 
 struct Discs {
@@ -31,6 +33,16 @@ struct Discs {
   // Keep disc k iff keep[k]; keeps order. Returns old index of each new index.
   std::vector<std::size_t> compact(const std::vector<char> &keep);
   void resize(std::size_t n);
+
+  // The checkpoint: n_fixed, then every array above (the arrays add, compact and resize go
+  // through, in one list in discs.cpp), in the order they are declared. read_state checks the
+  // arrays' lengths and the values a run computes with: positions within +-1e300 (the cell lists
+  // bin the discs over the span of the positions, which must stay a finite double), the rates
+  // finite, radii in (0, 1/2] (diameters up to the unit d = 1), masses > 0. A checkpoint this
+  // program wrote always passes; one that does not is damaged in a way the checksum does not
+  // catch.
+  void write_state(BinaryWriter &w) const;
+  void read_state(BinaryReader &r);
 };
 
 } // namespace sandpile::dem

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace sandpile::dem {
 
@@ -300,23 +301,53 @@ bool VerletList::needs_rebuild(const Discs &d) const
   return std::sqrt(largest) + std::sqrt(runner_up) > skin_ * (1.0 - 1e-9);
 }
 
-VerletList::Saved VerletList::saved() const
+void VerletList::write_state(BinaryWriter &w) const
 {
-  return {first_, second_, reduced_mass_, h0_, h1_, touching_, x_ref_, y_ref_, limit_sq_};
+  w.put(first_), w.put(second_), w.put(reduced_mass_);
+  w.put(h0_), w.put(h1_);
+  w.put(std::vector<std::uint8_t>(touching_.begin(), touching_.end())); // 0 or 1
+  w.put(x_ref_), w.put(y_ref_), w.put(limit_sq_);
 }
 
-void VerletList::restore(Saved s, const Discs &d)
+void VerletList::read_state(BinaryReader &r, const Discs &d)
 {
+  std::vector<std::uint32_t> first, second;
+  std::vector<double> reduced_mass, h0, h1;
+  std::vector<std::uint8_t> touching;
+  std::vector<double> x_ref, y_ref, limit_sq;
+  r.get(first), r.get(second), r.get(reduced_mass);
+  r.get(h0), r.get(h1), r.get(touching);
+  r.get(x_ref), r.get(y_ref), r.get(limit_sq);
+  for (std::uint8_t t : touching)
+    if (t > 1) r.fail("pair contact flag is not 0 or 1");
+  const std::size_t np = first.size();
+  for (std::size_t s : {second.size(), reduced_mass.size(), h0.size(), h1.size(), touching.size()})
+    if (s != np) r.fail("pair arrays of unequal length");
+  const std::size_t n = d.size();
+  for (std::size_t p = 0; p < np; ++p)
+    if (first[p] >= n || second[p] >= n) r.fail("pair index out of range");
+  if (x_ref.size() != y_ref.size() || limit_sq.size() != x_ref.size())
+    r.fail("reference positions of unequal length");
+  const double any = std::numeric_limits<double>::max();
+  const double tiny = std::numeric_limits<double>::min();
+  constexpr double max_coordinate = 1e300;
+  r.check_range(reduced_mass, "pair", "reduced_mass", tiny, any);
+  r.check_range(h0, "pair", "history h0", -any, any);
+  r.check_range(h1, "pair", "history h1", -any, any);
+  r.check_range(x_ref, "disc", "x at the list build", -max_coordinate, max_coordinate);
+  r.check_range(y_ref, "disc", "y at the list build", -max_coordinate, max_coordinate);
+  r.check_range(limit_sq, "disc", "displacement limit", 0.0, any);
+
   ++generation_;
-  first_ = std::move(s.first);
-  second_ = std::move(s.second);
-  reduced_mass_ = std::move(s.reduced_mass);
-  h0_ = std::move(s.h0);
-  h1_ = std::move(s.h1);
-  touching_ = std::move(s.touching);
-  x_ref_ = std::move(s.x_ref);
-  y_ref_ = std::move(s.y_ref);
-  limit_sq_ = std::move(s.limit_sq);
+  first_ = std::move(first);
+  second_ = std::move(second);
+  reduced_mass_ = std::move(reduced_mass);
+  h0_ = std::move(h0);
+  h1_ = std::move(h1);
+  touching_.assign(touching.begin(), touching.end());
+  x_ref_ = std::move(x_ref);
+  y_ref_ = std::move(y_ref);
+  limit_sq_ = std::move(limit_sq);
   // the radii as build() copies them
   radius_i_.resize(first_.size());
   radius_j_.resize(first_.size());
@@ -324,6 +355,22 @@ void VerletList::restore(Saved s, const Discs &d)
     radius_i_[p] = d.radius[first_[p]];
     radius_j_[p] = d.radius[second_[p]];
   }
+}
+
+void VerletList::write_run(BinaryWriter &w) const
+{
+  w.put<std::int64_t>(builds_);
+}
+
+void VerletList::read_run(BinaryReader &r)
+{
+  builds_ = r.get<std::int64_t>();
+}
+
+void VerletList::start_from(const Discs &d)
+{
+  if (x_ref_.size() != d.size()) x_ref_.assign(d.x.begin(), d.x.end());
+  if (y_ref_.size() != d.size()) y_ref_.assign(d.y.begin(), d.y.end());
 }
 
 } // namespace sandpile::dem

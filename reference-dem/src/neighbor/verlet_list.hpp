@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "archive/binary.hpp"
 #include "model/discs.hpp"
 
 namespace sandpile::dem {
@@ -36,15 +37,6 @@ public:
     double *h0, *h1;
     std::uint64_t *touching;
   };
-  // What a checkpoint holds of the list: the pairs, their history and the build positions with
-  // each disc's squared displacement limit (the per-pair radii come from the discs).
-  struct Saved {
-    std::vector<std::uint32_t> first, second;
-    std::vector<double> reduced_mass, h0, h1;
-    std::vector<std::uint64_t> touching;
-    std::vector<double> x_ref, y_ref, limit_sq;
-  };
-
   explicit VerletList(double skin = 0.3) : skin_(skin) {}
 
   // Build from the current positions. `old_of_new[k]` = index disc k had when the current
@@ -74,14 +66,22 @@ public:
 
   double skin() const { return skin_; }
   long builds() const { return builds_; }
-  void set_builds(long builds) { builds_ = builds; }
   // changes whenever the pairs are replaced (build, restore): the force loop's cue that the
   // pair order, and so its per-block flags, are new
   std::uint64_t generation() const { return generation_; }
 
-  Saved saved() const;
-  // Replace the list by a saved one (checked by the reader) for the discs `d`.
-  void restore(Saved s, const Discs &d);
+  // The checkpoint's state block holds the pairs (first second reduced_mass), their history (h0
+  // h1 touching, touching as bytes 0/1) and the build positions with each disc's squared
+  // displacement limit (x_ref y_ref limit_sq); the per-pair radii come from the discs. read_state
+  // replaces the list by the saved one for the discs `d` (already read), checking it against
+  // them. The run block holds the count of builds.
+  void write_state(BinaryWriter &w) const;
+  void read_state(BinaryReader &r, const Discs &d);
+  void write_run(BinaryWriter &w) const;
+  void read_run(BinaryReader &r);
+  // A saved list used as a new start (a saved pile, rebuilt on the first step): build positions
+  // for every disc of `d`, so that the build carries the saved history over.
+  void start_from(const Discs &d);
 
 private:
   // A cell list over the bounding box of the discs; a cell is at least 2 r_max + skin wide so

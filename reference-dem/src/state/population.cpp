@@ -1,6 +1,8 @@
 // The discs and their pair list kept consistent through insertions and removals.
 #include "state/population.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -80,6 +82,68 @@ void Population::update_pairs()
   list_.build(discs_, old_of_new_);
   old_of_new_.clear();
   rebuild_pending_ = false;
+}
+
+void Population::write_state(BinaryWriter &w) const
+{
+  discs_.write_state(w);
+  list_.write_state(w);
+  w.put<std::int64_t>(next_id_);
+  w.put<std::uint8_t>(rebuild_pending_);
+  w.put(old_of_new_);
+}
+
+void Population::read_state(BinaryReader &r)
+{
+  discs_.read_state(r);
+  list_.read_state(r, discs_);
+  next_id_ = r.get<std::int64_t>();
+  rebuild_pending_ = r.get<std::uint8_t>() != 0;
+  r.get(old_of_new_);
+  const std::size_t n = discs_.size();
+  if (!old_of_new_.empty() && old_of_new_.size() != n)
+    r.fail("the index map of the last removal has " + std::to_string(old_of_new_.size()) +
+           " entries for " + std::to_string(n) + " discs");
+}
+
+void Population::write_counters(BinaryWriter &w) const
+{
+  w.put<std::int64_t>(counters_.initial);
+  w.put<std::int64_t>(counters_.fed);
+  w.put<std::int64_t>(counters_.removed);
+  w.put<std::int64_t>(counters_.overlaps);
+  list_.write_run(w);
+}
+
+void Population::read_counters(BinaryReader &r)
+{
+  counters_.initial = r.get<std::int64_t>();
+  counters_.fed = r.get<std::int64_t>();
+  counters_.removed = r.get<std::int64_t>();
+  counters_.overlaps = r.get<std::int64_t>();
+  list_.read_run(r);
+}
+
+void Population::write_queue(BinaryWriter &w) const
+{
+  w.put<std::uint8_t>(insert_pending_);
+  w.put(pending_);
+}
+
+void Population::read_queue(BinaryReader &r)
+{
+  insert_pending_ = r.get<std::uint8_t>() != 0;
+  pending_ = r.get<FedDisc>();
+  if (insert_pending_ && !(std::fabs(pending_.x) <= 1e300 && std::fabs(pending_.y) <= 1e300 &&
+                           pending_.diameter > 0.0 && pending_.diameter <= 1.0))
+    r.fail("the queued disc (x " + number_text(pending_.x) + ", y " + number_text(pending_.y) +
+           ", diameter " + number_text(pending_.diameter) + ") is not a disc this run can insert");
+}
+
+void Population::start_from_saved()
+{
+  list_.start_from(discs_);
+  rebuild_pending_ = true;
 }
 
 } // namespace sandpile::dem

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "archive/binary.hpp"
 #include "feed/feeder.hpp"
 #include "model/discs.hpp"
 #include "neighbor/verlet_list.hpp"
@@ -57,9 +58,22 @@ public:
   RunCounters &counters() { return counters_; }
   const RunCounters &counters() const { return counters_; }
 
-private:
-  friend struct CheckpointCodec; // engine/checkpoint.cpp: the checkpoint format
+  // The checkpoint, in three parts at their places in the format (engine/checkpoint.cpp). The
+  // state block's: the discs, the pair list, the next disc id, whether a rebuild is pending and
+  // the index map of a removal the list has not seen yet. The run block's: the counters and
+  // the list's count of builds; and the queued disc (whether one is queued, then the disc).
+  // The readers check what they read against the discs read before.
+  void write_state(BinaryWriter &w) const;
+  void read_state(BinaryReader &r);
+  void write_counters(BinaryWriter &w) const;
+  void read_counters(BinaryReader &r);
+  void write_queue(BinaryWriter &w) const;
+  void read_queue(BinaryReader &r);
+  // The state of a saved pile as the start of a new run: the list is rebuilt on the first step,
+  // carrying the saved history over.
+  void start_from_saved();
 
+private:
   Discs discs_;
   VerletList list_;
   RunCounters counters_;
