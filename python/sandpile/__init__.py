@@ -24,7 +24,7 @@ Errors are Python exceptions with the library's message, the one the command lin
 for bad values, TypeError for unknown options.
 """
 
-import os as _os
+import textwrap as _textwrap
 
 from . import _core
 from ._core import (DumpError, DumpReader, Hdf5Error, PileObservables, Series, SeriesError,
@@ -71,7 +71,8 @@ default in brackets, the same as the command line's):
 
 
 def _with_options(function):
-    function.__doc__ += ANALYSIS_OPTIONS
+    """Appends ANALYSIS_OPTIONS to a function's docstring, at its indentation."""
+    function.__doc__ += _textwrap.indent(ANALYSIS_OPTIONS, "    ")
     return function
 
 

@@ -23,3 +23,7 @@ foreach(name Series Dump Analysis Errors)
     ENVIRONMENT "PYTHONPATH=${SANDPILE_PYTHON_PATH};PYTHONDONTWRITEBYTECODE=1;\
 SANDPILE_ANALYZE=$<TARGET_FILE:sandpile-analyze>;SANDPILE_DEM=$<TARGET_FILE:sandpile-dem>")
 endforeach()
+
+# The tests compare the module with the programs of the same build, down to the commit in
+# summary.json: building the module brings them up to date too.
+add_dependencies(sandpile_python sandpile-analyze sandpile-dem)

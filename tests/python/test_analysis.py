@@ -4,6 +4,7 @@ default options and with options changed, for text and HDF5 series of a syntheti
 reference-DEM run; the spectrum's arrays equal analysis.h5's, and S(f) equals numpy's FFT."""
 
 import os
+import re
 
 import h5py
 import numpy as np
@@ -152,3 +153,20 @@ def test_summary_is_the_same_whatever_the_working_directory(run_prefix, tmp_path
     there = sandpile.analyze(os.path.basename(run_prefix))
     assert there["inputs"]["top"] == os.path.basename(run_prefix) + ".top.txt"
     assert_same(there["spectrum"], here["spectrum"])
+
+
+def test_the_options_are_the_command_lines(analyze_cli):
+    """Every analysis option of `sandpile-analyze all --help` is an option of the module (with _
+    for -), documented in its help, and no other."""
+    _, text, _ = run_cli(analyze_cli, "all", "--help")
+    cli = {name[2:].replace("-", "_") for name in re.findall(r"--[A-Za-z][A-Za-z-]*", text)}
+    cli -= {"top", "energy", "out", "no_plots"}  # files and outputs: arguments of their own
+    documented = set(re.findall(r"^ +([A-Za-z_]+)=", sandpile.ANALYSIS_OPTIONS, re.M)) | \
+        set(re.findall(r", ([A-Za-z_]+)=", sandpile.ANALYSIS_OPTIONS)) | {"column"}
+    assert cli == documented
+    for name in sorted(cli):
+        # accepted (a value of the wrong type is refused by name, not as unknown)
+        with pytest.raises(TypeError, match=f"^{name} wants"):
+            sandpile.analyze("no-such-run", **{name: object()})
+    with pytest.raises(TypeError, match="unknown option 'no_such_option'"):
+        sandpile.analyze("no-such-run", no_such_option=1)
