@@ -12,6 +12,12 @@ function(sandpile_analysis_test name)
 endfunction()
 
 sandpile_analysis_test(test_analysis_series SOURCES test_series.cpp LIBS sandpile::series HDF5::HDF5)
+sandpile_analysis_test(test_analysis_archive SOURCES test_archive.cpp LIBS sandpile::series)
+# results/ against its archives: the workflow's analysis rerun on each committed archive.
+sandpile_analysis_test(test_analysis_results SOURCES test_results.cpp
+                       LIBS sandpile::analysis)
+target_compile_definitions(test_analysis_results PRIVATE SANDPILE_TEST_REPO="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_analysis_results sandpile-analyze)
 sandpile_analysis_test(test_analysis_pile SOURCES test_pile.cpp LIBS sandpile::pile)
 sandpile_analysis_test(test_analysis_spectrum SOURCES test_spectrum.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_switching SOURCES test_switching.cpp LIBS sandpile::analysis)

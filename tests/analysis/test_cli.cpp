@@ -679,3 +679,58 @@ TEST(Cli, SpectrumRefusesANonPositiveFeedInterval)
     EXPECT_FALSE(fs::exists(dir + "/s" + std::string(T) + "/summary.json"));
   }
 }
+
+// `archive` then `all` on the archive: K(t) is kept exact, so every switching number equals the
+// text run's; x_top is float32 (relative 6e-8) and K_l, K_r carry 1.2e-4, so their alphas move
+// by far less than their standard errors (bounds below: 1e-6 and 1e-3 relative).
+TEST(Cli, AnArchiveAnalysesLikeTheRunItKeeps)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 21, 10000);
+  const Result a = run(dir, "archive " + dir + "/run --out " + dir + "/kept/run");
+  ASSERT_EQ(a.status, 0) << a.err;
+  expect_contains(a.out,
+                  {"run.top.h5", "run.energy.h5", "K_l float32 12 bits", "largest relative error"});
+  ASSERT_EQ(run(dir, "all " + dir + "/run --segments 4 --no-plots --out " + dir + "/full").status,
+            0);
+  const Result k =
+      run(dir, "all " + dir + "/kept/run --segments 4 --no-plots --out " + dir + "/kept/an");
+  ASSERT_EQ(k.status, 0) << k.err;
+  const auto full = nlohmann::json::parse(slurp(dir + "/full/summary.json"));
+  const auto kept = nlohmann::json::parse(slurp(dir + "/kept/an/summary.json"));
+  for (const char *key : {"n_waiting_times", "n_waiting_times_unfiltered", "fraction_K_minus",
+                          "D_lsq", "D_mle", "alpha_K", "alpha_K_filtered"})
+    EXPECT_EQ(full["switching"][key], kept["switching"][key]) << key;
+  const auto close = [&](const char *series, double rel) {
+    const double x = full["spectrum"][series]["alpha"], y = kept["spectrum"][series]["alpha"];
+    EXPECT_NEAR(y, x, rel * std::fabs(x)) << series;
+  };
+  close("x_top", 1e-6);
+  close("K_l", 1e-3);
+  close("K_r", 1e-3);
+  EXPECT_EQ(kept["inputs"]["energy"], dir + "/kept/run.energy.h5");
+  EXPECT_EQ(run(dir, "help").out.find("archive PREFIX") != std::string::npos, true);
+}
+
+// An energy series the archive cannot hold (a K_l beyond float32): exit 1 naming the file, the
+// column and the row, and neither archive file is left, though the top series was fine.
+TEST(Cli, AnArchiveIsWrittenWholeOrNotAtAll)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 22, 2000);
+  Series e = sandpile::read_series(dir + "/run.energy.txt");
+  e.columns[1][77] = 1e45;
+  sandpile::write_series_text(dir + "/run.energy.txt", e);
+  fs::create_directories(dir + "/kept");
+  const Result a = run(dir, "archive " + dir + "/run --out " + dir + "/kept/run");
+  EXPECT_EQ(a.status, 1);
+  expect_contains(a.err, {"run.energy.h5", "K_l", "row 77", "float32"});
+  expect_no_output(dir + "/kept");
+  const Result bits =
+      run(dir, "archive " + dir + "/run --out " + dir + "/kept/run --energy-bits 30");
+  EXPECT_EQ(bits.status, 2);
+  expect_contains(bits.err, {"--energy-bits must be 1 to 23"});
+  const Result no_out = run(dir, "archive " + dir + "/run");
+  EXPECT_EQ(no_out.status, 2);
+  expect_contains(no_out.err, {"--out"});
+}

@@ -45,6 +45,14 @@ std::vector<ArchivedSeries> archive_run(const std::string &top, const std::strin
     std::error_code ec;
     for (const auto &p : staged) fs::remove(p, ec);
   };
+  const fs::path parent = fs::path(out_prefix).parent_path();
+  if (!parent.empty()) {
+    std::error_code ec;
+    fs::create_directories(parent, ec);
+    if (ec || !fs::is_directory(parent))
+      throw SeriesError(parent.string() + ": cannot create the archive's directory" +
+                        (ec ? ": " + ec.message() : ""));
+  }
   try {
     for (const auto &[source, path] : pairs) {
       const Series s = read_series(source);

@@ -1,7 +1,8 @@
 // A run's archive (sandpile-analyze archive): its top and energy series written as
 // OUT.top.h5 and OUT.energy.h5 by the column rules of sandpile/series_archive.hpp, both or
-// neither, each read back and checked value by value against its rule's bound before it
-// takes its final name. `sandpile-analyze all OUT` then analyses the archive.
+// neither (OUT's directory is created if need be), each read back and checked value by value
+// against its rule's bound before it takes its final name. `sandpile-analyze all OUT` then analyses
+// the archive.
 #pragma once
 
 #include <sandpile/series_archive.hpp>
