@@ -55,3 +55,22 @@ configure_file(sandpile/__init__.py ${SANDPILE_PYTHON_PACKAGE_DIR}/__init__.py C
 # Where the tests find the package and the interpreter that runs them.
 set(SANDPILE_PYTHON_PATH ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
 set(SANDPILE_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)
+
+# cmake --install: the package where a Python installed in the prefix looks for it,
+# <prefix>/lib/python3.X/site-packages (the interpreter's posix_prefix scheme); elsewhere (Debian's
+# own Python reads /usr/local/lib/python3.X/dist-packages and /usr/lib/python3/dist-packages)
+# set SANDPILE_PYTHON_INSTALL_DIR, or put the directory on PYTHONPATH.
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -c
+          "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '.', 'base': '.'}))"
+  OUTPUT_VARIABLE _sandpile_site OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT _sandpile_site)
+  set(_sandpile_site lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
+endif()
+set(SANDPILE_PYTHON_INSTALL_DIR ${_sandpile_site} CACHE STRING
+    "Where cmake --install puts the Python package sandpile, relative to the prefix")
+install(TARGETS sandpile_python LIBRARY DESTINATION ${SANDPILE_PYTHON_INSTALL_DIR}/sandpile
+        COMPONENT python)
+install(FILES sandpile/__init__.py DESTINATION ${SANDPILE_PYTHON_INSTALL_DIR}/sandpile
+        COMPONENT python)
+set(SANDPILE_PYTHON_INSTALL_DIR ${SANDPILE_PYTHON_INSTALL_DIR} PARENT_SCOPE)

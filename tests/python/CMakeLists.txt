@@ -1,6 +1,6 @@
 # The Python module's tests (pytest, Debian python3-pytest), one ctest per test file, labelled
 # python: the module against sandpile-analyze on the same files, series round trips through
-# numpy, dumps and the pile rule, bad input. Run with `ctest -L python` (or -R python).
+# numpy, dumps and the pile rule, bad input, the module installed by cmake --install. Run with `ctest -L python` (or -R python).
 execute_process(COMMAND ${SANDPILE_PYTHON_EXECUTABLE} -c "import h5py, numpy, pytest"
                 RESULT_VARIABLE _sandpile_pytest_missing OUTPUT_QUIET ERROR_QUIET)
 if(_sandpile_pytest_missing)
@@ -13,7 +13,7 @@ endif()
 
 # pytest makes each file's --basetemp afresh (its parent must exist).
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
-foreach(name Series Dump Analysis Errors)
+foreach(name Series Dump Analysis Errors Install)
   string(TOLOWER ${name} part)
   add_test(NAME python.${name}
            COMMAND ${SANDPILE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
@@ -21,7 +21,9 @@ foreach(name Series Dump Analysis Errors)
                    --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp/${part})
   set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${SANDPILE_PYTHON_PATH};PYTHONDONTWRITEBYTECODE=1;\
-SANDPILE_ANALYZE=$<TARGET_FILE:sandpile-analyze>;SANDPILE_DEM=$<TARGET_FILE:sandpile-dem>")
+SANDPILE_ANALYZE=$<TARGET_FILE:sandpile-analyze>;SANDPILE_DEM=$<TARGET_FILE:sandpile-dem>;\
+SANDPILE_CMAKE=${CMAKE_COMMAND};SANDPILE_BUILD_DIR=${CMAKE_BINARY_DIR};\
+SANDPILE_PYTHON_INSTALL_DIR=${SANDPILE_PYTHON_INSTALL_DIR}")
 endforeach()
 
 # The tests compare the module with the programs of the same build, down to the commit in
