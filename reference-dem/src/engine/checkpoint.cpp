@@ -100,7 +100,7 @@ void Simulation::read_checkpoint(BinaryReader &r)
 void Simulation::read_saved_pile(BinaryReader &r)
 {
   read_state_block(r);
-  population_.start_from_saved();
+  population_.start_from_saved(r);
 }
 
 std::string checkpoint_payload(const Simulation &sim)

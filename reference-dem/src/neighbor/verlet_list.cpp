@@ -323,11 +323,13 @@ void VerletList::read_state(BinaryReader &r, const Discs &d)
   const std::size_t np = first.size();
   for (std::size_t s : {second.size(), reduced_mass.size(), h0.size(), h1.size(), touching.size()})
     if (s != np) r.fail("pair arrays of unequal length");
-  const std::size_t n = d.size();
-  for (std::size_t p = 0; p < np; ++p)
-    if (first[p] >= n || second[p] >= n) r.fail("pair index out of range");
   if (x_ref.size() != y_ref.size() || limit_sq.size() != x_ref.size())
     r.fail("reference positions of unequal length");
+  // The pairs index the discs as they were at the build (x_ref holds their positions): after a
+  // removal and before the rebuild, that is more discs than there are now.
+  const std::size_t n_build = x_ref.size();
+  for (std::size_t p = 0; p < np; ++p)
+    if (first[p] >= n_build || second[p] >= n_build) r.fail("pair index out of range");
   const double any = std::numeric_limits<double>::max();
   const double tiny = std::numeric_limits<double>::min();
   constexpr double max_coordinate = 1e300;
@@ -348,12 +350,14 @@ void VerletList::read_state(BinaryReader &r, const Discs &d)
   x_ref_ = std::move(x_ref);
   y_ref_ = std::move(y_ref);
   limit_sq_ = std::move(limit_sq);
-  // the radii as build() copies them
+  // the radii as build() copies them; a list waiting for its rebuild after a removal indexes
+  // discs that have moved or gone, and its radii are not read before the rebuild replaces them
+  const std::size_t n = d.size();
   radius_i_.resize(first_.size());
   radius_j_.resize(first_.size());
   for (std::size_t p = 0; p < first_.size(); ++p) {
-    radius_i_[p] = d.radius[first_[p]];
-    radius_j_[p] = d.radius[second_[p]];
+    radius_i_[p] = first_[p] < n ? d.radius[first_[p]] : 0.0;
+    radius_j_[p] = second_[p] < n ? d.radius[second_[p]] : 0.0;
   }
 }
 
@@ -367,8 +371,10 @@ void VerletList::read_run(BinaryReader &r)
   builds_ = r.get<std::int64_t>();
 }
 
-void VerletList::start_from(const Discs &d)
+void VerletList::start_from(const Discs &d, const BinaryReader &r)
 {
+  for (std::size_t p = 0; p < first_.size(); ++p)
+    if (first_[p] >= d.size() || second_[p] >= d.size()) r.fail("pair index out of range");
   if (x_ref_.size() != d.size()) x_ref_.assign(d.x.begin(), d.x.end());
   if (y_ref_.size() != d.size()) y_ref_.assign(d.y.begin(), d.y.end());
 }

@@ -80,8 +80,10 @@ public:
   void write_run(BinaryWriter &w) const;
   void read_run(BinaryReader &r);
   // A saved list used as a new start (a saved pile, rebuilt on the first step): build positions
-  // for every disc of `d`, so that the build carries the saved history over.
-  void start_from(const Discs &d);
+  // for every disc of `d`, so that the build carries the saved history over. Fails (r.fail) if
+  // a pair indexes no disc of `d` (a pile saved at the step of a removal, its list not yet
+  // rebuilt, with a pair of the last discs).
+  void start_from(const Discs &d, const BinaryReader &r);
 
 private:
   // A cell list over the bounding box of the discs; a cell is at least 2 r_max + skin wide so

@@ -140,9 +140,9 @@ void Population::read_queue(BinaryReader &r)
            ", diameter " + number_text(pending_.diameter) + ") is not a disc this run can insert");
 }
 
-void Population::start_from_saved()
+void Population::start_from_saved(const BinaryReader &r)
 {
-  list_.start_from(discs_);
+  list_.start_from(discs_, r);
   rebuild_pending_ = true;
 }
 

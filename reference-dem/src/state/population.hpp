@@ -69,9 +69,9 @@ public:
   void read_counters(BinaryReader &r);
   void write_queue(BinaryWriter &w) const;
   void read_queue(BinaryReader &r);
-  // The state of a saved pile as the start of a new run: the list is rebuilt on the first step,
-  // carrying the saved history over.
-  void start_from_saved();
+  // The state of a saved pile (read from r) as the start of a new run: the list is rebuilt on
+  // the first step, carrying the saved history over.
+  void start_from_saved(const BinaryReader &r);
 
 private:
   Discs discs_;
