@@ -8,6 +8,7 @@ add_executable(reference_dem_tests
   test_force_loop.cpp
   test_run.cpp
   test_checkpoint.cpp
+  test_checkpoint_state.cpp
   test_config.cpp)
 target_link_libraries(reference_dem_tests PRIVATE sandpile::dem sandpile::series GTest::gtest_main)
 target_compile_definitions(reference_dem_tests PRIVATE
