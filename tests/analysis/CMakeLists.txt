@@ -18,6 +18,16 @@ sandpile_analysis_test(test_analysis_results SOURCES test_results.cpp
                        LIBS sandpile::analysis)
 target_compile_definitions(test_analysis_results PRIVATE SANDPILE_TEST_REPO="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_analysis_results sandpile-analyze)
+# docs/beyond.md is what its archives give: every archived point analysed again by the
+# workflow's own step, the page built from that alone, compared with the committed page.
+find_program(SANDPILE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SANDPILE_PYTHON3)
+  add_test(NAME results.BeyondPageRebuildsFromArchives
+           COMMAND ${CMAKE_COMMAND} -E chdir ${PROJECT_SOURCE_DIR} bash -c
+                   "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/beyond' && '${SANDPILE_PYTHON3}' workflow/scripts/beyond.py --config workflow/beyond.yaml --from-archives --build '${CMAKE_BINARY_DIR}' --out '${CMAKE_CURRENT_BINARY_DIR}/beyond/beyond.md' > '${CMAKE_CURRENT_BINARY_DIR}/beyond.log' 2>&1 && diff docs/beyond.md '${CMAKE_CURRENT_BINARY_DIR}/beyond/beyond.md'")
+  set_tests_properties(results.BeyondPageRebuildsFromArchives PROPERTIES LABELS analysis
+                       TIMEOUT 300)
+endif()
 sandpile_analysis_test(test_analysis_pile SOURCES test_pile.cpp LIBS sandpile::pile)
 sandpile_analysis_test(test_analysis_spectrum SOURCES test_spectrum.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_switching SOURCES test_switching.cpp LIBS sandpile::analysis)

@@ -17,10 +17,12 @@ import json
 import math
 import os
 import sys
+import tempfile
 
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import analyze_point  # noqa: E402  (the workflow's analysis of a point)
 import stats  # noqa: E402
 from report import fnum, gnuplot  # noqa: E402  (number names and the gnuplot driver, shared)
 
@@ -139,7 +141,16 @@ def main(argv):
     ap.add_argument("--config", required=True)
     ap.add_argument("--results", default="results")
     ap.add_argument("--out", default="docs/beyond.md")
+    ap.add_argument("--from-archives", action="store_true",
+                    help="analyse every point that keeps an archive again from it (with "
+                    "BUILD's sandpile-analyze, as the workflow does) and build the page from "
+                    "those results alone")
+    ap.add_argument("--build", default="build")
     a = ap.parse_args(argv[1:])
+    if a.from_archives:
+        work = tempfile.mkdtemp(prefix="from-archives-")
+        a.results = analyze_point.rederive_results(
+            a.results, os.path.join(a.build, "bin", "sandpile-analyze"), work)[0]
     cfg = yaml.safe_load(open(a.config))
     img = os.path.join(os.path.dirname(a.out) or ".", "img", "beyond")
     os.makedirs(img, exist_ok=True)

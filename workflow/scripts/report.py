@@ -19,10 +19,12 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import analyze_point  # noqa: E402  (the workflow's analysis of a point)
 import stats  # noqa: E402  (the error rule and the verdicts, written once)
 
 # The paper's claims (Urabe 2005): value, its uncertainty where the paper gives one.
@@ -587,7 +589,16 @@ def main(argv):
     ap.add_argument("--results", default="results")
     ap.add_argument("--out", default="docs/reproduction.md")
     ap.add_argument("--img", default=None)
+    ap.add_argument("--from-archives", action="store_true",
+                    help="analyse every point that keeps an archive again from it (with "
+                    "BUILD's sandpile-analyze, as the workflow does) and build the page from "
+                    "those results alone")
+    ap.add_argument("--build", default="build")
     a = ap.parse_args(argv[1:])
+    if a.from_archives:
+        work = tempfile.mkdtemp(prefix="from-archives-")
+        a.results = analyze_point.rederive_results(
+            a.results, os.path.join(a.build, "bin", "sandpile-analyze"), work)[0]
     with open(a.config) as f:
         cfg = yaml.safe_load(f)
     img = a.img or os.path.join(os.path.dirname(a.out) or ".", "img", "reproduction")

@@ -1,0 +1,255 @@
+#!/usr/bin/env python3
+"""docs/archive.md: what each point's archive keeps, what it costs, and what it changes.
+
+  python3 workflow/scripts/archive_fidelity.py [--runs runs] [--results results]
+                                               [--build build] [--bits 12 10 8]
+                                               [--out docs/archive.md]
+
+For every point whose raw series are still in RUNS (RUNS/<setup>/<point>/run.{top,energy}.txt)
+and whose archive is in RESULTS, analyses the raw series with `sandpile-analyze all` (and the
+avalanches at the workflow's extra thresholds, as the workflow does), then archives them at each
+B of --bits and analyses that archive the same way, and compares every number: the largest
+relative change, which number it is, and how many change by more than 1e-6. The page also
+gives the sizes (raw text, the committed archive, the archive at each B) and the budget of all
+of results/. Takes about 10 s a point.
+"""
+
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+THRESHOLDS = ("0.02", "0.1")
+
+
+def numbers(doc, path=""):
+    """Every number of a JSON document by its path, input paths and build commits left out."""
+    if path.endswith("/inputs") or path.endswith("_commit"):
+        return
+    if isinstance(doc, dict):
+        for k, v in doc.items():
+            yield from numbers(v, f"{path}/{k}")
+    elif isinstance(doc, list):
+        for i, v in enumerate(doc):
+            yield from numbers(v, f"{path}[{i}]")
+    elif isinstance(doc, (int, float)) and not isinstance(doc, bool):
+        yield path, float(doc)
+
+
+def analyse(analyze, top, energy, segments, out):
+    """summary.json and the avalanche files of one run, as one dict of numbers."""
+    subprocess.run([analyze, "all", "--top", top, "--energy", energy, "--segments", str(segments),
+                    "--no-plots", "--out", out], check=True, stdout=subprocess.DEVNULL)
+    with open(os.path.join(out, "summary.json")) as f:
+        found = dict(numbers(json.load(f)))
+    for e in THRESHOLDS:
+        d = os.path.join(out, f"avalanches_E{e}")
+        subprocess.run([analyze, "avalanches", energy, "--avalanche-threshold", e, "--out", d],
+                       check=True, stdout=subprocess.DEVNULL)
+        with open(os.path.join(d, "avalanches.json")) as f:
+            found.update(dict(numbers(json.load(f), f"/avalanches_E{e}")))
+    return found
+
+
+def compare(raw, kept):
+    """(largest relative change, its path, count above 1e-6); a number missing is a change."""
+    worst, where, above = 0.0, "", 0
+    for path, x in raw.items():
+        y = kept.get(path)
+        if y is None:
+            return float("inf"), path + " (missing)", len(raw)
+        rel = 0.0 if x == y else abs(y - x) / max(abs(x), abs(y))
+        above += rel > 1e-6
+        if rel > worst:
+            worst, where = rel, path
+    return worst, where, above
+
+
+def size_mb(*paths):
+    return sum(os.path.getsize(p) for p in paths) / 1e6
+
+
+def du_mb(path):
+    total = 0
+    for root, _, files in os.walk(path):
+        total += sum(os.path.getsize(os.path.join(root, f)) for f in files)
+    return total / 1e6
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--runs", default="runs")
+    ap.add_argument("--results", default="results")
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--bits", type=int, nargs="+", default=[12, 10, 8])
+    ap.add_argument("--out", default="docs/archive.md")
+    a = ap.parse_args()
+    analyze = os.path.join(a.build, "bin", "sandpile-analyze")
+    rows = []
+    work = tempfile.TemporaryDirectory()
+    # results/ as it would be from the raw series: each compared point's summary and avalanche
+    # files replaced by the raw series' analysis
+    raw_results = os.path.join(work.name, "results")
+    shutil.copytree(a.results, raw_results, ignore=shutil.ignore_patterns("archive"))
+    for setup in sorted(os.listdir(a.results)):
+        sdir = os.path.join(a.results, setup)
+        if not os.path.isdir(sdir):
+            continue
+        for point in sorted(os.listdir(sdir)):
+            arch = os.path.join(sdir, point, "archive")
+            raw = os.path.join(a.runs, setup, point)
+            top, energy = (os.path.join(raw, f"run.{k}.txt") for k in ("top", "energy"))
+            if not (os.path.isdir(arch) and os.path.isfile(top) and os.path.isfile(energy)):
+                continue
+            m = re.search(r"_M(\d+)", point)
+            with tempfile.TemporaryDirectory() as tmp:
+                full = analyse(analyze, top, energy, m.group(1), os.path.join(tmp, "raw"))
+                dest = os.path.join(raw_results, setup, point)
+                shutil.copy(os.path.join(tmp, "raw", "summary.json"), dest)
+                for e in THRESHOLDS:
+                    shutil.copy(os.path.join(tmp, "raw", f"avalanches_E{e}", "avalanches.json"),
+                                os.path.join(dest, f"avalanches_E{e}.json"))
+                row = {"point": f"{setup}/{point}", "rows": sum(1 for line in open(energy) if not line.startswith("#")),
+                       "raw_mb": size_mb(top, energy),
+                       "kept_mb": size_mb(*(os.path.join(arch, f"run.{k}.h5")
+                                            for k in ("top", "energy"))),
+                       "bits": {}}
+                for b in a.bits:
+                    prefix = os.path.join(tmp, f"b{b}", "run")
+                    subprocess.run([analyze, "archive", "--top", top, "--energy", energy,
+                                    "--out", prefix, "--energy-bits", str(b)], check=True,
+                                   stdout=subprocess.DEVNULL)
+                    kept = analyse(analyze, prefix + ".top.h5", prefix + ".energy.h5",
+                                   m.group(1), os.path.join(tmp, f"b{b}", "analysis"))
+                    row["bits"][b] = (size_mb(prefix + ".top.h5", prefix + ".energy.h5"),
+                                      *compare(full, kept), len(full))
+                rows.append(row)
+            print(f"archive_fidelity: {setup}/{point} done", file=sys.stderr)
+    pages = {}
+    for name, res in (("raw", raw_results), ("archive", a.results)):
+        out = os.path.join(work.name, name, "beyond.md")
+        os.makedirs(os.path.dirname(out))
+        subprocess.run([sys.executable, os.path.join(REPO, "workflow", "scripts", "beyond.py"),
+                        "--config", os.path.join(REPO, "workflow", "beyond.yaml"),
+                        "--results", res, "--out", out], check=True, stderr=subprocess.DEVNULL)
+        with open(out) as f:
+            pages[name] = f.read().splitlines()
+    moved = [(x, y) for x, y in zip(pages["raw"], pages["archive"]) if x != y]
+    if len(pages["raw"]) != len(pages["archive"]):
+        moved.append(("(%d lines)" % len(pages["raw"]), "(%d lines)" % len(pages["archive"])))
+    write_page(a, rows, moved)
+
+
+def points_without_archive(results):
+    """(point, energy rows) of every point of results/ without an archive, from its summary."""
+    out = []
+    for setup in sorted(os.listdir(results)):
+        sdir = os.path.join(results, setup)
+        if not os.path.isdir(sdir):
+            continue
+        for point in sorted(os.listdir(sdir)):
+            summary = os.path.join(sdir, point, "summary.json")
+            if os.path.isfile(summary) and not os.path.isdir(os.path.join(sdir, point, "archive")):
+                with open(summary) as f:
+                    k = json.load(f).get("spectrum", {}).get("K", {})
+                out.append((f"{setup}/{point}", int(k.get("samples_used", 0))))
+    return out
+
+
+def write_page(a, rows, moved):
+    L = ["# Archives: what results/ keeps of every point",
+         "",
+         "Generated by `python3 workflow/scripts/archive_fidelity.py` (needs the points' raw "
+         "series in runs/); the rules are `sandpile-analyze archive --help` and "
+         "libsandpile/include/sandpile/series_archive.hpp.",
+         "",
+         "Every point of results/ keeps `archive/run.top.h5` and `archive/run.energy.h5`: the "
+         "run's two series in the HDF5 series format every command reads (h5py reads them too: "
+         "one dataset per column, the parameters as root attributes), chunked with HDF5's "
+         "shuffle and deflate filters. The workflow analyses the point from its archive, so "
+         "every committed number is recomputed from committed data by "
+         "`sandpile-analyze all results/<setup>/<point>/archive/run --segments M`, and "
+         "`ctest -R Results.` does so for every archived point, comparing each number with "
+         "the committed summary.json and avalanches_E*.json (to 1e-12). "
+         "`python3 workflow/scripts/beyond.py --config workflow/beyond.yaml --from-archives` "
+         "(and report.py likewise) analyses every archived point again, with the workflow's own "
+         "step (workflow/scripts/analyze_point.py), and builds the page and its figures from "
+         "those results alone; `ctest -R BeyondPageRebuildsFromArchives` checks that the "
+         "committed docs/beyond.md is what comes out.",
+         "",
+         "## The reductions",
+         "",
+         "| column | kept as | error |",
+         "|---|---|---|",
+         "| time | float64 | exact |",
+         "| n_pile, top_id, n_removed | int32 | exact (each value checked to be an integer) |",
+         "| x_top, y_top | float32 | relative <= 2^-24 = 6e-8 |",
+         "| K_l, K_r | float32 rounded to B = 12 mantissa bits | relative <= 2^-13 = 1.2e-4; "
+         "a row where 12 bits would make K_l and K_r equal keeps 23, so K(t) = sign(K_r - K_l) "
+         "and everything computed from it (waiting times, D, alpha_K, P(K = -1 \\| x_top)) "
+         "is exact |",
+         "",
+         "## What they change",
+         "",
+         "Each point's raw series analysed as the workflow does (`all`, and `avalanches` at "
+         "E = 0.02 and 0.1), against the same analysis of its archive at B mantissa bits of "
+         "K_l and K_r (12 is what results/ keeps): the sizes of the two archive files, the "
+         "largest relative change of any of the point's numbers, and how many change by more "
+         "than 1e-6.",
+         ""]
+    bits = a.bits
+    head = "| point | energy rows | raw text MB | " + " | ".join(
+        f"B = {b}: MB, largest change, > 1e-6" for b in bits) + " |"
+    L += [head, "|" + "---|" * (3 + len(bits))]
+    for r in rows:
+        cells = [f"`{r['point']}`", f"{r['rows']:,}", f"{r['raw_mb']:.1f}"]
+        for b in bits:
+            mb, worst, where, above, n = r["bits"][b]
+            cells.append(f"{mb:.2f}; {worst:.1e} (`{where}`); {above} of {n}")
+        L.append("| " + " | ".join(cells) + " |")
+    L += ["",
+          "What the reports print: docs/beyond.md made from results/ with these points' "
+          "summaries from their raw series, and made from results/ as committed (from the "
+          "archives), compared line by line: " +
+          ("identical, not one digit moves." if not moved else
+           f"{len(moved)} lines differ:"),
+          ""]
+    for x, y in moved:
+        L += [f"- raw: `{x}`", f"  archive: `{y}`"]
+    L += ["",
+          "",
+          "## The budget",
+          "",
+          f"results/ holds {du_mb(a.results):.1f} MB in all, of which archives "
+          f"{sum(du_mb(os.path.join(a.results, s, p, 'archive')) for s in os.listdir(a.results) if os.path.isdir(os.path.join(a.results, s)) for p in os.listdir(os.path.join(a.results, s)) if os.path.isdir(os.path.join(a.results, s, p, 'archive'))):.1f} MB. "
+          "An archive costs "
+          f"{min(r['kept_mb'] * 1e6 / r['rows'] for r in rows):.2f} to "
+          f"{max(r['kept_mb'] * 1e6 / r['rows'] for r in rows):.2f} bytes per energy row "
+          "(one row every 0.1 time units; the top series adds a row every time unit) at "
+          "B = 12." if rows else ""]
+    missing = points_without_archive(a.results)
+    if missing and rows:
+        per_row = max(r["kept_mb"] * 1e6 / r["rows"] for r in rows)
+        need = sum(n for _, n in missing) * per_row / 1e6
+        L += ["",
+              f"{len(missing)} points of results/ have no archive yet (their raw series were not "
+              f"kept when they ran; an archive needs the run again): "
+              f"{sum(n for _, n in missing):,} energy rows, about {need:.0f} MB at the largest "
+              "rate above. Those points:",
+              ""]
+        L += [f"- `{p}` ({n:,} rows)" for p, n in missing]
+    text = "\n".join(L) + "\n"
+    tmp = a.out + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, a.out)
+    print(f"archive_fidelity: {len(rows)} points -> {a.out}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
