@@ -22,6 +22,15 @@ namespace sandpile::python {
 
 namespace {
 
+// The value of `compute`, a computation of the libraries alone (no Python object touched), run
+// with the interpreter's lock released so that other Python threads run meanwhile (an analysis
+// with its bootstrap takes seconds); exceptions pass through as they are.
+template <class Compute> auto computed(Compute compute)
+{
+  py::gil_scoped_release unlocked;
+  return compute();
+}
+
 // A series given as a path is read and checked by load_checked_series; a Series object is
 // checked the same way (the time column and `columns` present, uniform sampling, then the
 // first `skip` time units dropped).
@@ -160,7 +169,7 @@ py::dict switching(py::handle energy, py::handle top, const py::dict &options)
 {
   const AnalysisOptions o = analysis_options_from(options);
   RunInput in = run_input(top, energy, o);
-  RunResults r = analyze_run(in, o);
+  RunResults r = computed([&] { return analyze_run(in, o); });
   std::vector<std::pair<std::string, const Series *>> files = {{"energy", &in.energy}};
   std::vector<std::size_t> skipped = {in.energy_skipped};
   if (!top.is_none()) {
@@ -191,7 +200,7 @@ py::dict avalanches(py::handle energy, const py::dict &options)
 {
   const AnalysisOptions o = analysis_options_from(options);
   const RunInput in = run_input(py::none(), energy, o);
-  const AvalancheStatistics a = analyze_avalanches(in.energy, o);
+  const AvalancheStatistics a = computed([&] { return analyze_avalanches(in.energy, o); });
   nlohmann::json j = avalanches_json(a);
   j["inputs"] = inputs_json({{"energy", &in.energy}}, {in.energy_skipped}, o);
   py::dict d = to_python(j);
@@ -223,8 +232,8 @@ py::object analyze(py::handle prefix, py::handle top, py::handle energy, const p
   const std::string top_path = top.is_none() ? series_path_for(p, "top") : path_string(top);
   const std::string energy_path =
       energy.is_none() ? series_path_for(p, "energy") : path_string(energy);
-  const RunInput in = load_run(top_path, energy_path, o);
-  const RunResults r = analyze_run(in, o);
+  const RunInput in = computed([&] { return load_run(top_path, energy_path, o); });
+  const RunResults r = computed([&] { return analyze_run(in, o); });
   return to_python(run_summary_json(r, o,
                                     inputs_json({{"top", &in.top}, {"energy", &in.energy}},
                                                 {in.top_skipped, in.energy_skipped}, o)));
