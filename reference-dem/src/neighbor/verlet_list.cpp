@@ -375,8 +375,8 @@ void VerletList::start_from(const Discs &d, const BinaryReader &r)
 {
   for (std::size_t p = 0; p < first_.size(); ++p)
     if (first_[p] >= d.size() || second_[p] >= d.size()) r.fail("pair index out of range");
-  if (x_ref_.size() != d.size()) x_ref_.assign(d.x.begin(), d.x.end());
-  if (y_ref_.size() != d.size()) y_ref_.assign(d.y.begin(), d.y.end());
+  if (x_ref_.size() != d.size()) x_ref_ = d.x;
+  if (y_ref_.size() != d.size()) y_ref_ = d.y;
 }
 
 } // namespace sandpile::dem
