@@ -1,10 +1,15 @@
-"""The error rule and the verdict rules of the generated reports, written once.
+"""The error rule, the verdict rules and the fits of the generated reports, written once.
+
+Used by report.py (docs/reproduction.md), beyond.py (docs/beyond.md), tables.py
+(results/tables/alpha_{T,H}.tsv) and figures.py; tested by test_stats.py on made-up inputs.
 
 Error of a point (one run of M segments): SD of the M single-segment alphas / sqrt(M), the
 standard error of the mean over segments, with M - 1 degrees of freedom. A verdict compares
 ours with a reference value at 95 % coverage: the interval is t(0.975, dof) times the error
 (Student's t; t = 12.7 for dof = 1, 4.30 for 2, 3.18 for 3, 2.26 for 9, 1.96 for many), so
-that "agrees" means the same with 2 segments as with 10.
+that "agrees" means the same with 2 segments as with 10. An error that comes from many
+samples (a least-squares fit over many frequencies) has MANY degrees of freedom: the normal
+quantile 1.96.
 """
 
 import math
@@ -13,6 +18,9 @@ import math
 _T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
          2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
          2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
+
+# degrees of freedom of an error from many samples: any number above 30 gives t = 1.960
+MANY = 1000
 
 
 def t975(dof):
@@ -55,20 +63,36 @@ def combine_runs(runs):
     return mean, err, dof, run_sd, n
 
 
+def sigmas(ours, err, reference, reference_err=0.0):
+    """How many standard errors ours lies from a reference: |ours - reference| over the two
+    errors in quadrature."""
+    return abs(ours - reference) / math.hypot(err, reference_err or 0.0)
+
+
+def agrees(ours, err, dof, reference, reference_err=0.0):
+    """Whether ours lies within the 95 % interval of the reference (verdict's 'agrees')."""
+    return sigmas(ours, err, reference, reference_err) <= t975(dof)
+
+
 def verdict(ours, err, dof, reference, reference_err=0.0):
-    """'agrees', 'differs' or 'not resolved' with the numbers: ours against a reference value at
-    95 % coverage. 'not resolved' when the interval is wider than the whole scale the claim is
-    about (err_scale), which the caller decides by passing reference=None."""
+    """'agrees' or 'differs' with the numbers: ours against a reference value at 95 % coverage
+    (agrees); 'not run yet' without a number or an error."""
     if ours is None or err is None or dof < 1:
         return "not run yet"
     sigma = math.hypot(err, reference_err or 0.0)
     if sigma == 0:
         return "n/a"
     t = t975(dof)
-    n = abs(ours - reference) / sigma
-    if n <= t:
+    n = sigmas(ours, err, reference, reference_err)
+    if agrees(ours, err, dof, reference, reference_err):
         return f"agrees ({n:.1f} σ, 95 % interval ±{t * sigma:.2f})"
     return f"differs ({ours - reference:+.2f}, {n:.1f} σ; 95 % interval ±{t * sigma:.2f})"
+
+
+def resolved(diff, err, dof):
+    """Whether a difference lies beyond its 95 % interval about zero (difference_verdict's
+    'resolved')."""
+    return abs(diff) > t975(dof) * err
 
 
 def difference_verdict(diff, err, dof):
@@ -77,9 +101,60 @@ def difference_verdict(diff, err, dof):
     if diff is None or err is None or dof < 1:
         return "not run yet"
     t = t975(dof)
-    if abs(diff) <= t * err:
+    if not resolved(diff, err, dof):
         return f"not resolved ({diff:+.3f} ± {err:.3f}, 95 % interval ±{t * err:.3f})"
     return f"resolved: {'negative' if diff < 0 else 'positive'} ({diff:+.3f} ± {err:.3f})"
+
+
+def sign_verdict(value, err, dof):
+    """A claim that value is positive (e.g. a slope that increases): 'agrees' when value lies
+    beyond its 95 % interval above zero, 'not resolved' when it is positive but inside, 'differs'
+    when it is not positive."""
+    if value > t975(dof) * err:
+        return "agrees"
+    return "not resolved" if value > 0 else "differs"
+
+
+def constancy(values, errors):
+    """Whether values with errors are one constant: chi2 about their weighted mean, its degrees
+    of freedom (n - 1) and whether that is consistent (see consistent)."""
+    wsum = sum(1 / e ** 2 for e in errors)
+    mean = sum(m / e ** 2 for m, e in zip(values, errors)) / wsum
+    chi2 = sum((m - mean) ** 2 / e ** 2 for m, e in zip(values, errors))
+    dof = len(values) - 1
+    return chi2, dof, consistent(chi2, dof)
+
+
+def power_law_slope(rows, fmin, fmax):
+    """The exponent of S(f) ~ f^b over fmin <= f <= fmax: the least-squares slope of log S
+    against log f over every (f, S) row of the range with S > 0, and its standard error (from
+    the residuals, n - 2 degrees of freedom); (None, None) with fewer than 3 rows. The spectra's
+    tables hold f to 10 digits, so the bounds are widened by a relative 1e-8."""
+    lo, hi = fmin * (1 - 1e-8), fmax * (1 + 1e-8)
+    pts = [(math.log(f), math.log(s)) for f, s in rows if lo <= f <= hi and s > 0]
+    n = len(pts)
+    if n < 3:
+        return None, None
+    mx = sum(x for x, _ in pts) / n
+    my = sum(y for _, y in pts) / n
+    sxx = sum((x - mx) ** 2 for x, _ in pts)
+    sxy = sum((x - mx) * (y - my) for x, y in pts)
+    b = sxy / sxx
+    res = sum((y - my - b * (x - mx)) ** 2 for x, y in pts)
+    se = math.sqrt(res / (n - 2) / sxx)
+    return b, se
+
+
+def weighted_slope(xs, ys, errs):
+    """The weighted least-squares slope of y against x (weights 1/err^2) and its standard error
+    1/sqrt(sum w (x - mean x)^2), which takes the errors as they are (not rescaled by chi2)."""
+    wts = [1 / e ** 2 for e in errs]
+    wsum = sum(wts)
+    mx = sum(w * x for w, x in zip(wts, xs)) / wsum
+    my = sum(w * y for w, y in zip(wts, ys)) / wsum
+    sxx = sum(w * (x - mx) ** 2 for w, x in zip(wts, xs))
+    slope = sum(w * (x - mx) * (y - my) for w, x, y in zip(wts, xs, ys)) / sxx
+    return slope, 1 / math.sqrt(sxx)
 
 
 def weighted_fit(xs, ys, errs, degree):
