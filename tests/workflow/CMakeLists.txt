@@ -37,8 +37,10 @@ gtest_discover_tests(test_workflow
   PROPERTIES FIXTURES_REQUIRED workflow_tiny LABELS workflow TIMEOUT 300
              ENVIRONMENT "${_env}")
 
-# The reports' error rule and verdicts (workflow/scripts/stats.py) on made-up inputs with known
-# answers: Debian's python3, nothing else.
+# The reports' rules on made-up inputs with known answers: the error rule, the verdicts and the
+# fits (workflow/scripts/stats.py), the points' names and numbers (points.py), the number
+# formats and the tables (tables.py), the figures' data (figures.py): Debian's python3, nothing
+# else.
 find_program(SANDPILE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT SANDPILE_PYTHON3)
   find_program(SANDPILE_PYTHON3 python3)

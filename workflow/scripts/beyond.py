@@ -6,13 +6,14 @@
 
 Reads RESULTS/<setup>/<point>/summary.json of every point of the config (and, for context, the
 paper campaign's alpha(T) points at H = 20), writes the page and its figures
-(docs/img/beyond/*.png, gnuplot). Points not analysed yet are listed, never guessed. The error
-rule and the verdicts are workflow/scripts/stats.py's.
+(docs/img/beyond/*.png, gnuplot). Points not analysed yet are listed, never guessed. The rules
+are those of docs/reproduction.md, from the same modules: the points and their numbers
+(points.py), the error rule, the verdicts and the fits (stats.py), the number formats and the
+table layout (tables.py), the figures (figures.py).
 """
 
 import argparse
 import glob
-import itertools
 import json
 import math
 import os
@@ -23,53 +24,21 @@ import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import analyze_point  # noqa: E402  (the workflow's analysis of a point)
-import stats  # noqa: E402
-from report import fnum, gnuplot  # noqa: E402  (number names and the gnuplot driver, shared)
+import figures  # noqa: E402  (the figures)
+import points as pts  # noqa: E402  (the points and their numbers)
+import stats  # noqa: E402  (the error rule and the verdicts)
+import tables  # noqa: E402  (the table layout and the number formats)
+from points import fnum  # noqa: E402
+from tables import pm  # noqa: E402
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-FLOOR = 80
-COLOURS = {40: "#1f77b4", 80: "#2ca02c", 160: "#d62728", 320: "#9467bd"}
 
 
-def expand(cfg):
-    """The points of a config, named as workflow/Snakefile names them."""
-    seg = float(cfg.get("segment_length", 10000))
-    points, seen = [], set()
-    for g in cfg["groups"]:
-        for T, H, seed, w in itertools.product(g["T"], g["H"], g["seeds"], g.get("floor", [FLOOR])):
-            setup = f"{g['engine']}_{g['coulomb']}_{g['diameters']}"
-            if int(w) != FLOOR:
-                setup += f"_w{int(w)}"
-            Ts = float(g.get("segment_length", seg))
-            pid = f"{setup}/T{fnum(T)}_H{fnum(H)}_s{seed}_M{g['segments']}"
-            if Ts != seg:
-                pid += f"_Ts{fnum(Ts)}"
-            if pid in seen:
-                continue
-            seen.add(pid)
-            points.append(dict(pid=pid, group=g["name"], engine=g["engine"], T=float(T),
-                               H=float(H), seed=seed, M=int(g["segments"]), floor=int(w), Ts=Ts))
-    return points
-
-
-def load(points, results):
-    for p in points:
-        path = os.path.join(results, p["pid"], "summary.json")
-        p["summary"] = json.load(open(path)) if os.path.exists(path) else None
-        # the avalanche statistics at the default threshold and at the others analysed
-        p["avalanches"] = {}
-        if p["summary"] and p["summary"].get("avalanches"):
-            a = p["summary"]["avalanches"]
-            p["avalanches"][a["threshold_on"]] = a
-        for f in glob.glob(os.path.join(results, p["pid"], "avalanches_E*.json")):
-            a = json.load(open(f))
-            p["avalanches"][a["threshold_on"]] = a
-    return points
-
-
-def collapse(coll, w):
+def collapse(coll):
     """The collapse test of alpha against ln(T_c/T_a) (and, for comparison, ln T): a weighted
-    polynomial through every point; writes the verdict, returns whether it is one curve."""
+    polynomial through every point (stats.weighted_fit), of degree 2 from 6 points on; returns
+    the degree and, for each of the two fits, chi2, its degrees of freedom and whether that is
+    one curve (stats.consistent)."""
     xs = [math.log(p["ratio"]) for p in coll]
     ys = [p["alpha"] for p in coll]
     es = [p["alpha_err"] for p in coll]
@@ -80,63 +49,8 @@ def collapse(coll, w):
     return deg, chi2, dof, one, chi2_t, dof_t, one_t
 
 
-def alpha(p):
-    """alpha of x_top, its error (segment SD / sqrt(M)) and degrees of freedom."""
-    x = p["summary"]["spectrum"]["x_top"]
-    err, dof = stats.segment_error(x["alpha_segment_sd"], x["segments"])
-    return x["alpha"], err, dof
-
-
-def pm(v, e, d=3):
-    if v is None or (isinstance(v, float) and not math.isfinite(v)):
-        return "n/a"
-    return f"{v:.{d}f}" if e is None else f"{v:.{d}f} ± {e:.{d}f}"
-
-
-def write_data(path, rows):
-    with open(path, "w") as f:
-        for r in rows:
-            f.write(" ".join(repr(float(v)) for v in r) + "\n")
-
-
-def figure_alpha_T(rows, out, data_dir):
-    """alpha against T: the paper campaign's points (M = 10, T_s = 10,000) and the large-T ones."""
-    if not rows:
-        return None
-    series = []
-    for name, colour, pts in rows:
-        path = os.path.join(data_dir, f"alpha_T_{name}.dat")
-        write_data(path, pts)
-        series.append(f"'{path}' u 1:2:3 w yerrorbars pt 7 ps 1.2 lc rgb '{colour}' t '{name}'")
-    gnuplot(f"""
-set title 'alpha of x_{{top}} against T (H = 20, reference DEM, paper mode, seed 1); error bars: segment SD / sqrt(M)'
-set logscale x; set xrange [1.5:450]; set yrange [-2.3:-0.7]; set grid
-set xlabel 'T'; set ylabel 'alpha'; set key bottom left
-plot {', '.join(series)}, -2 w l dt 2 lc rgb 'black' t 'alpha = -2 (the conjecture)', \\
-     -1.43 w l dt 3 lc rgb 'gray40' t 'the paper''s plateau -1.43'""", out)
-    return out
-
-
-def figure_collapse(points, out, data_dir):
-    by_w = {}
-    for p in points:
-        by_w.setdefault(p["floor"], []).append((p["ratio"], p["alpha"], p["alpha_err"],
-                                                p["ratio_err"]))
-    series = []
-    for w in sorted(by_w):
-        path = os.path.join(data_dir, f"collapse_w{w}.dat")
-        write_data(path, sorted(by_w[w]))
-        series.append(f"'{path}' u 1:2:4:3 w xyerrorbars pt 7 ps 1.3 "
-                      f"lc rgb '{COLOURS.get(w, 'black')}' t 'w = {w}'")
-    gnuplot(f"""
-set title 'alpha against T_c / T_a, every (w, T) point'
-set logscale x; set grid; set xlabel 'T_c / T_a (quiet time / avalanche lifetime)'
-set ylabel 'alpha'; set key top right
-plot {', '.join(series)}""", out)
-    return out
-
-
 def main(argv):
+    """The script: writes the page and its figures (see the module's docstring)."""
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--config", required=True)
     ap.add_argument("--results", default="results")
@@ -155,7 +69,7 @@ def main(argv):
     img = os.path.join(os.path.dirname(a.out) or ".", "img", "beyond")
     os.makedirs(img, exist_ok=True)
     rel = lambda path: os.path.relpath(path, os.path.dirname(a.out) or ".")
-    points = load(expand(cfg), a.results)
+    points = pts.load(pts.expand(cfg), a.results)
     done = [p for p in points if p["summary"]]
     missing = [p for p in points if not p["summary"]]
     L = []
@@ -193,35 +107,36 @@ def main(argv):
       "T = 320, 1.1 decades; 1.4 at T = 160).")
     w("")
     large = [p for p in points if p["group"] == "large_T"]
-    w("| T | T_s | M | alpha | fit range | Lorentzian f_c of x_top | alpha against -2 |")
-    w("|---|---|---|---|---|---|---|")
+    L.extend(tables.header(["T", "T_s", "M", "alpha", "fit range", "Lorentzian f_c of x_top",
+                            "alpha against -2"]))
     for p in large:
         if not p["summary"]:
-            w(f"| {fnum(p['T'])} | {fnum(p['Ts'])} | {p['M']} | not run yet | | | |")
+            w(tables.row([fnum(p["T"]), fnum(p["Ts"]), p["M"], "not run yet", "", "", ""]))
             continue
-        al, err, dof = alpha(p)
-        x = p["summary"]["spectrum"]["x_top"]
+        al, err, dof = pts.alpha(p)
+        x = pts.spectrum(p)
         lor = x.get("lorentzian")
         fc = f"{lor['f_c']:.3g}" if lor else "n/a"
-        w(f"| {fnum(p['T'])} | {fnum(p['Ts'])} | {p['M']} | {pm(al, err)} | "
-          f"{x['fit_fmin']:.3g}..{x['fit_fmax']:.3g} | {fc} | {stats.verdict(al, err, dof, -2.0)} |")
+        w(tables.row([fnum(p["T"]), fnum(p["Ts"]), p["M"], pm(al, err),
+                      f"{x['fit_fmin']:.3g}..{x['fit_fmax']:.3g}", fc,
+                      stats.verdict(al, err, dof, -2.0)]))
     w("")
     context = []
     for path in sorted(glob.glob(os.path.join(a.results, "dem_truncate_continuous",
                                               "T*_H20_s1_M10", "summary.json"))):
-        s = json.load(open(path))
-        x = s["spectrum"]["x_top"]
-        err, _ = stats.segment_error(x["alpha_segment_sd"], x["segments"])
-        context.append((s["T"], x["alpha"], err))
+        with open(path) as f:
+            s = json.load(f)
+        al, err, _ = pts.alpha_of(s["spectrum"]["x_top"])
+        context.append((s["T"], al, err))
     big = []
     for p in large:
         if p["summary"]:
-            al, err, _ = alpha(p)
+            al, err, _ = pts.alpha(p)
             big.append((p["T"], al, err))
-    fig = figure_alpha_T([r for r in [("T_s = 10,000, M = 10 (the paper campaign)", "#1f4e9c",
-                                       sorted(context)),
-                                      ("T_s = 40,000, M = 4", "#b5371f", sorted(big))] if r[2]],
-                         os.path.join(img, "alpha_T.png"), img)
+    series = [("T_s = 10,000, M = 10 (the paper campaign)", "#1f4e9c", sorted(context)),
+              ("T_s = 40,000, M = 4", "#b5371f", sorted(big))]
+    fig = figures.figure_alpha_T([r for r in series if r[2]], os.path.join(img, "alpha_T.png"),
+                                 img)
     if fig:
         w(f"![alpha against T]({rel(fig)})")
         w("")
@@ -237,32 +152,33 @@ def main(argv):
       "unit merged); T_c/T_a is the ratio of the means, its error from theirs.")
     w("")
     width = [p for p in points if p["group"] == "width"]
-    w("| w | T | alpha | avalanches | T_a | T_c | T_c / T_a | active | both slopes (independent) |")
-    w("|---|---|---|---|---|---|---|---|---|")
+    L.extend(tables.header(["w", "T", "alpha", "avalanches", "T_a", "T_c", "T_c / T_a", "active",
+                            "both slopes (independent)"]))
     thresholds = sorted({e for p in width for e in p["avalanches"]})
     coll = {e: [] for e in thresholds}
     for p in sorted(width, key=lambda q: (q["floor"], q["T"])):
         if not p["summary"]:
-            w(f"| {p['floor']} | {fnum(p['T'])} | not run yet | | | | | | |")
+            w(tables.row([p["floor"], fnum(p["T"]), "not run yet"] + [""] * 6))
             continue
-        al, err, dof = alpha(p)
+        al, err, _ = pts.alpha(p)
         av = p["summary"].get("avalanches")
         if not av:
-            w(f"| {p['floor']} | {fnum(p['T'])} | {pm(al, err)} | not analysed | | | | | |")
+            w(tables.row([p["floor"], fnum(p["T"]), pm(al, err), "not analysed"] + [""] * 5))
             continue
         if av["n_avalanches"] == 0:
-            w(f"| {p['floor']} | {fnum(p['T'])} | {pm(al, err)} | no complete avalanche: the pile is "
-              f"almost never quiet (K_l + K_r stays above {av['threshold_off']:g}) | | | -> 0 (fluid-like "
-              "limit) | 100 % | |")
+            w(tables.row([p["floor"], fnum(p["T"]), pm(al, err),
+                          "no complete avalanche: the pile is almost never quiet (K_l + K_r "
+                          f"stays above {av['threshold_off']:g})", "", "",
+                          "-> 0 (fluid-like limit)", "100 %", ""]))
             continue
         ta, tc = av["T_a"], av["T_c"]
         both = av.get("both_slopes_fraction")
         both_i = av.get("both_slopes_fraction_independent")
-        w(f"| {p['floor']} | {fnum(p['T'])} | {pm(al, err)} | {av['n_avalanches']} | "
-          f"{pm(ta['mean'], ta['mean_stderr'], 2)} | {pm(tc['mean'], tc['mean_stderr'], 2)} | "
-          f"{pm(av['T_c_over_T_a'], av['T_c_over_T_a_stderr'], 2)} | "
-          f"{100 * av['active_fraction']:.0f} % | "
-          + (f"{100 * both:.0f} % ({100 * both_i:.0f} %)" if both is not None else "n/a") + " |")
+        w(tables.row([p["floor"], fnum(p["T"]), pm(al, err), av["n_avalanches"],
+                      pm(ta["mean"], ta["mean_stderr"], 2), pm(tc["mean"], tc["mean_stderr"], 2),
+                      pm(av["T_c_over_T_a"], av["T_c_over_T_a_stderr"], 2),
+                      f"{100 * av['active_fraction']:.0f} %",
+                      f"{100 * both:.0f} % ({100 * both_i:.0f} %)" if both is not None else "n/a"]))
         for e, a_ in p["avalanches"].items():
             if a_["T_c_over_T_a"] is not None and err:
                 coll[e].append(dict(floor=p["floor"], T=p["T"], alpha=al, alpha_err=err,
@@ -277,22 +193,22 @@ def main(argv):
     main = coll.get(default, [])
     widths = sorted({p["floor"] for p in main})
     if len(main) >= 4 and len(widths) >= 2:
-        fig = figure_collapse(main, os.path.join(img, "collapse.png"), img)
+        fig = figures.figure_collapse(main, os.path.join(img, "collapse.png"), img)
         w(f"![alpha against T_c/T_a]({rel(fig)})")
         w("")
         w("**Collapse** (alpha as one polynomial in ln(T_c/T_a) through every point, against "
           "the same fit in ln T; one curve when chi2 <= dof + 2 sqrt(2 dof)):")
         w("")
-        w("| avalanche threshold | points | fit in ln(T_c/T_a): chi2 / dof | one curve? | "
-          "fit in ln T: chi2 / dof | one curve? |")
-        w("|---|---|---|---|---|---|")
+        L.extend(tables.header(["avalanche threshold", "points", "fit in ln(T_c/T_a): chi2 / dof",
+                                "one curve?", "fit in ln T: chi2 / dof", "one curve?"]))
         verdicts = []
         for e in thresholds:
             if len(coll[e]) < 4:
                 continue
-            deg, chi2, dof, one, chi2_t, dof_t, one_t = collapse(coll[e], w)
-            w(f"| {e:g}{' (default)' if e == default else ''} | {len(coll[e])} | {chi2:.1f} / {dof} "
-              f"| {'yes' if one else 'no'} | {chi2_t:.1f} / {dof_t} | {'yes' if one_t else 'no'} |")
+            deg, chi2, dof, one, chi2_t, dof_t, one_t = collapse(coll[e])
+            w(tables.row([f"{e:g}{' (default)' if e == default else ''}", len(coll[e]),
+                          f"{chi2:.1f} / {dof}", "yes" if one else "no", f"{chi2_t:.1f} / {dof_t}",
+                          "yes" if one_t else "no"]))
             verdicts.append((e, one, one_t))
         w("")
         if verdicts:

@@ -1,13 +1,19 @@
-"""Tests of stats.py on made-up inputs with known answers (run by ctest through pytest or
-python3 -m unittest)."""
+"""Tests of the reports' rules on made-up inputs with known answers: the error rule, the
+verdicts and the fits (stats.py), the points' names and numbers (points.py), the number
+formats and the tables (tables.py) and the figures' data files (figures.py). Run by ctest
+(workflow.ReportStatisticsRules) as python3 test_stats.py."""
 
 import math
 import os
 import sys
+import tempfile
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import figures  # noqa: E402
+import points  # noqa: E402
 import stats  # noqa: E402
+import tables  # noqa: E402
 
 
 class Stats(unittest.TestCase):
@@ -71,6 +77,212 @@ class Stats(unittest.TestCase):
         self.assertTrue(stats.consistent(3.0, 3))
         self.assertFalse(stats.consistent(30.0, 3))
         self.assertFalse(stats.consistent(0.0, 0))
+
+
+    def test_sigmas_agrees_resolved(self):
+        # 0.3 off with errors 0.1 and 0.1 in quadrature: 2.12 sigma
+        self.assertAlmostEqual(stats.sigmas(-1.3, 0.1, -1.0, 0.1), 0.3 / math.sqrt(0.02))
+        self.assertAlmostEqual(stats.sigmas(-1.3, 0.1, -1.0), 3.0)
+        # 3 sigma: inside t = 4.30 (2 dof), outside t = 2.26 (9 dof) and 1.96 (many)
+        self.assertTrue(stats.agrees(-1.3, 0.1, 2, -1.0))
+        self.assertFalse(stats.agrees(-1.3, 0.1, 9, -1.0))
+        self.assertFalse(stats.agrees(-1.3, 0.1, stats.MANY, -1.0))
+        self.assertAlmostEqual(stats.t975(stats.MANY), 1.960)
+        # a difference of 2 errors: resolved with many dof (1.96), not with 9 (2.26)
+        self.assertTrue(stats.resolved(-0.2, 0.1, stats.MANY))
+        self.assertFalse(stats.resolved(-0.2, 0.1, 9))
+        self.assertFalse(stats.resolved(0.0, 0.1, stats.MANY))
+
+    def test_sign_verdict(self):
+        self.assertEqual(stats.sign_verdict(0.5, 0.1, 9), "agrees")        # 5 > 2.26
+        self.assertEqual(stats.sign_verdict(0.2, 0.1, 9), "not resolved")  # 0 < 2 < 2.26
+        self.assertEqual(stats.sign_verdict(-0.2, 0.1, 9), "differs")
+        self.assertEqual(stats.sign_verdict(0.0, 0.1, 9), "differs")
+
+    def test_constancy(self):
+        # equal values: chi2 = 0, consistent; two values 10 errors apart: chi2 = 50, not
+        self.assertEqual(stats.constancy([-1.0, -1.0, -1.0], [0.1, 0.2, 0.1]), (0.0, 2, True))
+        chi2, dof, one = stats.constancy([0.0, 1.0], [0.1, 0.1])
+        self.assertAlmostEqual(chi2, 50.0)
+        self.assertEqual((dof, one), (1, False))
+        # about the weighted mean: 0 (error 0.1) and 3 (error 0.2) have the mean 0.6
+        chi2, _, _ = stats.constancy([0.0, 3.0], [0.1, 0.2])
+        mean = (0.0 / 0.01 + 3.0 / 0.04) / (1 / 0.01 + 1 / 0.04)
+        self.assertAlmostEqual(mean, 0.6)
+        self.assertAlmostEqual(chi2, 0.6 ** 2 / 0.01 + 2.4 ** 2 / 0.04)
+
+    def test_power_law_slope(self):
+        # S = 5 f^-1.5 on every frequency: the slope exactly, no residual
+        rows = [(f, 5 * f ** -1.5) for f in (0.001 * k for k in range(1, 200))]
+        b, se = stats.power_law_slope(rows, 0.01, 0.1)
+        self.assertAlmostEqual(b, -1.5)
+        self.assertAlmostEqual(se, 0.0)
+        # the bounds are widened by a relative 1e-8 (the tables hold 10 digits): rows a relative
+        # 1e-9 or less outside count, rows 1e-5 outside do not
+        near = [(0.999999999e-2, 1.0), (2e-2, 0.5), (4.0000000004e-2, 0.25)]
+        self.assertAlmostEqual(stats.power_law_slope(near, 1e-2, 4e-2)[0], -1.0, places=6)
+        far = [(0.99999e-2, 1.0), (2e-2, 0.5), (4e-2, 0.25)]
+        self.assertEqual(stats.power_law_slope(far, 1e-2, 4e-2), (None, None))
+        # fewer than 3 rows in the range, and S <= 0 left out
+        self.assertEqual(stats.power_law_slope(rows, 0.01, 0.011), (None, None))
+        self.assertEqual(stats.power_law_slope([(1, 1), (2, 0), (3, -1)], 1, 3), (None, None))
+        # scatter about a line: the standard error from the residuals, n - 2 dof
+        rows = [(math.exp(x), math.exp(2 * x + d)) for x, d in ((0, 0.1), (1, -0.1), (2, 0.1),
+                                                                 (3, -0.1))]
+        b, se = stats.power_law_slope(rows, 1, math.exp(3))
+        xs, ys = [0, 1, 2, 3], [0.1, 1.9, 4.1, 5.9]
+        mx, my = 1.5, sum(ys) / 4
+        sxx = sum((x - mx) ** 2 for x in xs)
+        slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx
+        res = sum((y - my - slope * (x - mx)) ** 2 for x, y in zip(xs, ys))
+        self.assertAlmostEqual(b, slope)
+        self.assertAlmostEqual(se, math.sqrt(res / 2 / sxx))
+
+    def test_weighted_slope(self):
+        # y = 0.1 + 0.05 x exactly: the slope, and the error 1/sqrt(sum w (x - mean x)^2)
+        xs, errs = [-2.0, 0.0, 2.0], [0.1, 0.1, 0.1]
+        slope, se = stats.weighted_slope(xs, [0.1 + 0.05 * x for x in xs], errs)
+        self.assertAlmostEqual(slope, 0.05)
+        self.assertAlmostEqual(se, 1 / math.sqrt(100 * 8))
+        # a point with a huge error counts for nothing
+        slope, _ = stats.weighted_slope([0.0, 1.0, 2.0], [0.0, 1.0, 100.0], [0.01, 0.01, 1e6])
+        self.assertAlmostEqual(slope, 1.0, places=6)
+
+
+def summary(alpha, segment_sd, segments, name="x_top"):
+    """A made-up summary.json of a point with one spectrum."""
+    return {"spectrum": {name: {"alpha": alpha, "alpha_segment_sd": segment_sd,
+                                "segments": segments}}}
+
+
+class Points(unittest.TestCase):
+    def test_fnum(self):
+        self.assertEqual(points.fnum(2), "2")
+        self.assertEqual(points.fnum(2.0), "2")
+        self.assertEqual(points.fnum("20"), "20")
+        self.assertEqual(points.fnum(0.5), "0.5")
+
+    def test_expand_names_points_as_the_snakefile(self):
+        cfg = {"segment_length": 10000, "groups": [
+            {"name": "a", "engine": "dem", "coulomb": "truncate", "diameters": "continuous",
+             "T": [2, 20.0], "H": [20], "seeds": [1], "segments": 10},
+            {"name": "dup", "engine": "dem", "coulomb": "truncate", "diameters": "continuous",
+             "T": [2], "H": [20], "seeds": [1], "segments": 10},
+            {"name": "w", "engine": "dem", "coulomb": "truncate", "diameters": "continuous",
+             "floor": [40, 80], "T": [5], "H": [20], "seeds": [1], "segments": 4},
+            {"name": "Ts", "engine": "dem", "coulomb": "truncate", "diameters": "continuous",
+             "T": [160], "H": [20], "seeds": [1], "segments": 4, "segment_length": 40000}]}
+        ps = points.expand(cfg)
+        self.assertEqual([p["pid"] for p in ps], [
+            "dem_truncate_continuous/T2_H20_s1_M10",
+            "dem_truncate_continuous/T20_H20_s1_M10",
+            "dem_truncate_continuous_w40/T5_H20_s1_M4",
+            "dem_truncate_continuous/T5_H20_s1_M4",
+            "dem_truncate_continuous/T160_H20_s1_M4_Ts40000"])
+        self.assertEqual(ps[0]["group"], "a")  # the first group that names a point keeps it
+        self.assertEqual((ps[2]["setup"], ps[2]["floor"]), ("dem_truncate_continuous_w40", 40))
+        self.assertEqual((ps[4]["Ts"], ps[4]["T"], ps[4]["M"]), (40000.0, 160.0, 4))
+
+    def test_find(self):
+        ps = [dict(setup="a", T=2.0, H=20.0), dict(setup="a", T=20.0, H=20.0),
+              dict(setup="b", T=2.0, H=20.0)]
+        self.assertEqual(points.find(ps, setup="a", T=2, H="20"), [ps[0]])
+        self.assertEqual(len(points.find(ps, H=20)), 3)
+
+    def test_alpha_uses_the_error_rule(self):
+        p = {"summary": summary(-1.2, 0.4, 16)}
+        self.assertEqual(points.alpha(p), (-1.2, 0.1, 15))
+        self.assertEqual(points.alpha({"summary": None}), (None, None, 0))
+        self.assertEqual(points.alpha_of({"alpha": None}), (None, None, 0))
+        k = {"summary": summary(-1.5, 0.2, 4, "K")}
+        self.assertEqual(points.alpha(k, "K"), (-1.5, 0.1, 3))
+
+    def test_combine_is_combine_runs(self):
+        ps = [{"summary": summary(-1.0, 0.05, 10)}, {"summary": summary(-1.4, 0.05, 10)},
+              {"summary": None}]
+        self.assertEqual(points.combine(ps),
+                         stats.combine_runs([(-1.0, 0.05, 10), (-1.4, 0.05, 10)]))
+        self.assertEqual(points.combine([{"summary": None}]), (None, None, 0, None, 0))
+
+    def test_fit_ranges(self):
+        r = points.fit_ranges({"T": 2.0, "Ts": 10000.0})
+        self.assertEqual(r, {"long": (5e-4, 0.01), "middle": (0.01, 0.05),
+                             "short": (0.05, 0.25), "whole": (5e-4, 0.25)})
+        # at T = 80 the whole range ends below 0.01: the long times end with it
+        r = points.fit_ranges({"T": 80.0, "Ts": 40000.0})
+        self.assertEqual(r["long"], (1.25e-4, 1 / 160))
+        self.assertEqual(r["whole"], (1.25e-4, 1 / 160))
+
+    def test_slope_over_reads_the_spectrum_table(self):
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "spectrum_x_top.tsv"), "w") as f:
+                f.write("# f S\n")
+                for k in range(1, 2501):
+                    fk = k / 10000
+                    # f^-1 below 0.01, f^-0.5 above (continuous at 0.01)
+                    s = fk ** -1 if fk <= 0.01 else 10 * fk ** -0.5
+                    f.write(f"{fk:.10g}\t{s:.10g}\n")
+            p = {"summary": summary(-1.0, 0.1, 10), "dir": d, "T": 2.0, "Ts": 10000.0}
+            self.assertAlmostEqual(points.slope_over(p, "long")[0], -1.0, places=6)
+            self.assertAlmostEqual(points.slope_over(p, "short")[0], -0.5, places=6)
+            (lo, _), (hi, _) = points.parts_of(p)
+            self.assertAlmostEqual(lo, -1.0, places=6)
+            self.assertAlmostEqual(hi, -0.5, places=6)
+            self.assertIsNone(points.slope_over(p, "long", "K"))
+            self.assertIsNone(points.parts_of(dict(p, summary=None)))
+
+
+class Tables(unittest.TestCase):
+    def test_number_formats(self):
+        self.assertEqual(tables.fmt_num(-1.23456), "-1.235")
+        self.assertEqual(tables.fmt_num(2.5, 0), "2")
+        self.assertEqual(tables.fmt_num(None), "n/a")
+        self.assertEqual(tables.fmt_num(float("nan")), "n/a")
+        self.assertEqual(tables.pm(-1.0, 0.0123), "-1.000 ± 0.012")
+        self.assertEqual(tables.pm(-2.034, 0.1, 2), "-2.03 ± 0.10")
+        self.assertEqual(tables.pm(-1.0, None), "-1.000")
+        self.assertEqual(tables.pm(None, 0.1), "n/a")
+        self.assertEqual(tables.pm(float("inf"), 0.1), "n/a")
+        self.assertEqual(tables.pm(1.0, float("nan")), "1.000 ± n/a")
+
+    def test_markdown_layout(self):
+        self.assertEqual(tables.header(["a", "b c"]), ["| a | b c |", "|---|---|"])
+        self.assertEqual(tables.row(["x", 3, "", "y", ""]), "| x | 3 | | y | |")
+        lines = tables.claims_table([("s1", "engine 1"), ("s2", "engine 2")],
+                                    [("claim", "-1", [("o1", "v1"), ("o2", "v2")])])
+        self.assertEqual(lines, ["| claim | paper | engine 1 | verdict | engine 2 | verdict |",
+                                 "|---|---|---|---|---|---|",
+                                 "| claim | -1 | o1 | v1 | o2 | v2 |"])
+
+    def test_alpha_rows_group_and_combine(self):
+        def run(setup, T, H, alpha, sd, M=10, stderr=0.01):
+            return dict(setup=setup, T=T, H=H, M=M, alpha=alpha, segment_sd=sd, stderr=stderr)
+        runs = [run("a", 2.0, 20.0, -1.0, 0.05), run("a", 2.0, 20.0, -1.4, 0.05),
+                run("a", 20.0, 20.0, -1.4, 0.1, stderr=0.03),
+                run("a", 5.0, 40.0, -1.2, 0.1),          # alone at H = 40: left out
+                run("b", 2.0, 20.0, None, 0.1),          # no alpha: left out
+                run("c", 2.0, 20.0, -0.9, 0.2, M=4), run("c", 20.0, 20.0, -1.3, 0.2, M=4)]
+        other, rows = tables.rows(runs, "T")
+        self.assertEqual(other, "H")
+        self.assertEqual([(r["setup"], r["value"], r["runs"]) for r in rows],
+                         [("a", 2.0, 2), ("a", 20.0, 1), ("c", 2.0, 1), ("c", 20.0, 1)])
+        mean, err, _, run_sd, _ = stats.combine_runs([(-1.0, 0.05, 10), (-1.4, 0.05, 10)])
+        self.assertEqual((rows[0]["alpha"], rows[0]["error"], rows[0]["run_sd"]),
+                         (mean, err, run_sd))
+        self.assertAlmostEqual(rows[0]["alpha"], -1.2)
+        self.assertAlmostEqual(rows[1]["error"], 0.1 / math.sqrt(10))
+        self.assertIsNone(rows[1]["run_sd"])
+        self.assertAlmostEqual(rows[1]["stderr"], 0.03)
+        self.assertAlmostEqual(rows[2]["error"], 0.1)
+
+
+class Figures(unittest.TestCase):
+    def test_write_data(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "x.dat")
+            figures.write_data(path, [(2, -1.0, 0.1), (20, -1.43, 1 / 3)])
+            with open(path) as f:
+                self.assertEqual(f.read(), "2.0 -1.0 0.1\n20.0 -1.43 0.3333333333333333\n")
 
 
 if __name__ == "__main__":

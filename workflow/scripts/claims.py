@@ -1,0 +1,389 @@
+"""The paper's claims (Urabe 2005), each with our number per engine and its verdict.
+
+claims(points) gives the rows of the claims table of docs/reproduction.md (tables.claims_table
+lays them out): the claim, the paper's value, and per engine of ENGINES a cell (ours, verdict).
+The numbers are the points' (points.py) and every verdict is one of stats.py's rules: the
+95 % interval of Student's t against the paper's value (stats.verdict), a difference resolved
+or not (stats.difference_verdict), a sign (stats.sign_verdict), one constant (stats.constancy);
+the few claims that rest on a criterion of their own state it in the claim's text.
+"""
+
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import points as pts  # noqa: E402  (the points and their numbers)
+import stats  # noqa: E402  (the error rule and the verdicts)
+from points import fnum  # noqa: E402
+from tables import fmt_num, pm  # noqa: E402  (the number formats)
+
+# The paper's plateau of alpha, 10 < T < 60, with its uncertainty (the only one it gives)
+PAPER_PLATEAU = (-1.43, 0.03)
+# The engines compared with the paper: (setup, name in the table)
+ENGINES = [("dem_truncate_continuous", "reference DEM (paper mode, truncate)"),
+           ("lammps_truncate_classes", "LAMMPS path (inputs/sandpile.in)")]
+H_VALUES = (20, 40, 60, 80, 110)  # the paper's Fig. 4(a)
+
+
+def claims(points):
+    """The rows of the claims table: (claim, paper, [(ours, verdict) per engine])."""
+    rows = []
+
+    def claim(text, paper, cells):
+        rows.append((text, paper, cells))
+
+    def absent(setup, *points_needed):
+        """The cell of a claim an engine has no result for: its points are in the campaign
+        but not analysed yet, or the campaign does not run them for this engine."""
+        planned = any(pts.find(points, setup=setup, T=T, H=H) for T, H in points_needed)
+        return ("not run yet" if planned else "not in the campaign", "—")
+
+    def analysed(setup, T, H):
+        """The analysed runs of a point, seed 1 first."""
+        ps = [p for p in pts.find(points, setup=setup, T=T, H=H) if p["summary"]]
+        return sorted(ps, key=lambda p: str(p["seed"]))
+
+    def seed_note(ps):
+        """Rows that read one run of a point with several seeds say which."""
+        return f" (seed {ps[0]['seed']}, 1 of {len(ps)} seeds)" if len(ps) > 1 else ""
+
+    def alpha_claim(T, H, paper, paper_err=0.0):
+        cells = []
+        for setup, _ in ENGINES:
+            m, e, dof, sd, n = pts.combine(pts.find(points, setup=setup, T=T, H=H))
+            if m is None:
+                cells.append(absent(setup, (T, H)))
+                continue
+            ps = [p for p in pts.find(points, setup=setup, T=T, H=H) if p["summary"]]
+            M = ps[0]["M"] if ps else 0
+            seg_sd = pts.spectrum(ps[0])["alpha_segment_sd"] if ps else None
+            runs = f", {n} seeds, SD over seeds {sd:.3f}" if n > 1 else ""
+            cells.append((pm(m, e) + f" (M = {M}, segment SD {fmt_num(seg_sd)}{runs})",
+                          stats.verdict(m, e, dof, paper, paper_err)))
+        return cells
+
+    claim("alpha at T = 2, H = 20 (close to -1)", "≈ -1", alpha_claim(2, 20, -1.0))
+    for T in (20, 40):
+        claim(f"alpha at T = {T}, H = 20 (plateau, 10 < T < 60)", "-1.43 ± 0.03",
+              alpha_claim(T, 20, *PAPER_PLATEAU))
+    # Fig. 3: at T = 80 (H = 110) the exponent is below -1
+    cells = []
+    for setup, _ in ENGINES:
+        m, e, dof, _, _ = pts.combine(pts.find(points, setup=setup, T=80, H=110))
+        if m is None:
+            cells.append(absent(setup, (80, 110)))
+            continue
+        n = (m + 1) / e
+        cells.append((pm(m, e), {
+            "agrees": f"agrees ({n:+.1f} σ from -1)",
+            "not resolved": f"not resolved ({n:+.1f} σ from -1, inside t = {stats.t975(dof):.2f})",
+            "differs": f"differs ({n:+.1f} σ from -1)"}[stats.sign_verdict(-(m + 1), e, dof)]))
+    claim("alpha at T = 80, H = 110 below -1 (Fig. 3)", "< -1", cells)
+    # decrease beyond 60
+    cells = []
+    for setup, _ in ENGINES:
+        m60, e60, dof60, _, _ = pts.combine(pts.find(points, setup=setup, T=60, H=20))
+        m80, e80, dof80, _, _ = pts.combine(pts.find(points, setup=setup, T=80, H=20))
+        if m60 is None or m80 is None:
+            cells.append(absent(setup, (60, 20), (80, 20)))
+            continue
+        d, s = m80 - m60, math.hypot(e60, e80)
+        dv = stats.difference_verdict(d, s, min(dof60, dof80))
+        cells.append((f"alpha(80) - alpha(60) = {pm(d, s)}",
+                      "agrees (a decrease resolved)" if dv.startswith("resolved: negative") else
+                      dv if dv.startswith("not resolved") else "differs (an increase)"))
+    claim("alpha decreases beyond T = 60 (H = 20)", "decreases", cells)
+    # insensitive to H
+    others = [(2, H) for H in H_VALUES[1:]]
+    cells = []
+    for setup, _ in ENGINES:
+        vals = []
+        for H in H_VALUES:
+            m, e = pts.combine(pts.find(points, setup=setup, T=2, H=H))[:2]
+            if m is not None:
+                vals.append((H, m, e))
+        if len(vals) < 2:
+            cells.append(absent(setup, *others))
+            continue
+        chi2, dof, constant = stats.constancy([v[1] for v in vals], [v[2] for v in vals])
+        lo, hi = min(vals, key=lambda v: v[1]), max(vals, key=lambda v: v[1])
+        cells.append((f"{len(vals)} H values: alpha from {lo[1]:.3f} (H = {lo[0]}) to "
+                      f"{hi[1]:.3f} (H = {hi[0]}); chi2/dof = {chi2:.1f}/{dof}",
+                      "agrees" if constant else "differs (alpha depends on H)"))
+    claim("alpha insensitive to H, 20 <= H <= 110 (T = 2)", "insensitive", cells)
+    cells = []
+    for setup, _ in ENGINES:
+        vals = []
+        for H in H_VALUES:
+            ps = [p for p in analysed(setup, 2, H) if str(p["seed"]) == "1"]
+            parts = pts.parts_of(ps[0]) if ps else None
+            if parts and parts[0][0] is not None:
+                vals.append((H, parts[0][0], parts[0][1]))
+        if len(vals) < 2:
+            cells.append(absent(setup, *others))
+            continue
+        chi2, dof, constant = stats.constancy([v[1] for v in vals], [v[2] for v in vals])
+        cells.append((", ".join(f"H = {H}: {pm(m, e)}" for H, m, e in vals)
+                      + f"; chi2/dof = {chi2:.1f}/{dof}",
+                      "agrees" if constant else "differs (depends on H)"))
+    claim("... at long times: alpha over 5/T_s..0.01 insensitive to H (T = 2)", "insensitive",
+          cells)
+
+    # Lorentzian K_l, K_r: flat below f_c, f^-2 above
+    cells = []
+    for setup, _ in ENGINES:
+        ps = analysed(setup, 2, 20)
+        if not ps:
+            cells.append(absent(setup, (2, 20)))
+            continue
+        s = ps[0]["summary"]["spectrum"]
+        parts, ok = [], True
+        for k in ("K_l", "K_r"):
+            z = s[k].get("lorentzian")
+            path = os.path.join(ps[0]["dir"], f"spectrum_{k}.tsv")
+            if not z or not os.path.exists(path):
+                parts.append(f"{k}: no fit")
+                ok = False
+                continue
+            rows_k = pts.read_tsv(path)
+            fc = z["f_c"]
+            lo, _ = stats.power_law_slope(rows_k, pts.fit_ranges(ps[0])["whole"][0], fc / 3)
+            hi, _ = stats.power_law_slope(rows_k, 3 * fc, 1.0)
+            parts.append(f"{k}: f_c = {fc:.4f}; slope {fmt_num(lo, 2)} below f_c/3, "
+                         f"{fmt_num(hi, 2)} over 3 f_c..1")
+            ok = ok and lo is not None and hi is not None and lo > -0.5 and -2.5 < hi < -1.5
+        cells.append(("; ".join(parts), "Lorentzian-like" if ok else "differs"))
+    claim("S(f) of K_l, K_r Lorentzian-like (T = 2, H = 20): slopes below and above the "
+          "fitted f_c (a Lorentzian: 0 and -2; criterion: > -0.5 and -2.5..-1.5, "
+          "log-binned spectra)", "Lorentzian-like", cells)
+
+    def switching_claim(H, key, err_key, paper):
+        cells = []
+        for setup, _ in ENGINES:
+            ps = analysed(setup, 2, H)
+            if not ps or ps[0]["summary"].get("switching") is None:
+                cells.append(absent(setup, (2, H)))
+                continue
+            sw = ps[0]["summary"]["switching"]
+            v, e = sw.get(key), sw.get(err_key)
+            cells.append((pm(v, e) + seed_note(ps),
+                          stats.verdict(v, e, stats.MANY, paper) if v is not None else "n/a"))
+        return cells
+
+    cells = []
+    for setup, _ in ENGINES:
+        ps = analysed(setup, 2, 20)
+        if not ps:
+            cells.append(absent(setup, (2, 20)))
+            continue
+        a_k, e_k, dof_k = pts.alpha(ps[0], "K")
+        cells.append((pm(a_k, e_k) + seed_note(ps), stats.verdict(a_k, e_k, dof_k, -1.0)))
+    claim("alpha_K of K(t), T = 2, H = 20, over 5/T_s..1/(2T) (close to -1)", "≈ -1", cells)
+    cells = []
+    for setup, _ in ENGINES:
+        ps = analysed(setup, 2, 20)
+        long_k = pts.slope_over(ps[0], "long", "K") if ps else None
+        if not long_k:
+            cells.append(absent(setup, (2, 20)))
+            continue
+        b_, e_ = long_k
+        cells.append((pm(b_, e_) + seed_note(ps),
+                      stats.verdict(b_, e_, stats.MANY, -1.0) if b_ is not None else "n/a"))
+    claim("alpha_K of K(t) at long times, T = 2, H = 20: 5/T_s..0.01 (log-binned spectrum, "
+          "least-squares error: no per-segment fit of a part of the range; "
+          "\"-1 in the long time scale\")", "≈ -1", cells)
+    # P(K=-1|x_top) increasing
+    cells = []
+    for setup, _ in ENGINES:
+        ps = analysed(setup, 2, 20)
+        if not ps or not ps[0]["summary"].get("conditional"):
+            cells.append(absent(setup, (2, 20)))
+            continue
+        bins = [b for b in ps[0]["summary"]["conditional"]["bins"]
+                if b["count"] >= 20 and b["stderr"] and b["stderr"] > 0]
+        if len(bins) < 3:
+            cells.append(("too few bins", "—"))
+            continue
+        slope, se = stats.weighted_slope([b["x_top"] for b in bins], [b["P"] for b in bins],
+                                         [b["stderr"] for b in bins])
+        # The bins' binomial errors treat the ~100,000 matched samples (one per time unit) as
+        # independent; K(t) holds its value for tens of time units, so the error is taken from
+        # blocks of the median-filter width W instead: counts / W, errors x sqrt(W).
+        width = ps[0]["summary"]["switching"]["median_filter_width"]
+        se *= math.sqrt(width)
+        cells.append((f"slope dP/dx_top = {pm(slope, se, 3)} over {len(bins)} bins (error from "
+                      f"blocks of the median width, {width:g} time units){seed_note(ps)}",
+                      stats.sign_verdict(slope, se, len(bins) - 2)))
+    claim("P(K = -1 given x_top) increases with x_top (T = 2, H = 20)", "increases", cells)
+    claim("D of p(tau'), median filter 60, T = 2, H = 40, least squares", "≈ -2",
+          switching_claim(40, "D_lsq", "D_lsq_stderr", -2.0))
+    claim("D of p(tau'), T = 2, H = 40, maximum likelihood (KS x_min)", "≈ -2",
+          switching_claim(40, "D_mle", "D_mle_stderr", -2.0))
+    # goodness of fit of the power law (Clauset, Shalizi and Newman 2009)
+    cells = []
+    for setup, _ in ENGINES:
+        ps = analysed(setup, 2, 40)
+        sw = ps[0]["summary"].get("switching") if ps else None
+        if not sw or sw.get("D_mle_ks_p_value") is None:
+            cells.append(absent(setup, (2, 40)) if not ps else ("n/a", "—"))
+            continue
+        sets = sw["D_mle_bootstrap_sets"]
+        k_ = round(sw["D_mle_ks_p_value"] * sets)
+        digits = max(2, math.ceil(math.log10(sets))) if sets > 1 else 2
+        txt = (f"KS p = {sw['D_mle_ks_p_value']:.{digits}f} ({k_} of {sets} "
+               f"bootstrap sets at least as far; tail {sw.get('n_tail_mle')} of "
+               f"{sw.get('n_waiting_times')}, "
+               f"tau' >= {fmt_num(sw.get('tau_min_mle'), 0)})")
+        lr = []
+        for alt in ("exponential", "lognormal"):
+            R, pv = sw.get(f"lr_{alt}_R"), sw.get(f"lr_{alt}_p")
+            if R is not None:
+                lr.append(f"vs {alt.replace('lognormal', 'log-normal')}: R = {R:+.2f}, "
+                          f"p = {pv:.3f}")
+        txt += "; LR " + "; ".join(lr) if lr else ""
+        ok = sw["D_mle_ks_p_value"] > 0.1
+        cells.append((txt, "power law not rejected (p > 0.1)" if ok else
+                      "power law rejected (p <= 0.1)"))
+    claim("p(tau') is a power law (T = 2, H = 40): KS bootstrap p-value, likelihood ratios "
+          "(R > 0 favours the power law)", "power law", cells)
+    # alpha + D: alpha_K over the whole fit range (error: segment SD / sqrt(M), the rule of
+    # alpha) and at long times (log-binned, least-squares error), each with D_lsq and D_mle
+    cells = []
+    for setup, _ in ENGINES:
+        ps = analysed(setup, 2, 40)
+        if not ps or ps[0]["summary"].get("switching") is None:
+            cells.append(absent(setup, (2, 40)))
+            continue
+        sw = ps[0]["summary"]["switching"]
+        whole = pts.alpha(ps[0], "K")[:2]
+        longt = pts.slope_over(ps[0], "long", "K") or (None, None)
+        parts, verdicts = [], []
+        for a_label, (av, ae) in (("alpha_K (whole range)", whole),
+                                  ("alpha_K (long times)", longt)):
+            for d_key in ("D_lsq", "D_mle"):
+                dv = sw.get(d_key)
+                if av is None or dv is None:
+                    continue
+                e = math.hypot(ae or 0, sw.get(d_key + "_stderr") or 0)
+                parts.append(f"{a_label} {av:.3f} + {d_key} {dv:.3f} = {pm(av + dv, e)}")
+                verdicts.append(stats.verdict(av + dv, e, stats.MANY, -3.0))
+        cells.append(("; ".join(parts) + seed_note(ps) or "n/a", "; ".join(verdicts) or "—"))
+    claim("alpha + D = -3 (T = 2, H = 40; alpha of K(t))", "-3", cells)
+
+    # ---- claims the paper makes in passing
+    # Fig. 3: above f = 1/T the spectrum is not the fitted power law (T = 80, H = 110)
+    cells = []
+    for setup, _ in ENGINES:
+        ps = analysed(setup, 80, 110)
+        path = os.path.join(ps[0]["dir"], "spectrum_x_top.tsv") if ps else None
+        if not path or not os.path.exists(path):
+            cells.append(absent(setup, (80, 110)))
+            continue
+        a_, e_, _ = pts.alpha(ps[0])
+        hi, hi_e = stats.power_law_slope(pts.read_tsv(path), 1.0 / ps[0]["T"], 0.5)
+        d, de = hi - a_, math.hypot(hi_e or 0, e_ or 0)
+        dv = stats.difference_verdict(d, de, ps[0]["M"] - 1)
+        cells.append((f"above 1/T (1/80..0.5): {pm(hi, hi_e)}; fitted 5/T_s..1/(2T): {pm(a_, e_)}",
+                      "agrees (the exponent changes)" if dv.startswith("resolved") else dv))
+    claim("above f = 1/T the fitted power law does not hold (T = 80, H = 110, Fig. 3)",
+          "another exponent", cells)
+    # Fig. 3 at T = 2, H = 110: S ~ 1/f
+    cells = []
+    for setup, _ in ENGINES:
+        ps = analysed(setup, 2, 110)
+        if not ps:
+            cells.append(absent(setup, (2, 110)))
+            continue
+        a_, e_, dof = pts.alpha(ps[0])
+        parts = pts.parts_of(ps[0])
+        lo = parts[0] if parts else (None, None)
+        long_verdict = stats.verdict(*lo, stats.MANY, -1.0) if lo[0] is not None else "n/a"
+        cells.append((f"whole range {pm(a_, e_)}; long times 5/T_s..0.01 {pm(*lo)}",
+                      f"whole range: {stats.verdict(a_, e_, dof, -1.0)}; long times: "
+                      f"{long_verdict}"))
+    claim("S(f) of x_top ~ 1/f at T = 2, H = 110 (Fig. 3)", "≈ -1", cells)
+    # alpha_K ~ alpha of x_top (T = 2, H = 20), both at long times, from the same run
+    cells = []
+    for setup, _ in ENGINES:
+        ps = analysed(setup, 2, 20)
+        long_k = pts.slope_over(ps[0], "long", "K") if ps else None
+        if not long_k:
+            cells.append(absent(setup, (2, 20)))
+            continue
+        ak, ake = long_k
+        parts = pts.parts_of(ps[0])
+        ax, axe = parts[0] if parts else (None, None)
+        if ak is None or ax is None:
+            cells.append(("n/a", "—"))
+            continue
+        d, de = ak - ax, math.hypot(ake, axe)
+        dv = stats.difference_verdict(d, de, stats.MANY)
+        cells.append((f"long times: alpha_K {pm(ak, ake)}, alpha of x_top {pm(ax, axe)}"
+                      + seed_note(ps), "agrees" if dv.startswith("not resolved") else
+                      f"differs ({d:+.2f} ± {de:.2f})"))
+    claim("alpha_K about the same as alpha of x_top (T = 2, H = 20, long times)", "≈", cells)
+    # switchings ill-defined as T grows: the filtered K switches about as often as discs are
+    # fed, i.e. a switching is one avalanche, no longer a collective mode
+    cells = []
+    for setup, _ in ENGINES:
+        rows_sw = []
+        for T in (2, 3, 5, 10, 20, 40, 60, 80):
+            ps = [p for p in analysed(setup, T, 20) if p["summary"].get("switching")
+                  and str(p["seed"]) == "1"]
+            if ps:
+                sw = ps[0]["summary"]["switching"]
+                rec = ps[0]["summary"]["spectrum"]["x_top"]["samples_used"]
+                rows_sw.append((T, sw["n_waiting_times"] / (rec / T)))
+        if len(rows_sw) < 3:
+            cells.append((f"{len(rows_sw)} values of T in the campaign: too few", "—"))
+            continue
+        txt = "; ".join(f"T = {fnum(T)}: {n:.3f}" for T, n in rows_sw)
+        first, last = rows_sw[0][1], rows_sw[-1][1]
+        ok = last > 10 * first and last > 0.5
+        cells.append(("switchings of the filtered K per fed disc: " + txt,
+                      f"agrees: from one switching per {1 / first:.0f} fed discs at T = "
+                      f"{fnum(rows_sw[0][0])} to one per {1 / last:.1f} at T = "
+                      f"{fnum(rows_sw[-1][0])}, where a switching is a single avalanche"
+                      if ok else "differs"))
+    claim("switchings become ill-defined as T grows (H = 20): avalanches come at intervals "
+          "comparable to the switchings'", "ill-defined", cells)
+    # the size of the pile stays about constant
+    cells = []
+    for setup, _ in ENGINES:
+        vals = []
+        for p in points:
+            if p["setup"] != setup or not p["summary"]:
+                continue
+            obs = pts.observables(p) or {}
+            if "n_pile" in obs:
+                vals.append((p["pid"].split("/")[1], obs["n_pile"]["mean"], obs["n_pile"]["sd"]))
+        if not vals:
+            cells.append(("no observables", "—"))
+            continue
+        worst = max(vals, key=lambda v: v[2] / v[1])
+        cells.append((f"{len(vals)} points: n_pile {min(v[1] for v in vals):.0f}..."
+                      f"{max(v[1] for v in vals):.0f}, SD within a run at most "
+                      f"{100 * worst[2] / worst[1]:.1f} % ({worst[0]})",
+                      "agrees" if worst[2] / worst[1] < 0.1 else "differs"))
+    claim("the size of the pile stays about constant", "constant", cells)
+    # restitution
+    claim("coefficient of restitution of a head-on collision about 0.2",
+          "≈ 0.2", [("0.298 analytic with the paper's Theta cut (no attractive force), 0.163 "
+                     "without it; measured 0.3106 (AB2, dt = 1e-3) and 0.2986 (dt = 1e-5) "
+                     "(`Collision.AnalyticRestitutionOfTheseParameters`)",
+                     "differs: the paper's parameters give 0.30 with its own Theta; its 0.2 "
+                     "lies between the cut and the uncut law"),
+                    ("not measured (the same contact law, granular hooke with limit_damping; "
+                     "velocity Verlet)", "—")])
+    claim("avalanches rarely occur on both slopes at once", "rare",
+          [("not measured on these points: it needs the energy series, which the committed "
+            "results do not hold (the avalanche analysis of the width campaign measures it, "
+            "docs/beyond.md)", "—"), ("not measured", "—")])
+    claim("K(t) looks like x_top(t) (small T)", "similar",
+          [("not drawn: an excerpt of K(t) is not among the committed results; P(K = -1 "
+            "given x_top) above measures the relation", "—"), ("not drawn", "—")])
+    claim("alpha -> -2 as T grows (Discussion)", "-> -2",
+          [("tested beyond the paper, T = 160 and 320 with T_s = 40,000: "
+            "[beyond.md](beyond.md)", "see there"), ("not in the campaign", "—")])
+    return rows

@@ -1,0 +1,265 @@
+"""The figures of the generated pages, drawn with gnuplot: every figure's drawing code, once.
+
+docs/reproduction.md (report.py): Fig. 2 (x_top(t)), Figs. 3, 5, 6 (spectra, with reference
+power laws and fit ranges), Fig. 4 (alpha against H and T, error bars by points.combine, the
+error rule of stats.py that the tables use too), Fig. 7 (waiting times with the fitted power
+laws), P(K = -1 | x_top). docs/beyond.md (beyond.py): alpha against T at large T, alpha against
+T_c / T_a. Each figure function takes the points (points.py) or the numbers it draws, writes
+a PNG and returns its path, or None when its data are missing.
+"""
+
+import math
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import points as pts  # noqa: E402  (the points and their numbers)
+from points import fnum  # noqa: E402
+
+# Fig. 4: one colour per setup, one symbol per number of segments M
+SETUP_STYLES = {"dem_truncate_continuous": ("#1f4e9c", "reference DEM, truncate"),
+                "dem_freeze-growth_continuous": ("#2e8b57", "reference DEM, freeze-growth"),
+                "lammps_truncate_classes": ("#b5371f", "LAMMPS path")}
+SEGMENT_SYMBOLS = {10: 7, 4: 5, 2: 9}
+# the collapse figure: one colour per floor width
+FLOOR_COLOURS = {40: "#1f77b4", 80: "#2ca02c", 160: "#d62728", 320: "#9467bd"}
+
+
+def gnuplot(script, out_png, width=900, height=620):
+    """Run a gnuplot script with the pages' terminal (pngcairo, Sans 12) into OUT_PNG, written
+    under a temporary name and renamed when complete."""
+    full = (f"set terminal pngcairo size {width},{height} font 'Sans,12'\n"
+            f"set output '{out_png}.tmp'\n" + script + "\nunset output\n")
+    subprocess.run(["gnuplot"], input=full, text=True, check=True)
+    os.replace(out_png + ".tmp", out_png)
+
+
+def write_data(path, rows):
+    """A gnuplot data file: one line per row, each number as repr(float)."""
+    with open(path, "w") as f:
+        for r in rows:
+            f.write(" ".join(repr(float(v)) for v in r) + "\n")
+
+
+# --- docs/reproduction.md ----------------------------------------------------------------------
+
+
+def figure_xtop(pa, pb, out):
+    """Fig. 2: x_top(t) of points PA and PB side by side, from their excerpts (xtop_excerpt.tsv),
+    each title saying how often the excerpt samples x_top."""
+    if not (pts.have(pa, "xtop_excerpt.tsv") and pts.have(pb, "xtop_excerpt.tsv")):
+        return None
+    a = os.path.join(pa["dir"], "xtop_excerpt.tsv")
+    b = os.path.join(pb["dir"], "xtop_excerpt.tsv")
+
+    def every(path):
+        """The excerpt's sampling interval (figure_data.py thins long excerpts)."""
+        t = [r[0] for r in pts.read_tsv(path)[:2]]
+        return t[1] - t[0] if len(t) == 2 else 1.0
+
+    def title(p, path):
+        dt = every(path)
+        return (f"T = {fnum(p['T'])}" + (f" (x_{{top}} every {dt:g} time units)" if dt != 1 else
+                                         " (x_{top} every time unit)"))
+
+    gnuplot(f"""
+set multiplot layout 1,2 title 'Fig. 2: x_{{top}}(t) at H = {fnum(pa['H'])}, the first 500 fed discs after the transient'
+set xlabel 'x_{{top}}'; set ylabel 't'; set xrange [-12:12]; set grid; set autoscale yfix
+set title '{title(pa, a)}'
+plot '{a}' u 2:1 w l lw 1 lc rgb '#1f4e9c' notitle
+set title '{title(pb, b)}'
+plot '{b}' u 2:1 w l lw 1 lc rgb '#b5371f' notitle
+unset multiplot""", out, 1000, 700)
+    return out
+
+
+def figure_spectra(curves, title, out, refs=(), ranges=()):
+    """curves: list of (tsv path, label, colour); refs: (exponent, f0, label[, curve]): a line
+    f^exponent through 3 times that curve's S near f0 (default the first; drawn above the
+    data), each reference in a style of its own; ranges: (fmin, fmax, colour, label): a fit
+    range, marked by two vertical lines in the curve's colour."""
+    curves = [c for c in curves if c[0] and os.path.exists(c[0])]
+    if not curves:
+        return None
+    data = [pts.read_tsv(c[0]) for c in curves]
+    plots = [f"'{path}' u 1:2 w l lw 1.5 lc rgb '{col}' t '{label}'" for path, label, col in curves]
+    ref_styles = [("black", 2), ("#8b008b", 4), ("#2e8b57", 5)]
+    for k, ref in enumerate(refs):
+        e, f0, label = ref[:3]
+        on = data[min(ref[3], len(data) - 1)] if len(ref) > 3 else data[0]
+        near = sorted(s_ for f_, s_ in on if f0 / 1.5 <= f_ <= f0 * 1.5 and s_ > 0)
+        if not near:
+            continue
+        s0 = 3 * near[len(near) // 2]
+        col, dt = ref_styles[k % len(ref_styles)]
+        plots.append(f"{s0}*(x/{f0})**({e}) w l dt {dt} lw 2 lc rgb '{col}' t '{label}'")
+    marks = []
+    for k, (lo, hi, col, label) in enumerate(ranges):
+        for f_ in (lo, hi):
+            marks.append(f"set arrow from {f_}, graph 0 to {f_}, graph 1 nohead dt 3 lw 1.2 "
+                         f"lc rgb '{col}'")
+        plots.append(f"NaN w l dt 3 lw 1.2 lc rgb '{col}' t '{label}'")
+    gnuplot(f"""
+set title '{title}'
+set logscale xy; set format y '10^{{%L}}'; set format x '10^{{%L}}'
+set xlabel 'f'; set ylabel 'S(f)'; set grid; set key bottom left
+{chr(10).join(marks)}
+plot {', '.join(plots)}""", out)
+    return out
+
+
+def figure_alpha(points, by, fixed, out, paper_lines):
+    """alpha against T or H (BY) at the other parameter = FIXED, for each setup and M, with the
+    error bars of points.combine (several seeds of a point combined), one colour per setup
+    (SETUP_STYLES) and one symbol per M; lines join only a setup's full sweep (3 values or
+    more), and such a sweep of the truncated reference DEM also gets its long-time alpha
+    (points.parts_of, seed 1, least-squares error). PAPER_LINES: gnuplot commands drawing the
+    paper's values. The y range follows the data and their error bars."""
+    other = "H" if by == "T" else "T"
+    series = {}
+    for p in points:
+        if not p["summary"] or float(p[other]) != fixed:
+            continue
+        series.setdefault((p["setup"], p["M"]), {}).setdefault(p[by], []).append(p)
+    tmpdir = os.path.dirname(out)
+    plots, files, ys = [], [], []
+    for (setup, M), vals in sorted(series.items()):
+        path = os.path.join(tmpdir, f".alpha_{by}_{setup}_{M}.dat")
+        n = 0
+        with open(path, "w") as f:
+            for v, ps in sorted(vals.items()):
+                a, e = pts.combine(ps)[:2]
+                if a is not None:
+                    f.write(f"{v} {a} {e}\n")
+                    ys += [a - e, a + e]
+                    n += 1
+        files.append(path)
+        col, label = SETUP_STYLES.get(setup, ("gray", setup))
+        style = "yerrorlines" if n >= 3 else "yerrorbars"
+        plots.append(f"'{path}' u 1:2:3 w {style} pt {SEGMENT_SYMBOLS.get(M, 6)} ps 1.4 lw 1.5 "
+                     f"lc rgb '{col}' t '{label}, M = {M}'")
+        if setup.startswith("dem_truncate") and n >= 3:
+            lpath = os.path.join(tmpdir, f".alpha_long_{by}_{setup}_{M}.dat")
+            with open(lpath, "w") as f:
+                for v, ps in sorted(vals.items()):
+                    parts = pts.parts_of(sorted(ps, key=lambda q: str(q["seed"]))[0])
+                    if parts and parts[0][0] is not None:
+                        f.write(f"{v} {parts[0][0]} {parts[0][1]}\n")
+                        ys += [parts[0][0] - parts[0][1], parts[0][0] + parts[0][1]]
+            files.append(lpath)
+            plots.append(f"'{lpath}' u 1:2:3 w yerrorlines pt 6 ps 1.4 lw 1.2 dt 2 "
+                         f"lc rgb '{col}' t '{label}, M = {M}: long times, 5/T_s..min(0.01, 1/(2T)) "
+                         "(least-squares error)'")
+    if not plots:
+        return None
+    lo, hi = min(ys + [-1.0]), max(ys + [-1.0])
+    pad = 0.08 * (hi - lo) + 0.02
+    script = f"""
+set title 'Fig. 4({"b" if by == "T" else "a"}): alpha against {by} at {other} = {fnum(fixed)} (error bars: the error of the mean over segments)'
+set xlabel '{by}'; set ylabel 'alpha'; set grid
+set key outside below vertical maxrows 5
+set yrange [{lo - pad:.3f}:{hi + pad:.3f}]
+{"set logscale x; set xrange [1.5:120]" if by == "T" else "set xrange [0:130]"}
+{paper_lines}
+plot {', '.join(plots)}"""
+    gnuplot(script, out, 900, 720)
+    for f in files:
+        os.remove(f)
+    return out
+
+
+def figure_waiting(p, out):
+    """Fig. 7: the density of waiting times of the point (waiting_times.tsv) with Poisson error
+    bars, the least-squares and the maximum-likelihood power laws of its summary, and the
+    paper's D = -2, each drawn from the lower end of its fit."""
+    if not pts.have(p, "waiting_times.tsv"):
+        return None
+    s = p["summary"]["switching"]
+    path = os.path.join(p["dir"], "waiting_times.tsv")
+    rows = [r for r in pts.read_tsv(path) if r[4] > 0]
+    if not rows:
+        return None
+    # reference lines through the density at the fit's lower end
+    t0 = s.get("D_lsq_tau_min") or rows[0][0]
+    r0 = min(rows, key=lambda r: abs(math.log(r[0] / t0)))
+    plots = [f"'{path}' u 1:($5>0?$5:1/0):($5/sqrt($4)) w yerrorbars pt 7 ps 1.4 "
+             "lc rgb '#1f4e9c' t 'p(tau''), error bars: Poisson, density / sqrt(count)'"]
+    if s.get("D_lsq") is not None:
+        plots.append(f"(x >= {t0} ? {r0[4]}*(x/{r0[0]})**({s['D_lsq']}) : 1/0) w l lw 1.5 lc rgb '#b5371f' "
+                     f"t 'least squares D = {s['D_lsq']:.2f} (through the bin at tau'' = {r0[0]:.0f})'")
+    if s.get("D_mle") is not None and s.get("tau_min_mle") and s.get("n_tail_mle"):
+        # the fitted density itself: the tail's share of the waiting times times the
+        # normalised power law (a - 1)/tau_min (tau/tau_min)^-a, on the histogram's scale
+        a_, tmin = -s["D_mle"], s["tau_min_mle"]
+        share = s["n_tail_mle"] / s["n_waiting_times"]
+        plots.append(f"(x >= {tmin} ? {share}*({a_} - 1)/{tmin}*(x/{tmin})**(-{a_}) : 1/0) "
+                     "w l dt 2 lw 2 lc rgb 'black' "
+                     f"t 'MLE D = {s['D_mle']:.2f}, tau'' >= {tmin:.0f} ({s['n_tail_mle']} of "
+                     f"{s['n_waiting_times']} waiting times)'")
+    plots.append(f"(x >= {t0} ? {r0[4]}*(x/{r0[0]})**(-2) : 1/0) w l dt 4 lw 2.5 lc rgb '#2e8b57' "
+                 "t 'paper: D = -2'")
+    gnuplot(f"""
+set title "Fig. 7: waiting times of the median-filtered K(t), T = {fnum(p['T'])}, H = {fnum(p['H'])}"
+set logscale xy; set format y '10^{{%L}}'; set xlabel "tau'"; set ylabel "p(tau')"
+set grid; set key outside below vertical; set samples 400
+plot {', '.join(plots)}""", out, 900, 720)
+    return out
+
+
+def figure_conditional(p, out):
+    """P(K = -1 | x_top) of the point (conditional.tsv), the bins with at least 20 samples."""
+    if not pts.have(p, "conditional.tsv"):
+        return None
+    path = os.path.join(p["dir"], "conditional.tsv")
+    gnuplot(f"""
+set title 'P(K = -1 | x_{{top}}), T = {fnum(p['T'])}, H = {fnum(p['H'])}'
+set xlabel 'x_{{top}}'; set ylabel 'P(K = -1 | x_{{top}})'; set grid; set yrange [0:1]
+set key top left
+plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlines pt 7 lw 1.5 lc rgb '#1f4e9c' \\
+     t 'bins with >= 20 samples (binomial errors of the samples)'""", out)
+    return out
+
+
+# --- docs/beyond.md ----------------------------------------------------------------------------
+
+
+def figure_alpha_T(rows, out, data_dir):
+    """alpha against T: the paper campaign's points (M = 10, T_s = 10,000) and the large-T ones.
+    ROWS: (name, colour, [(T, alpha, error)]) per series; the data files go to DATA_DIR."""
+    if not rows:
+        return None
+    series = []
+    for name, colour, values in rows:
+        path = os.path.join(data_dir, f"alpha_T_{name}.dat")
+        write_data(path, values)
+        series.append(f"'{path}' u 1:2:3 w yerrorbars pt 7 ps 1.2 lc rgb '{colour}' t '{name}'")
+    gnuplot(f"""
+set title 'alpha of x_{{top}} against T (H = 20, reference DEM, paper mode, seed 1); error bars: segment SD / sqrt(M)'
+set logscale x; set xrange [1.5:450]; set yrange [-2.3:-0.7]; set grid
+set xlabel 'T'; set ylabel 'alpha'; set key bottom left
+plot {', '.join(series)}, -2 w l dt 2 lc rgb 'black' t 'alpha = -2 (the conjecture)', \\
+     -1.43 w l dt 3 lc rgb 'gray40' t 'the paper''s plateau -1.43'""", out)
+    return out
+
+
+def figure_collapse(points, out, data_dir):
+    """alpha against T_c / T_a with the errors of both, one colour per floor width
+    (FLOOR_COLOURS); POINTS: dicts of floor, ratio, ratio_err, alpha, alpha_err; the data files
+    go to DATA_DIR."""
+    by_w = {}
+    for p in points:
+        by_w.setdefault(p["floor"], []).append((p["ratio"], p["alpha"], p["alpha_err"],
+                                                p["ratio_err"]))
+    series = []
+    for w in sorted(by_w):
+        path = os.path.join(data_dir, f"collapse_w{w}.dat")
+        write_data(path, sorted(by_w[w]))
+        series.append(f"'{path}' u 1:2:4:3 w xyerrorbars pt 7 ps 1.3 "
+                      f"lc rgb '{FLOOR_COLOURS.get(w, 'black')}' t 'w = {w}'")
+    gnuplot(f"""
+set title 'alpha against T_c / T_a, every (w, T) point'
+set logscale x; set grid; set xlabel 'T_c / T_a (quiet time / avalanche lifetime)'
+set ylabel 'alpha'; set key top right
+plot {', '.join(series)}""", out)
+    return out
