@@ -41,6 +41,7 @@ add_library(sandpile_analysis
   src/io/run_archive.cpp
   src/run/sampling.cpp
   src/run/run_analysis.cpp
+  src/run/analysis_options.cpp
   src/sweep/sweep.cpp
   src/report/summary_json.cpp
   src/report/results_hdf5.cpp

@@ -18,6 +18,12 @@ sandpile_analysis_test(test_analysis_results SOURCES test_results.cpp
                        LIBS sandpile::analysis)
 target_compile_definitions(test_analysis_results PRIVATE SANDPILE_TEST_REPO="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_analysis_results sandpile-analyze)
+# docs/analysis.md's copy of the analysis options is what `sandpile-analyze all --help` prints.
+add_test(NAME docs.AnalysisOptionsAreCurrent
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_options.sh $<TARGET_FILE:sandpile-analyze>
+                 ${PROJECT_SOURCE_DIR}/docs/analysis.md)
+set_tests_properties(docs.AnalysisOptionsAreCurrent PROPERTIES LABELS "analysis;docs" TIMEOUT 60)
+
 # docs/beyond.md is what its archives give: every archived point analysed again by the
 # workflow's own step, the page built from that alone, compared with the committed page.
 find_program(SANDPILE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -734,3 +734,44 @@ TEST(Cli, AnArchiveIsWrittenWholeOrNotAtAll)
   EXPECT_EQ(no_out.status, 2);
   expect_contains(no_out.err, {"--out"});
 }
+
+// The defaults --help shows are read from the option declarations, never typed again: each
+// must be what an analysis given no options records in its summary.json.
+TEST(Cli, HelpDefaultsAreWhatAnAnalysisWithoutOptionsUses)
+{
+  const std::string dir = fresh_dir();
+  const std::string help = run(dir, "all --help").out;
+  const auto shown = [&](const std::string &option) {
+    const auto at = help.find("  --" + option + " ");
+    EXPECT_NE(at, std::string::npos) << option;
+    const auto open = help.find('[', at), close = help.find(']', at);
+    EXPECT_LT(open, help.find("\n  --", at + 1)) << option << " shows no default";
+    return std::stod(help.substr(open + 1, close - open - 1));
+  };
+  write_run(dir + "/run", 2.0, 23, 10000);
+  ASSERT_EQ(run(dir, "all " + dir + "/run --no-plots").status, 0);
+  const auto s = nlohmann::json::parse(slurp(dir + "/run.analysis/summary.json"));
+  EXPECT_EQ(shown("segments"), s["spectrum"]["x_top"]["segments"].get<double>());
+  EXPECT_EQ(shown("log-bins"),
+            s["spectrum"]["x_top"]["log_binned"]["bins_per_decade"].get<double>());
+  EXPECT_EQ(shown("median-width"), s["switching"]["median_filter_width"].get<double>());
+  EXPECT_EQ(shown("density-bins"), s["switching"]["density_bins_per_decade"].get<double>());
+  EXPECT_EQ(shown("bootstrap"), s["switching"]["D_mle_bootstrap_sets"].get<double>());
+  EXPECT_EQ(shown("bootstrap-seed"), s["switching"]["D_mle_bootstrap_seed"].get<double>());
+  EXPECT_EQ(shown("x-bins"), static_cast<double>(s["conditional"]["bins"].size()));
+  EXPECT_EQ(shown("avalanche-threshold"), s["avalanches"]["threshold_on"].get<double>());
+  EXPECT_EQ(shown("avalanche-threshold") * shown("avalanche-end-fraction"),
+            s["avalanches"]["threshold_off"].get<double>());
+  EXPECT_EQ(shown("avalanche-merge-gap"), s["avalanches"]["merge_gap"].get<double>());
+  EXPECT_EQ(shown("skip"), s["inputs"]["skip"].get<double>());
+  // and every option --help lists is one the command takes
+  std::size_t listed = 0;
+  for (std::size_t at = help.find("\n  --"); at != std::string::npos;
+       at = help.find("\n  --", at + 1)) {
+    const std::string option = help.substr(at + 5, help.find_first_of(" \n", at + 5) - at - 5);
+    const Result r = run(dir, "all " + dir + "/nothing --" + option + " 1");
+    EXPECT_EQ(r.err.find("unknown option"), std::string::npos) << option << ": " << r.err;
+    ++listed;
+  }
+  EXPECT_GE(listed, 25u);
+}

@@ -15,6 +15,7 @@
 #include "report/results_hdf5.hpp"
 #include "report/summary_json.hpp"
 #include "report/sweep_outputs.hpp"
+#include "run/analysis_options.hpp"
 #include "run/run_analysis.hpp"
 #include "run/sampling.hpp"
 #include "sweep/sweep.hpp"
@@ -34,30 +35,10 @@ namespace sandpile {
 
 namespace {
 
-const std::vector<std::string> common_valued = {"skip",
-                                                "segments",
-                                                "segment-samples",
-                                                "energy-segment-samples",
-                                                "T",
-                                                "H",
-                                                "fmin",
-                                                "fmax",
-                                                "log-bins",
-                                                "median-width",
-                                                "density-bins",
-                                                "tau-fit-min",
-                                                "tau-min",
-                                                "mle-min-tail",
-                                                "bootstrap",
-                                                "bootstrap-seed",
-                                                "x-bins",
-                                                "lorentz-fmin",
-                                                "lorentz-fmax",
-                                                "avalanche-threshold",
-                                                "avalanche-end-fraction",
-                                                "avalanche-merge-gap",
-                                                "out"};
-const std::vector<std::string> common_flags = {"hann", "remove-mean", "no-plots"};
+// The output options of the analysing commands; their analysis options are declared in
+// run/analysis_options.hpp.
+const std::vector<std::string> output_valued = {"out"};
+const std::vector<std::string> output_flags = {"no-plots"};
 
 // --strip-half-width W of recompute, snapshot and movie: K_l is x < -W, K_r x > W.
 std::optional<double> strip_half_width_from(const cli::Args &a)
@@ -67,12 +48,16 @@ std::optional<double> strip_half_width_from(const cli::Args &a)
   return v;
 }
 
+// The options of an analysing command: every declared analysis option, the output options,
+// and the command's own.
 cli::Spec spec_with(std::vector<std::string> valued, std::vector<std::string> flags = {})
 {
   cli::Spec s;
-  s.valued = common_valued;
+  for (const auto &group : analysis_option_groups())
+    for (const auto &d : group.options) (d.value ? s.valued : s.flags).push_back(d.name);
+  s.valued.insert(s.valued.end(), output_valued.begin(), output_valued.end());
   s.valued.insert(s.valued.end(), valued.begin(), valued.end());
-  s.flags = common_flags;
+  s.flags.insert(s.flags.end(), output_flags.begin(), output_flags.end());
   s.flags.insert(s.flags.end(), flags.begin(), flags.end());
   return s;
 }
@@ -93,59 +78,17 @@ std::vector<std::pair<std::string, std::string>> parameters_from(const cli::Args
 AnalysisOptions options_from(const cli::Args &a)
 {
   AnalysisOptions o;
-  if (auto v = a.number("skip")) {
-    if (!(*v >= 0))
-      throw cli::UsageError("--skip must be >= 0 (time units to drop), got " + *a.value("skip"));
-    o.skip = *v;
-  }
-  if (auto v = a.count("segments")) {
-    if (*v == 0) throw cli::UsageError("--segments must be >= 1");
-    o.spectrum.segments = *v;
-  }
-  if (auto v = a.count("segment-samples")) o.spectrum.samples_per_segment = *v;
-  if (auto v = a.count("energy-segment-samples")) o.energy_samples_per_segment = *v;
-  o.spectrum.hann_window = a.flag("hann");
-  o.spectrum.remove_mean = a.flag("remove-mean");
-  if (auto v = a.number("T")) {
-    if (!(*v > 0)) throw cli::UsageError("--T must be > 0");
-    o.feed_interval = *v;
-  }
-  if (auto v = a.number("H")) o.drop_height = *v;
-  if (auto v = a.number("fmin")) o.f_min = *v;
-  if (auto v = a.number("fmax")) o.f_max = *v;
-  if (auto v = a.count("log-bins")) o.log_bins_per_decade = *v;
-  if (auto v = a.number("median-width")) {
-    if (!(*v >= 0)) throw cli::UsageError("--median-width must be >= 0");
-    o.median_width = *v;
-  }
-  if (auto v = a.count("density-bins")) {
-    if (*v == 0) throw cli::UsageError("--density-bins must be >= 1");
-    o.density_bins_per_decade = *v;
-  }
-  if (auto v = a.number("tau-fit-min")) o.d_lsq_tau_min = *v;
-  if (auto v = a.number("tau-min")) o.mle.fixed_x_min = *v;
-  if (auto v = a.count("mle-min-tail")) o.mle.min_tail = *v;
-  if (auto v = a.count("bootstrap")) o.mle_bootstrap.sets = *v;
-  if (auto v = a.count("bootstrap-seed")) o.mle_bootstrap.seed = *v;
-  if (auto v = a.count("x-bins")) {
-    if (*v == 0) throw cli::UsageError("--x-bins must be >= 1");
-    o.x_top_bins = *v;
-  }
-  if (auto v = a.number("lorentz-fmin")) o.lorentz_f_min = *v;
-  if (auto v = a.number("lorentz-fmax")) o.lorentz_f_max = *v;
+  for (const auto &group : analysis_option_groups())
+    for (const auto &d : group.options) try {
+        if (d.value) {
+          if (auto v = a.value(d.name)) d.set(o, *v);
+        } else if (a.flag(d.name)) {
+          d.set(o, "");
+        }
+      } catch (const OptionError &e) {
+        throw cli::UsageError(e.what());
+      }
   if (auto v = a.value("column")) o.x_column = *v;
-  if (auto v = a.number("avalanche-threshold")) {
-    if (!(*v > 0)) throw cli::UsageError("--avalanche-threshold must be > 0 (energy units)");
-    o.avalanche.threshold = *v;
-  }
-  if (auto v = a.number("avalanche-end-fraction")) {
-    if (!(*v > 0 && *v <= 1)) throw cli::UsageError("--avalanche-end-fraction must be in (0, 1]");
-    o.avalanche.end_fraction = *v;
-  }
-  if (auto v = a.number("avalanche-merge-gap")) {
-    if (!(*v >= 0)) throw cli::UsageError("--avalanche-merge-gap must be >= 0 (time units)");
-    o.avalanche.merge_gap = *v;
-  }
   return o;
 }
 

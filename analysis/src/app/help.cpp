@@ -1,45 +1,20 @@
 // The --help texts of sandpile-analyze and of each subcommand.
 #include "app/help.hpp"
 
+#include "run/analysis_options.hpp"
+
 namespace sandpile {
 
 namespace {
 
-const char *common_options =
-    R"(Input:
-  --skip TIME                  drop the samples with time < (first time + TIME) of every
-                               series read, before segmenting: for series recorded without
-                               discarding the transient                           [0]
-Spectrum options (S(f) of SPEC section 4, eqs. Sm and S of the paper):
-  --segments M                 number of segments M                      [10]
-  --segment-samples N          samples per segment N of x_top            [rows / M]
-  --energy-segment-samples N   samples per segment of K_l, K_r, K        [rows / M]
-  --hann                       apply a Hann window (S rescaled by 1/mean(w^2))   [off]
-  --remove-mean                subtract each segment's mean                     [off]
-  --T VALUE                    feed interval T (else the files' '# T:' parameter)
-  --H VALUE                    drop height H  (else the files' '# H:' parameter)
-  --fmin F, --fmax F           alpha fit range                    [5/T_s, 1/(2T)]
-  --log-bins B                 also fit on B log bins per decade (0 = off)      [10]
-Switching options:
-  --median-width W             median filter width in time units             [60]
-  --density-bins B             log bins per decade of p(tau')                 [5]
-  --tau-fit-min TAU            least-squares D on bins with tau' >= TAU [median width]
-  --tau-min TAU                fix x_min of the MLE instead of the KS scan
-  --mle-min-tail N             smallest tail the KS scan may choose          [10]
-  --bootstrap N                synthetic sets for the KS p-value of the MLE power law
-                               (semi-parametric bootstrap, x_min rescanned per set;
-                               p resolution 1/N, MC error <= 0.5/sqrt(N); 0 = off)   [500]
-  --bootstrap-seed S           seed of the bootstrap (same seed, same p-value)    [1]
-  --x-bins B                   bins of x_top for P(K=-1|x_top)               [20]
-  --lorentz-fmin F, --lorentz-fmax F   Lorentzian fit range   [first f, Nyquist]
-Avalanche options (E = K_l + K_r; docs/analysis.md, "Avalanches"):
-  --avalanche-threshold E      an avalanche starts when E rises above E     [0.05]
-  --avalanche-end-fraction F   and ends when E falls below F x E (hysteresis)  [0.5]
-  --avalanche-merge-gap G      quiet spells shorter than G time units do not end one [1]
-Output:
+// The options of every analysing command: their declarations' listing, then the outputs.
+std::string common_options()
+{
+  return analysis_options_help() + R"(Output:
   --out DIR                    output directory (created if missing)
   --no-plots                   skip the PNG plots (gnuplot is then not needed)
 )";
+}
 
 const char *frame_options =
     R"(
@@ -128,7 +103,7 @@ default PREFIX.analysis).
   --column NAME                the top-location column                     [x_top]
 )"
                        "\n") +
-           common_options;
+           common_options();
   if (command == "spectrum")
     return std::string(R"(Usage: sandpile-analyze spectrum FILE [--column NAME] [options]
 
@@ -142,7 +117,7 @@ default FILE.analysis).
   --lorentzian                 also fit A / (1 + (f/f_c)^2)
 )"
                        "\n") +
-           common_options;
+           common_options();
   if (command == "switching")
     return std::string(R"(Usage: sandpile-analyze switching ENERGYFILE [--top TOPFILE] [options]
 
@@ -157,7 +132,7 @@ Writes DIR/analysis.h5, DIR/summary.json and the plots (DIR = --out, default
 ENERGYFILE.analysis).
 )"
                        "\n") +
-           common_options;
+           common_options();
   if (command == "avalanches")
     return std::string(R"(Usage: sandpile-analyze avalanches ENERGYFILE [options]
 
@@ -171,7 +146,7 @@ Writes DIR/avalanches.txt (start end T_a peak work, one row per avalanche) and
 DIR/avalanches.json (DIR = --out, default ENERGYFILE.avalanches).
 )"
                        "\n") +
-           common_options;
+           common_options();
   if (command == "archive")
     return R"(Usage: sandpile-analyze archive PREFIX --out OUTPREFIX [--energy-bits B]
        sandpile-analyze archive --top TOPFILE --energy ENERGYFILE --out OUTPREFIX
@@ -269,7 +244,7 @@ Writes DIR/sweep.tsv, DIR/sweep.json, DIR/sweep.h5 and DIR/alpha_vs_<T|H>.png
   --by T|H                     the swept parameter (required)
 )"
                        "\n") +
-           common_options;
+           common_options();
   return "";
 }
 
