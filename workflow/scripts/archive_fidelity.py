@@ -92,10 +92,12 @@ def main():
     analyze = os.path.join(a.build, "bin", "sandpile-analyze")
     rows = []
     work = tempfile.TemporaryDirectory()
-    # results/ as it would be from the raw series: each compared point's summary and avalanche
-    # files replaced by the raw series' analysis
-    raw_results = os.path.join(work.name, "results")
-    shutil.copytree(a.results, raw_results, ignore=shutil.ignore_patterns("archive"))
+    # results/ as it would be from the raw series, and from archives at each B: each compared
+    # point's summary and avalanche files replaced by that analysis
+    trees = {}
+    for name in ["raw"] + a.bits:
+        trees[name] = os.path.join(work.name, str(name), "results")
+        shutil.copytree(a.results, trees[name], ignore=shutil.ignore_patterns("archive"))
     for setup in sorted(os.listdir(a.results)):
         sdir = os.path.join(a.results, setup)
         if not os.path.isdir(sdir):
@@ -106,15 +108,12 @@ def main():
             top, energy = (os.path.join(raw, f"run.{k}.txt") for k in ("top", "energy"))
             if not (os.path.isdir(arch) and os.path.isfile(top) and os.path.isfile(energy)):
                 continue
-            m = re.search(r"_M(\d+)", point)
+            segments = re.search(r"_M(\d+)", point).group(1)
             with tempfile.TemporaryDirectory() as tmp:
-                full = analyse(analyze, top, energy, m.group(1), os.path.join(tmp, "raw"))
-                dest = os.path.join(raw_results, setup, point)
-                shutil.copy(os.path.join(tmp, "raw", "summary.json"), dest)
-                for e in THRESHOLDS:
-                    shutil.copy(os.path.join(tmp, "raw", f"avalanches_E{e}", "avalanches.json"),
-                                os.path.join(dest, f"avalanches_E{e}.json"))
-                row = {"point": f"{setup}/{point}", "rows": sum(1 for line in open(energy) if not line.startswith("#")),
+                full = analyse(analyze, top, energy, segments, os.path.join(tmp, "raw"))
+                keep(os.path.join(tmp, "raw"), os.path.join(trees["raw"], setup, point))
+                row = {"point": f"{setup}/{point}",
+                       "rows": sum(1 for line in open(energy) if not line.startswith("#")),
                        "raw_mb": size_mb(top, energy),
                        "kept_mb": size_mb(*(os.path.join(arch, f"run.{k}.h5")
                                             for k in ("top", "energy"))),
@@ -124,25 +123,42 @@ def main():
                     subprocess.run([analyze, "archive", "--top", top, "--energy", energy,
                                     "--out", prefix, "--energy-bits", str(b)], check=True,
                                    stdout=subprocess.DEVNULL)
-                    kept = analyse(analyze, prefix + ".top.h5", prefix + ".energy.h5",
-                                   m.group(1), os.path.join(tmp, f"b{b}", "analysis"))
+                    out = os.path.join(tmp, f"b{b}", "analysis")
+                    kept = analyse(analyze, prefix + ".top.h5", prefix + ".energy.h5", segments,
+                                   out)
+                    keep(out, os.path.join(trees[b], setup, point))
                     row["bits"][b] = (size_mb(prefix + ".top.h5", prefix + ".energy.h5"),
                                       *compare(full, kept), len(full))
                 rows.append(row)
             print(f"archive_fidelity: {setup}/{point} done", file=sys.stderr)
-    pages = {}
-    for name, res in (("raw", raw_results), ("archive", a.results)):
-        out = os.path.join(work.name, name, "beyond.md")
-        os.makedirs(os.path.dirname(out))
-        subprocess.run([sys.executable, os.path.join(REPO, "workflow", "scripts", "beyond.py"),
-                        "--config", os.path.join(REPO, "workflow", "beyond.yaml"),
-                        "--results", res, "--out", out], check=True, stderr=subprocess.DEVNULL)
-        with open(out) as f:
-            pages[name] = f.read().splitlines()
-    moved = [(x, y) for x, y in zip(pages["raw"], pages["archive"]) if x != y]
-    if len(pages["raw"]) != len(pages["archive"]):
-        moved.append(("(%d lines)" % len(pages["raw"]), "(%d lines)" % len(pages["archive"])))
+    pages = {name: beyond_page(tree, os.path.join(work.name, str(name), "page"))
+             for name, tree in trees.items()}
+    moved = {}
+    for b in a.bits:
+        moved[b] = [(x, y) for x, y in zip(pages["raw"], pages[b]) if x != y]
+        if len(pages["raw"]) != len(pages[b]):
+            moved[b].append((f"({len(pages['raw'])} lines)", f"({len(pages[b])} lines)"))
     write_page(a, rows, moved)
+
+
+def keep(analysis, point_dir):
+    """Put an analysis's summary and avalanche files where a results/ point keeps them."""
+    shutil.copy(os.path.join(analysis, "summary.json"), point_dir)
+    for e in THRESHOLDS:
+        shutil.copy(os.path.join(analysis, f"avalanches_E{e}", "avalanches.json"),
+                    os.path.join(point_dir, f"avalanches_E{e}.json"))
+
+
+def beyond_page(results, out_dir):
+    """The lines of docs/beyond.md as beyond.py makes it from `results`."""
+    out = os.path.join(out_dir, "beyond.md")
+    os.makedirs(out_dir)
+    subprocess.run([sys.executable, os.path.join(REPO, "workflow", "scripts", "beyond.py"),
+                    "--config", os.path.join(REPO, "workflow", "beyond.yaml"),
+                    "--results", results, "--out", out], check=True, stderr=subprocess.DEVNULL,
+                   stdout=subprocess.DEVNULL)
+    with open(out) as f:
+        return f.read().splitlines()
 
 
 def points_without_archive(results):
@@ -214,15 +230,20 @@ def write_page(a, rows, moved):
         L.append("| " + " | ".join(cells) + " |")
     L += ["",
           "What the reports print: docs/beyond.md made from results/ with these points' "
-          "summaries from their raw series, and made from results/ as committed (from the "
-          "archives), compared line by line: " +
-          ("identical, not one digit moves." if not moved else
-           f"{len(moved)} lines differ:"),
+          "summaries from their raw series, and made with them from their archives at B bits, "
+          "compared line by line:",
           ""]
-    for x, y in moved:
-        L += [f"- raw: `{x}`", f"  archive: `{y}`"]
+    for b in bits:
+        m = moved[b]
+        L.append(f"- B = {b}: " + ("identical, not one printed digit moves." if not m else
+                                   f"{len(m)} lines differ, e.g. raw `{m[0][0]}` against "
+                                   f"`{m[0][1]}`."))
+    kept_digits = [b for b in bits if not moved[b]]
+    if kept_digits:
+        L += ["", f"The smallest B tried that moves no printed digit is {min(kept_digits)}; "
+              f"results/ keeps B = 12, whose largest change of any number, printed or not, is "
+              f"{max(r['bits'][12][1] for r in rows):.1e} relative." if 12 in bits and rows else ""]
     L += ["",
-          "",
           "## The budget",
           "",
           f"results/ holds {du_mb(a.results):.1f} MB in all, of which archives "
