@@ -36,38 +36,13 @@ __all__ = [
     "read_series", "spectrum", "switching", "write_series", "__version__",
 ]
 
+# The options' listing of sandpile-analyze's --help, made from the same declarations.
 ANALYSIS_OPTIONS = """
-Options (keyword arguments; sandpile-analyze's options with _ for -; None or absent: the
-default in brackets, the same as the command line's):
-  Input:
-    skip=TIME                drop the samples with time < (first time + TIME) of every
-                             series read, before segmenting                         [0]
-  Spectrum (S(f) of SPEC section 4, eqs. Sm and S of the paper):
-    segments=M               number of segments M                                  [10]
-    segment_samples=N        samples per segment N of x_top                   [rows / M]
-    energy_segment_samples=N samples per segment of K_l, K_r, K               [rows / M]
-    hann=True                apply a Hann window (S rescaled by 1/mean(w^2))        [off]
-    remove_mean=True         subtract each segment's mean                           [off]
-    T=VALUE                  feed interval T (else the files' '# T:' parameter)
-    H=VALUE                  drop height H (else the files' '# H:' parameter)
-    fmin=F, fmax=F           alpha fit range                           [5/T_s, 1/(2T)]
-    log_bins=B               also fit on B log bins per decade (0 = off)            [10]
-  Switching:
-    median_width=W           median filter width in time units                     [60]
-    density_bins=B           log bins per decade of p(tau')                          [5]
-    tau_fit_min=TAU          least-squares D on bins with tau' >= TAU       [median width]
-    tau_min=TAU              fix x_min of the MLE instead of the KS scan
-    mle_min_tail=N           smallest tail the KS scan may choose                   [10]
-    bootstrap=N              synthetic sets for the KS p-value of the MLE power law
-                             (0 = off)                                             [500]
-    bootstrap_seed=S         seed of the bootstrap (same seed, same p-value)         [1]
-    x_bins=B                 bins of x_top for P(K=-1|x_top)                        [20]
-    lorentz_fmin=F, lorentz_fmax=F   Lorentzian fit range          [first f, Nyquist]
-  Avalanches (E = K_l + K_r; docs/analysis.md, "Avalanches"):
-    avalanche_threshold=E    an avalanche starts when E rises above E             [0.05]
-    avalanche_end_fraction=F and ends when E falls below F x E (hysteresis)       [0.5]
-    avalanche_merge_gap=G    quiet spells shorter than G time units do not end one   [1]
-"""
+Options: keyword arguments named as sandpile-analyze's options with _ for - (segment_samples=N
+for --segment-samples N; a switch such as --hann is hann=True); an option absent or None keeps
+the default in brackets, the command line's; the values are checked as the command line checks
+them, with its messages:
+""" + _core.analysis_options_help()
 
 
 def _with_options(function):

@@ -7,6 +7,7 @@
 #include "to_python.hpp"
 
 #include "report/summary_json.hpp"
+#include "run/analysis_options.hpp"
 #include "run/run_analysis.hpp"
 #include "run/sampling.hpp"
 #include "switching/binary_series.hpp"
@@ -243,6 +244,7 @@ py::object analyze(py::handle prefix, py::handle top, py::handle energy, const p
 
 void bind_analysis(py::module_ &m)
 {
+  m.def("analysis_options_help", &analysis_options_help);
   m.def("spectrum", &spectrum, py::arg("data"), py::arg("lorentzian"), py::arg("dt"),
         py::arg("options"));
   m.def("switching", &switching, py::arg("energy"), py::arg("top"), py::arg("options"));

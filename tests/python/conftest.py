@@ -46,6 +46,16 @@ def cli_error(analyze, command, *args):
     return err[len(head):].rstrip("\n")
 
 
+def cli_usage_error(analyze, command, *args):
+    """The message sandpile-analyze prints for a bad option: what follows
+    'sandpile-analyze COMMAND: ' on the first line (exit status 2)."""
+    status, _, err = run_cli(analyze, command, *args)
+    assert status == 2, f"sandpile-analyze {command} exited {status}: {err}"
+    head = f"sandpile-analyze {command}: "
+    assert err.startswith(head), err
+    return err[len(head):].splitlines()[0]
+
+
 def cli_summary(analyze, command, *args, out, name="summary.json"):
     status, _, err = run_cli(analyze, command, *args, "--out", out, "--no-plots")
     assert status == 0, f"sandpile-analyze {command} failed: {err}"

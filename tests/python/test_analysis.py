@@ -156,17 +156,18 @@ def test_summary_is_the_same_whatever_the_working_directory(run_prefix, tmp_path
 
 
 def test_the_options_are_the_command_lines(analyze_cli):
-    """Every analysis option of `sandpile-analyze all --help` is an option of the module (with _
-    for -), documented in its help, and no other."""
+    """Every analysis option of `sandpile-analyze all --help` is a keyword of the module (with _
+    for -), listed in its help, and no other."""
     _, text, _ = run_cli(analyze_cli, "all", "--help")
-    cli = {name[2:].replace("-", "_") for name in re.findall(r"--[A-Za-z][A-Za-z-]*", text)}
-    cli -= {"top", "energy", "out", "no_plots"}  # files and outputs: arguments of their own
-    documented = set(re.findall(r"^ +([A-Za-z_]+)=", sandpile.ANALYSIS_OPTIONS, re.M)) | \
-        set(re.findall(r", ([A-Za-z_]+)=", sandpile.ANALYSIS_OPTIONS)) | {"column"}
-    assert cli == documented
+    cli = {name[2:] for name in re.findall(r"--[A-Za-z][A-Za-z-]*", text)}
+    cli -= {"top", "energy", "column", "out", "no-plots"}  # files, outputs: arguments of their own
+    assert cli == {name[2:] for name in re.findall(r"--[A-Za-z][A-Za-z-]*",
+                                                   sandpile.ANALYSIS_OPTIONS)}
+    assert "--segments M" in sandpile.analyze.__doc__
     for name in sorted(cli):
+        keyword = name.replace("-", "_")
         # accepted (a value of the wrong type is refused by name, not as unknown)
-        with pytest.raises(TypeError, match=f"^{name} wants"):
-            sandpile.analyze("no-such-run", **{name: object()})
+        with pytest.raises(TypeError, match=f"^{keyword} wants"):
+            sandpile.analyze("no-such-run", **{keyword: object()})
     with pytest.raises(TypeError, match="unknown option 'no_such_option'"):
         sandpile.analyze("no-such-run", no_such_option=1)

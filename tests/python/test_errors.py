@@ -1,12 +1,13 @@
 """Bad input raises a ValueError (SeriesError, DumpError) carrying the message
-sandpile-analyze prints for the same file (file, line, problem); bad values raise ValueError,
-unknown options TypeError."""
+sandpile-analyze prints for the same file (file, line, problem); a bad option value raises
+ValueError with the command line's message for it; unknown options and values of the wrong
+type raise TypeError."""
 
 import numpy as np
 import pytest
 
 import sandpile
-from conftest import cli_error, write_text_series
+from conftest import cli_error, cli_usage_error, write_text_series
 
 
 def raised(call, *args, **kwargs):
@@ -88,22 +89,37 @@ def test_bad_dump_names_file_and_line(tmp_path, analyze_cli):
         sandpile.DumpReader(tmp_path / "nothing.dump")
 
 
+@pytest.mark.parametrize("keywords, arguments", [
+    ({"segments": 0}, ["--segments", "0"]),
+    ({"segments": 2.5}, ["--segments", "2.5"]),
+    ({"bootstrap": -1}, ["--bootstrap", "-1"]),
+    ({"T": -1}, ["--T", "-1"]),
+    ({"skip": -3}, ["--skip", "-3"]),
+    ({"median_width": -1.5}, ["--median-width", "-1.5"]),
+    ({"avalanche_end_fraction": 2}, ["--avalanche-end-fraction", "2"]),
+    ({"fmin": float("nan")}, ["--fmin", "nan"]),
+])
+def test_bad_option_values_give_the_command_line_message(tmp_path, analyze_cli, keywords,
+                                                         arguments):
+    path = tmp_path / "ok.top.txt"
+    t = np.arange(200.0)
+    write_text_series(path, {"T": 2}, ["time", "x_top"], [t, np.cos(t / 7)])
+    error = raised(sandpile.spectrum, path, **keywords)
+    assert str(error) == cli_usage_error(analyze_cli, "spectrum", path, *arguments)
+
+
 def test_bad_values_and_unknown_options(tmp_path):
     path = tmp_path / "ok.top.txt"
     t = np.arange(200.0)
     write_text_series(path, {"T": 2}, ["time", "x_top"], [t, np.cos(t / 7)])
-    with pytest.raises(ValueError, match="segments must be >= 1"):
-        sandpile.spectrum(path, segments=0)
-    with pytest.raises(ValueError, match="T must be > 0"):
-        sandpile.spectrum(path, T=-1)
-    with pytest.raises(ValueError, match="skip must be >= 0"):
-        sandpile.analyze(tmp_path / "ok", skip=-3)
     with pytest.raises(ValueError, match="200 samples, but 150 segments of 2 samples need 300"):
         sandpile.spectrum(path, segments=150)
     with pytest.raises(TypeError, match="unknown option 'segmnets'"):
         sandpile.spectrum(path, segmnets=4)
-    with pytest.raises(TypeError, match="segments wants an integer"):
-        sandpile.spectrum(path, segments=2.5)
+    with pytest.raises(TypeError, match="segments wants a number"):
+        sandpile.spectrum(path, segments="4")
+    with pytest.raises(TypeError, match="hann wants True or False"):
+        sandpile.spectrum(path, hann=1)
     with pytest.raises(TypeError, match="dt"):
         sandpile.spectrum(np.zeros(100))
     with pytest.raises(ValueError, match="y has 2 values, x 3"):
