@@ -249,10 +249,8 @@ int command_spectrum(const std::vector<std::string> &argv)
   r.parameters = s.parameters;
   r.feed_interval = feed_interval_of(o.feed_interval, s, Series{}, file);
   r.drop_height = o.drop_height ? o.drop_height : numeric_parameter(s, "H");
-  const std::size_t n = (column == "K_l" || column == "K_r") && o.energy_samples_per_segment > 0
-                            ? o.energy_samples_per_segment
-                            : o.spectrum.samples_per_segment;
-  SpectrumRequest request{column, file + " column " + column, in.top_dt, n, r.feed_interval};
+  SpectrumRequest request{column, file + " column " + column, in.top_dt,
+                          samples_per_segment_for(column, o), r.feed_interval};
   request.lorentzian = a.flag("lorentzian");
   r.spectra.push_back(analyze_spectrum(s.column(column), request, o));
   OutputSet out(a.value("out").value_or(file + ".analysis"));

@@ -98,7 +98,8 @@ std::vector<std::string> plot_run(const RunInput &in, const RunResults &r, const
   const std::string title = run_title(r);
   if (in.top.rows() > 0 && !r.spectra.empty())
     jobs.push_back(spectrum_job(r.spectra.front(), title, dir + "/spectrum_x_top.png"));
-  const SpectrumResult *kl = r.find("K_l"), *kr = r.find("K_r");
+  const SpectrumResult *kl = r.find(column_name(EnergyColumn::K_l)),
+                       *kr = r.find(column_name(EnergyColumn::K_r));
   if (kl && kr) {
     PlotJob job;
     job.output_png = dir + "/spectrum_energy.png";

@@ -189,6 +189,14 @@ SwitchingResult analyze_switching(const Series &energy, double dt, const Analysi
   return r;
 }
 
+std::size_t samples_per_segment_for(const std::string &column, const AnalysisOptions &options)
+{
+  const bool energy =
+      column == column_name(EnergyColumn::K_l) || column == column_name(EnergyColumn::K_r);
+  return energy && options.energy_samples_per_segment > 0 ? options.energy_samples_per_segment
+                                                          : options.spectrum.samples_per_segment;
+}
+
 RunResults analyze_run(const RunInput &in, const AnalysisOptions &options)
 {
   RunResults out;
@@ -204,7 +212,7 @@ RunResults analyze_run(const RunInput &in, const AnalysisOptions &options)
   }
   if (in.energy.rows() > 0) {
     const std::size_t n = options.energy_samples_per_segment;
-    for (const char *name : {"K_l", "K_r"}) {
+    for (const char *name : {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)}) {
       SpectrumRequest request{name, in.energy.source + " column " + name, in.energy_dt, n,
                               in.feed_interval};
       request.lorentzian = true;

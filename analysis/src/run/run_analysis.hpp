@@ -14,6 +14,7 @@
 #include "switching/waiting_time_density.hpp"
 
 #include <sandpile/series.hpp>
+#include <sandpile/series_schema.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -42,7 +43,7 @@ struct AnalysisOptions {
   PowerLawBootstrapOptions mle_bootstrap; // KS p-value of the MLE fit (sets = 0: none)
   std::size_t x_top_bins = 20;            // P(K=-1|x_top)
   double lorentz_f_min = 0, lorentz_f_max = 0;
-  std::string x_column = "x_top";
+  std::string x_column = column_name(TopColumn::x_top);
   // Avalanches of E = K_l + K_r
   AvalancheOptions avalanche = default_avalanche_options();
   double skip = 0; // drop the samples with time < first time + skip of every series read
@@ -128,6 +129,10 @@ struct SpectrumRequest {
 
 SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequest &request,
                                 const AnalysisOptions &options);
+
+// The samples per segment of a column's spectrum: the energy series' (K_l, K_r) take
+// --energy-segment-samples when it is given, every other column --segment-samples.
+std::size_t samples_per_segment_for(const std::string &column, const AnalysisOptions &options);
 
 SwitchingResult analyze_switching(const Series &energy, double dt, const AnalysisOptions &options);
 
