@@ -175,8 +175,9 @@ def main(argv):
         both = av.get("both_slopes_fraction")
         both_i = av.get("both_slopes_fraction_independent")
         w(tables.row([p["floor"], fnum(p["T"]), pm(al, err), av["n_avalanches"],
-                      pm(ta["mean"], ta["mean_stderr"], 2), pm(tc["mean"], tc["mean_stderr"], 2),
-                      pm(av["T_c_over_T_a"], av["T_c_over_T_a_stderr"], 2),
+                      tables.pm_sig(ta["mean"], ta["mean_stderr"]),
+                      tables.pm_sig(tc["mean"], tc["mean_stderr"]),
+                      tables.pm_sig(av["T_c_over_T_a"], av["T_c_over_T_a_stderr"]),
                       f"{100 * av['active_fraction']:.0f} %",
                       f"{100 * both:.0f} % ({100 * both_i:.0f} %)" if both is not None else "n/a"]))
         for e, a_ in p["avalanches"].items():

@@ -53,6 +53,18 @@ def pm(v, e, digits=3):
     return f"{fmt_num(v, digits)} ± {fmt_num(e, digits)}"
 
 
+def pm_sig(v, e, sig=2):
+    """'value ± error' with the error to SIG significant digits and the value to the same
+    decimal place (0.0623 ± 0.0031 -> '0.0623 ± 0.0031', 30.16 ± 1.36 -> '30.2 ± 1.4'); a zero
+    or missing error falls back to pm's three decimals."""
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "n/a"
+    if e is None or not math.isfinite(e) or e <= 0:
+        return pm(v, e)
+    decimals = max(0, sig - 1 - math.floor(math.log10(e)))
+    return f"{v:.{decimals}f} ± {e:.{decimals}f}"
+
+
 def header(names):
     """The first two lines of a markdown table: the column names and the rule below them."""
     return [row(names), "|" + "---|" * len(names)]

@@ -243,6 +243,13 @@ class Tables(unittest.TestCase):
         self.assertEqual(tables.pm(-1.0, None), "-1.000")
         self.assertEqual(tables.pm(None, 0.1), "n/a")
         self.assertEqual(tables.pm(float("inf"), 0.1), "n/a")
+        # errors to two significant digits, the value to the same place
+        self.assertEqual(tables.pm_sig(0.06234, 0.003123), "0.0623 ± 0.0031")
+        self.assertEqual(tables.pm_sig(30.16, 1.36), "30.2 ± 1.4")
+        self.assertEqual(tables.pm_sig(1.125, 0.0429), "1.125 ± 0.043")
+        self.assertEqual(tables.pm_sig(1245.0, 35.0), "1245 ± 35")
+        self.assertEqual(tables.pm_sig(-1.0, 0.0), "-1.000 ± 0.000")
+        self.assertEqual(tables.pm_sig(None, 0.1), "n/a")
         self.assertEqual(tables.pm(1.0, float("nan")), "1.000 ± n/a")
 
     def test_markdown_layout(self):
