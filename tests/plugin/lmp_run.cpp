@@ -1,3 +1,5 @@
+// Running build/bin/lmp (the plugin-capable LAMMPS of this build) on an input from the tests,
+// with its output captured: the helpers declared in lmp_run.hpp.
 #include "lmp_run.hpp"
 
 #include <cstdlib>
