@@ -136,9 +136,7 @@ py::dict spectrum(py::handle data, bool lorentzian, std::optional<double> dt,
 {
   const AnalysisOptions o = analysis_options_from(options);
   const std::string &column = o.x_column;
-  const std::size_t n = (column == "K_l" || column == "K_r") && o.energy_samples_per_segment > 0
-                            ? o.energy_samples_per_segment
-                            : o.spectrum.samples_per_segment;
+  const std::size_t n = samples_per_segment_for(column, o);
   SpectrumResult r;
   std::optional<double> T;
   if (!is_path(data) && !py::isinstance<Series>(data)) {
