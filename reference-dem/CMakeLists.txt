@@ -1,5 +1,6 @@
 # Reference DEM: the engine library (sandpile_dem) and the `sandpile-dem` executable.
 # Folder per job under src/, each including only folders listed above it:
+#   timing     the phase clock of a benchmark build (SANDPILE_DEM_PHASE_CLOCK)
 #   archive    the byte buffer each component writes its checkpoint state into and reads it from
 #   model      the model's data types: the parameters of a run, the disc storage, and the
 #              spring-dashpot's physics (restitution, collision time)
@@ -36,6 +37,12 @@ target_include_directories(sandpile_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sandpile_dem PUBLIC sandpile::series sandpile::pile PRIVATE sandpile_build_info CLI11::CLI11)
 add_dependencies(sandpile_dem sandpile_git_commit)
 target_compile_definitions(sandpile_dem PUBLIC SANDPILE_VERSION="${SANDPILE_VERSION}")
+# A benchmark build: the steady-clock time of each phase of a step, summed over the run and
+# printed at its end (src/timing/phase_clock.hpp). The results are those of an ordinary build.
+option(SANDPILE_DEM_PHASE_CLOCK "Time each phase of a step of the reference DEM (benchmark build)" OFF)
+if(SANDPILE_DEM_PHASE_CLOCK)
+  target_compile_definitions(sandpile_dem PUBLIC SANDPILE_DEM_PHASE_CLOCK)
+endif()
 # The hot loops are written for the vectoriser: -O3, OpenMP SIMD pragmas (no threads), and the
 # host's vector units unless SANDPILE_DEM_NATIVE=OFF. No -ffast-math and no FMA contraction:
 # every result is the correctly rounded IEEE one, the same in scalar and vector code, so a

@@ -12,6 +12,7 @@
 #include "engine/run_outputs.hpp"
 #include "engine/simulation.hpp"
 #include "io/config.hpp"
+#include "timing/phase_clock.hpp"
 
 #ifndef SANDPILE_VERSION
 #define SANDPILE_VERSION "unknown"
@@ -112,6 +113,37 @@ private:
   long start_step_ = 0;
 };
 
+// The phase clock's table (a build with SANDPILE_DEM_PHASE_CLOCK=ON): steady-clock time per
+// phase, per step and as a share of the steps' time; "rest" is the step's time outside the
+// phases (the step's bookkeeping, the clock itself). On a shared core the steady clock also
+// counts the time other processes had it; the last column scales each phase by the run's CPU
+// time over its wall time (the share of each phase is then the same).
+void print_phase_totals(long steps, double cpu_over_wall)
+{
+  using sandpile::dem::Phase;
+  using sandpile::dem::phase_count;
+  const sandpile::dem::PhaseTotals &t = sandpile::dem::phase_totals();
+  const double step_seconds = t.seconds[static_cast<std::size_t>(Phase::step)];
+  if (steps <= 0 || step_seconds <= 0.0) return;
+  std::fprintf(stderr, "sandpile-dem: phase clock (steady clock, %ld steps, %.3f s in steps)\n",
+               steps, step_seconds);
+  std::fprintf(stderr, "  %-12s %10s %12s %10s %14s\n", "phase", "calls", "us/step", "share",
+               "CPU us/step");
+  double inside = 0.0;
+  for (std::size_t k = 1; k < phase_count; ++k) {
+    inside += t.seconds[k];
+    std::fprintf(stderr, "  %-12s %10llu %12.3f %9.1f%% %14.3f\n",
+                 sandpile::dem::phase_name(static_cast<Phase>(k)),
+                 static_cast<unsigned long long>(t.calls[k]), 1e6 * t.seconds[k] / steps,
+                 100.0 * t.seconds[k] / step_seconds, cpu_over_wall * 1e6 * t.seconds[k] / steps);
+  }
+  const double rest = step_seconds - inside;
+  std::fprintf(stderr, "  %-12s %10s %12.3f %9.1f%% %14.3f\n", "rest", "", 1e6 * rest / steps,
+               100.0 * rest / step_seconds, cpu_over_wall * 1e6 * rest / steps);
+  std::fprintf(stderr, "  %-12s %10ld %12.3f %9.1f%% %14.3f\n", "step", steps,
+               1e6 * step_seconds / steps, 100.0, cpu_over_wall * 1e6 * step_seconds / steps);
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -169,6 +201,8 @@ int main(int argc, char **argv)
                  seconds > 0 ? (sim.steps_done() - step0) / seconds : 0.0, cpu_seconds,
                  cpu_seconds > 0 ? (sim.steps_done() - step0) / cpu_seconds : 0.0, c.initial, c.fed,
                  sim.discs().mobile(), c.removed, sim.pairs().pairs(), sim.pairs().builds());
+    if (phase_clock_enabled)
+      print_phase_totals(sim.steps_done() - step0, seconds > 0 ? cpu_seconds / seconds : 0.0);
     return 0;
   } catch (const ConfigError &e) {
     std::fprintf(stderr, "sandpile-dem: configuration error: %s\n", e.what());

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "timing/phase_clock.hpp"
+
 namespace sandpile::dem {
 
 // Two passes per evaluation (measured faster here than one fused scalar pass):
@@ -95,6 +97,7 @@ void for_live_pairs(const std::vector<unsigned char> &block_live, std::size_t np
 // that touched at the last evaluation (their pairs' history and force must be zeroed once).
 void ForceLoop::prepare(const Discs &d, VerletList &list)
 {
+  const PhaseTimer timer(Phase::differences);
   const std::size_t np = list.pairs();
   pair_fx_.resize(np);
   pair_fy_.resize(np);
@@ -118,6 +121,7 @@ void ForceLoop::prepare(const Discs &d, VerletList &list)
 
 void ForceLoop::accumulate(Discs &d, const VerletList &list) const
 {
+  const PhaseTimer timer(Phase::accumulate);
   std::fill(d.fx.begin(), d.fx.end(), 0.0);
   std::fill(d.fy.begin(), d.fy.end(), 0.0);
   std::fill(d.torque.begin(), d.torque.end(), 0.0);
@@ -127,7 +131,10 @@ void ForceLoop::accumulate(Discs &d, const VerletList &list) const
   double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
   // Pairs come in runs of equal i: sum a run in registers (no store-to-load chain through
   // fx[i]), scatter to the partners j. The additions into each disc are in pair order. The
-  // pairs of a skipped block have no force.
+  // pairs of a skipped block have no force. (A branch-free form, storing fx[i] + the run's sum
+  // so far at every pair, adds the same in the same order but was measured 30% slower on AMD
+  // EPYC Zen 4: the runs' pattern repeats every step between list builds, and the branch
+  // predictor learns it; docs/performance.md.)
   for_live_ranges(block_live_, list.pairs(), [=](std::size_t p, std::size_t end) {
     while (p < end) {
       const std::uint32_t i = first[p];
@@ -151,7 +158,7 @@ void ForceLoop::accumulate(Discs &d, const VerletList &list) const
 template <CoulombRule Rule>
 void ForceLoop::paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
 {
-  prepare(d, list);
+  const PhaseTimer timer(Phase::contact_law);
   const std::uint32_t *first = list.first().data(), *second = list.second().data();
   const double *m_r = list.reduced_mass().data();
   const VerletList::History history = list.history();
@@ -183,7 +190,7 @@ void ForceLoop::paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &l
 template <bool HistoryUpdate>
 void ForceLoop::lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt)
 {
-  prepare(d, list);
+  const PhaseTimer timer(Phase::contact_law);
   const std::uint32_t *first = list.first().data(), *second = list.second().data();
   const double *m_eff = list.reduced_mass().data();
   const VerletList::History history = list.history();
@@ -211,7 +218,7 @@ void ForceLoop::lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw 
   });
 }
 
-void ForceLoop::paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
+void ForceLoop::paper_pass(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
 {
   switch (law.rule) {
   case CoulombRule::freeze:
@@ -224,16 +231,29 @@ void ForceLoop::paper_forces(Discs &d, VerletList &list, const PaperContactLaw &
     paper_pairs<CoulombRule::freeze_growth>(d, list, law, dt);
     break;
   }
+}
+
+void ForceLoop::lammps_pass(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
+                            LammpsEvaluation evaluation)
+{
+  if (evaluation == LammpsEvaluation::step)
+    lammps_pairs<true>(d, list, law, dt);
+  else
+    lammps_pairs<false>(d, list, law, dt);
+}
+
+void ForceLoop::paper_forces(Discs &d, VerletList &list, const PaperContactLaw &law, double dt)
+{
+  prepare(d, list);
+  paper_pass(d, list, law, dt);
   accumulate(d, list);
 }
 
 void ForceLoop::lammps_forces(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
                               LammpsEvaluation evaluation)
 {
-  if (evaluation == LammpsEvaluation::step)
-    lammps_pairs<true>(d, list, law, dt);
-  else
-    lammps_pairs<false>(d, list, law, dt);
+  prepare(d, list);
+  lammps_pass(d, list, law, dt, evaluation);
   accumulate(d, list);
 }
 

@@ -33,13 +33,21 @@ public:
   // Per block of pair_block_size pairs: evaluated (1) or skipped (0) at the last evaluation.
   const std::vector<unsigned char> &block_live() const { return block_live_; }
 
+  // The three phases of an evaluation, in this order (paper_forces and lammps_forces call them;
+  // public so that bench/reference-dem/passes.cpp can time each alone): the pair differences and
+  // the blocks to evaluate; the contact law's pass over those blocks into the per-pair scratch;
+  // the sums of the pair forces into the discs' fx, fy, torque.
+  void prepare(const Discs &d, VerletList &list);
+  void paper_pass(Discs &d, VerletList &list, const PaperContactLaw &law, double dt);
+  void lammps_pass(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
+                   LammpsEvaluation evaluation);
+  void accumulate(Discs &d, const VerletList &list) const;
+
 private:
   template <CoulombRule Rule>
   void paper_pairs(Discs &d, VerletList &list, const PaperContactLaw &law, double dt);
   template <bool HistoryUpdate>
   void lammps_pairs(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt);
-  void prepare(const Discs &d, VerletList &list);
-  void accumulate(Discs &d, const VerletList &list) const;
 
   PairDifferences differences_;
   // each pair's force on i and torques on i and j

@@ -8,6 +8,7 @@
 #include "engine/checkpoint.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/state_text.hpp"
+#include "timing/phase_clock.hpp"
 
 #include <sandpile/series_schema.hpp>
 
@@ -83,6 +84,7 @@ void Simulation::load_initial(const std::string &path)
 
 void Simulation::step()
 {
+  const PhaseTimer timer(Phase::step);
   const double gx = params_.gravity * std::sin(params_.gravity_angle);
   const double gy = -params_.gravity * std::cos(params_.gravity_angle);
   std::visit([&](auto &stepper) { stepper.step(population_, forces_, gx, gy); }, stepper_);
@@ -134,8 +136,9 @@ void Simulation::after_step()
 {
   const bool energy_tick = step_ % energy_steps_ == 0;
   const bool feed_tick = feed_steps_ > 0 && step_ % feed_steps_ == 0 && step_ < total_steps_;
-  if (energy_tick) remove_fallen();
   if (energy_tick || feed_tick) {
+    const PhaseTimer timer(Phase::observe);
+    if (energy_tick) remove_fallen();
     const sandpile::PileObservables o = observe();
     if (energy_tick && step_ > transient_steps_) {
       const double t = time();

@@ -2,6 +2,7 @@
 #include "integrate/lammps_step.hpp"
 
 #include "integrate/velocity_verlet.hpp"
+#include "timing/phase_clock.hpp"
 
 namespace sandpile::dem {
 
@@ -13,11 +14,18 @@ void LammpsStepper::step(Population &population, ForceLoop &forces, double gx, d
     forces.lammps_forces(d, population.pairs(), law_, dt_, LammpsEvaluation::setup);
     setup_done_ = true;
   }
-  verlet_initial(d, dt_, gx, gy);
-  // the fed disc is at rest: its first kick uses the forces below
-  population.insert_queued();
+  {
+    const PhaseTimer timer(Phase::integrate);
+    verlet_initial(d, dt_, gx, gy);
+  }
+  {
+    // the fed disc is at rest: its first kick uses the forces below
+    const PhaseTimer timer(Phase::insert);
+    population.insert_queued();
+  }
   population.update_pairs();
   forces.lammps_forces(d, population.pairs(), law_, dt_, LammpsEvaluation::step);
+  const PhaseTimer timer(Phase::integrate);
   verlet_final(d, dt_, gx, gy);
 }
 

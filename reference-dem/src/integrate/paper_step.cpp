@@ -2,16 +2,21 @@
 #include "integrate/paper_step.hpp"
 
 #include "integrate/adams_bashforth.hpp"
+#include "timing/phase_clock.hpp"
 
 namespace sandpile::dem {
 
 void PaperStepper::step(Population &population, ForceLoop &forces, double gx, double gy)
 {
-  const std::size_t fed = population.insert_queued();
-  if (fed != Population::none) disc_added(fed);
+  {
+    const PhaseTimer timer(Phase::insert);
+    const std::size_t fed = population.insert_queued();
+    if (fed != Population::none) disc_added(fed);
+  }
   population.update_pairs();
   Discs &d = population.discs();
   forces.paper_forces(d, population.pairs(), law_, dt_);
+  const PhaseTimer timer(Phase::integrate);
   if (all_fresh_) {
     for (std::size_t k = d.n_fixed; k < d.size(); ++k) ab2_start(d, k, gx, gy);
     all_fresh_ = false;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "model/parameters.hpp"
+#include "timing/phase_clock.hpp"
 
 #include <sandpile/disc.hpp>
 #include <sandpile/pile_rule.hpp>
@@ -78,7 +79,11 @@ std::vector<std::size_t> Population::remove_below(double y)
 
 void Population::update_pairs()
 {
-  if (pairs_current()) return;
+  {
+    const PhaseTimer timer(Phase::list_check);
+    if (pairs_current()) return;
+  }
+  const PhaseTimer timer(Phase::list_build);
   list_.build(discs_, old_of_new_);
   old_of_new_.clear();
   rebuild_pending_ = false;
