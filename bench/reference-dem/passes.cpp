@@ -1,9 +1,9 @@
 // Each phase of a step of sandpile-dem alone, on a saved pile, and the floor this CPU puts under
 // each: Google Benchmark times the phases (CPU time, the pair list and the discs as a short run
-// from the pile leaves them); before that, main() measures the CPU's own limits with a steady
-// thread CPU time (load and store bandwidth from L1 and L2, vector multiply-add and
-// square-root/division throughput, the clock) and prints, per pass, the bytes it moves and the
-// flops it does per pair (per disc for the integrator) against them.
+// from the pile leaves them); before that, main() measures the CPU's own limits in thread CPU
+// time (load and store bandwidth from L1 and L2, square-root/division throughput, the clock) and
+// prints, per pass, the bytes it moves and the flops it does per pair (per disc for the
+// integrator) against them.
 //
 //   sandpile-dem-passes PILE.ckpt [--benchmark_repetitions=5 ...]
 //
@@ -227,6 +227,23 @@ void BM_ab2_step_run_layout(benchmark::State &state)
   per_disc(state, b);
 }
 
+// The force evaluation followed by the AB2 step, as in a step (less BM_paper_forces: the AB2
+// step on forces just scattered)
+void BM_paper_forces_then_ab2(benchmark::State &state)
+{
+  BenchPile &b = pile(Mode::paper);
+  Discs d = b.discs;
+  VerletList list = b.list;
+  ForceLoop f;
+  const PaperContactLaw law = PaperContactLaw::from(b.params);
+  for (auto _ : state) {
+    f.paper_forces(d, list, law, b.params.dt);
+    ab2_step(d, b.params.dt, 0.0, -1.0);
+    benchmark::ClobberMemory();
+  }
+  per_pair(state, b);
+}
+
 void BM_verlet(benchmark::State &state)
 {
   BenchPile &b = pile(Mode::lammps);
@@ -278,6 +295,7 @@ BENCHMARK(BM_paper_forces);
 BENCHMARK(BM_lammps_forces);
 BENCHMARK(BM_ab2_step);
 BENCHMARK(BM_ab2_step_run_layout);
+BENCHMARK(BM_paper_forces_then_ab2);
 BENCHMARK(BM_verlet);
 BENCHMARK(BM_list_check);
 BENCHMARK(BM_list_build);
@@ -308,18 +326,19 @@ template <class F> double median_seconds(F &&pass, int inner)
   return t[t.size() / 2];
 }
 
-// bytes per ns read from an array of `bytes` (a vectorised sum)
+// bytes per ns read from an array of `bytes` (a vectorised OR of the bits: one cycle of latency,
+// so the loads, not the reduction, set the pace)
 double read_bandwidth(std::size_t bytes)
 {
-  std::vector<double> a(bytes / sizeof(double), 1.0);
+  std::vector<std::uint64_t> a(bytes / sizeof(std::uint64_t), 1);
   const double s = median_seconds(
       [&] {
-        double acc = 0.0;
-        const double *x = a.data();
+        std::uint64_t acc = 0;
+        const std::uint64_t *x = a.data();
         const std::size_t n = a.size();
-#pragma omp simd reduction(+ : acc)
-        for (std::size_t k = 0; k < n; ++k) acc += x[k];
-        sink = sink + acc;
+#pragma omp simd reduction(| : acc)
+        for (std::size_t k = 0; k < n; ++k) acc |= x[k];
+        sink = sink + static_cast<double>(acc);
       },
       static_cast<int>(std::max<std::size_t>(20, (1u << 26) / bytes)));
   return static_cast<double>(bytes) / (s * 1e9);
@@ -341,26 +360,6 @@ double write_bandwidth(std::size_t bytes)
       },
       static_cast<int>(std::max<std::size_t>(20, (1u << 26) / bytes)));
   return static_cast<double>(bytes) / (s * 1e9);
-}
-
-// independent vector multiply-adds (as mul + add: the DEM is built without FMA contraction), in
-// double-precision flops per ns
-double flop_rate()
-{
-  constexpr int chains = 16, lanes = 8, rounds = 4096;
-  alignas(64) double acc[chains * lanes];
-  for (int k = 0; k < chains * lanes; ++k) acc[k] = 1.0 + 1e-9 * k;
-  const double m = 0.999999999, c = 1e-9;
-  const double s = median_seconds(
-      [&] {
-        for (int r = 0; r < rounds; ++r) {
-#pragma omp simd
-          for (int k = 0; k < chains * lanes; ++k) acc[k] = acc[k] * m + c;
-        }
-        sink = sink + acc[5];
-      },
-      20);
-  return 2.0 * chains * lanes * rounds / (s * 1e9);
 }
 
 // one square root and one division per element, vectorised (the geometry's 1/|x_i - x_j|), in
@@ -415,13 +414,18 @@ void print_floors()
   const double ghz = clock_ghz();
   const double l1_read = read_bandwidth(16 << 10), l1_write = write_bandwidth(16 << 10);
   const double l2_read = read_bandwidth(256 << 10), l2_write = write_bandwidth(256 << 10);
-  const double flops = flop_rate(), sd = sqrt_div_ns();
+  // Multiplications and additions (no FMA contraction in the DEM): AMD's Zen 4 issues one 512-bit
+  // multiplication and one 512-bit addition per cycle (two 256-bit pipes each), 16 flops per
+  // cycle. A timed loop of them gave no stable figure on the loaded machine of the first
+  // measurement, so this one is the documented width times the measured clock.
+  const double flops = 16.0 * ghz, sd = sqrt_div_ns();
   std::printf("CPU limits (thread CPU time, medians of 15):\n");
   std::printf("  clock %.2f GHz (dependent integer adds)\n", ghz);
   std::printf("  L1 (16 KiB) read %.1f B/ns, write %.1f B/ns; L2 (256 KiB) read %.1f B/ns, write "
               "%.1f B/ns\n",
               l1_read, l1_write, l2_read, l2_write);
-  std::printf("  vector mul+add %.1f flop/ns; sqrt + division %.3f ns per element\n", flops, sd);
+  std::printf("  mul + add %.1f flop/ns (16 per cycle); sqrt + division %.3f ns per element\n",
+              flops, sd);
   // Per pass, from the loops: streamed per-pair arrays (8 B each), per-disc reads at random.
   //  differences: first, second (4 + 4), radius_i, radius_j read; dx dy dvx dvy written; two
   //    32-byte disc states gathered; rsq, rsum^2, compare: 6 flops
