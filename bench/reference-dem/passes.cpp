@@ -60,6 +60,18 @@ BenchPile load_pile(const std::string &path, Mode mode)
   b.list = sim.pairs();
   b.pairs = b.list.pairs();
   b.discs_n = b.discs.size();
+  // subnormal numbers cost a microcode assist per vector operation that meets one
+  const auto subnormals = [](const std::vector<double> &v) {
+    return std::count_if(v.begin(), v.end(),
+                         [](double x) { return std::fpclassify(x) == FP_SUBNORMAL; });
+  };
+  const Discs &d = b.discs;
+  std::printf("%s mode pile: subnormal values in fx %ld, fy %ld, torque %ld, vx %ld, vy %ld, "
+              "omega %ld, ax_prev %ld, ay_prev %ld, alpha_prev %ld; pair history u_t %ld\n",
+              mode == Mode::paper ? "paper" : "lammps", subnormals(d.fx), subnormals(d.fy),
+              subnormals(d.torque), subnormals(d.vx), subnormals(d.vy), subnormals(d.omega),
+              subnormals(d.ax_prev), subnormals(d.ay_prev), subnormals(d.alpha_prev),
+              subnormals(b.list.h0()));
   return b;
 }
 
@@ -233,6 +245,7 @@ void BM_paper_forces_then_ab2(benchmark::State &state)
 {
   BenchPile &b = pile(Mode::paper);
   Discs d = b.discs;
+  if (state.range(0) != 0) d.reserve(4096); // the layout of a run (see BM_ab2_step_run_layout)
   VerletList list = b.list;
   ForceLoop f;
   const PaperContactLaw law = PaperContactLaw::from(b.params);
@@ -295,7 +308,7 @@ BENCHMARK(BM_paper_forces);
 BENCHMARK(BM_lammps_forces);
 BENCHMARK(BM_ab2_step);
 BENCHMARK(BM_ab2_step_run_layout);
-BENCHMARK(BM_paper_forces_then_ab2);
+BENCHMARK(BM_paper_forces_then_ab2)->Arg(0)->Arg(1);
 BENCHMARK(BM_verlet);
 BENCHMARK(BM_list_check);
 BENCHMARK(BM_list_build);
