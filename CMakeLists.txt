@@ -73,3 +73,7 @@ endif()
 if(SANDPILE_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# cmake --install and cpack -G DEB (README.md, "Install"), with their tests (tests/install).
+include(Install)
+include(Package)
