@@ -20,9 +20,16 @@ template <class D, class F> void for_each_array(D &d, F &&f)
 }
 } // namespace
 
+// Each array gets room for 16 elements more than asked: the arrays, allocated one after the other,
+// then start 144 bytes apart modulo 4 KiB instead of 16 (malloc's header). With 16, a 64-byte
+// vector load of one array in the integrator's loop overlaps, modulo 4 KiB, the stores of the
+// iteration before to the neighbouring arrays, and the CPU holds the load back as if it read
+// them (4K aliasing): paper mode's AB2 step took 20 % of a step on AMD Zen 4 instead of 5 %
+// (docs/performance.md). Only the addresses change, not one result.
 void Discs::reserve(std::size_t n)
 {
-  for_each_array(*this, [n](auto &v) { v.reserve(n); });
+  constexpr std::size_t stagger = 16;
+  for_each_array(*this, [n](auto &v) { v.reserve(n + stagger); });
 }
 
 void Discs::resize(std::size_t n)
