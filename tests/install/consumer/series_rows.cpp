@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <vector>
 
 int main(int argc, char **argv)
 {
