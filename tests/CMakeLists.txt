@@ -6,7 +6,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/smoke.cmake)
 
 # One folder per part of the project; each adds its own test executables and
 # registers them with gtest_discover_tests so every test shows up in ctest by name.
-foreach(part analysis reference-dem plugin crosscheck workflow)
+foreach(part analysis reference-dem plugin crosscheck workflow examples)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
