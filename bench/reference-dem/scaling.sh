@@ -2,8 +2,10 @@
 # Cost as the pile grows: steps per CPU second and CPU nanoseconds per disc-step of the reference
 # DEM (both modes) and of stock LAMMPS with the project's plugin (bench/reference-dem/
 # lammps-pile.in: the same contact law and feed; 1 and 2 MPI ranks), on piles of floor widths 40,
-# 80, 160 and 320 discs. Per width the engines run alternately, RUNS times each, from the same
-# pile, feeding (T = 2, H = 20); medians. A cost per disc-step that stays flat is O(N).
+# 80, 160 and 320 discs. Each of RUNS rounds runs every engine on every width, one after the
+# other, from the same piles, feeding (T = 2, H = 20); medians over the rounds. A cost per
+# disc-step that stays flat is O(N). (The DEM's disc count comes from its runs: with no DEM
+# mode in MODES, the table has no disc counts.)
 #
 #   bash bench/reference-dem/scaling.sh [BUILD_DIR]
 #   env: PILES ("W:FILE ..."; default: grown here, see below), WIDTHS ("40 80 160 320"),
@@ -80,43 +82,50 @@ lmp_rate() { # ranks data seed -> steps per CPU second (1 rank) or per loop seco
 }
 
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; load average $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "$steps steps per run, $runs runs per engine and width, alternating; medians"
+echo "$steps steps per run, $runs rounds of every engine on every width; medians"
 printf '%6s %7s %7s | %-22s %12s %14s\n' width discs pairs engine "steps/CPU s" "ns/disc-step"
+# the piles and engines of every width first, then the runs: each round runs every engine on every
+# width, so that a drift of the machine's speed over minutes falls on all widths alike
+declare -A pile_w=() rates=() discs_w=() pairs_w=()
+engines=()
+for mode in $modes; do engines+=("dem-$mode"); done
+if [ -n "$lmp" ]; then
+  for r in $ranks; do engines+=("lammps-$r"); done
+fi
 for w in $widths; do
-  pile=$(pile_of "$w")
-  engines=()
-  for mode in $modes; do engines+=("dem-$mode"); done
+  pile_w[$w]=$(pile_of "$w")
   if [ -n "$lmp" ]; then
-    "$dem" --mode lammps --initial "$pile" --floor-discs "$w" --duration 0 --formats txt -o zero \
-      --write-lammps-data "pile$w.data" --quiet 2>/dev/null
-    for r in $ranks; do engines+=("lammps-$r"); done
+    "$dem" --mode lammps --initial "${pile_w[$w]}" --floor-discs "$w" --duration 0 --formats txt \
+      -o zero --write-lammps-data "pile$w.data" --quiet 2>/dev/null
   fi
-  declare -A rates=()
-  discs=0 pairs=0
-  for r in $(seq 1 "$runs"); do
+done
+for r in $(seq 1 "$runs"); do
+  for w in $widths; do
     for e in "${engines[@]}"; do
       case $e in
         dem-*)
-          read -r rate discs pairs <<<"$(dem_rate "${e#dem-}" "$pile" "$w" "$r")"
+          read -r rate discs pairs <<<"$(dem_rate "${e#dem-}" "${pile_w[$w]}" "$w" "$r")"
+          discs_w[$w]=$discs pairs_w[$w]=$pairs
           ;;
         lammps-*) rate=$(lmp_rate "${e#lammps-}" "pile$w.data" "$r") ;;
       esac
-      rates[$e]="${rates[$e]:-} $rate"
+      rates[$w.$e]="${rates[$w.$e]:-} $rate"
     done
   done
-  all=$((discs + w))
+done
+for w in $widths; do
+  all=$((${discs_w[$w]:-0} + w))
   for e in "${engines[@]}"; do
     # shellcheck disable=SC2086
-    m=$(median ${rates[$e]})
+    m=$(median ${rates[$w.$e]})
     label=$e
     case $e in
       dem-*) label="sandpile-dem ${e#dem-}" ;;
       lammps-1) label="LAMMPS, 1 rank" ;;
       lammps-*) label="LAMMPS, ${e#lammps-} ranks (wall)" ;;
     esac
-    printf '%6d %7d %7d | %-22s %12.0f %14.1f   (runs:%s)\n' "$w" "$all" "$pairs" "$label" "$m" \
-      "$(awk -v r="$m" -v n="$all" 'BEGIN {print 1e9 / (r * n)}')" "${rates[$e]}"
+    printf '%6d %7d %7d | %-22s %12.0f %14.1f   (runs:%s)\n' "$w" "$all" "${pairs_w[$w]:-0}" "$label" \
+      "$m" "$(awk -v r="$m" -v n="$all" 'BEGIN {print 1e9 / (r * n)}')" "${rates[$w.$e]}"
   done
-  unset rates
 done
 echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
