@@ -1,9 +1,10 @@
 // Archives of series: the column rules of series_archive.hpp and the rounding they use.
 #include <sandpile/series_archive.hpp>
 
-#include <sandpile/io/atomic_output.hpp>
 #include <sandpile/io/hdf5_file.hpp>
 #include <sandpile/series_schema.hpp>
+
+#include "io/series_hdf5_file.hpp"
 
 #include <cfloat>
 #include <cmath>
@@ -174,31 +175,15 @@ std::vector<ColumnStorage> write_series_archive(const std::string &path, const S
   keep_energy_order(s, stored, storage, path);
   std::string description;
   for (const auto &st : storage) description += (description.empty() ? "" : "; ") + st.describe();
-  try {
-    AtomicOutput out(path);
-    {
-      const hdf5::Location file = hdf5::create_file(out.temporary_path());
-      std::string order;
-      for (const auto &name : s.names) order += (order.empty() ? "" : " ") + name;
-      file.write_attribute("columns", order);
-      for (const auto &[key, value] : s.parameters)
-        if (key != "columns" && key != "archive") file.write_attribute(key, value);
-      file.write_attribute("archive", description);
-      for (std::size_t c = 0; c < s.columns.size(); ++c) {
+  detail::write_hdf5_series_file(
+      path, s, {{"archive", description}},
+      [&s, &stored, &storage](const hdf5::Location &file, std::size_t c) {
         const auto type =
             storage[c].type == ColumnStorage::Type::float64   ? hdf5::StoredType::float64
             : storage[c].type == ColumnStorage::Type::float32 ? hdf5::StoredType::float32
                                                               : hdf5::StoredType::int32;
         file.write_compressed(s.names[c], stored[c], type);
-      }
-    } // file closed (flushed) before the rename
-    out.commit();
-  } catch (const hdf5::Hdf5Error &e) {
-    throw SeriesError(path + ": " + e.what());
-  } catch (const std::runtime_error &e) {
-    if (dynamic_cast<const SeriesError *>(&e)) throw;
-    throw SeriesError(e.what());
-  }
+      });
   return storage;
 }
 

@@ -2,6 +2,8 @@
 // with the order, every parameter a root string attribute.
 #include <sandpile/series.hpp>
 
+#include "io/series_hdf5_file.hpp"
+
 #include <sandpile/io/atomic_output.hpp>
 #include <sandpile/io/hdf5_file.hpp>
 
@@ -59,6 +61,23 @@ void write_series_hdf5(const std::string &path, const Series &s)
       throw SeriesError(path + ": column '" + s.names[c] + "' has " +
                         std::to_string(s.columns[c].size()) + " rows, expected " +
                         std::to_string(s.rows()));
+  detail::write_hdf5_series_file(path, s, {}, [&s](const hdf5::Location &file, std::size_t c) {
+    file.write(s.names[c], s.columns[c]);
+  });
+}
+
+namespace detail {
+
+void write_hdf5_series_file(
+    const std::string &path, const Series &s,
+    const std::vector<std::pair<std::string, std::string>> &extra,
+    const std::function<void(const hdf5::Location &, std::size_t)> &write_column)
+{
+  const auto is_extra = [&extra](const std::string &key) {
+    for (const auto &[name, value] : extra)
+      if (name == key) return true;
+    return false;
+  };
   for (std::size_t i = 0; i < s.parameters.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
       if (s.parameters[k].first == s.parameters[i].first)
@@ -72,8 +91,9 @@ void write_series_hdf5(const std::string &path, const Series &s)
       for (const auto &name : s.names) order += (order.empty() ? "" : " ") + name;
       file.write_attribute("columns", order);
       for (const auto &[key, value] : s.parameters)
-        if (key != "columns") file.write_attribute(key, value);
-      for (std::size_t c = 0; c < s.columns.size(); ++c) file.write(s.names[c], s.columns[c]);
+        if (key != "columns" && !is_extra(key)) file.write_attribute(key, value);
+      for (const auto &[key, value] : extra) file.write_attribute(key, value);
+      for (std::size_t c = 0; c < s.columns.size(); ++c) write_column(file, c);
     } // file closed (flushed) before the rename
     out.commit();
   } catch (const hdf5::Hdf5Error &e) {
@@ -83,5 +103,7 @@ void write_series_hdf5(const std::string &path, const Series &s)
     throw SeriesError(e.what());
   }
 }
+
+} // namespace detail
 
 } // namespace sandpile
