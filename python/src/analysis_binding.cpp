@@ -38,14 +38,7 @@ template <class Compute> auto computed(Compute compute)
 CheckedSeries checked_series(py::handle data, const std::vector<std::string> &columns, double skip)
 {
   if (is_path(data)) return load_checked_series(path_string(data), columns, skip);
-  CheckedSeries c;
-  c.series = data.cast<Series>();
-  read_column(c.series, TopColumn::time);
-  for (const auto &name : columns) c.series.column(name);
-  c.dt = uniform_sample_interval(c.series);
-  c.skipped = skip_leading_time(c.series, skip);
-  if (c.skipped > 0) c.dt = sample_interval(c.series);
-  return c;
+  return check_series(data.cast<Series>(), columns, skip);
 }
 
 // How messages name a series: its file, or "series" for one made in memory.

@@ -70,8 +70,13 @@ std::optional<double> pick(std::optional<double> given, const Series &a, const S
 CheckedSeries load_checked_series(const std::string &path, const std::vector<std::string> &columns,
                                   double skip)
 {
+  return check_series(read_series(path), columns, skip);
+}
+
+CheckedSeries check_series(Series s, const std::vector<std::string> &columns, double skip)
+{
   CheckedSeries c;
-  c.series = read_series(path);
+  c.series = std::move(s);
   read_column(c.series, TopColumn::time);
   for (const auto &name : columns) c.series.column(name);
   c.dt = uniform_sample_interval(c.series);

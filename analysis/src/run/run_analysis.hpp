@@ -98,6 +98,8 @@ struct CheckedSeries {
 };
 CheckedSeries load_checked_series(const std::string &path, const std::vector<std::string> &columns,
                                   double skip);
+// The same checks on a series already in memory (the Python module's Series objects).
+CheckedSeries check_series(Series s, const std::vector<std::string> &columns, double skip);
 
 // The feed interval T of a run: `given` if set, else the series' parameter T (either series);
 // throws SeriesError naming `what` if it is not > 0.
