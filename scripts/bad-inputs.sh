@@ -46,8 +46,11 @@ cd "$work"
 awk 'BEGIN {srand(7); for (i = 0; i < 4096; i++) printf "%c", int(rand() * 255) + 1}' > random.bin
 # a good run of the reference DEM (series, state, checkpoint, dump)
 "$dem" --duration 20 -T 2 -H 5 --seed 3 -o good --checkpoint good.ckpt --checkpoint-interval 10 \
-  --save-state good-state.ckpt --write-final good-final.txt --dump good.dump --dump-interval 5 \
-  --quiet 2> /dev/null
+  --carry carried --save-state good-state.ckpt --write-final good-final.txt --dump good.dump \
+  --dump-interval 5 --quiet 2> /dev/null
+# a carried copy without its energy series
+cp carried.ckpt half-carried.ckpt
+cp carried.top.h5 half-carried.top.h5
 head -c 100 good.ckpt > truncated.ckpt
 # a long made-up run (x_top a slow sinusoid, K_l and K_r alternating), for analyses that get as
 # far as writing their outputs
@@ -189,6 +192,9 @@ D "truncated checkpoint as initial state" "$dem" --initial truncated.ckpt
 D "truncated checkpoint to resume (\`--restart\`)" "$dem" --restart truncated.ckpt
 D "a text state file to resume (\`--restart\`)" "$dem" --restart good-final.txt
 D "random bytes to resume (\`--restart\`)" "$dem" --restart random.bin
+D "a saved pile to resume (\`--restart good-state.ckpt\`)" "$dem" --duration 20 -T 2 -H 5 --seed 3 -o good --restart good-state.ckpt --quiet
+D "carried copy without its energy series (\`--restart half-carried.ckpt\`)" "$dem" --duration 20 -T 2 -H 5 --seed 3 -o good --restart half-carried.ckpt --quiet
+D "carried copy without checkpoints (\`--carry c\` alone)" "$dem" --carry c
 D "resume with other parameters (\`--restart\` with \`-T 3\`)" "$dem" --duration 20 -T 3 -H 5 --seed 3 -o good --restart good.ckpt --quiet
 D "output in a missing folder (\`-o nodir/run\`)" "$dem" --duration 1 -o nodir/run --quiet
 D "output where no file can be made (\`-o /proc/run\`)" "$dem" --duration 1 -o /proc/run --quiet

@@ -9,6 +9,7 @@
 
 build: build
 runs: runs
+carry: carry  # compact copies of unfinished DEM runs (committed, so another machine resumes them)
 results: results
 report: docs/beyond.md
 report_script: beyond.py  # workflow/scripts/beyond.py writes the report of this campaign

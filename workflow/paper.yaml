@@ -7,6 +7,7 @@
 
 build: build            # build tree holding bin/sandpile-dem, bin/sandpile-analyze, bin/lmp
 runs: runs              # raw series, checkpoints, analysis.h5 (large; not committed)
+carry: carry            # compact copies of unfinished DEM runs, to resume them elsewhere (commit them)
 results: results        # summary.json, plots, figure data, tables (small; committed)
 report: docs/reproduction.md
 

@@ -5,6 +5,7 @@
 #             --config build=$PWD/build
 build: build
 runs: runs
+carry: carry
 results: results
 report: reproduction.md
 

@@ -1,16 +1,22 @@
 // Checkpoint/restart: a run stopped after a checkpoint and restarted from it gives the same
-// series, bit for bit, as an uninterrupted run; damaged or mismatched checkpoints are refused.
+// series, bit for bit, as an uninterrupted run; damaged or mismatched checkpoints are refused;
+// a carried checkpoint (the state exact, the series as archives) resumes the same trajectory.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
+#include <sandpile/series.hpp>
+#include <sandpile/series_archive.hpp>
+
 #include "archive/binary.hpp"
 #include "engine/checkpoint.hpp"
+#include "engine/run_outputs.hpp"
 #include "test_support.hpp"
 
 using namespace sandpile::dem;
@@ -230,5 +236,201 @@ TEST(Checkpoint, ARestoredStateThatDivergesStopsTheRunWithAMessage)
   } catch (const std::runtime_error &e) {
     EXPECT_NE(std::string(e.what()).find("the run diverged"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("disc "), std::string::npos) << e.what();
+  }
+}
+
+// A carried checkpoint (--carry): the state exact, the series so far as archives. The run
+// resumed from it alone (the run's own checkpoint deleted, as on another machine) follows the
+// uninterrupted trajectory exactly; its series rows up to the checkpoint are the archive's
+// values of the uninterrupted run's rows, the rows after it are the uninterrupted run's, bit
+// for bit; its outputs say up to when the rows are rounded, and so does a checkpoint written
+// after the resumption (killed and resumed again, the same series).
+TEST(Checkpoint, ACarriedCheckpointResumesTheTrajectoryWithItsSeriesAtArchivePrecision)
+{
+  Parameters p = restart_case(Mode::paper, "carry");
+  p.coulomb = CoulombRule::truncate;
+  Simulation whole(p);
+  whole.run();
+
+  Parameters pk = p;
+  pk.checkpoint = temp_path("carry_run.ckpt");
+  pk.checkpoint_interval = 15.0;
+  pk.carry = temp_path("carried");
+  std::remove(pk.checkpoint.c_str());
+  {
+    Simulation killed(pk);
+    while (killed.time() < 56.0) killed.step(); // last checkpoint and carried copy: t = 45
+  }
+  std::remove(pk.checkpoint.c_str());
+  Parameters pr = pk;
+  pr.restart = pk.carry + ".ckpt";
+  pr.carry.clear(); // the copy at t = 45 stays for the second resumption below
+  Simulation resumed(pr);
+  EXPECT_EQ(resumed.steps_done(), 45000);
+  EXPECT_EQ(resumed.series_rounded_until(), 45.0);
+  resumed.run();
+  EXPECT_EQ(resumed.discs().x, whole.discs().x);
+  EXPECT_EQ(resumed.discs().omega, whole.discs().omega);
+  EXPECT_EQ(resumed.counters().removed, whole.counters().removed);
+
+  // the expected rows: the uninterrupted run's, those up to t = 45 as an archive keeps them
+  const auto expected = [](const sandpile::Series &s, const std::string &name) {
+    sandpile::write_series_archive(temp_path(name), s);
+    sandpile::Series a = sandpile::read_series(temp_path(name));
+    sandpile::Series e = s;
+    for (std::size_t c = 0; c < s.columns.size(); ++c)
+      for (std::size_t i = 0; i < s.rows() && s.columns[0][i] <= 45.0; ++i)
+        e.columns[c][i] = a.columns[c][i];
+    return e;
+  };
+  for (const auto &[got, want, name] :
+       {std::tuple{&resumed.top_series(), &whole.top_series(), "top"},
+        std::tuple{&resumed.energy_series(), &whole.energy_series(), "energy"}}) {
+    const sandpile::Series e = expected(*want, std::string("carry_expected_") + name + ".h5");
+    ASSERT_EQ(got->rows(), want->rows()) << name;
+    EXPECT_EQ(got->columns, e.columns) << name;
+    // the rounding is real: some row before t = 45 differs from the unrounded one
+    EXPECT_NE(got->columns, want->columns) << name;
+  }
+  bool stated = false;
+  for (const auto &[k, v] : run_parameters(resumed))
+    stated = stated || (k == "series_archive_precision_until" && v == "45");
+  EXPECT_TRUE(stated) << "the outputs do not say which rows are rounded";
+
+  // resumed from the carried copy, then killed after its own checkpoint (t = 60): that
+  // checkpoint keeps the rounding's extent, and the run ends with the same series
+  pr.checkpoint = temp_path("carry_again.ckpt");
+  std::remove(pr.checkpoint.c_str());
+  {
+    Simulation again(pr);
+    while (again.time() < 66.0) again.step();
+  }
+  Parameters pr2 = pr;
+  pr2.restart = pr.checkpoint;
+  Simulation twice(pr2);
+  EXPECT_EQ(twice.series_rounded_until(), 45.0);
+  twice.run();
+  EXPECT_EQ(twice.top_series().columns, resumed.top_series().columns);
+  EXPECT_EQ(twice.energy_series().columns, resumed.energy_series().columns);
+}
+
+// A copy taken in the transient, before the series have rows (an archive needs one), is a plain
+// checkpoint: the run resumed from it has the uninterrupted run's series bit for bit.
+TEST(Checkpoint, ACarriedCopyInTheTransientIsAPlainCheckpoint)
+{
+  Parameters p = restart_case(Mode::paper, "carry_transient");
+  p.transient = 25.0;
+  p.duration = 40.0;
+  Simulation whole(p);
+  whole.run();
+  Parameters pk = p;
+  pk.checkpoint = temp_path("carry_transient_run.ckpt");
+  pk.checkpoint_interval = 20.0;
+  pk.carry = temp_path("carry_transient");
+  write_all(pk.carry + ".top.h5", "left by an earlier run");
+  {
+    Simulation killed(pk);
+    while (killed.time() < 22.0) killed.step(); // the copy at t = 20
+  }
+  EXPECT_FALSE(std::ifstream(pk.carry + ".top.h5").good()) << "a stale archive was left";
+  Parameters pr = pk;
+  pr.restart = pk.carry + ".ckpt";
+  pr.carry.clear();
+  Simulation resumed(pr);
+  EXPECT_EQ(resumed.steps_done(), 20000);
+  EXPECT_LT(resumed.series_rounded_until(), 0.0);
+  resumed.run();
+  EXPECT_EQ(resumed.top_series().columns, whole.top_series().columns);
+  EXPECT_EQ(resumed.energy_series().columns, whole.energy_series().columns);
+}
+
+// A carried checkpoint needs both archives of its own copy: one missing, or one of another
+// copy (an earlier checkpoint's), is refused, naming the checkpoint and what is wrong; so is
+// --carry without checkpoints to write it with.
+TEST(Checkpoint, ACarriedCheckpointWithoutItsOwnArchivesIsRefused)
+{
+  Parameters p = restart_case(Mode::paper, "carry_bad");
+  p.duration = 40.0;
+  p.checkpoint = temp_path("carry_bad.ckpt");
+  p.checkpoint_interval = 10.0;
+  p.carry = temp_path("carry_bad");
+  const std::string first = temp_path("carry_first");
+  {
+    Simulation sim(p);
+    while (sim.time() < 15.0) sim.step(); // copy at t = 10
+    for (const char *ext : {".ckpt", ".top.h5", ".energy.h5"})
+      write_all(first + ext, read_all(p.carry + ext));
+    while (sim.time() < 25.0) sim.step(); // copy at t = 20
+  }
+  const auto expect_refused = [&p](const std::string &ckpt, const char *what) {
+    Parameters pr = p;
+    pr.restart = ckpt;
+    try {
+      Simulation sim(pr);
+      ADD_FAILURE() << "accepted a carried checkpoint with " << what;
+    } catch (const CheckpointError &e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(ckpt), std::string::npos) << e.what();
+    }
+  };
+  // the copy at t = 10 with the top series of the copy at t = 20
+  write_all(first + ".top.h5", read_all(p.carry + ".top.h5"));
+  expect_refused(first + ".ckpt", "not one copy");
+  std::remove((p.carry + ".energy.h5").c_str());
+  expect_refused(p.carry + ".ckpt", "carried series cannot be read");
+
+  Parameters no_checkpoints = restart_case(Mode::paper, "carry_alone");
+  no_checkpoints.carry = temp_path("carry_alone");
+  try {
+    no_checkpoints.validate();
+    ADD_FAILURE() << "--carry without checkpoints was accepted";
+  } catch (const ConfigError &e) {
+    EXPECT_NE(std::string(e.what()).find("carry"), std::string::npos) << e.what();
+  }
+}
+
+// A saved pile (--save-state) holds the state without the series: it starts a run as the
+// pile it was (the same discs), is far smaller than the run's checkpoint, and resumes nothing.
+TEST(Checkpoint, ASavedPileStartsRunsAndResumesNone)
+{
+  Parameters p = restart_case(Mode::paper, "pile");
+  p.duration = 40.0;
+  p.save_state = temp_path("saved.pile");
+  p.checkpoint = temp_path("pile_run.ckpt");
+  p.checkpoint_interval = 30.0;
+  p.output = temp_path("pile_run");
+  p.formats = "txt";
+  Simulation grown(p);
+  grown.run();
+  write_run_outputs(grown);
+  const std::string pile = read_all(p.save_state), ckpt = read_all(p.checkpoint);
+  // the checkpoint (t = 30) holds the series besides the state of fewer discs
+  Parameters at30 = p;
+  at30.restart = p.checkpoint;
+  const Simulation restored(at30);
+  const std::size_t series_bytes =
+      8 * (restored.top_series().rows() * restored.top_series().names.size() +
+           restored.energy_series().rows() * restored.energy_series().names.size());
+  ASSERT_GT(series_bytes, 4000u);
+  EXPECT_LT(pile.size() + series_bytes / 2, ckpt.size())
+      << pile.size() << " against " << ckpt.size() << " with " << series_bytes << " of series";
+
+  Parameters q = restart_case(Mode::paper, "from_pile");
+  q.initial = p.save_state;
+  Simulation started(q);
+  EXPECT_EQ(started.discs().x, grown.discs().x);
+  EXPECT_EQ(started.discs().vy, grown.discs().vy);
+  EXPECT_EQ(started.steps_done(), 0);
+  EXPECT_EQ(started.top_series().rows(), 0u);
+
+  Parameters r = q;
+  r.initial.clear();
+  r.restart = p.save_state;
+  try {
+    Simulation resumed(r);
+    ADD_FAILURE() << "a saved pile was resumed as a run";
+  } catch (const CheckpointError &e) {
+    EXPECT_NE(std::string(e.what()).find("a saved pile"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(p.save_state), std::string::npos) << e.what();
   }
 }

@@ -157,6 +157,84 @@ TEST(TinyCampaign, NothingRerunsOnceTheRawSeriesAreGone)
   EXPECT_NE(out.find("Nothing to be done"), std::string::npos) << out;
 }
 
+namespace {
+// A copy of the campaign's directory as a fresh clone holds it: no runs/ (series, piles,
+// checkpoints) and no Snakemake state, every file with one modification time (a checkout
+// writes them within moments, in no order that follows the workflow's).
+fs::path fresh_copy(const std::string &name)
+{
+  const fs::path to = dir.parent_path() / name;
+  fs::remove_all(to);
+  fs::create_directories(to);
+  for (const auto &entry : fs::directory_iterator(dir)) {
+    const std::string base = entry.path().filename().string();
+    if (base == "runs" || base == ".snakemake" || base == "carry") continue;
+    fs::copy(entry.path(), to / base, fs::copy_options::recursive);
+  }
+  const auto now = fs::file_time_type::clock::now();
+  for (const auto &entry : fs::recursive_directory_iterator(to))
+    fs::last_write_time(entry.path(), now);
+  return to;
+}
+} // namespace
+
+TEST(TinyCampaign, NothingRerunsOnAFreshCloneWithoutRunsOrCarry)
+{
+  // Without runs/ (series, checkpoints, logs): the piles are in results/ beside the points'
+  // archives, so Snakemake finds nothing to redo.
+  const fs::path fresh = fresh_copy("tiny-fresh-clone");
+  const auto out = snakemake_dry_run("workflow/tiny.yaml", fresh);
+  EXPECT_NE(out.find("Nothing to be done"), std::string::npos) << out;
+  fs::remove_all(fresh);
+}
+
+TEST(TinyCampaign, ACarriedRunFinishesOnAnotherMachineWithTheSameNumbers)
+{
+  // The DEM point, stopped at t = 200 of 350 on one machine, its carried copy (carry/, the
+  // state and the series so far as archives) committed and the point's results not: on a
+  // fresh clone, the workflow resumes the run from the copy, removes
+  // the copy once the point is archived, and gets the uninterrupted run's numbers (its
+  // analysis reads archives, which the copy's rounding of the first rows does not change).
+  const fs::path fresh = fresh_copy("tiny-carried");
+  fs::remove_all(fresh / "results" / dem_point);
+  const std::string dem = std::string(SANDPILE_TEST_BUILD) + "/bin/sandpile-dem";
+  const fs::path carry = fresh / "carry" / dem_point;
+  fs::create_directories(carry);
+  // workflow/tiny.yaml's point as the Snakefile's dem_run runs it, from the setup's committed
+  // pile, the run stopping at t = 250 (its last checkpoint and carried copy: t = 200)
+  const fs::path work = fresh / "elsewhere";
+  fs::create_directories(work);
+  auto [stopped, stop_out] =
+      run(dem +
+          " --mode paper --diameters continuous --coulomb truncate --floor-discs 80 --quiet"
+          " --initial " +
+          (fresh / "results/dem_truncate_continuous/pile.ckpt").string() +
+          " --transient 50 --duration 250 -T 2 -H 20 --seed 1 --checkpoint " +
+          (work / "run.ckpt").string() + " --checkpoint-interval 100 --carry " +
+          (carry / "run").string() + " -o " + (work / "run").string());
+  ASSERT_EQ(stopped, 0) << stop_out;
+  fs::remove_all(work);
+  ASSERT_TRUE(fs::exists(carry / "run.ckpt"));
+
+  const std::string cmd = std::string("cd ") + SANDPILE_TEST_REPO + " && " +
+                          SANDPILE_TEST_SNAKEMAKE + " --cores 1 results/" + dem_point +
+                          "/summary.json --configfile workflow/tiny.yaml" + " --directory " +
+                          fresh.string() + " --config build=" + SANDPILE_TEST_BUILD;
+  auto [status, out] = run(cmd);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_EQ(out.find("rule dem_pile"), std::string::npos) << "a pile was grown:\n" << out;
+  EXPECT_EQ(out.find("rule lammps"), std::string::npos) << "the LAMMPS point was redone:\n" << out;
+  EXPECT_NE(slurp(fresh / "results" / dem_point / "run.log").find("(carried)"), std::string::npos);
+  EXPECT_FALSE(fs::exists(carry)) << "the carried copy outlived the point's archive";
+
+  const auto again = nlohmann::json::parse(slurp(fresh / "results" / dem_point / "summary.json"));
+  const auto once = summary(dem_point);
+  for (const char *part : {"spectrum", "switching", "avalanches", "conditional"})
+    EXPECT_EQ(again[part], once[part]) << part;
+  EXPECT_EQ(again["parameters"]["series_archive_precision_until"], "200");
+  fs::remove_all(fresh);
+}
+
 TEST(PaperCampaign, DryRunListsEveryPointOfTheIssue)
 {
   const fs::path empty = dir.parent_path() / "paper-dry-run";

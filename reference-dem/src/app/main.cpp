@@ -58,6 +58,13 @@ int stopped(const sandpile::dem::Simulation &sim, int signo)
                  "sandpile-dem: checkpoint written to %s; resume with the same command and "
                  "--restart %s (the workflow does this itself)\n",
                  p.checkpoint.c_str(), p.checkpoint.c_str());
+    if (!p.carry.empty()) {
+      save_carried_checkpoint(sim, p.carry);
+      std::fprintf(stderr,
+                   "sandpile-dem: its carried copy written to %s.ckpt, .top.h5 and .energy.h5 "
+                   "(to resume elsewhere: --restart %s.ckpt)\n",
+                   p.carry.c_str(), p.carry.c_str());
+    }
   } else {
     std::fprintf(stderr, "sandpile-dem: no --checkpoint was given: this run cannot be resumed\n");
   }

@@ -2,12 +2,20 @@
 // writing and reading its own part; the checks of a resumed run against its parameters.
 #include "engine/checkpoint.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <utility>
 #include <variant>
 #include <vector>
+
+#include <unistd.h>
+
+#include <sandpile/series_archive.hpp>
 
 #include "archive/binary.hpp"
 #include "engine/simulation.hpp"
@@ -18,6 +26,14 @@ namespace sandpile::dem {
 namespace {
 constexpr std::uint64_t payload_tag_state = 0x5354415445ULL; // "STATE"
 constexpr std::uint64_t payload_tag_run = 0x52554eULL;       // "RUN"
+// the run block of a run resumed from a carried checkpoint: the series, then the time up to
+// which their rows hold the archive's precision
+constexpr std::uint64_t payload_tag_run_rounded = 0x52554e52ULL; // "RUNR"
+// the run block of a carried checkpoint: each series' row count and last time, the series in
+// archives beside the file
+constexpr std::uint64_t payload_tag_run_archived = 0x52554e41ULL; // "RUNA"
+// in place of the run block: a saved pile (--save-state), the state block alone
+constexpr std::uint64_t payload_tag_pile = 0x50494c45ULL; // "PILE"
 
 void put_series(BinaryWriter &w, const sandpile::Series &s)
 {
@@ -36,6 +52,51 @@ void get_series(BinaryReader &r, sandpile::Series &s)
   for (std::size_t c = 0; c < s.columns.size(); ++c)
     for (double v : s.columns[c])
       if (!std::isfinite(v)) r.fail("series column '" + s.names[c] + "' holds a non-finite value");
+}
+
+// A carried checkpoint keeps, of each series, its row count and last time (0 if empty), which
+// the archives read beside it must match.
+void put_series_extent(BinaryWriter &w, const sandpile::Series &s)
+{
+  w.put<std::uint64_t>(s.rows());
+  w.put<double>(s.rows() > 0 ? s.columns[0].back() : 0.0);
+}
+struct SeriesExtent {
+  std::uint64_t rows = 0;
+  double last_time = 0.0;
+};
+SeriesExtent get_series_extent(BinaryReader &r)
+{
+  SeriesExtent e;
+  e.rows = r.get<std::uint64_t>();
+  e.last_time = r.get<double>();
+  return e;
+}
+
+// <prefix>.ckpt -> <prefix>: the carried checkpoint's archives are <prefix>.top.h5, .energy.h5
+std::string carried_prefix_of(const std::string &checkpoint_path)
+{
+  const std::string ext = ".ckpt";
+  if (checkpoint_path.size() > ext.size() &&
+      checkpoint_path.compare(checkpoint_path.size() - ext.size(), ext.size(), ext) == 0)
+    return checkpoint_path.substr(0, checkpoint_path.size() - ext.size());
+  return checkpoint_path;
+}
+
+// Fills `into` (names set) from the archive at `path`, which must hold the same columns.
+void read_archived_series(const std::string &checkpoint_path, const std::string &path,
+                          sandpile::Series &into)
+{
+  sandpile::Series s;
+  try {
+    s = sandpile::read_series_hdf5(path);
+  } catch (const std::exception &e) {
+    throw CheckpointError(checkpoint_path + ": its carried series cannot be read: " + e.what());
+  }
+  if (s.names != into.names)
+    throw CheckpointError(checkpoint_path + ": carried series " + path +
+                          " has other columns than this run's series");
+  into.columns = std::move(s.columns);
 }
 } // namespace
 
@@ -57,18 +118,41 @@ void get_series(BinaryReader &r, sandpile::Series &s)
 //     Feeder (feed/feeder.hpp): the 4 words of the random generator
 //     Population: insert_pending; the queued disc
 //     Simulation: the top and energy series
-void Simulation::write_checkpoint(BinaryWriter &w) const
+//   The run block's tag says where the series are:
+//     "RUN"  the series, as above
+//     "RUNR" the series, then the time up to which their rows hold the archive's precision (a
+//            run resumed from a carried checkpoint)
+//     "RUNA" a carried checkpoint: for the top and then the energy series, the row count and
+//            the last time (0 if empty); the series are in <prefix>.top.h5 and
+//            <prefix>.energy.h5 beside <prefix>.ckpt (series_archive.hpp's archives)
+//   A saved pile (--save-state) ends after the state block with the tag "PILE": it starts
+//   runs (--initial), it resumes none.
+void Simulation::write_state(BinaryWriter &w) const
 {
   w.put(payload_tag_state);
   population_.write_state(w);
   std::visit([&w](const auto &stepper) { stepper.write_state(w); }, stepper_);
-  w.put(payload_tag_run);
+}
+
+void Simulation::write_checkpoint(BinaryWriter &w, SeriesPlace place) const
+{
+  write_state(w);
+  const bool rounded = series_rounded_until_ >= 0.0;
+  w.put(place == SeriesPlace::archives ? payload_tag_run_archived
+        : rounded                      ? payload_tag_run_rounded
+                                       : payload_tag_run);
   w.put<std::int64_t>(step_);
   population_.write_counters(w);
   feeder_.write_run(w);
   population_.write_queue(w);
+  if (place == SeriesPlace::archives) {
+    put_series_extent(w, top_);
+    put_series_extent(w, energy_);
+    return;
+  }
   put_series(w, top_);
   put_series(w, energy_);
+  if (rounded) w.put<double>(series_rounded_until_);
 }
 
 void Simulation::read_state_block(BinaryReader &r)
@@ -83,17 +167,42 @@ void Simulation::read_state_block(BinaryReader &r)
   std::visit([&r, n](auto &stepper) { stepper.read_state(r, n); }, stepper_);
 }
 
-void Simulation::read_checkpoint(BinaryReader &r)
+void Simulation::read_checkpoint(BinaryReader &r, const ArchivedSeriesReader &read_archived)
 {
   read_state_block(r);
-  if (r.get<std::uint64_t>() != payload_tag_run) r.fail("run block missing");
+  const auto tag = r.get<std::uint64_t>();
+  if (tag == payload_tag_pile)
+    r.fail("a saved pile (--save-state), not the checkpoint of a run: start a run from it with "
+           "--initial");
+  if (tag != payload_tag_run && tag != payload_tag_run_rounded && tag != payload_tag_run_archived)
+    r.fail("run block missing");
   step_ = r.get<std::int64_t>();
   if (step_ < 0) r.fail("negative step " + std::to_string(step_));
   population_.read_counters(r);
   feeder_.read_run(r);
   population_.read_queue(r);
+  series_rounded_until_ = -1.0;
+  if (tag == payload_tag_run_archived) {
+    if (!read_archived) r.fail("a carried checkpoint, read where its archives are not known");
+    const SeriesExtent top = get_series_extent(r), energy = get_series_extent(r);
+    if (!r.at_end()) r.fail("trailing data after the run block");
+    read_archived(top_, energy_);
+    for (const auto &[series, extent] : {std::pair{&top_, top}, std::pair{&energy_, energy}})
+      if (series->rows() != extent.rows ||
+          (extent.rows > 0 && series->columns[0].back() != extent.last_time))
+        r.fail("its carried " + std::string(series == &top_ ? "top" : "energy") + " series holds " +
+               std::to_string(series->rows()) + " rows, the checkpoint " +
+               std::to_string(extent.rows) +
+               ": they are not one copy (cut while being written, or files of two copies)");
+    series_rounded_until_ = std::max(top.last_time, energy.last_time);
+    return;
+  }
   get_series(r, top_);
   get_series(r, energy_);
+  if (tag == payload_tag_run_rounded) {
+    series_rounded_until_ = r.get<double>();
+    if (!(series_rounded_until_ >= 0.0)) r.fail("negative time of the rounded series rows");
+  }
   if (!r.at_end()) r.fail("trailing data after the run block");
 }
 
@@ -103,12 +212,21 @@ void Simulation::read_saved_pile(BinaryReader &r)
   population_.start_from_saved(r);
 }
 
-std::string checkpoint_payload(const Simulation &sim)
+namespace {
+// Every payload starts with the parameters, "key=value\n" lines.
+BinaryWriter payload_with_parameters(const Simulation &sim)
 {
   BinaryWriter w;
   std::ostringstream params;
   for (const auto &[k, v] : sim.params().to_pairs()) params << k << '=' << v << '\n';
   w.put(params.str());
+  return w;
+}
+} // namespace
+
+std::string checkpoint_payload(const Simulation &sim)
+{
+  BinaryWriter w = payload_with_parameters(sim);
   sim.write_checkpoint(w);
   return w.bytes;
 }
@@ -116,6 +234,58 @@ std::string checkpoint_payload(const Simulation &sim)
 void save_checkpoint(const Simulation &sim, const std::string &path)
 {
   write_checkpoint_file(path, checkpoint_payload(sim));
+}
+
+void save_pile(const Simulation &sim, const std::string &path)
+{
+  BinaryWriter w = payload_with_parameters(sim);
+  sim.write_state(w);
+  w.put(payload_tag_pile);
+  write_checkpoint_file(path, w.bytes);
+}
+
+void save_carried_checkpoint(const Simulation &sim, const std::string &prefix)
+{
+  // Before the first rows of both series (in the transient) there is nothing to archive (an
+  // archive holds at least one row): the copy is then a plain checkpoint, and archives an
+  // earlier run left under the prefix are removed.
+  if (sim.top_series().rows() == 0 || sim.energy_series().rows() == 0) {
+    write_checkpoint_file(prefix + ".ckpt", checkpoint_payload(sim));
+    std::remove((prefix + ".top.h5").c_str());
+    std::remove((prefix + ".energy.h5").c_str());
+    return;
+  }
+  BinaryWriter w = payload_with_parameters(sim);
+  sim.write_checkpoint(w, Simulation::SeriesPlace::archives);
+  // The three files are written under staging names, then renamed: the copy is whole unless
+  // cut between the renames, which a restart finds (the extents disagree) and says.
+  const std::string stage = ".staged." + std::to_string(::getpid());
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {prefix + ".top.h5" + stage, prefix + ".top.h5"},
+      {prefix + ".energy.h5" + stage, prefix + ".energy.h5"},
+      {prefix + ".ckpt" + stage, prefix + ".ckpt"}};
+  const auto discard = [&files] {
+    for (const auto &f : files) std::remove(f.first.c_str());
+  };
+  try {
+    for (const sandpile::Series *series : {&sim.top_series(), &sim.energy_series()}) {
+      sandpile::Series s = *series;
+      s.parameters = {{"carried_checkpoint", prefix + ".ckpt"},
+                      {"step", std::to_string(sim.steps_done())}};
+      sandpile::write_series_archive(files[series == &sim.top_series() ? 0 : 1].first, s);
+    }
+    write_checkpoint_file(files[2].first, w.bytes);
+  } catch (...) {
+    discard();
+    throw;
+  }
+  for (const auto &[from, to] : files)
+    if (std::rename(from.c_str(), to.c_str()) != 0) {
+      const int err = errno;
+      discard();
+      throw std::runtime_error(to + ": cannot rename the carried copy into place (" +
+                               std::strerror(err) + ")");
+    }
 }
 
 void restore_checkpoint(Simulation &sim, const std::string &path)
@@ -136,7 +306,11 @@ void restore_checkpoint(Simulation &sim, const std::string &path)
         throw CheckpointError(path + ": checkpoint was written with " + key + " = " + value +
                               ", this run has " + key + " = " + v);
   }
-  sim.read_checkpoint(r);
+  const std::string prefix = carried_prefix_of(path);
+  sim.read_checkpoint(r, [&](sandpile::Series &top, sandpile::Series &energy) {
+    read_archived_series(path, prefix + ".top.h5", top);
+    read_archived_series(path, prefix + ".energy.h5", energy);
+  });
   if (sim.steps_done() > sim.total_steps())
     throw CheckpointError(path + ": checkpoint is at step " + std::to_string(sim.steps_done()) +
                           ", beyond the end of this run (" + std::to_string(sim.total_steps()) +

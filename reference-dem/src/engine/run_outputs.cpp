@@ -41,7 +41,9 @@ std::vector<std::pair<std::string, std::string>> run_parameters(const Simulation
       {"floor_mass_rule", "literal (floor disc mass 1 in m_r)"},
   };
   for (const auto &kv : p.to_pairs()) {
-    if (kv.first == "restart" || kv.first == "checkpoint" || kv.first == "output") continue;
+    if (kv.first == "restart" || kv.first == "checkpoint" || kv.first == "carry" ||
+        kv.first == "output")
+      continue;
     bool present = false;
     for (const auto &o : out) present = present || o.first == kv.first;
     if (!present) out.push_back(kv);
@@ -53,6 +55,9 @@ std::vector<std::pair<std::string, std::string>> run_parameters(const Simulation
   out.emplace_back("discs_present", std::to_string(sim.discs().mobile()));
   out.emplace_back("overlaps_at_release", std::to_string(c.overlaps));
   out.emplace_back("end_time", fmt(sim.time()));
+  // resumed from a carried checkpoint: the rows up to then hold the archive's precision
+  if (sim.series_rounded_until() >= 0.0)
+    out.emplace_back("series_archive_precision_until", fmt(sim.series_rounded_until()));
   return out;
 }
 
@@ -95,6 +100,8 @@ void check_outputs_writable(const Parameters &p)
       paths.push_back(p.output + kind + (f == "txt" ? ".txt" : ".h5"));
   for (const std::string *q : {&p.checkpoint, &p.save_state, &p.write_final, &p.write_lammps_data})
     if (!q->empty()) paths.push_back(*q);
+  if (!p.carry.empty())
+    for (const char *ext : {".ckpt", ".top.h5", ".energy.h5"}) paths.push_back(p.carry + ext);
   for (const auto &path : paths) {
     const std::string probe = path + ".probe." + std::to_string(::getpid());
     std::FILE *file = std::fopen(probe.c_str(), "wb");
@@ -129,7 +136,7 @@ void write_run_outputs(const Simulation &sim)
         [](const std::string &) {});
     if (!p.save_state.empty()) {
       staged.emplace_back(p.save_state + stage, p.save_state);
-      save_checkpoint(sim, staged.back().first);
+      save_pile(sim, staged.back().first);
     }
     if (!p.write_final.empty()) {
       staged.emplace_back(p.write_final + stage, p.write_final);

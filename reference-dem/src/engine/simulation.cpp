@@ -160,8 +160,10 @@ void Simulation::after_step()
   }
   if (dump_steps_ > 0 && step_ % dump_steps_ == 0 && step_ > transient_steps_)
     dump_.write_frame(step_, discs());
-  if (checkpoint_steps_ > 0 && step_ % checkpoint_steps_ == 0 && step_ < total_steps_)
+  if (checkpoint_steps_ > 0 && step_ % checkpoint_steps_ == 0 && step_ < total_steps_) {
     save_checkpoint(*this, params_.checkpoint);
+    if (!params_.carry.empty()) save_carried_checkpoint(*this, params_.carry);
+  }
 }
 
 void Simulation::run(const std::function<void(const Simulation &)> &progress)

@@ -76,10 +76,20 @@ public:
   const Feeder &feeder() const { return feeder_; }
 
   // The checkpoint's blocks, each component writing and reading its own part (the format and
-  // the file are in engine/checkpoint.{hpp,cpp}): the state block and the run block.
-  void write_checkpoint(BinaryWriter &w) const;
-  // Resume: both blocks.
-  void read_checkpoint(BinaryReader &r);
+  // the file are in engine/checkpoint.{hpp,cpp}): the state block and the run block. The run
+  // block holds the series (SeriesPlace::payload), or, in a carried checkpoint, only their row
+  // counts and last times, the series being kept in archives beside it (SeriesPlace::archives).
+  enum class SeriesPlace { payload, archives };
+  // The state block alone (a saved pile's).
+  void write_state(BinaryWriter &w) const;
+  void write_checkpoint(BinaryWriter &w, SeriesPlace place = SeriesPlace::payload) const;
+  // Resume: both blocks. For a carried checkpoint `read_archived` is called to fill the two
+  // series (names set, columns empty) from their archives; it must be given for one.
+  using ArchivedSeriesReader = std::function<void(sandpile::Series &top, sandpile::Series &energy)>;
+  void read_checkpoint(BinaryReader &r, const ArchivedSeriesReader &read_archived = {});
+  // For a run resumed from a carried checkpoint: the series rows up to this time hold the
+  // archive's precision (series_archive.hpp), not the run's own (negative: none).
+  double series_rounded_until() const { return series_rounded_until_; }
   // A saved pile: the state block only; the run (time, series, counters, random numbers) starts
   // afresh and the list is rebuilt on the first step.
   void read_saved_pile(BinaryReader &r);
@@ -104,6 +114,7 @@ private:
   double inv_dt_whole_ = 0.0; // 1/dt if that is a whole number (exact sample times), else 0
   long last_n_pile_ = 0;
   sandpile::Series top_, energy_;
+  double series_rounded_until_ = -1.0;
   std::vector<char> in_pile_; // observe(): pile membership, kept to reuse its storage
 };
 

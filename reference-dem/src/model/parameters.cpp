@@ -166,7 +166,8 @@ const std::vector<Key> &keys()
        SPD_STRING(formats, "LIST")},
       {"initial", "", false, "start from this state file or checkpoint",
        SPD_STRING(initial, "FILE")},
-      {"save_state", "", false, "write the final pile as a checkpoint-format file",
+      {"save_state", "", false,
+       "write the final pile (its state, without the series) to start runs from (--initial)",
        SPD_STRING(save_state, "FILE")},
       {"write_final", "", false, "write the final disc state as text",
        SPD_STRING(write_final, "FILE")},
@@ -181,6 +182,11 @@ const std::vector<Key> &keys()
        SPD_DOUBLE(checkpoint_interval)},
       {"restart", "", false, "resume from this checkpoint (initial is then ignored)",
        SPD_STRING(restart, "FILE")},
+      {"carry", "", false,
+       "with every checkpoint, a compact copy for moving the run to another machine: "
+       "PREFIX.ckpt, and the series so far at archive precision in PREFIX.top.h5 and "
+       "PREFIX.energy.h5 (resume with --restart PREFIX.ckpt)",
+       SPD_STRING(carry, "PREFIX")},
   };
   return table;
 }
@@ -308,6 +314,9 @@ void Parameters::validate() const
     if (checkpoint.empty())
       throw ConfigError("checkpoint_interval: set, but no checkpoint file given (--checkpoint)");
   }
+  if (!carry.empty() && !(checkpoint_interval > 0.0))
+    throw ConfigError("carry: a carried copy is written with each checkpoint, but "
+                      "checkpoint_interval is 0 (set --checkpoint and --checkpoint-interval)");
   if (duration > 0.0) steps_in(duration, "duration");
   if (output.empty()) throw ConfigError("output: empty prefix");
   std::stringstream fs(formats);

@@ -73,15 +73,16 @@ struct Parameters {
   std::string output = "sandpile";  // series go to <output>.top.txt, <output>.energy.txt, .h5
   std::string formats = "txt,h5";   // any of txt, h5
   std::string initial;              // start from this state (text state file or checkpoint)
-  std::string save_state;           // write a checkpoint-format pile here at the end
+  std::string save_state;           // write the final pile here (a saved pile, for --initial)
   std::string write_final;          // write the final disc state as text here
   std::string write_lammps_data;    // write the final state as a LAMMPS data file here
   std::string checkpoint;           // checkpoint file (written every checkpoint_interval)
   double checkpoint_interval = 0.0; // simulated time between checkpoints; 0 = off
-  std::string restart;              // resume from this checkpoint
-  std::string dump;                 // LAMMPS-style snapshot file (empty: none)
-  double dump_interval = 0.0;       // simulated time between snapshots; 0 = off
-  int progress = -1;                // -1 auto (stderr is a terminal), 0 off, 1 on
+  std::string restart;              // resume from this checkpoint (or a carried one)
+  std::string carry;          // with every checkpoint, a compact copy to move the run elsewhere
+  std::string dump;           // LAMMPS-style snapshot file (empty: none)
+  double dump_interval = 0.0; // simulated time between snapshots; 0 = off
+  int progress = -1;          // -1 auto (stderr is a terminal), 0 off, 1 on
 
   // Throws ConfigError naming the first inconsistent value.
   void validate() const;
