@@ -32,6 +32,9 @@ from points import fnum  # noqa: E402
 from tables import pm  # noqa: E402
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+# the paper's plateau of alpha (T = 20..80, Fig. 4(b)): what alpha stays at if it does not
+# approach -2
+PLATEAU = -1.43
 
 
 def collapse(coll):
@@ -47,6 +50,47 @@ def collapse(coll):
     _, chi2_t, dof_t = stats.weighted_fit([math.log(p["T"]) for p in coll], ys, es, deg)
     one, one_t = stats.consistent(chi2, dof), stats.consistent(chi2_t, dof_t)
     return deg, chi2, dof, one, chi2_t, dof_t, one_t
+
+
+def conjecture_verdict(w, large, context, big):
+    """Part A's verdict: each large-T point against -2 and the plateau, and the trend of alpha
+    in ln T from T = 20 on (the plateau's start), over every point there is."""
+    done = [p for p in large if p["summary"]]
+    if not done:
+        return
+    parts = []
+    for p in done:
+        al, err, dof = pts.alpha(p)
+        v = stats.conjecture_verdict(al, err, dof, -2.0, PLATEAU).split(" (")[0]
+        parts.append(f"T = {fnum(p['T'])}: {pm(al, err)}, {v}")
+    w("**Verdict.** " + "; ".join(parts) + ".")
+    trend = sorted(r for r in context + big if r[0] >= 20)
+    if len(trend) >= 3:
+        xs = [math.log(t) for t, _, _ in trend]
+        ys = [a for _, a, _ in trend]
+        es = [e for _, _, e in trend]
+        slope, se = stats.weighted_slope(xs, ys, es)
+        coef, chi2, dof = stats.weighted_fit(xs, ys, es, 1)
+        ts = ", ".join(fnum(t) for t, _, _ in trend)
+        line = (f"Over T = {ts}, alpha as a line in ln T falls by {-slope:.3f} ± {se:.3f} per "
+                f"e-fold of T (chi2 / dof = {chi2:.1f} / {dof}): ")
+        if stats.resolved(slope, se, max(dof, 1)) and slope < 0:
+            t_2 = math.exp((-2.0 - coef[0]) / coef[1])
+            line += (f"alpha keeps steepening past the plateau; the line would reach -2 near "
+                     f"T = {t_2:.3g}.")
+        else:
+            line += "no steepening beyond the plateau is resolved at 95 %."
+        w("")
+        w(line)
+    if any("not resolved" in stats.conjecture_verdict(*pts.alpha(p), -2.0, PLATEAU)
+           for p in done):
+        w("")
+        shrink = stats.t975(3) / stats.t975(9) * math.sqrt(10 / 4)
+        w("A point that holds both -2 and the plateau cannot decide the conjecture: with M = 4 "
+          "segments its error (segment SD / 2, Student's t with 3 degrees of freedom) is too "
+          f"large; M = 10 segments would shrink the 95 % interval by a factor of about "
+          f"{shrink:.1f}.")
+    w("")
 
 
 def main(argv):
@@ -107,8 +151,9 @@ def main(argv):
       "T = 320, 1.1 decades; 1.4 at T = 160).")
     w("")
     large = [p for p in points if p["group"] == "large_T"]
-    L.extend(tables.header(["T", "T_s", "M", "alpha", "fit range", "Lorentzian f_c of x_top",
-                            "alpha against -2"]))
+    L.extend(tables.header(["T", "T_s", "M", "alpha", "fit range",
+                            "Lorentzian f_c of x_top (rms of log10 S about it)",
+                            f"-2 or the plateau {PLATEAU:g}?"]))
     for p in large:
         if not p["summary"]:
             w(tables.row([fnum(p["T"]), fnum(p["Ts"]), p["M"], "not run yet", "", "", ""]))
@@ -116,10 +161,10 @@ def main(argv):
         al, err, dof = pts.alpha(p)
         x = pts.spectrum(p)
         lor = x.get("lorentzian")
-        fc = f"{lor['f_c']:.3g}" if lor else "n/a"
+        fc = f"{lor['f_c']:.3g} ({lor['log_residual_rms']:.2f})" if lor else "n/a"
         w(tables.row([fnum(p["T"]), fnum(p["Ts"]), p["M"], pm(al, err),
                       f"{x['fit_fmin']:.3g}..{x['fit_fmax']:.3g}", fc,
-                      stats.verdict(al, err, dof, -2.0)]))
+                      stats.conjecture_verdict(al, err, dof, -2.0, PLATEAU)]))
     w("")
     context = []
     for path in sorted(glob.glob(os.path.join(a.results, "dem_truncate_continuous",
@@ -133,13 +178,15 @@ def main(argv):
         if p["summary"]:
             al, err, _ = pts.alpha(p)
             big.append((p["T"], al, err))
-    series = [("T_s = 10,000, M = 10 (the paper campaign)", "#1f4e9c", sorted(context)),
-              ("T_s = 40,000, M = 4", "#b5371f", sorted(big))]
-    fig = figures.figure_alpha_T([r for r in series if r[2]], os.path.join(img, "alpha_T.png"),
+    series = [("Ts10000_M10", "T_s = 10,000, M = 10 (the paper campaign)", "#1f4e9c",
+               sorted(context)),
+              ("Ts40000_M4", "T_s = 40,000, M = 4", "#b5371f", sorted(big))]
+    fig = figures.figure_alpha_T([r for r in series if r[3]], os.path.join(img, "alpha_T.png"),
                                  img)
     if fig:
         w(f"![alpha against T]({rel(fig)})")
         w("")
+    conjecture_verdict(w, large, context, big)
 
     # ---- B: the floor width and the avalanche time scales
     w("## B. What sets alpha: the floor width and the avalanche time scales")

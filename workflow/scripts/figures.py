@@ -226,12 +226,13 @@ plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlines pt 7 lw 1.5 lc r
 
 def figure_alpha_T(rows, out, data_dir):
     """alpha against T: the paper campaign's points (M = 10, T_s = 10,000) and the large-T ones.
-    ROWS: (name, colour, [(T, alpha, error)]) per series; the data files go to DATA_DIR."""
+    ROWS: (key, name, colour, [(T, alpha, error)]) per series; the data files go to DATA_DIR
+    as alpha_T_<key>.dat."""
     if not rows:
         return None
     series = []
-    for name, colour, values in rows:
-        path = os.path.join(data_dir, f"alpha_T_{name}.dat")
+    for key, name, colour, values in rows:
+        path = os.path.join(data_dir, f"alpha_T_{key}.dat")
         write_data(path, values)
         series.append(f"'{path}' u 1:2:3 w yerrorbars pt 7 ps 1.2 lc rgb '{colour}' t '{name}'")
     gnuplot(f"""

@@ -89,6 +89,24 @@ def verdict(ours, err, dof, reference, reference_err=0.0):
     return f"differs ({ours - reference:+.2f}, {n:.1f} σ; 95 % interval ±{t * sigma:.2f})"
 
 
+def conjecture_verdict(ours, err, dof, conjectured, alternative):
+    """A value against a conjectured one when another, the alternative, is what it would be if
+    the conjecture failed (alpha -> -2 at large T against the plateau): 'supports' when it
+    agrees with the conjecture and differs from the alternative, 'against' when it differs from
+    the conjecture, 'not resolved' when it agrees with both (95 % coverage, Student's t)."""
+    if ours is None or err is None or dof < 1:
+        return "not run yet"
+    t = t975(dof)
+    with_c = agrees(ours, err, dof, conjectured)
+    with_a = agrees(ours, err, dof, alternative)
+    interval = f"95 % interval {ours - t * err:.2f}..{ours + t * err:.2f}"
+    if with_c and not with_a:
+        return f"supports ({interval}: holds {conjectured:g}, not {alternative:g})"
+    if not with_c:
+        return f"against ({interval}: excludes {conjectured:g})"
+    return f"not resolved ({interval}: holds both {conjectured:g} and {alternative:g})"
+
+
 def resolved(diff, err, dof):
     """Whether a difference lies beyond its 95 % interval about zero (difference_verdict's
     'resolved')."""

@@ -17,6 +17,17 @@ import tables  # noqa: E402
 
 
 class Stats(unittest.TestCase):
+    def test_conjecture_verdict(self):
+        # M = 4 (3 dof, t = 3.182): -1.9 +- 0.05 holds -2 (interval -2.06..-1.74), not -1.43
+        self.assertTrue(stats.conjecture_verdict(-1.9, 0.05, 3, -2, -1.43).startswith("supports"))
+        # -1.41 +- 0.194: interval -2.03..-0.79 holds both
+        v = stats.conjecture_verdict(-1.41, 0.194, 3, -2, -1.43)
+        self.assertTrue(v.startswith("not resolved"), v)
+        self.assertIn("-2.03..-0.79", v)
+        # -1.5 +- 0.1: interval -1.82..-1.18 excludes -2
+        self.assertTrue(stats.conjecture_verdict(-1.5, 0.1, 3, -2, -1.43).startswith("against"))
+        self.assertEqual(stats.conjecture_verdict(None, 0.1, 3, -2, -1.43), "not run yet")
+
     def test_t_quantiles(self):
         self.assertAlmostEqual(stats.t975(1), 12.706)
         self.assertAlmostEqual(stats.t975(9), 2.262)
