@@ -54,42 +54,13 @@ RunInput run_input(py::handle top, py::handle energy, const AnalysisOptions &o)
   const auto path_or_empty = [](py::handle p) { return p.is_none() ? "" : path_string(p); };
   if ((top.is_none() || is_path(top)) && (energy.is_none() || is_path(energy)))
     return load_run(path_or_empty(top), path_or_empty(energy), o);
-  RunInput in;
-  if (!top.is_none()) {
-    auto c = checked_series(top, {o.x_column}, o.skip);
-    in.top = std::move(c.series);
-    in.top_dt = c.dt;
-    in.top_skipped = c.skipped;
-  }
-  if (!energy.is_none()) {
-    auto c = checked_series(
-        energy, {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)}, o.skip);
-    in.energy = std::move(c.series);
-    in.energy_dt = c.dt;
-    in.energy_skipped = c.skipped;
-  }
-  in.feed_interval = feed_interval_of(o.feed_interval, in.top, in.energy,
-                                      name_of(top.is_none() ? in.energy : in.top));
-  in.drop_height = o.drop_height;
-  for (const Series *s : {&in.top, &in.energy})
-    if (!in.drop_height && s->rows() > 0) in.drop_height = numeric_parameter(*s, "H");
-  return in;
-}
-
-// The summary's "inputs" as sandpile-analyze writes them: each file read (role -> path, a
-// Series object by its source), the skip time and the samples it dropped from each.
-nlohmann::json inputs_json(const std::vector<std::pair<std::string, const Series *>> &files,
-                           const std::vector<std::size_t> &skipped, const AnalysisOptions &o)
-{
-  nlohmann::json j = nlohmann::json::object();
-  nlohmann::json dropped = nlohmann::json::object();
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    j[files[i].first] = name_of(*files[i].second);
-    dropped[files[i].first] = skipped[i];
-  }
-  j["skip"] = o.skip;
-  j["skipped_samples"] = dropped;
-  return j;
+  std::optional<CheckedSeries> t, e;
+  if (!top.is_none()) t = checked_series(top, {o.x_column}, o.skip);
+  if (!energy.is_none())
+    e = checked_series(energy, {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)},
+                       o.skip);
+  const std::string name = t ? name_of(t->series) : e ? name_of(e->series) : std::string();
+  return run_input_of(std::move(t), std::move(e), o, name);
 }
 
 py::array_t<double> matrix_copy(const std::vector<std::vector<double>> &rows)
@@ -162,10 +133,10 @@ py::dict switching(py::handle energy, py::handle top, const py::dict &options)
   const AnalysisOptions o = analysis_options_from(options);
   RunInput in = run_input(top, energy, o);
   RunResults r = computed([&] { return analyze_run(in, o); });
-  std::vector<std::pair<std::string, const Series *>> files = {{"energy", &in.energy}};
+  std::vector<std::pair<std::string, std::string>> files = {{"energy", name_of(in.energy)}};
   std::vector<std::size_t> skipped = {in.energy_skipped};
   if (!top.is_none()) {
-    files.emplace_back("top", &in.top);
+    files.emplace_back("top", name_of(in.top));
     skipped.push_back(in.top_skipped);
   }
   const nlohmann::json summary = run_summary_json(r, o, inputs_json(files, skipped, o));
@@ -194,7 +165,7 @@ py::dict avalanches(py::handle energy, const py::dict &options)
   const RunInput in = run_input(py::none(), energy, o);
   const AvalancheStatistics a = computed([&] { return analyze_avalanches(in.energy, o); });
   nlohmann::json j = avalanches_json(a);
-  j["inputs"] = inputs_json({{"energy", &in.energy}}, {in.energy_skipped}, o);
+  j["inputs"] = inputs_json({{"energy", name_of(in.energy)}}, {in.energy_skipped}, o);
   py::dict d = to_python(j);
   std::vector<double> start, end, peak, work;
   for (const auto &e : a.events) {
@@ -226,9 +197,10 @@ py::object analyze(py::handle prefix, py::handle top, py::handle energy, const p
       energy.is_none() ? series_path_for(p, "energy") : path_string(energy);
   const RunInput in = computed([&] { return load_run(top_path, energy_path, o); });
   const RunResults r = computed([&] { return analyze_run(in, o); });
-  return to_python(run_summary_json(r, o,
-                                    inputs_json({{"top", &in.top}, {"energy", &in.energy}},
-                                                {in.top_skipped, in.energy_skipped}, o)));
+  return to_python(
+      run_summary_json(r, o,
+                       inputs_json({{"top", name_of(in.top)}, {"energy", name_of(in.energy)}},
+                                   {in.top_skipped, in.energy_skipped}, o)));
 }
 
 } // namespace

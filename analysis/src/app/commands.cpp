@@ -129,22 +129,6 @@ private:
   bool done_ = false;
 };
 
-// The summary's "inputs": the files read (role -> path), the --skip time and how many leading
-// samples it dropped from each file.
-nlohmann::json inputs_json(const std::vector<std::pair<std::string, std::string>> &files,
-                           const std::vector<std::size_t> &skipped, const AnalysisOptions &o)
-{
-  nlohmann::json j = nlohmann::json::object();
-  nlohmann::json dropped = nlohmann::json::object();
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    j[files[i].first] = files[i].second;
-    dropped[files[i].first] = skipped[i];
-  }
-  j["skip"] = o.skip;
-  j["skipped_samples"] = dropped;
-  return j;
-}
-
 // Which plots an analysis draws: none (--no-plots), every plot of a run (`run`), or the one
 // spectrum it computed (`spectrum`).
 enum class Plots { none, run, spectrum };

@@ -170,6 +170,20 @@ nlohmann::json avalanches_json(const AvalancheStatistics &a)
   return j;
 }
 
+nlohmann::json inputs_json(const std::vector<std::pair<std::string, std::string>> &files,
+                           const std::vector<std::size_t> &skipped, const AnalysisOptions &o)
+{
+  nlohmann::json j = nlohmann::json::object();
+  nlohmann::json dropped = nlohmann::json::object();
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    j[files[i].first] = files[i].second;
+    dropped[files[i].first] = skipped[i];
+  }
+  j["skip"] = o.skip;
+  j["skipped_samples"] = dropped;
+  return j;
+}
+
 nlohmann::json run_summary_json(const RunResults &r, const AnalysisOptions &options,
                                 const nlohmann::json &inputs)
 {

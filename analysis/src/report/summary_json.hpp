@@ -5,7 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace sandpile {
 
@@ -14,6 +17,11 @@ nlohmann::json switching_json(const RunResults &r, const AnalysisOptions &option
 nlohmann::json avalanches_json(const AvalancheStatistics &a);
 // The whole summary: {"sandpile_analyze_version", "inputs", "parameters", "T", "H",
 // "spectrum": {name: ...}, "switching": {...}, "conditional": {...}}.
+// The summary's "inputs": the files read (role -> path, or how a series in memory is named),
+// the skip time and how many leading samples it dropped from each.
+nlohmann::json inputs_json(const std::vector<std::pair<std::string, std::string>> &files,
+                           const std::vector<std::size_t> &skipped, const AnalysisOptions &o);
+
 nlohmann::json run_summary_json(const RunResults &r, const AnalysisOptions &options,
                                 const nlohmann::json &inputs);
 

@@ -94,28 +94,36 @@ std::optional<double> feed_interval_of(std::optional<double> given, const Series
   return T;
 }
 
+RunInput run_input_of(std::optional<CheckedSeries> top, std::optional<CheckedSeries> energy,
+                      const AnalysisOptions &options, const std::string &name)
+{
+  RunInput in;
+  if (top) {
+    in.top = std::move(top->series);
+    in.top_dt = top->dt;
+    in.top_skipped = top->skipped;
+  }
+  if (energy) {
+    in.energy = std::move(energy->series);
+    in.energy_dt = energy->dt;
+    in.energy_skipped = energy->skipped;
+  }
+  in.feed_interval = feed_interval_of(options.feed_interval, in.top, in.energy, name);
+  in.drop_height = pick(options.drop_height, in.top, in.energy, "H");
+  return in;
+}
+
 RunInput load_run(const std::string &top_path, const std::string &energy_path,
                   const AnalysisOptions &options)
 {
-  RunInput in;
-  if (!top_path.empty()) {
-    auto c = load_checked_series(top_path, {options.x_column}, options.skip);
-    in.top = std::move(c.series);
-    in.top_dt = c.dt;
-    in.top_skipped = c.skipped;
-  }
-  if (!energy_path.empty()) {
-    auto c = load_checked_series(energy_path,
+  std::optional<CheckedSeries> top, energy;
+  if (!top_path.empty()) top = load_checked_series(top_path, {options.x_column}, options.skip);
+  if (!energy_path.empty())
+    energy = load_checked_series(energy_path,
                                  {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)},
                                  options.skip);
-    in.energy = std::move(c.series);
-    in.energy_dt = c.dt;
-    in.energy_skipped = c.skipped;
-  }
-  in.feed_interval = feed_interval_of(options.feed_interval, in.top, in.energy,
-                                      top_path.empty() ? energy_path : top_path);
-  in.drop_height = pick(options.drop_height, in.top, in.energy, "H");
-  return in;
+  return run_input_of(std::move(top), std::move(energy), options,
+                      top_path.empty() ? energy_path : top_path);
 }
 
 SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequest &request,

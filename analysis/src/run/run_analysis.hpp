@@ -106,6 +106,12 @@ CheckedSeries check_series(Series s, const std::vector<std::string> &columns, do
 std::optional<double> feed_interval_of(std::optional<double> given, const Series &a,
                                        const Series &b, const std::string &what);
 
+// A run's input from its two checked series (load_checked_series, check_series; either may be
+// absent): the feed interval and the drop height from the options, else from the series'
+// parameters. `name` names the run in messages. Throws SeriesError.
+RunInput run_input_of(std::optional<CheckedSeries> top, std::optional<CheckedSeries> energy,
+                      const AnalysisOptions &options, const std::string &name);
+
 // Reads and checks `<prefix>.top.txt|.h5` and `<prefix>.energy.txt|.h5` (explicit paths win;
 // an empty path skips that series), then drops each series' first options.skip time units.
 // Throws SeriesError on any bad input.
