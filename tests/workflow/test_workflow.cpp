@@ -157,6 +157,20 @@ TEST(TinyCampaign, NothingRerunsOnceTheRawSeriesAreGone)
   EXPECT_NE(out.find("Nothing to be done"), std::string::npos) << out;
 }
 
+TEST(TinyCampaign, NoCarriedCopyOutlivesItsRun)
+{
+  // The pile and the DEM point each kept a carried copy while they ran (checkpoints every 100
+  // time units); both are removed once the pile is saved and the point archived.
+  ASSERT_TRUE(fs::exists(dir / "results/dem_truncate_continuous/pile.ckpt"));
+  std::vector<std::string> left;
+  if (fs::exists(dir / "carry"))
+    for (const auto &e : fs::recursive_directory_iterator(dir / "carry"))
+      if (e.is_regular_file()) left.push_back(e.path().string());
+  EXPECT_TRUE(left.empty()) << left.front();
+  EXPECT_NE(slurp(dir / "runs/dem_truncate_continuous/grow.log").find("steps in"),
+            std::string::npos);
+}
+
 namespace {
 // A copy of the campaign's directory as a fresh clone holds it: no runs/ (series, piles,
 // checkpoints) and no Snakemake state, every file with one modification time (a checkout
