@@ -36,5 +36,9 @@ groups:
   # decade and more), 4 segments each.
   - {name: large_T, engine: dem, coulomb: truncate, diameters: continuous,
      T: [160, 320], H: [20], seeds: [1], segments: 4, segment_length: 40000}
+  # M = 4 holds both -2 and the plateau at T = 160 and 320 (docs/beyond.md): the same runs
+  # continued to M = 10 (each from the M = 4 run's last checkpoint when it is in runs/).
+  - {name: large_T, engine: dem, coulomb: truncate, diameters: continuous,
+     T: [160, 320], H: [20], seeds: [1], segments: 10, segment_length: 40000}
 
 figures: {}

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -247,6 +248,53 @@ TEST(TinyCampaign, ACarriedRunFinishesOnAnotherMachineWithTheSameNumbers)
     EXPECT_EQ(again[part], once[part]) << part;
   EXPECT_EQ(again["parameters"]["series_archive_precision_until"], "200");
   fs::remove_all(fresh);
+}
+
+TEST(TinyCampaign, APointWithMoreSegmentsContinuesTheShorterRun)
+{
+  // The DEM point with a third segment (a config adding M = 3): the same run continued, it
+  // starts from the M = 2 run's last checkpoint (t = 300 of 350) instead of the pile, and its
+  // series up to the end of the M = 2 run are that run's, value for value.
+  const fs::path work = dir.parent_path() / "tiny-longer";
+  fs::remove_all(work);
+  fs::create_directories(work);
+  for (const char *part : {"results", "runs"})
+    fs::copy(dir / part, work / part, fs::copy_options::recursive);
+  const std::string longer = "dem_truncate_continuous/T2_H20_s1_M3";
+  {
+    // tiny.yaml with a group added to its list of groups (which the figures block follows)
+    std::string cfg = slurp(fs::path(SANDPILE_TEST_REPO) / "workflow/tiny.yaml");
+    const auto at = cfg.find("\nfigures:");
+    ASSERT_NE(at, std::string::npos);
+    cfg.insert(at + 1, "  - {name: longer, engine: dem, coulomb: truncate, diameters: continuous,\n"
+                       "     T: [2], H: [20], seeds: [1], segments: 3}\n");
+    std::ofstream(work / "longer.yaml") << cfg;
+  }
+  const std::string cmd = std::string("cd ") + SANDPILE_TEST_REPO + " && " +
+                          SANDPILE_TEST_SNAKEMAKE + " --cores 1 results/" + longer +
+                          "/summary.json --configfile " + (work / "longer.yaml").string() +
+                          " --directory " + work.string() +
+                          " --config build=" + SANDPILE_TEST_BUILD;
+  auto [status, out] = run(cmd);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_NE(slurp(work / "results" / longer / "run.log").find("the same run with fewer segments"),
+            std::string::npos);
+  for (const char *kind : {"top", "energy"}) {
+    SCOPED_TRACE(kind);
+    const std::string file = std::string("archive/run.") + kind + ".h5";
+    const sandpile::Series shorter =
+        sandpile::read_series((dir / "results" / dem_point / file).string());
+    const sandpile::Series whole =
+        sandpile::read_series((work / "results" / longer / file).string());
+    ASSERT_EQ(whole.names, shorter.names);
+    ASSERT_GT(whole.rows(), shorter.rows());
+    ASSERT_GT(shorter.rows(), 0U);
+    for (std::size_t c = 0; c < shorter.columns.size(); ++c)
+      EXPECT_TRUE(std::equal(shorter.columns[c].begin(), shorter.columns[c].end(),
+                             whole.columns[c].begin()))
+          << shorter.names[c];
+  }
+  fs::remove_all(work);
 }
 
 TEST(PaperCampaign, DryRunListsEveryPointOfTheIssue)

@@ -52,6 +52,15 @@ def collapse(coll):
     return deg, chi2, dof, one, chi2_t, dof_t, one_t
 
 
+def longest_per_T(large):
+    """(T, alpha, error) of the point with the most segments at each large T."""
+    best = {}
+    for p in large:
+        if p["summary"] and (p["T"] not in best or p["M"] > best[p["T"]]["M"]):
+            best[p["T"]] = p
+    return [(T, *pts.alpha(p)[:2]) for T, p in sorted(best.items())]
+
+
 def conjecture_verdict(w, large, context, big):
     """Part A's verdict: each large-T point against -2 and the plateau, and the trend of alpha
     in ln T from T = 20 on (the plateau's start), over every point there is."""
@@ -173,20 +182,22 @@ def main(argv):
             s = json.load(f)
         al, err, _ = pts.alpha_of(s["spectrum"]["x_top"])
         context.append((s["T"], al, err))
-    big = []
+    big = {}  # by M
     for p in large:
         if p["summary"]:
             al, err, _ = pts.alpha(p)
-            big.append((p["T"], al, err))
+            big.setdefault(p["M"], []).append((p["T"], al, err))
+    colours = {4: "#b5371f", 10: "#2a8a3a"}
     series = [("Ts10000_M10", "T_s = 10,000, M = 10 (the paper campaign)", "#1f4e9c",
-               sorted(context)),
-              ("Ts40000_M4", "T_s = 40,000, M = 4", "#b5371f", sorted(big))]
+               sorted(context))]
+    series += [(f"Ts40000_M{m}", f"T_s = 40,000, M = {m}", colours.get(m, "#7a3fa0"),
+                sorted(big[m])) for m in sorted(big)]
     fig = figures.figure_alpha_T([r for r in series if r[3]], os.path.join(img, "alpha_T.png"),
                                  img)
     if fig:
         w(f"![alpha against T]({rel(fig)})")
         w("")
-    conjecture_verdict(w, large, context, big)
+    conjecture_verdict(w, large, context, longest_per_T(large))
 
     # ---- B: the floor width and the avalanche time scales
     w("## B. What sets alpha: the floor width and the avalanche time scales")
