@@ -156,7 +156,14 @@ TEST(Archive, EveryColumnReadsBackWithinItsBoundAndExactOnesBitForBit)
   EXPECT_NE(back.parameter("archive")->find("n_pile int32 (exact)"), std::string::npos);
 }
 
-TEST(Archive, KOfEveryRowIsExactAndOnlyTiedRowsKeepMoreBits)
+ArchiveOptions without_floor()
+{
+  ArchiveOptions o;
+  o.energy_floor_exponent = ArchiveOptions::kNoEnergyFloor;
+  return o;
+}
+
+TEST(Archive, KOfEveryRowIsExactAndOnlyTiedRowsKeepMoreBitsWithoutAFloor)
 {
   const std::string dir = fresh_dir();
   const Series e = energy_series(40000, 2);
@@ -167,7 +174,7 @@ TEST(Archive, KOfEveryRowIsExactAndOnlyTiedRowsKeepMoreBits)
     if ((kl < kr) != (reference_rounding(kl, 12) < reference_rounding(kr, 12))) ++tied;
   }
   ASSERT_GT(tied, 1000u); // the series was built to have them
-  const auto st = write_series_archive(dir + "/run.energy.h5", e);
+  const auto st = write_series_archive(dir + "/run.energy.h5", e, without_floor());
   EXPECT_EQ(storage_of(st, "K_l").finer_rows, tied);
   EXPECT_EQ(storage_of(st, "K_r").finer_rows, tied);
   const Series back = read_series(dir + "/run.energy.h5");
@@ -186,13 +193,95 @@ TEST(Archive, KOfEveryRowIsExactAndOnlyTiedRowsKeepMoreBits)
   EXPECT_LT(fs::file_size(dir + "/run.energy.h5") * 2, fs::file_size(dir + "/plain.h5"));
 }
 
+// The floored rounding by another road: the step max(2^(E - bits), 2^floor) with E from frexp,
+// v / step rounded half away from zero by std::round.
+double reference_floored(double v, int bits, int floor_exponent)
+{
+  if (v == 0.0) return 0.0;
+  int e = 0;
+  std::frexp(v, &e); // |v| in [2^(e-1), 2^e)
+  const int step = std::max(e - 1 - bits, floor_exponent);
+  return std::ldexp(std::round(std::ldexp(v, -step)), step);
+}
+
+TEST(Archive, FlooredRoundingAgreesWithAnIndependentComputationAndKeepsItsBound)
+{
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> exponent(-40.0, 2.0);
+  for (int bits : {1, 8, 12, 23})
+    for (int floor_exponent : {-126, -40, -17, -5, 0}) {
+      const double floor = std::ldexp(1.0, floor_exponent);
+      for (int k = 0; k < 20000; ++k) {
+        const double v = std::pow(10.0, exponent(rng)) * (k % 2 ? 1.0 : -1.0);
+        const double r = sandpile::round_to_float32_floored(v, bits, floor_exponent, "test");
+        ASSERT_EQ(double_bits(r), double_bits(reference_floored(v, bits, floor_exponent)))
+            << v << " " << bits << " " << floor_exponent;
+        ASSERT_EQ(static_cast<double>(static_cast<float>(r)), r) << "not a float32: " << r;
+        const double step = std::max(std::ldexp(1.0, std::ilogb(v) - bits), floor);
+        ASSERT_LE(std::fabs(r - v), step / 2) << v;
+        if (std::fabs(v) >= std::ldexp(floor, bits)) // relative there, as without the floor
+          ASSERT_EQ(double_bits(r), double_bits(round_to_float32(v, bits, "test"))) << v;
+        else // a multiple of the floor step
+          ASSERT_EQ(std::fmod(r, floor), 0.0) << r;
+      }
+    }
+  // below half the floor step a value becomes 0; half of it goes away from zero
+  EXPECT_EQ(sandpile::round_to_float32_floored(0.49 * std::ldexp(1.0, -17), 12, -17, "t"), 0.0);
+  EXPECT_EQ(sandpile::round_to_float32_floored(0.5 * std::ldexp(1.0, -17), 12, -17, "t"),
+            std::ldexp(1.0, -17));
+}
+
+TEST(Archive, WithAFloorKStaysExactByRaisingTheLargerOfATiedPairOneStep)
+{
+  const std::string dir = fresh_dir();
+  const Series e = energy_series(40000, 12); // 10 decades: most values below 2^12 F
+  ArchiveOptions o;                          // the default: B = 12, F = 2^-19
+  ASSERT_EQ(o.energy_floor_exponent, -19);
+  std::size_t tied = 0;
+  for (std::size_t i = 0; i < e.rows(); ++i) {
+    const double kl = e.columns[1][i], kr = e.columns[2][i];
+    // K = +1 where K_l < K_r: a tie loses it there only (where K_l > K_r it is -1 anyway)
+    tied += kl < kr && reference_floored(kl, 12, -19) == reference_floored(kr, 12, -19);
+  }
+  ASSERT_GT(tied, 3000u);
+  const auto st = write_series_archive(dir + "/run.energy.h5", e, o);
+  EXPECT_EQ(storage_of(st, "K_l").raised_rows, tied);
+  EXPECT_EQ(storage_of(st, "K_l").finer_rows, 0u);
+  const Series back = read_series(dir + "/run.energy.h5");
+  std::size_t raised = 0;
+  for (std::size_t i = 0; i < e.rows(); ++i) {
+    const double kl = e.columns[1][i], kr = e.columns[2][i];
+    const double bl = back.columns[1][i], br = back.columns[2][i];
+    ASSERT_EQ(kl < kr, bl < br) << "K changed at row " << i;
+    const double gl = reference_floored(kl, 12, -19), gr = reference_floored(kr, 12, -19);
+    if (gl != gr || kl > kr) { // K kept by the plain floored rounding of both
+      ASSERT_EQ(bl, gl) << i;
+      ASSERT_EQ(br, gr) << i;
+      continue;
+    }
+    ++raised; // the smaller stays, the larger is one step above it, within 5/2 of its step
+    const double low = std::min(bl, br), high = std::max(bl, br), larger = std::max(kl, kr);
+    ASSERT_EQ(low, gl) << i;
+    ASSERT_GT(high, low);
+    const double step_larger =
+        std::max(std::ldexp(1.0, std::ilogb(larger) - 12), std::ldexp(1.0, -19));
+    ASSERT_LE(high - larger, 2.5 * step_larger) << i;
+    ASSERT_LE(storage_of(st, "K_l").bound(larger, true), 2.5 * step_larger);
+  }
+  EXPECT_EQ(raised, tied);
+  EXPECT_NE(back.parameter("archive")->find("floor step 2^-19"), std::string::npos);
+  // the floor is what makes the archive small: the same series without it is larger
+  write_series_archive(dir + "/unfloored.h5", e, without_floor());
+  EXPECT_LT(fs::file_size(dir + "/run.energy.h5") * 5, fs::file_size(dir + "/unfloored.h5") * 4);
+}
+
 TEST(Archive, RowsFloat32CannotTellApartKeepBothEnergiesExact)
 {
   const std::string dir = fresh_dir();
   Series e = energy_series(100, 3);
   e.columns[1][50] = 1.0;
   e.columns[2][50] = std::nextafter(1.0, 2.0); // K = +1, but float32 holds both as 1
-  const auto st = write_series_archive(dir + "/run.energy.h5", e);
+  const auto st = write_series_archive(dir + "/run.energy.h5", e, without_floor());
   EXPECT_EQ(storage_of(st, "K_l").type, ColumnStorage::Type::float64);
   EXPECT_EQ(storage_of(st, "K_r").type, ColumnStorage::Type::float64);
   const Series back = read_series(dir + "/run.energy.h5");
@@ -225,12 +314,17 @@ TEST(Archive, ValuesTheRulesCannotStoreAreRefusedAndNothingIsLeft)
   top.columns[4][2] = 3e9;
   expect_refused(top, {"top_id", "row 2", "int32"});
   Series e = energy_series(10, 5);
-  e.columns[1][3] = 1e-40;
-  expect_refused(e, {"bad.h5", "K_l", "row 3", "float32"});
+  e.columns[1][3] = 1e-40; // without a floor: below float32's normal range
+  expect_refused(e, {"bad.h5", "K_l", "row 3", "float32"}, without_floor());
   e = energy_series(10, 5);
   e.columns[2][4] = 1e39;
   expect_refused(e, {"K_r", "row 4", "float32"});
   ArchiveOptions o;
+  o.energy_floor_exponent = 1;
+  expect_refused(energy_series(10, 6), {"floor exponent", "-126 to 0", "1"}, o);
+  o.energy_floor_exponent = -127;
+  expect_refused(energy_series(10, 6), {"floor exponent", "-127"}, o);
+  o = {};
   o.energy_mantissa_bits = 24;
   expect_refused(energy_series(10, 6), {"1 to 23", "24"}, o);
   o.energy_mantissa_bits = 0;

@@ -730,6 +730,13 @@ TEST(Cli, AnArchiveIsWrittenWholeOrNotAtAll)
       run(dir, "archive " + dir + "/run --out " + dir + "/kept/run --energy-bits 30");
   EXPECT_EQ(bits.status, 2);
   expect_contains(bits.err, {"--energy-bits must be 1 to 23"});
+  for (const char *floor : {"3", "-127", "-17.5", "tiny"}) {
+    const Result f =
+        run(dir, "archive " + dir + "/run --out " + dir + "/kept/run --energy-floor=" + floor);
+    EXPECT_EQ(f.status, 2) << floor;
+    expect_contains(f.err, {"--energy-floor", floor});
+    expect_no_output(dir + "/kept");
+  }
   const Result no_out = run(dir, "archive " + dir + "/run");
   EXPECT_EQ(no_out.status, 2);
   expect_contains(no_out.err, {"--out"});

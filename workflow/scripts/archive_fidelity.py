@@ -2,16 +2,19 @@
 """docs/archive.md: what each point's archive keeps, what it costs, and what it changes.
 
   python3 workflow/scripts/archive_fidelity.py [--runs runs] [--results results]
-                                               [--build build] [--bits 12 10 8]
+                                               [--build build]
+                                               [--variants 12:-19 12:none 10:-19 ...]
                                                [--out docs/archive.md]
 
-For every point whose raw series are still in RUNS (RUNS/<setup>/<point>/run.{top,energy}.txt)
+For every point whose raw series are still in RUNS (RUNS/<setup>/<point>/run.{top,energy}.txt,
+or .h5: series files standing in for them, such as an earlier archive)
 and whose archive is in RESULTS, analyses the raw series with `sandpile-analyze all` (and the
-avalanches at the workflow's extra thresholds, as the workflow does), then archives them at each
-B of --bits and analyses that archive the same way, and compares every number: the largest
-relative change, which number it is, and how many change by more than 1e-6. The page also
-gives the sizes (raw text, the committed archive, the archive at each B) and the budget of all
-of results/. Takes about 10 s a point.
+avalanches at the workflow's extra thresholds, as the workflow does), then archives them with
+each variant of --variants (B:N, B mantissa bits of K_l and K_r and the floor step 2^N, or
+B:none for no floor; the first is what results/ keeps) and analyses that archive the same way,
+and compares every number: the largest relative change, which number it is, and how many change
+by more than 1e-6. The page also gives the sizes (raw text, the committed archive, the archive
+of each variant) and the budget of all of results/. Takes about 10 s a point and variant.
 """
 
 import argparse
@@ -70,6 +73,16 @@ def compare(raw, kept):
     return worst, where, above
 
 
+def rows_of(series):
+    """The rows of a series file, text or HDF5."""
+    if series.endswith(".h5"):
+        import h5py
+        with h5py.File(series, "r") as f:
+            return len(f["time"])
+    with open(series) as f:
+        return sum(1 for line in f if not line.startswith("#"))
+
+
 def size_mb(*paths):
     return sum(os.path.getsize(p) for p in paths) / 1e6
 
@@ -86,7 +99,8 @@ def main():
     ap.add_argument("--runs", default="runs")
     ap.add_argument("--results", default="results")
     ap.add_argument("--build", default="build")
-    ap.add_argument("--bits", type=int, nargs="+", default=[12, 10, 8])
+    ap.add_argument("--variants", nargs="+", default=["12:-19", "12:none", "12:-18", "12:-17",
+                                                      "10:-19"])
     ap.add_argument("--out", default="docs/archive.md")
     a = ap.parse_args()
     analyze = os.path.join(a.build, "bin", "sandpile-analyze")
@@ -95,7 +109,7 @@ def main():
     # results/ as it would be from the raw series, and from archives at each B: each compared
     # point's summary and avalanche files replaced by that analysis
     trees = {}
-    for name in ["raw"] + a.bits:
+    for name in ["raw"] + a.variants:
         trees[name] = os.path.join(work.name, str(name), "results")
         shutil.copytree(a.results, trees[name], ignore=shutil.ignore_patterns("archive"))
     for setup in sorted(os.listdir(a.results)):
@@ -105,25 +119,31 @@ def main():
         for point in sorted(os.listdir(sdir)):
             arch = os.path.join(sdir, point, "archive")
             raw = os.path.join(a.runs, setup, point)
-            top, energy = (os.path.join(raw, f"run.{k}.txt") for k in ("top", "energy"))
-            if not (os.path.isdir(arch) and os.path.isfile(top) and os.path.isfile(energy)):
+            # the raw series as the engine wrote them (text), or any series files standing in
+            # for them (HDF5: e.g. an earlier archive, to measure what archiving it again does)
+            top, energy = (next((f for f in (os.path.join(raw, f"run.{k}.{ext}")
+                                              for ext in ("txt", "h5")) if os.path.isfile(f)), "")
+                           for k in ("top", "energy"))
+            if not (os.path.isdir(arch) and top and energy):
                 continue
             segments = re.search(r"_M(\d+)", point).group(1)
             with tempfile.TemporaryDirectory() as tmp:
                 full = analyse(analyze, top, energy, segments, os.path.join(tmp, "raw"))
                 keep(os.path.join(tmp, "raw"), os.path.join(trees["raw"], setup, point))
                 row = {"point": f"{setup}/{point}",
-                       "rows": sum(1 for line in open(energy) if not line.startswith("#")),
+                       "rows": rows_of(energy),
                        "raw_mb": size_mb(top, energy),
                        "kept_mb": size_mb(*(os.path.join(arch, f"run.{k}.h5")
                                             for k in ("top", "energy"))),
                        "bits": {}}
-                for b in a.bits:
-                    prefix = os.path.join(tmp, f"b{b}", "run")
+                for b in a.variants:
+                    bits, floor = b.split(":")
+                    prefix = os.path.join(tmp, f"b{bits}_{floor}", "run")
                     subprocess.run([analyze, "archive", "--top", top, "--energy", energy,
-                                    "--out", prefix, "--energy-bits", str(b)], check=True,
+                                    "--out", prefix, "--energy-bits", bits,
+                                    f"--energy-floor={floor}"], check=True,
                                    stdout=subprocess.DEVNULL)
-                    out = os.path.join(tmp, f"b{b}", "analysis")
+                    out = os.path.join(tmp, f"b{bits}_{floor}", "analysis")
                     kept = analyse(analyze, prefix + ".top.h5", prefix + ".energy.h5", segments,
                                    out)
                     keep(out, os.path.join(trees[b], setup, point))
@@ -134,7 +154,7 @@ def main():
     pages = {name: beyond_page(tree, os.path.join(work.name, str(name), "page"))
              for name, tree in trees.items()}
     moved = {}
-    for b in a.bits:
+    for b in a.variants:
         moved[b] = [(x, y) for x, y in zip(pages["raw"], pages[b]) if x != y]
         if len(pages["raw"]) != len(pages[b]):
             moved[b].append((f"({len(pages['raw'])} lines)", f"({len(pages[b])} lines)"))
@@ -205,22 +225,40 @@ def write_page(a, rows, moved):
          "| time | float64 | exact |",
          "| n_pile, top_id, n_removed | int32 | exact (each value checked to be an integer) |",
          "| x_top, y_top | float32 | relative <= 2^-24 = 6e-8 |",
-         "| K_l, K_r | float32 rounded to B = 12 mantissa bits | relative <= 2^-13 = 1.2e-4; "
-         "a row where 12 bits would make K_l and K_r equal keeps 23, so K(t) = sign(K_r - K_l) "
-         "and everything computed from it (waiting times, D, alpha_K, P(K = -1 \\| x_top)) "
-         "is exact |",
+         "| K_l, K_r | float32, to the nearest multiple of the step max(2^(E-B), F) of a value "
+         "in 2^E..2^(E+1), B = 12 mantissa bits and the floor step F = 2^-19 = 1.9e-6 | "
+         "relative <= 2^-13 = 1.2e-4 above 2^12 F = 0.0078 (below the lowest avalanche "
+         "threshold, 0.01, where E = 0.02 ends one); absolute <= F/2 = 9.5e-7 below. In a row "
+         "where the "
+         "rounding would make K_l and K_r equal, the larger is raised one step (error <= 5/2 "
+         "of its step), so K(t) = sign(K_r - K_l) and everything computed from it (waiting "
+         "times, D, alpha_K, P(K = -1 \\| x_top)) is exact |",
+         "",
+         "Why a floor: an energy series spans 11 decades (1e-11 to 4 at T = 160), and a "
+         "relative rounding spends as many bits on 1e-10 as on an avalanche, though nothing "
+         "the analysis computes sees the difference. F = 2^-19 is the kinetic energy of a "
+         "disc of mass 0.6 moving at 0.0025 (1/2500 of sqrt(2 g H)); spectra are sums "
+         "of the series' values, dominated by the avalanches, and every threshold of the "
+         "avalanche rule lies where the relative bound holds. The table below shows what "
+         "each choice changes.",
          "",
          "## What they change",
          "",
          "Each point's raw series analysed as the workflow does (`all`, and `avalanches` at "
-         "E = 0.02 and 0.1), against the same analysis of its archive at B mantissa bits of "
-         "K_l and K_r (12 is what results/ keeps): the sizes of the two archive files, the "
+         "E = 0.02 and 0.1), against the same analysis of its archive with B mantissa bits of "
+         "K_l and K_r and the floor step F (B = 12, F = 2^-19 is what results/ keeps; F = none: "
+         "no floor, the rule results/ used before): the sizes of the two archive files, the "
          "largest relative change of any of the point's numbers, and how many change by more "
          "than 1e-6.",
          ""]
-    bits = a.bits
+    bits = a.variants
+
+    def label(v):
+        b, f = v.split(":")
+        return f"B = {b}, F = " + ("none" if f == "none" else f"2^{f}")
+
     head = "| point | energy rows | raw text MB | " + " | ".join(
-        f"B = {b}: MB, largest change, > 1e-6" for b in bits) + " |"
+        f"{label(b)}: MB, largest change, > 1e-6" for b in bits) + " |"
     L += [head, "|" + "---|" * (3 + len(bits))]
     for r in rows:
         cells = [f"`{r['point']}`", f"{r['rows']:,}", f"{r['raw_mb']:.1f}"]
@@ -230,19 +268,27 @@ def write_page(a, rows, moved):
         L.append("| " + " | ".join(cells) + " |")
     L += ["",
           "What the reports print: docs/beyond.md made from results/ with these points' "
-          "summaries from their raw series, and made with them from their archives at B bits, "
+          "summaries from their raw series, and made with them from their archives of each "
+          "variant, "
           "compared line by line:",
           ""]
     for b in bits:
         m = moved[b]
-        L.append(f"- B = {b}: " + ("identical, not one printed digit moves." if not m else
+        L.append(f"- {label(b)}: " + ("identical, not one printed digit moves." if not m else
                                    f"{len(m)} lines differ, e.g. raw `{m[0][0]}` against "
                                    f"`{m[0][1]}`."))
-    kept_digits = [b for b in bits if not moved[b]]
-    if kept_digits:
-        L += ["", f"The smallest B tried that moves no printed digit is {min(kept_digits)}; "
-              f"results/ keeps B = 12, whose largest change of any number, printed or not, is "
-              f"{max(r['bits'][12][1] for r in rows):.1e} relative." if 12 in bits and rows else ""]
+    if rows:
+        kept = bits[0]
+        unfloored = [v for v in bits if v.endswith(":none")]
+        text = (f"results/ keeps {label(kept)}: "
+                + ("it moves no printed digit" if not moved[kept] else "it MOVES printed digits")
+                + ", and its largest change of any number, printed or not, is "
+                f"{max(r['bits'][kept][1] for r in rows):.1e} relative")
+        if unfloored:
+            ratio = (sum(r["bits"][kept][0] for r in rows)
+                     / sum(r["bits"][unfloored[0]][0] for r in rows))
+            text += f"; its archives take {ratio:.2f} of the size with {label(unfloored[0])}"
+        L += ["", text + "."]
     L += ["",
           "## The budget",
           "",
@@ -251,8 +297,8 @@ def write_page(a, rows, moved):
           "An archive costs "
           f"{min(r['kept_mb'] * 1e6 / r['rows'] for r in rows):.2f} to "
           f"{max(r['kept_mb'] * 1e6 / r['rows'] for r in rows):.2f} bytes per energy row "
-          "(one row every 0.1 time units; the top series adds a row every time unit) at "
-          "B = 12." if rows else ""]
+          "(one row every 0.1 time units; the top series adds a row every time unit) as "
+          "results/ keeps them." if rows else ""]
     missing = points_without_archive(a.results)
     if missing and rows:
         per_row = max(r["kept_mb"] * 1e6 / r["rows"] for r in rows)

@@ -24,6 +24,7 @@
 #include <sandpile/io/hdf5_file.hpp>
 #include <sandpile/number.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -297,7 +298,7 @@ int command_avalanches(const std::vector<std::string> &argv)
 int command_archive(const std::vector<std::string> &argv)
 {
   cli::Spec spec;
-  spec.valued = {"top", "energy", "out", "energy-bits"};
+  spec.valued = {"top", "energy", "out", "energy-bits", "energy-floor"};
   const cli::Args a(argv, spec);
   if (a.positional().size() > 1) throw cli::UsageError("archive takes one PREFIX");
   const std::string prefix = a.positional().empty() ? "" : a.positional().front();
@@ -309,6 +310,16 @@ int command_archive(const std::vector<std::string> &argv)
     if (*v < 1 || *v > 23) throw cli::UsageError("--energy-bits must be 1 to 23");
     o.energy_mantissa_bits = static_cast<int>(*v);
   }
+  if (const auto f = a.value("energy-floor")) {
+    if (*f == "none")
+      o.energy_floor_exponent = ArchiveOptions::kNoEnergyFloor;
+    else if (const double v = *a.number("energy-floor"); v == std::floor(v) && v >= -126 && v <= 0)
+      o.energy_floor_exponent = static_cast<int>(v);
+    else
+      throw cli::UsageError("--energy-floor must be an exponent -126 to 0 (the floor step 2^N) "
+                            "or 'none', got '" +
+                            *f + "'");
+  }
   const std::string top = a.value("top") ? *a.value("top") : series_path_for(prefix, "top");
   const std::string energy =
       a.value("energy") ? *a.value("energy") : series_path_for(prefix, "energy");
@@ -316,9 +327,15 @@ int command_archive(const std::vector<std::string> &argv)
     std::printf("wrote %s: %zu rows, %.2f MB (%s: %.2f MB)\n", s.path.c_str(), s.rows,
                 static_cast<double>(s.archive_bytes) / 1e6, s.source.c_str(),
                 static_cast<double>(s.source_bytes) / 1e6);
-    for (std::size_t c = 0; c < s.storage.size(); ++c)
-      std::printf("  %-44s largest relative error %.2e\n", s.storage[c].describe().c_str(),
+    for (std::size_t c = 0; c < s.storage.size(); ++c) {
+      const ColumnStorage &st = s.storage[c];
+      std::printf("  %-44s largest relative error %.2e", st.describe().c_str(),
                   s.largest_relative_error[c]);
+      if (st.floor_step > 0.0)
+        std::printf(" above %.3g, largest error %.2e below",
+                    std::ldexp(st.floor_step, st.mantissa_bits), s.largest_error_below_floor[c]);
+      std::printf("\n");
+    }
   }
   return 0;
 }

@@ -148,7 +148,7 @@ DIR/avalanches.json (DIR = --out, default ENERGYFILE.avalanches).
                        "\n") +
            common_options();
   if (command == "archive")
-    return R"(Usage: sandpile-analyze archive PREFIX --out OUTPREFIX [--energy-bits B]
+    return R"(Usage: sandpile-analyze archive PREFIX --out OUTPREFIX [--energy-bits B] [--energy-floor N]
        sandpile-analyze archive --top TOPFILE --energy ENERGYFILE --out OUTPREFIX
 
 Writes a run's top and energy series as OUTPREFIX.top.h5 and OUTPREFIX.energy.h5: the HDF5
@@ -158,17 +158,28 @@ analysis allows:
   time                        float64            exact
   n_pile, top_id, n_removed   int32              exact (each value checked to be an integer)
   x_top, y_top                float32            relative error <= 6e-8
-  K_l, K_r                    float32, B bits    relative error <= 2^-(B+1)  (B = 12: 1.2e-4)
+  K_l, K_r                    float32, B bits,   to the nearest multiple of the step
+                              floor step F       max(2^(E-B), F) of a value 2^E..2^(E+1):
+                                                 relative error <= 2^-(B+1) above 2^B F,
+                                                 at most F/2 below (B = 12, F = 2^-19:
+                                                 1.2e-4 above 0.0078, 9.5e-7 below)
   other columns               float64            exact
+K(t) (+1 where K_l < K_r) stays exact: in a row where rounding would make K_l and K_r equal,
+the larger is raised by one step (its error then <= 5/2 of its step). With --energy-floor
+none, K_l and K_r keep the relative bound down to float32's smallest normal value, and such
+a row keeps 23 bits instead.
 The root attribute 'archive' says so in the file. Both files are read back and every value
 checked against its bound before they take their names, both or neither. Prints each file's
-size beside its source's and the largest relative error found per column.
+size beside its source's and the largest relative error found per column (of K_l and K_r,
+above 2^B F, and the largest absolute error below).
 `sandpile-analyze all OUTPREFIX` then analyses the archive; docs/archive.md shows that the
 reductions change no number the report prints.
 
   --top FILE, --energy FILE    explicit series files instead of PREFIX.{top,energy}.{txt,h5}
   --out OUTPREFIX              where to write (required)
   --energy-bits B              mantissa bits kept of K_l and K_r, 1 to 23        [12]
+  --energy-floor N             the floor step F = 2^N of K_l and K_r, N = -126 to 0,
+                               or none                                          [-19]
 )";
   if (command == "recompute")
     return R"(Usage: sandpile-analyze recompute DUMP... --prefix PREFIX [options]

@@ -1,6 +1,7 @@
 // archive_run: the two series of a run written as an archive, checked, then renamed together.
 #include "io/run_archive.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <system_error>
@@ -9,25 +10,36 @@ namespace sandpile {
 
 namespace {
 
-// The largest relative error of each column of `back` against `s`, checked against the
-// column's bound (an exact column must come back bit for bit).
-std::vector<double> check_read_back(const Series &s, const Series &back,
-                                    const std::vector<ColumnStorage> &storage)
+// The largest relative error of each column of `back` against `s` (and, below 2^B F, the largest
+// absolute one), checked against the
+// column's bound (an exact column must come back bit for bit). A floored energy may be off by
+// the raised bound in at most the rows its storage says were raised.
+void check_read_back(const Series &s, const Series &back, ArchivedSeries &a)
 {
+  const std::vector<ColumnStorage> &storage = a.storage;
   if (back.names != s.names || back.rows() != s.rows())
     throw SeriesError(back.source + ": read back with other columns or rows than " + s.source);
-  std::vector<double> largest(s.names.size(), 0.0);
-  for (std::size_t c = 0; c < s.names.size(); ++c)
+  a.largest_relative_error.assign(s.names.size(), 0.0);
+  a.largest_error_below_floor.assign(s.names.size(), 0.0);
+  for (std::size_t c = 0; c < s.names.size(); ++c) {
+    const ColumnStorage &st = storage[c];
+    std::size_t raised = 0;
     for (std::size_t i = 0; i < s.rows(); ++i) {
       const double v = s.columns[c][i], w = back.columns[c][i];
-      const double err = v == w ? 0.0 : std::fabs(w - v) / std::fabs(v);
-      if (err > storage[c].max_relative_error)
+      const double off = std::fabs(w - v);
+      const bool within = v == w || off <= st.bound(v);
+      if (!within && (st.raised_rows == 0 || off > st.bound(v, true) || ++raised > st.raised_rows))
         throw SeriesError(back.source + ": column '" + s.names[c] + "' row " + std::to_string(i) +
                           " reads back as " + std::to_string(w) + " for " + std::to_string(v) +
-                          ", beyond its storage's bound (" + storage[c].describe() + ")");
-      largest[c] = std::max(largest[c], err);
+                          ", beyond its storage's bound (" + st.describe() + ")");
+      // relative where the rule is relative: above 2^B F for a floored column
+      auto &rel = a.largest_relative_error[c], &below = a.largest_error_below_floor[c];
+      if (std::fabs(v) < std::ldexp(st.floor_step, st.mantissa_bits))
+        below = std::max(below, off);
+      else if (v != 0.0)
+        rel = std::max(rel, off / std::fabs(v));
     }
-  return largest;
+  }
 }
 
 } // namespace
@@ -64,7 +76,7 @@ std::vector<ArchivedSeries> archive_run(const std::string &top, const std::strin
       const std::string stage = path + ".staged.h5";
       staged.push_back(stage);
       a.storage = write_series_archive(stage, s, options);
-      a.largest_relative_error = check_read_back(s, read_series(stage), a.storage);
+      check_read_back(s, read_series(stage), a);
       a.source_bytes = fs::file_size(source);
       a.archive_bytes = fs::file_size(stage);
       done.push_back(std::move(a));

@@ -20,7 +20,9 @@ struct ArchivedSeries {
   std::uintmax_t archive_bytes = 0;
   std::size_t rows = 0;
   std::vector<ColumnStorage> storage;
-  std::vector<double> largest_relative_error; // measured, per column (0 where exact)
+  std::vector<double> largest_relative_error;    // measured, per column (0 where exact); of a
+                                                 // floored column, over its values above 2^B F
+  std::vector<double> largest_error_below_floor; // measured |error| of the values below 2^B F
 };
 
 // Throws SeriesError naming the file and the problem (an unreadable series, a value its rule

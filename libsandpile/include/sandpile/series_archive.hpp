@@ -6,16 +6,25 @@
 //   time                         float64                     exact
 //   n_pile, top_id, n_removed    int32                       exact (each value checked)
 //   x_top, y_top                 float32, nearest            relative error <= 2^-24 (6e-8)
-//   K_l, K_r                     float32, B mantissa bits    relative error <= 2^-(B+1)
-//                                (B = 12: 1.2e-4, the default); a row where B bits would
-//                                make K_l and K_r equal that were not keeps 23 bits, so that
-//                                K(t) (+1 where K_l < K_r) is exact; if even 23 cannot tell
-//                                them apart, both columns are kept as float64
+//   K_l, K_r                     float32, B mantissa bits    |error| <= step / 2, the step
+//                                and a floor step F          max(2^(E-B), F) of a value
+//                                                            2^E..2^(E+1): relative error
+//                                                            <= 2^-(B+1) above 2^B F, at most
+//                                                            F / 2 below (B = 12, F = 2^-19:
+//                                                            1.2e-4 above 0.0078, 9.5e-7 below)
+//                                K(t) (+1 where K_l < K_r) stays exact: in a row where the
+//                                rounding makes K_l and K_r equal that were not, the larger
+//                                is raised by one step (then |error| <= 5/2 of its step).
+//                                Without a floor (F = 0: relative error 2^-(B+1) down to
+//                                float32's smallest normal value) such a row keeps 23 bits
+//                                instead, and if even 23 cannot tell them apart both columns
+//                                are kept as float64
 //   any other column             float64                     exact
 //
 // The root attribute `archive` states each column's storage and bound (it reads back as a
-// parameter like the run's own). docs/archive.md shows that the reductions change no number
-// the report prints, and what they save.
+// parameter like the run's own). An archive made from an archive appends the earlier one's
+// statement, whose bounds then add to these. docs/archive.md shows that the reductions change no
+// number the report prints, and what they save.
 #pragma once
 
 #include <sandpile/series.hpp>
@@ -27,6 +36,10 @@ namespace sandpile {
 
 struct ArchiveOptions {
   int energy_mantissa_bits = 12; // B of K_l and K_r: 1 to 23 (23 = float32 nearest)
+  // F = 2^energy_floor_exponent, -126 to 0: K_l and K_r are never rounded finer than F;
+  // kNoEnergyFloor: no floor (relative error 2^-(B+1) for every value)
+  int energy_floor_exponent = -19;
+  static constexpr int kNoEnergyFloor = -1000;
 };
 
 // How one column is kept.
@@ -35,8 +48,13 @@ struct ColumnStorage {
   enum class Type { float64, float32, int32 } type = Type::float64;
   int mantissa_bits = 52;          // float64 52, float32 <= 23, int32 0 (exact)
   double max_relative_error = 0.0; // the bound the rounding guarantees (0: exact)
-  std::size_t finer_rows = 0;      // rows kept at 23 bits to keep K_l < K_r (K_l, K_r only)
+  double floor_step = 0.0;         // F (K_l, K_r with a floor; 0: none)
+  std::size_t finer_rows = 0;      // rows kept at 23 bits to keep K_l < K_r (no floor)
+  std::size_t raised_rows = 0;     // rows whose larger energy was raised a step (a floor)
   std::string describe() const;    // e.g. "K_l float32 12 bits (relative error <= 1.2e-04)"
+  // The largest |stored - v| the rule allows for v: 0 for an exact column; with a floor, step/2
+  // or, in a raised row, 5/2 steps; else max_relative_error |v|.
+  double bound(double v, bool raised = false) const;
 };
 
 // The storage of every column of s, in its order, by the table above. Throws SeriesError
@@ -48,6 +66,15 @@ std::vector<ColumnStorage> archive_storage(const Series &s, const ArchiveOptions
 // range. Throws SeriesError (naming `what`) for a v that float32 cannot hold that way: beyond
 // its largest value or below its smallest normal one (0 itself is kept).
 double round_to_float32(double v, int bits, const std::string &what);
+
+// v rounded to the nearest multiple of its step max(2^(E-bits), 2^floor_exponent), E =
+// floor(log2 |v|) (halves away from zero), held as a float32: |result - v| <= step / 2. Values
+// below half the floor step become 0. The same as round_to_float32 where the floor does not
+// bind. Throws SeriesError (naming `what`) for a v beyond float32's largest value.
+double round_to_float32_floored(double v, int bits, int floor_exponent, const std::string &what);
+
+// The step of the floored rounding at a stored value r (0 included): max(2^(E-bits), 2^floor).
+double floored_step(double r, int bits, int floor_exponent);
 
 // Writes s to path (under a temporary name, renamed when complete) as an archive, and returns
 // the storage used. Throws SeriesError naming the file, the column and the row of a value its

@@ -6,6 +6,7 @@
 
 #include "io/series_hdf5_file.hpp"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
@@ -37,9 +38,11 @@ std::ptrdiff_t index_of(const Series &s, const char *name)
 }
 
 // K(t) = +1 where K_l < K_r (eq. K). Rounding is monotone, so it can only turn K_l < K_r into
-// K_l == K_r: those rows keep 23 bits; if even that ties them, K_l and K_r are kept exact.
+// K_l == K_r. With a floor, the larger of such a pair is raised by one step; without one, the
+// row keeps 23 bits, and if even that ties them, K_l and K_r are kept exact.
 void keep_energy_order(const Series &s, std::vector<std::vector<double>> &stored,
-                       std::vector<ColumnStorage> &storage, const std::string &path)
+                       std::vector<ColumnStorage> &storage, const ArchiveOptions &o,
+                       const std::string &path)
 {
   const auto l = index_of(s, column_name(EnergyColumn::K_l));
   const auto r = index_of(s, column_name(EnergyColumn::K_r));
@@ -49,21 +52,30 @@ void keep_energy_order(const Series &s, std::vector<std::vector<double>> &stored
   const auto &kl = s.columns[static_cast<std::size_t>(l)];
   const auto &kr = s.columns[static_cast<std::size_t>(r)];
   auto &ol = stored[static_cast<std::size_t>(l)], &orr = stored[static_cast<std::size_t>(r)];
-  std::size_t finer = 0;
+  const bool floored = o.energy_floor_exponent != ArchiveOptions::kNoEnergyFloor;
+  std::size_t changed = 0;
   for (std::size_t i = 0; i < kl.size(); ++i) {
     if ((kl[i] < kr[i]) == (ol[i] < orr[i])) continue;
+    ++changed;
+    if (floored) { // ol == orr; raise the larger (K_r where K_l < K_r, as K = +1 says)
+      double &up = kl[i] < kr[i] ? orr[i] : ol[i];
+      up += floored_step(up, sl.mantissa_bits, o.energy_floor_exponent);
+      continue;
+    }
     const std::string what = path + ": row " + std::to_string(i);
     ol[i] = round_to_float32(kl[i], 23, what + " K_l");
     orr[i] = round_to_float32(kr[i], 23, what + " K_r");
-    ++finer;
     if ((kl[i] < kr[i]) != (ol[i] < orr[i])) { // float32 cannot tell them apart: keep both exact
       ol = kl;
       orr = kr;
-      for (auto *st : {&sl, &sr}) *st = {st->column, ColumnStorage::Type::float64, 52, 0.0, 0};
+      for (auto *st : {&sl, &sr}) *st = {st->column, ColumnStorage::Type::float64, 52, 0.0};
       return;
     }
   }
-  sl.finer_rows = sr.finer_rows = finer;
+  if (floored)
+    sl.raised_rows = sr.raised_rows = changed;
+  else
+    sl.finer_rows = sr.finer_rows = changed;
 }
 
 } // namespace
@@ -79,7 +91,14 @@ std::string ColumnStorage::describe() const
     std::snprintf(buf, sizeof buf, "%s int32 (exact)", column.c_str());
     break;
   case Type::float32:
-    if (finer_rows > 0)
+    if (floor_step > 0.0)
+      std::snprintf(buf, sizeof buf,
+                    "%s float32 %d bits, floor step 2^%d (relative error <= %.1e above %.3g, at "
+                    "most %.1e below; the larger raised a step in %zu rows where rounding would "
+                    "make K_l and K_r equal)",
+                    column.c_str(), mantissa_bits, std::ilogb(floor_step), max_relative_error,
+                    std::ldexp(floor_step, mantissa_bits), floor_step / 2, raised_rows);
+    else if (finer_rows > 0)
       std::snprintf(buf, sizeof buf,
                     "%s float32 %d bits (relative error <= %.1e; 23 bits in %zu rows where %d "
                     "would make K_l and K_r equal)",
@@ -92,26 +111,40 @@ std::string ColumnStorage::describe() const
   return buf;
 }
 
+double ColumnStorage::bound(double v, bool raised) const
+{
+  if (type != Type::float32) return max_relative_error * std::fabs(v);
+  if (floor_step == 0.0) return max_relative_error * std::fabs(v);
+  const double step =
+      v == 0.0 ? floor_step : std::max(std::ldexp(1.0, std::ilogb(v) - mantissa_bits), floor_step);
+  return (raised ? 2.5 : 0.5) * step;
+}
+
 std::vector<ColumnStorage> archive_storage(const Series &s, const ArchiveOptions &o)
 {
   const int bits = o.energy_mantissa_bits;
   if (bits < 1 || bits > 23)
     throw SeriesError("archive: the mantissa bits of K_l and K_r must be 1 to 23, got " +
                       std::to_string(bits));
+  const int fe = o.energy_floor_exponent;
+  if (fe != ArchiveOptions::kNoEnergyFloor && (fe < -126 || fe > 0))
+    throw SeriesError("archive: the floor exponent of K_l and K_r must be -126 to 0, got " +
+                      std::to_string(fe));
   const auto float32 = [](const std::string &name, int b) {
-    return ColumnStorage{name, ColumnStorage::Type::float32, b, std::ldexp(1.0, -(b + 1)), 0};
+    return ColumnStorage{name, ColumnStorage::Type::float32, b, std::ldexp(1.0, -(b + 1))};
   };
   std::vector<ColumnStorage> out;
   for (const std::string &name : s.names) {
     if (is_one_of(name, {column_name(TopColumn::n_pile), column_name(TopColumn::top_id),
                          column_name(TopColumn::n_removed)}))
-      out.push_back({name, ColumnStorage::Type::int32, 0, 0.0, 0});
+      out.push_back({name, ColumnStorage::Type::int32, 0, 0.0});
     else if (is_one_of(name, {column_name(TopColumn::x_top), column_name(TopColumn::y_top)}))
       out.push_back(float32(name, 23));
-    else if (is_one_of(name, {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)}))
+    else if (is_one_of(name, {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)})) {
       out.push_back(float32(name, bits));
-    else
-      out.push_back({name, ColumnStorage::Type::float64, 52, 0.0, 0});
+      if (fe != ArchiveOptions::kNoEnergyFloor) out.back().floor_step = std::ldexp(1.0, fe);
+    } else
+      out.push_back({name, ColumnStorage::Type::float64, 52, 0.0});
   }
   return out;
 }
@@ -135,6 +168,24 @@ double round_to_float32(double v, int bits, const std::string &what)
     throw SeriesError(what + ": " + std::to_string(v) + " rounds beyond float32's range");
   // `bits` <= 23 and a normal exponent: exact in float32
   return static_cast<double>(static_cast<float>(r));
+}
+
+double floored_step(double r, int bits, int floor_exponent)
+{
+  const double floor = std::ldexp(1.0, floor_exponent);
+  return r == 0.0 ? floor : std::max(std::ldexp(1.0, std::ilogb(r) - bits), floor);
+}
+
+double round_to_float32_floored(double v, int bits, int floor_exponent, const std::string &what)
+{
+  if (!std::isfinite(v) || std::fabs(v) > FLT_MAX)
+    throw SeriesError(what + ": " + std::to_string(v) +
+                      " is outside float32's range, which the archive stores");
+  if (v == 0.0 || std::ilogb(v) - bits >= floor_exponent) return round_to_float32(v, bits, what);
+  // below 2^(floor + bits): the nearest multiple of 2^floor, at most bits + 1 significant bits,
+  // exact in float32 for floor >= -126 - 23 + bits
+  const double n = std::round(std::ldexp(v, -floor_exponent));
+  return static_cast<double>(static_cast<float>(std::ldexp(n, floor_exponent)));
 }
 
 std::vector<ColumnStorage> write_series_archive(const std::string &path, const Series &s,
@@ -166,15 +217,22 @@ std::vector<ColumnStorage> write_series_archive(const std::string &path, const S
         out[i] = v;
         break;
       case ColumnStorage::Type::float32:
-        out[i] = round_to_float32(v, storage[c].mantissa_bits,
-                                  path + ": column '" + s.names[c] + "' " + row_of(s, i));
+        out[i] =
+            storage[c].floor_step > 0.0
+                ? round_to_float32_floored(v, storage[c].mantissa_bits, o.energy_floor_exponent,
+                                           path + ": column '" + s.names[c] + "' " + row_of(s, i))
+                : round_to_float32(v, storage[c].mantissa_bits,
+                                   path + ": column '" + s.names[c] + "' " + row_of(s, i));
         break;
       }
     }
   }
-  keep_energy_order(s, stored, storage, path);
+  keep_energy_order(s, stored, storage, o, path);
   std::string description;
   for (const auto &st : storage) description += (description.empty() ? "" : "; ") + st.describe();
+  // an archive of an archive keeps what the first one did: its bounds add to these
+  if (const auto earlier = s.parameter("archive"))
+    description += ". Archived again from an archive whose rule was: " + *earlier;
   detail::write_hdf5_series_file(
       path, s, {{"archive", description}},
       [&s, &stored, &storage](const hdf5::Location &file, std::size_t c) {
