@@ -23,28 +23,38 @@ pile:
   dem: {T: 2, H: 20, seed: 11, duration: 5000}
   lammps: {T: 2, H: 20, seed: 11, chunk: 500, balance: 0.9, grow_max: 20000}
 
+# What each point's archive keeps of its energy series (docs/archive.md): `archive_energies:
+# false` keeps K(t) alone (time, K), a fiftieth of K_l and K_r at 0.1, and what every claim but
+# the energies' own reads (switching, alpha_K, P(K = -1 | x_top)); K_l and K_r are kept where
+# the report uses them: T = 2, H = 20 (Fig. 5, the Lorentzian claim, both seeds) and the LAMMPS
+# T = 2 point. A point of several groups keeps the energies if any of them does. A point that
+# is also in another config (beyond.yaml) must have the same choice there.
 groups:
+  # the points whose K_l and K_r the report reads
+  - {name: energies, engine: dem, coulomb: truncate, diameters: continuous,
+     T: [2], H: [20], seeds: [1, 2], segments: 10}
   # Fig. 4(b): alpha against T at H = 20 (reference DEM, paper mode)
   - {name: alpha_T, engine: dem, coulomb: truncate, diameters: continuous,
-     T: [2, 3, 5, 10, 20, 40, 60, 80], H: [20], seeds: [1], segments: 10}
+     T: [2, 3, 5, 10, 20, 40, 60, 80], H: [20], seeds: [1], segments: 10,
+     archive_energies: false}
   # Fig. 4(a): alpha against H at T = 2; H = 40 is also Fig. 7 (waiting times)
   - {name: alpha_H, engine: dem, coulomb: truncate, diameters: continuous,
-     T: [2], H: [20, 40, 60, 80, 110], seeds: [1], segments: 10}
+     T: [2], H: [20, 40, 60, 80, 110], seeds: [1], segments: 10, archive_energies: false}
   # Figs. 2-3: T = 2 and T = 80 at H = 110
   - {name: fig2, engine: dem, coulomb: truncate, diameters: continuous,
-     T: [2, 80], H: [110], seeds: [1], segments: 10}
+     T: [2, 80], H: [110], seeds: [1], segments: 10, archive_energies: false}
   # run-to-run spread of alpha
   - {name: seeds, engine: dem, coulomb: truncate, diameters: continuous,
-     T: [2, 20], H: [20], seeds: [2], segments: 10}
+     T: [2, 20], H: [20], seeds: [2], segments: 10, archive_energies: false}
   # the friction rule's effect
   - {name: friction, engine: dem, coulomb: freeze-growth, diameters: continuous,
-     T: [2, 20], H: [20], seeds: [1], segments: 2}
+     T: [2, 20], H: [20], seeds: [1], segments: 2, archive_energies: false}
   # the LAMMPS approximation of the model on the same curve (inputs/sandpile.in); at T = 20
   # 4 segments (the spread of single-segment alphas grows with T)
   - {name: lammps, engine: lammps, coulomb: truncate, diameters: classes,
      T: [2], H: [20], seeds: [1], segments: 2}
   - {name: lammps_plateau, engine: lammps, coulomb: truncate, diameters: classes,
-     T: [20], H: [20], seeds: [1], segments: 4}
+     T: [20], H: [20], seeds: [1], segments: 4, archive_energies: false}
 
 # Points the report draws its figures from (name -> point id, see `point_id` in the Snakefile).
 figures:

@@ -56,9 +56,11 @@ RunInput run_input(py::handle top, py::handle energy, const AnalysisOptions &o)
     return load_run(path_or_empty(top), path_or_empty(energy), o);
   std::optional<CheckedSeries> t, e;
   if (!top.is_none()) t = checked_series(top, {o.x_column}, o.skip);
-  if (!energy.is_none())
-    e = checked_series(energy, {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)},
-                       o.skip);
+  if (!energy.is_none()) {
+    Series s = is_path(energy) ? read_series(path_string(energy)) : energy.cast<Series>();
+    const auto columns = energy_columns_of(s); // K_l and K_r, or K(t) alone
+    e = check_series(std::move(s), columns, o.skip);
+  }
   const std::string name = t ? name_of(t->series) : e ? name_of(e->series) : std::string();
   return run_input_of(std::move(t), std::move(e), o, name);
 }

@@ -275,6 +275,45 @@ TEST(Archive, WithAFloorKStaysExactByRaisingTheLargerOfATiedPairOneStep)
   EXPECT_LT(fs::file_size(dir + "/run.energy.h5") * 5, fs::file_size(dir + "/unfloored.h5") * 4);
 }
 
+TEST(Archive, ASwitchingArchiveKeepsKOfEveryRowAndNothingOfTheEnergies)
+{
+  const std::string dir = fresh_dir();
+  const Series e = energy_series(20000, 13);
+  ArchiveOptions o;
+  o.energy_columns = ArchiveOptions::EnergyColumns::switching;
+  const auto st = write_series_archive(dir + "/run.energy.h5", e, o);
+  ASSERT_EQ(st.size(), 2u);
+  EXPECT_EQ(storage_of(st, "K").type, ColumnStorage::Type::int8);
+  const Series back = read_series(dir + "/run.energy.h5");
+  ASSERT_EQ(back.names, (std::vector<std::string>{"time", "K"}));
+  std::size_t plus = 0;
+  for (std::size_t i = 0; i < e.rows(); ++i) {
+    const double K = e.columns[1][i] < e.columns[2][i] ? 1.0 : -1.0;
+    ASSERT_EQ(back.columns[1][i], K) << i;
+    ASSERT_EQ(double_bits(back.columns[0][i]), double_bits(e.columns[0][i]));
+    plus += K > 0;
+  }
+  EXPECT_GT(plus, 5000u); // both signs present
+  EXPECT_LT(plus, 15000u);
+  EXPECT_EQ(back.parameter("T"), std::optional<std::string>("20"));
+  // an archive of it again keeps it; a top series is not touched by the option
+  write_series_archive(dir + "/again.h5", back, o);
+  EXPECT_EQ(read_series(dir + "/again.h5").columns, back.columns);
+  const Series top = top_series(100, 14);
+  EXPECT_EQ(sandpile::kept_series(top, o).names, top.names);
+  // a K column that is not K(t) is refused, naming the row
+  Series bad = back;
+  bad.columns[1][17] = 0.0;
+  try {
+    write_series_archive(dir + "/bad.h5", bad, o);
+    ADD_FAILURE() << "a K of 0 was accepted";
+  } catch (const SeriesError &err) {
+    EXPECT_NE(std::string(err.what()).find("row 17"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("+1 or -1"), std::string::npos) << err.what();
+  }
+  EXPECT_FALSE(fs::exists(dir + "/bad.h5"));
+}
+
 TEST(Archive, RowsFloat32CannotTellApartKeepBothEnergiesExact)
 {
   const std::string dir = fresh_dir();

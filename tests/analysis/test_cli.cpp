@@ -712,6 +712,56 @@ TEST(Cli, AnArchiveAnalysesLikeTheRunItKeeps)
   EXPECT_EQ(run(dir, "help").out.find("archive PREFIX") != std::string::npos, true);
 }
 
+// A switching archive keeps K(t) alone: `all` on it gives the full run's switching statistics,
+// K spectra and P(K = -1 | x_top) exactly, no K_l, K_r spectra and no avalanches, and the
+// avalanche command says what is missing.
+TEST(Cli, ASwitchingArchiveKeepsEveryNumberOfKAndSaysWhatItCannotGive)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 23, 10000);
+  const Result a = run(dir, "archive " + dir + "/run --out " + dir + "/k/run --energy-columns K");
+  ASSERT_EQ(a.status, 0) << a.err;
+  expect_contains(a.out, {"K int8 (exact: K(t)", "K_l and K_r not kept"});
+  const Result e = run(dir, "archive " + dir + "/run --out " + dir + "/e/run");
+  ASSERT_EQ(e.status, 0) << e.err;
+  // K(t) is a small part of the energies' archive
+  EXPECT_LT(fs::file_size(dir + "/k/run.energy.h5") * 10, fs::file_size(dir + "/e/run.energy.h5"));
+  const Series back = sandpile::read_series(dir + "/k/run.energy.h5");
+  EXPECT_EQ(back.names, (std::vector<std::string>{"time", "K"}));
+  const Series raw = sandpile::read_series(dir + "/run.energy.txt");
+  for (std::size_t i = 0; i < raw.rows(); ++i)
+    ASSERT_EQ(back.columns[1][i], raw.columns[1][i] < raw.columns[2][i] ? 1.0 : -1.0) << i;
+  ASSERT_EQ(run(dir, "all " + dir + "/run --segments 4 --no-plots --out " + dir + "/full").status,
+            0);
+  const Result k = run(dir, "all " + dir + "/k/run --segments 4 --no-plots --out " + dir + "/k/an");
+  ASSERT_EQ(k.status, 0) << k.err;
+  const auto full = nlohmann::json::parse(slurp(dir + "/full/summary.json"));
+  const auto kept = nlohmann::json::parse(slurp(dir + "/k/an/summary.json"));
+  EXPECT_EQ(full["switching"], kept["switching"]);
+  // the conditional's counts and P exactly (its bin centres come from x_top, float32 here)
+  ASSERT_EQ(full["conditional"]["bins"].size(), kept["conditional"]["bins"].size());
+  for (std::size_t b = 0; b < full["conditional"]["bins"].size(); ++b)
+    for (const char *key : {"count", "P", "stderr"})
+      EXPECT_EQ(full["conditional"]["bins"][b][key], kept["conditional"]["bins"][b][key]) << b;
+  for (const char *series : {"K", "K_filtered"})
+    EXPECT_EQ(full["spectrum"][series], kept["spectrum"][series]) << series;
+  EXPECT_NEAR(kept["spectrum"]["x_top"]["alpha"].get<double>(),
+              full["spectrum"]["x_top"]["alpha"].get<double>(), 1e-6);
+  EXPECT_TRUE(full["spectrum"].contains("K_l"));
+  EXPECT_FALSE(kept["spectrum"].contains("K_l"));
+  EXPECT_FALSE(kept["spectrum"].contains("K_r"));
+  EXPECT_TRUE(full.contains("avalanches") && !full["avalanches"].is_null());
+  EXPECT_TRUE(!kept.contains("avalanches") || kept["avalanches"].is_null());
+  const Result av = run(dir, "avalanches " + dir + "/k/run.energy.h5 --out " + dir + "/k/av");
+  EXPECT_EQ(av.status, 1);
+  expect_contains(av.err, {"run.energy.h5", "K_l"});
+  const Result bad =
+      run(dir, "archive " + dir + "/run --out " + dir + "/b/run --energy-columns K_l");
+  EXPECT_EQ(bad.status, 2);
+  expect_contains(bad.err, {"--energy-columns", "K_l,K_r", "'K_l'"});
+  expect_no_output(dir + "/b");
+}
+
 // An energy series the archive cannot hold (a K_l beyond float32): exit 1 naming the file, the
 // column and the row, and neither archive file is left, though the top series was fine.
 TEST(Cli, AnArchiveIsWrittenWholeOrNotAtAll)

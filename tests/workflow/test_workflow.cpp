@@ -297,6 +297,48 @@ TEST(TinyCampaign, APointWithMoreSegmentsContinuesTheShorterRun)
   fs::remove_all(work);
 }
 
+TEST(TinyCampaign, AGroupWithoutEnergiesArchivesKAloneAndAnalysesIt)
+{
+  // A group with `archive_energies: false`: its point's archive keeps K(t) alone (time, K), and
+  // its summary has the switching statistics and no K_l spectrum or avalanches.
+  const fs::path work = dir.parent_path() / "tiny-switching";
+  fs::remove_all(work);
+  fs::create_directories(work);
+  for (const char *part : {"results", "runs"})
+    fs::copy(dir / part, work / part, fs::copy_options::recursive);
+  const std::string point = "dem_truncate_continuous/T3_H20_s1_M2";
+  {
+    std::string cfg = slurp(fs::path(SANDPILE_TEST_REPO) / "workflow/tiny.yaml");
+    const auto at = cfg.find("\nfigures:");
+    ASSERT_NE(at, std::string::npos);
+    cfg.insert(at + 1,
+               "  - {name: switching, engine: dem, coulomb: truncate, diameters: continuous,\n"
+               "     T: [3], H: [20], seeds: [1], segments: 2, archive_energies: false}\n");
+    std::ofstream(work / "switching.yaml") << cfg;
+  }
+  const std::string cmd = std::string("cd ") + SANDPILE_TEST_REPO + " && " +
+                          SANDPILE_TEST_SNAKEMAKE + " --cores 1 results/" + point +
+                          "/summary.json --configfile " + (work / "switching.yaml").string() +
+                          " --directory " + work.string() +
+                          " --config build=" + SANDPILE_TEST_BUILD;
+  auto [status, out] = run(cmd);
+  ASSERT_EQ(status, 0) << out;
+  const sandpile::Series e =
+      sandpile::read_series((work / "results" / point / "archive/run.energy.h5").string());
+  EXPECT_EQ(e.names, (std::vector<std::string>{"time", "K"}));
+  EXPECT_EQ(e.rows(), 3000u); // 300 time units every 0.1
+  const auto s = nlohmann::json::parse(slurp(work / "results" / point / "summary.json"));
+  EXPECT_TRUE(s["switching"].contains("n_waiting_times"));
+  EXPECT_TRUE(s["spectrum"].contains("K"));
+  EXPECT_FALSE(s["spectrum"].contains("K_l"));
+  EXPECT_TRUE(!s.contains("avalanches") || s["avalanches"].is_null());
+  // the energies' point of the same config still keeps K_l and K_r
+  EXPECT_EQ(
+      sandpile::read_series((dir / "results" / dem_point / "archive/run.energy.h5").string()).names,
+      (std::vector<std::string>{"time", "K_l", "K_r"}));
+  fs::remove_all(work);
+}
+
 TEST(PaperCampaign, DryRunListsEveryPointOfTheIssue)
 {
   const fs::path empty = dir.parent_path() / "paper-dry-run";

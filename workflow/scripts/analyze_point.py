@@ -13,6 +13,7 @@ copies summary.json to RES last: a RES with a summary.json is a whole analysis.
 
 import argparse
 import glob
+import json
 import os
 import re
 import shutil
@@ -32,7 +33,11 @@ def analyze_point(analyze, top, energy, segments, work, results, thresholds=(0.0
         shutil.copy(png, results)
     figure_data.main(["figure_data.py", os.path.join(ana, "analysis.h5"), top, results])
     # the avalanche statistics at more thresholds, a third and twice the default's
-    # (docs/analysis.md, "Avalanches"): what a conclusion resting on the choice shows
+    # (docs/analysis.md, "Avalanches"): what a conclusion resting on the choice shows; none
+    # where the archive keeps K(t) alone (`all` then finds no avalanches either)
+    with open(os.path.join(ana, "summary.json")) as f:
+        if json.load(f).get("avalanches") is None:
+            thresholds = ()
     for e in thresholds:
         name = f"avalanches_E{e}"
         subprocess.run([analyze, "avalanches", energy, "--avalanche-threshold", str(e), "--out",

@@ -298,7 +298,7 @@ int command_avalanches(const std::vector<std::string> &argv)
 int command_archive(const std::vector<std::string> &argv)
 {
   cli::Spec spec;
-  spec.valued = {"top", "energy", "out", "energy-bits", "energy-floor"};
+  spec.valued = {"top", "energy", "out", "energy-bits", "energy-floor", "energy-columns"};
   const cli::Args a(argv, spec);
   if (a.positional().size() > 1) throw cli::UsageError("archive takes one PREFIX");
   const std::string prefix = a.positional().empty() ? "" : a.positional().front();
@@ -319,6 +319,14 @@ int command_archive(const std::vector<std::string> &argv)
       throw cli::UsageError("--energy-floor must be an exponent -126 to 0 (the floor step 2^N) "
                             "or 'none', got '" +
                             *f + "'");
+  }
+  if (const auto c = a.value("energy-columns")) {
+    if (*c == "K")
+      o.energy_columns = ArchiveOptions::EnergyColumns::switching;
+    else if (*c != "K_l,K_r")
+      throw cli::UsageError("--energy-columns must be K_l,K_r (the energies) or K (K(t) alone), "
+                            "got '" +
+                            *c + "'");
   }
   const std::string top = a.value("top") ? *a.value("top") : series_path_for(prefix, "top");
   const std::string energy =

@@ -149,6 +149,7 @@ DIR/avalanches.json (DIR = --out, default ENERGYFILE.avalanches).
            common_options();
   if (command == "archive")
     return R"(Usage: sandpile-analyze archive PREFIX --out OUTPREFIX [--energy-bits B] [--energy-floor N]
+                                [--energy-columns K]
        sandpile-analyze archive --top TOPFILE --energy ENERGYFILE --out OUTPREFIX
 
 Writes a run's top and energy series as OUTPREFIX.top.h5 and OUTPREFIX.energy.h5: the HDF5
@@ -163,6 +164,7 @@ analysis allows:
                                                  relative error <= 2^-(B+1) above 2^B F,
                                                  at most F/2 below (B = 12, F = 2^-19:
                                                  1.2e-4 above 0.0078, 9.5e-7 below)
+  K                           int8               exact (--energy-columns K)
   other columns               float64            exact
 K(t) (+1 where K_l < K_r) stays exact: in a row where rounding would make K_l and K_r equal,
 the larger is raised by one step (its error then <= 5/2 of its step). With --energy-floor
@@ -180,6 +182,12 @@ reductions change no number the report prints.
   --energy-bits B              mantissa bits kept of K_l and K_r, 1 to 23        [12]
   --energy-floor N             the floor step F = 2^N of K_l and K_r, N = -126 to 0,
                                or none                                          [-19]
+  --energy-columns C           K_l,K_r: the energies; K: K(t) alone, +1 where K_l < K_r,
+                               else -1, in their place (a switching archive, about a
+                               fiftieth of the size: `all` then gives the switching
+                               statistics, the spectra of x_top, K and filtered K and
+                               P(K = -1 | x_top), and no K_l, K_r spectra or avalanches)
+                                                                                [K_l,K_r]
 )";
   if (command == "recompute")
     return R"(Usage: sandpile-analyze recompute DUMP... --prefix PREFIX [options]

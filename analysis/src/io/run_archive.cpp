@@ -76,7 +76,7 @@ std::vector<ArchivedSeries> archive_run(const std::string &top, const std::strin
       const std::string stage = path + ".staged.h5";
       staged.push_back(stage);
       a.storage = write_series_archive(stage, s, options);
-      check_read_back(s, read_series(stage), a);
+      check_read_back(kept_series(s, options), read_series(stage), a);
       a.source_bytes = fs::file_size(source);
       a.archive_bytes = fs::file_size(stage);
       done.push_back(std::move(a));

@@ -118,10 +118,11 @@ RunInput load_run(const std::string &top_path, const std::string &energy_path,
 {
   std::optional<CheckedSeries> top, energy;
   if (!top_path.empty()) top = load_checked_series(top_path, {options.x_column}, options.skip);
-  if (!energy_path.empty())
-    energy = load_checked_series(energy_path,
-                                 {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)},
-                                 options.skip);
+  if (!energy_path.empty()) {
+    Series e = read_series(energy_path);
+    const auto columns = energy_columns_of(e); // K_l and K_r, or K(t) alone
+    energy = check_series(std::move(e), columns, options.skip);
+  }
   return run_input_of(std::move(top), std::move(energy), options,
                       top_path.empty() ? energy_path : top_path);
 }
@@ -163,11 +164,32 @@ SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequ
   return r;
 }
 
+bool has_energies(const Series &energy)
+{
+  return energy_columns_of(energy).size() == 2;
+}
+
+std::vector<std::int8_t> switching_series_of(const Series &energy)
+{
+  if (has_energies(energy))
+    return binarize(read_column(energy, EnergyColumn::K_l), read_column(energy, EnergyColumn::K_r));
+  const auto &column = energy.column(switching_column_name());
+  std::vector<std::int8_t> K(column.size());
+  for (std::size_t i = 0; i < K.size(); ++i) {
+    if (!(column[i] == 1.0 || column[i] == -1.0))
+      throw SeriesError((energy.source.empty() ? std::string("series") : energy.source) +
+                        ": column K row " + std::to_string(i) + " is " + format_number(column[i]) +
+                        ", not a K(t) of +1 or -1");
+    K[i] = column[i] > 0 ? 1 : -1;
+  }
+  return K;
+}
+
 SwitchingResult analyze_switching(const Series &energy, double dt, const AnalysisOptions &options)
 {
   SwitchingResult r;
   r.time = read_column(energy, EnergyColumn::time);
-  r.K = binarize(read_column(energy, EnergyColumn::K_l), read_column(energy, EnergyColumn::K_r));
+  r.K = switching_series_of(energy);
   r.median_width = options.median_width;
   r.median_width_samples = median_width_samples(options.median_width, dt);
   r.K_filtered = median_filter_binary(r.K, r.median_width_samples);
@@ -225,7 +247,10 @@ RunResults analyze_run(const RunInput &in, const AnalysisOptions &options)
   }
   if (in.energy.rows() > 0) {
     const std::size_t n = options.energy_samples_per_segment;
+    // K(t) alone (a switching archive): no spectra of K_l and K_r, no avalanches
+    const bool energies = has_energies(in.energy);
     for (const char *name : {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)}) {
+      if (!energies) break;
       SpectrumRequest request{name, in.energy.source + " column " + name, in.energy_dt, n,
                               in.feed_interval};
       request.lorentzian = true;
@@ -240,7 +265,7 @@ RunResults analyze_run(const RunInput &in, const AnalysisOptions &options)
     K_filtered.what = in.energy.source + " filtered K(t)";
     out.spectra.push_back(
         analyze_spectrum(to_double(out.switching->K_filtered), K_filtered, options));
-    out.avalanches = analyze_avalanches(in.energy, options);
+    if (energies) out.avalanches = analyze_avalanches(in.energy, options);
     if (in.top.rows() > 0)
       out.conditional = probability_K_minus_given_x_top(
           read_column(in.top, TopColumn::time), in.top.column(options.x_column),

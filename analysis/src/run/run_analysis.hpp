@@ -142,6 +142,12 @@ SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequ
 // --energy-segment-samples when it is given, every other column --segment-samples.
 std::size_t samples_per_segment_for(const std::string &column, const AnalysisOptions &options);
 
+// Whether an energy series holds K_l and K_r (else K(t) alone: a switching archive).
+bool has_energies(const Series &energy);
+// K(t) of an energy series: from K_l and K_r (eq. K), or its column K, each value checked to be
+// +1 or -1 (SeriesError naming the file and the row otherwise).
+std::vector<std::int8_t> switching_series_of(const Series &energy);
+
 SwitchingResult analyze_switching(const Series &energy, double dt, const AnalysisOptions &options);
 
 // Avalanches of K_l + K_r of an energy series (columns time, K_l, K_r).

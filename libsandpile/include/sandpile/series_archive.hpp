@@ -19,7 +19,14 @@
 //                                float32's smallest normal value) such a row keeps 23 bits
 //                                instead, and if even 23 cannot tell them apart both columns
 //                                are kept as float64
+//   K                            int8                        exact (each value checked
+//                                                            to be +1 or -1)
 //   any other column             float64                     exact
+//
+// A switching archive (ArchiveOptions::energy_columns = K) keeps of an energy series K(t)
+// alone: the column K, +1 where K_l < K_r, else -1, in place of K_l and K_r: what the
+// switching analysis (waiting times, D, alpha_K, P(K = -1 | x_top)) reads, at about a
+// fiftieth of the size; the spectra of K_l and K_r and the avalanches cannot be computed from it.
 //
 // The root attribute `archive` states each column's storage and bound (it reads back as a
 // parameter like the run's own). An archive made from an archive appends the earlier one's
@@ -40,12 +47,14 @@ struct ArchiveOptions {
   // kNoEnergyFloor: no floor (relative error 2^-(B+1) for every value)
   int energy_floor_exponent = -19;
   static constexpr int kNoEnergyFloor = -1000;
+  // what an energy series keeps: K_l and K_r, or K(t) alone (a switching archive)
+  enum class EnergyColumns { energies, switching } energy_columns = EnergyColumns::energies;
 };
 
 // How one column is kept.
 struct ColumnStorage {
   std::string column;
-  enum class Type { float64, float32, int32 } type = Type::float64;
+  enum class Type { float64, float32, int32, int8 } type = Type::float64;
   int mantissa_bits = 52;          // float64 52, float32 <= 23, int32 0 (exact)
   double max_relative_error = 0.0; // the bound the rounding guarantees (0: exact)
   double floor_step = 0.0;         // F (K_l, K_r with a floor; 0: none)
@@ -57,8 +66,12 @@ struct ColumnStorage {
   double bound(double v, bool raised = false) const;
 };
 
-// The storage of every column of s, in its order, by the table above. Throws SeriesError
-// if o.energy_mantissa_bits is outside 1..23.
+// The series an archive of s holds: s itself, or for a switching archive of an energy series
+// (one with K_l and K_r) the same with K in their place.
+Series kept_series(const Series &s, const ArchiveOptions &o = {});
+
+// The storage of every column of s (a kept_series), in its order, by the table above. Throws
+// SeriesError if o.energy_mantissa_bits is outside 1..23.
 std::vector<ColumnStorage> archive_storage(const Series &s, const ArchiveOptions &o = {});
 
 // v rounded to `bits` mantissa bits (round half away from zero on the binary significand),
@@ -76,9 +89,10 @@ double round_to_float32_floored(double v, int bits, int floor_exponent, const st
 // The step of the floored rounding at a stored value r (0 included): max(2^(E-bits), 2^floor).
 double floored_step(double r, int bits, int floor_exponent);
 
-// Writes s to path (under a temporary name, renamed when complete) as an archive, and returns
-// the storage used. Throws SeriesError naming the file, the column and the row of a value its
-// rule cannot store: a non-integer or out-of-range n_pile, a K_l beyond float32.
+// Writes kept_series(s, o) to path (under a temporary name, renamed when complete) as an
+// archive, and returns the storage used. Throws SeriesError naming the file, the column and the
+// row of a value its rule cannot store: a non-integer or out-of-range n_pile, a K_l beyond
+// float32, a K other than +1 or -1.
 std::vector<ColumnStorage> write_series_archive(const std::string &path, const Series &s,
                                                 const ArchiveOptions &o = {});
 

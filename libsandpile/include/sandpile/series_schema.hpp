@@ -32,6 +32,27 @@ inline const char *column_name(EnergyColumn c)
   return names[static_cast<std::size_t>(c)];
 }
 
+// K(t) alone, as a switching archive keeps an energy series (series_archive.hpp): the column K,
+// +1 where K_l < K_r, else -1.
+inline const char *switching_column_name()
+{
+  return "K";
+}
+
+// The columns an analysis reads of an energy series: K_l and K_r, or K where the series holds
+// K(t) alone (and not K_l).
+inline std::vector<std::string> energy_columns_of(const Series &s)
+{
+  const auto has = [&s](const char *name) {
+    for (const auto &n : s.names)
+      if (n == name) return true;
+    return false;
+  };
+  if (!has(column_name(EnergyColumn::K_l)) && has(switching_column_name()))
+    return {switching_column_name()};
+  return {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)};
+}
+
 // An empty top series with the columns time ... last, in order.
 inline Series top_series(TopColumn last = TopColumn::n_removed)
 {

@@ -161,7 +161,8 @@ void Location::write_compressed(const std::string &name, const std::vector<doubl
                       (filter == H5Z_FILTER_SHUFFLE ? "shuffle" : "deflate") + " filter");
   const hid_t file_type = type == StoredType::float64   ? H5T_IEEE_F64LE
                           : type == StoredType::float32 ? H5T_IEEE_F32LE
-                                                        : H5T_STD_I32LE;
+                          : type == StoredType::int32   ? H5T_STD_I32LE
+                                                        : H5T_STD_I8LE;
   // 64 Ki values a chunk: large enough for deflate to find the repeats, small enough that a
   // reader of a slice decompresses little
   const hsize_t dims[1] = {static_cast<hsize_t>(values.size())};

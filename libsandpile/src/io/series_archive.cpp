@@ -90,6 +90,11 @@ std::string ColumnStorage::describe() const
   case Type::int32:
     std::snprintf(buf, sizeof buf, "%s int32 (exact)", column.c_str());
     break;
+  case Type::int8:
+    std::snprintf(buf, sizeof buf,
+                  "%s int8 (exact: K(t), +1 where K_l < K_r, else -1; K_l and K_r not kept)",
+                  column.c_str());
+    break;
   case Type::float32:
     if (floor_step > 0.0)
       std::snprintf(buf, sizeof buf,
@@ -120,6 +125,32 @@ double ColumnStorage::bound(double v, bool raised) const
   return (raised ? 2.5 : 0.5) * step;
 }
 
+Series kept_series(const Series &s, const ArchiveOptions &o)
+{
+  if (o.energy_columns == ArchiveOptions::EnergyColumns::energies) return s;
+  const auto l = index_of(s, column_name(EnergyColumn::K_l));
+  const auto r = index_of(s, column_name(EnergyColumn::K_r));
+  if (l < 0 || r < 0) return s; // a top series, or K(t) alone already
+  Series k;
+  k.source = s.source;
+  k.parameters = s.parameters;
+  for (std::size_t c = 0; c < s.names.size(); ++c) {
+    if (static_cast<std::ptrdiff_t>(c) == r) continue;
+    if (static_cast<std::ptrdiff_t>(c) != l) {
+      k.names.push_back(s.names[c]);
+      k.columns.push_back(s.columns[c]);
+      continue;
+    }
+    k.names.emplace_back(switching_column_name());
+    const auto &kl = s.columns[c];
+    const auto &kr = s.columns[static_cast<std::size_t>(r)];
+    std::vector<double> K(kl.size());
+    for (std::size_t i = 0; i < K.size(); ++i) K[i] = kl[i] < kr[i] ? 1.0 : -1.0; // eq. K
+    k.columns.push_back(std::move(K));
+  }
+  return k;
+}
+
 std::vector<ColumnStorage> archive_storage(const Series &s, const ArchiveOptions &o)
 {
   const int bits = o.energy_mantissa_bits;
@@ -138,6 +169,8 @@ std::vector<ColumnStorage> archive_storage(const Series &s, const ArchiveOptions
     if (is_one_of(name, {column_name(TopColumn::n_pile), column_name(TopColumn::top_id),
                          column_name(TopColumn::n_removed)}))
       out.push_back({name, ColumnStorage::Type::int32, 0, 0.0});
+    else if (name == switching_column_name())
+      out.push_back({name, ColumnStorage::Type::int8, 0, 0.0});
     else if (is_one_of(name, {column_name(TopColumn::x_top), column_name(TopColumn::y_top)}))
       out.push_back(float32(name, 23));
     else if (is_one_of(name, {column_name(EnergyColumn::K_l), column_name(EnergyColumn::K_r)})) {
@@ -188,9 +221,13 @@ double round_to_float32_floored(double v, int bits, int floor_exponent, const st
   return static_cast<double>(static_cast<float>(std::ldexp(n, floor_exponent)));
 }
 
-std::vector<ColumnStorage> write_series_archive(const std::string &path, const Series &s,
+std::vector<ColumnStorage> write_series_archive(const std::string &path, const Series &given,
                                                 const ArchiveOptions &o)
 {
+  if (given.names.size() != given.columns.size())
+    throw SeriesError(path + ": series has " + std::to_string(given.names.size()) + " names but " +
+                      std::to_string(given.columns.size()) + " columns");
+  const Series s = kept_series(given, o);
   if (s.names.size() != s.columns.size())
     throw SeriesError(path + ": series has " + std::to_string(s.names.size()) + " names but " +
                       std::to_string(s.columns.size()) + " columns");
@@ -216,6 +253,12 @@ std::vector<ColumnStorage> write_series_archive(const std::string &path, const S
                             std::to_string(v) + ", not an integer an int32 holds");
         out[i] = v;
         break;
+      case ColumnStorage::Type::int8:
+        if (!(v == 1.0 || v == -1.0))
+          throw SeriesError(path + ": column '" + s.names[c] + "' " + row_of(s, i) + " is " +
+                            std::to_string(v) + ", not a K(t) of +1 or -1");
+        out[i] = v;
+        break;
       case ColumnStorage::Type::float32:
         out[i] =
             storage[c].floor_step > 0.0
@@ -239,7 +282,8 @@ std::vector<ColumnStorage> write_series_archive(const std::string &path, const S
         const auto type =
             storage[c].type == ColumnStorage::Type::float64   ? hdf5::StoredType::float64
             : storage[c].type == ColumnStorage::Type::float32 ? hdf5::StoredType::float32
-                                                              : hdf5::StoredType::int32;
+            : storage[c].type == ColumnStorage::Type::int32   ? hdf5::StoredType::int32
+                                                              : hdf5::StoredType::int8;
         file.write_compressed(s.names[c], stored[c], type);
       });
   return storage;

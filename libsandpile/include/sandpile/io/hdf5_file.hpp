@@ -49,7 +49,7 @@ private:
 
 // The type a column of doubles is stored as by Location::write_compressed. HDF5 converts it
 // back to double on every read (read_doubles), so readers need not know which was chosen.
-enum class StoredType { float64, float32, int32 };
+enum class StoredType { float64, float32, int32, int8 };
 
 // A file or a group: something that holds datasets, groups and attributes.
 class Location {
