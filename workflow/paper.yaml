@@ -24,7 +24,7 @@ pile:
   lammps: {T: 2, H: 20, seed: 11, chunk: 500, balance: 0.9, grow_max: 20000}
 
 # What each point's archive keeps of its energy series (docs/archive.md): `archive_energies:
-# false` keeps K(t) alone (time, K), a fiftieth of K_l and K_r at 0.1, and what every claim but
+# false` keeps K(t) alone (time, K), a twentieth of K_l and K_r or less, and what every claim but
 # the energies' own reads (switching, alpha_K, P(K = -1 | x_top)); K_l and K_r are kept where
 # the report uses them: T = 2, H = 20 (Fig. 5, the Lorentzian claim, both seeds) and the LAMMPS
 # T = 2 point. A point of several groups keeps the energies if any of them does. A point that

@@ -11,7 +11,7 @@ or .h5: series files standing in for them, such as an earlier archive)
 and whose archive is in RESULTS, analyses the raw series with `sandpile-analyze all` (and the
 avalanches at the workflow's extra thresholds, as the workflow does), then archives them with
 each variant of --variants (B:N, B mantissa bits of K_l and K_r and the floor step 2^N, or
-B:none for no floor; the first is what results/ keeps) and analyses that archive the same way,
+B:none for no floor; the first is what results/ keeps; K: K(t) alone, a switching archive) and analyses that archive the same way,
 and compares every number: the largest relative change, which number it is, and how many change
 by more than 1e-6. The page also gives the sizes (raw text, the committed archive, the archive
 of each variant) and the budget of all of results/. Takes about 10 s a point and variant.
@@ -44,13 +44,13 @@ def numbers(doc, path=""):
         yield path, float(doc)
 
 
-def analyse(analyze, top, energy, segments, out):
+def analyse(analyze, top, energy, segments, out, avalanches=True):
     """summary.json and the avalanche files of one run, as one dict of numbers."""
     subprocess.run([analyze, "all", "--top", top, "--energy", energy, "--segments", str(segments),
                     "--no-plots", "--out", out], check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(out, "summary.json")) as f:
         found = dict(numbers(json.load(f)))
-    for e in THRESHOLDS:
+    for e in THRESHOLDS if avalanches else ():
         d = os.path.join(out, f"avalanches_E{e}")
         subprocess.run([analyze, "avalanches", energy, "--avalanche-threshold", e, "--out", d],
                        check=True, stdout=subprocess.DEVNULL)
@@ -59,11 +59,14 @@ def analyse(analyze, top, energy, segments, out):
     return found
 
 
-def compare(raw, kept):
-    """(largest relative change, its path, count above 1e-6); a number missing is a change."""
+def compare(raw, kept, only_kept=False):
+    """(largest relative change, its path, count above 1e-6); a number missing is a change,
+    unless only_kept (a switching archive: the numbers it can give)."""
     worst, where, above = 0.0, "", 0
     for path, x in raw.items():
         y = kept.get(path)
+        if y is None and only_kept:
+            continue
         if y is None:
             return float("inf"), path + " (missing)", len(raw)
         rel = 0.0 if x == y else abs(y - x) / max(abs(x), abs(y))
@@ -100,7 +103,7 @@ def main():
     ap.add_argument("--results", default="results")
     ap.add_argument("--build", default="build")
     ap.add_argument("--variants", nargs="+", default=["12:-19", "12:none", "12:-18", "12:-17",
-                                                      "10:-19"])
+                                                      "10:-19", "K"])
     ap.add_argument("--out", default="docs/archive.md")
     a = ap.parse_args()
     analyze = os.path.join(a.build, "bin", "sandpile-analyze")
@@ -109,7 +112,7 @@ def main():
     # results/ as it would be from the raw series, and from archives at each B: each compared
     # point's summary and avalanche files replaced by that analysis
     trees = {}
-    for name in ["raw"] + a.variants:
+    for name in ["raw"] + [v for v in a.variants if v != "K"]:
         trees[name] = os.path.join(work.name, str(name), "results")
         shutil.copytree(a.results, trees[name], ignore=shutil.ignore_patterns("archive"))
     for setup in sorted(os.listdir(a.results)):
@@ -137,24 +140,29 @@ def main():
                                             for k in ("top", "energy"))),
                        "bits": {}}
                 for b in a.variants:
-                    bits, floor = b.split(":")
-                    prefix = os.path.join(tmp, f"b{bits}_{floor}", "run")
+                    switching = b == "K"
+                    bits, floor = ("12", "-19") if switching else b.split(":")
+                    name = "K" if switching else f"b{bits}_{floor}"
+                    prefix = os.path.join(tmp, name, "run")
                     subprocess.run([analyze, "archive", "--top", top, "--energy", energy,
                                     "--out", prefix, "--energy-bits", bits,
-                                    f"--energy-floor={floor}"], check=True,
-                                   stdout=subprocess.DEVNULL)
-                    out = os.path.join(tmp, f"b{bits}_{floor}", "analysis")
+                                    f"--energy-floor={floor}"]
+                                   + (["--energy-columns", "K"] if switching else []),
+                                   check=True, stdout=subprocess.DEVNULL)
+                    out = os.path.join(tmp, name, "analysis")
                     kept = analyse(analyze, prefix + ".top.h5", prefix + ".energy.h5", segments,
-                                   out)
-                    keep(out, os.path.join(trees[b], setup, point))
+                                   out, avalanches=not switching)
+                    if not switching:
+                        keep(out, os.path.join(trees[b], setup, point))
                     row["bits"][b] = (size_mb(prefix + ".top.h5", prefix + ".energy.h5"),
-                                      *compare(full, kept), len(full))
+                                      *compare(full, kept, only_kept=switching),
+                                      len(kept) if switching else len(full))
                 rows.append(row)
             print(f"archive_fidelity: {setup}/{point} done", file=sys.stderr)
     pages = {name: beyond_page(tree, os.path.join(work.name, str(name), "page"))
              for name, tree in trees.items()}
     moved = {}
-    for b in a.variants:
+    for b in [v for v in a.variants if v != "K"]:
         moved[b] = [(x, y) for x, y in zip(pages["raw"], pages[b]) if x != y]
         if len(pages["raw"]) != len(pages[b]):
             moved[b].append((f"({len(pages['raw'])} lines)", f"({len(pages[b])} lines)"))
@@ -179,6 +187,32 @@ def beyond_page(results, out_dir):
                    stdout=subprocess.DEVNULL)
     with open(out) as f:
         return f.read().splitlines()
+
+
+def energies_kept(config_path):
+    """point id -> whether its archive keeps K_l and K_r, by the groups of a workflow config
+    (the Snakefile's expand_groups and point_id: a point keeps them if any group does)."""
+    import itertools
+    import yaml
+    with open(config_path) as f:
+        config = yaml.safe_load(f)
+
+    def fmt(v):
+        f = float(v)
+        return str(int(f)) if f.is_integer() else repr(f)
+    segment = float(config.get("segment_length", 10000))
+    out = {}
+    for g in config["groups"]:
+        for T, H, seed, floor in itertools.product(g["T"], g["H"], g["seeds"],
+                                                   g.get("floor", [80])):
+            setup = f"{g['engine']}_{g['coulomb']}_{g['diameters']}"
+            setup += "" if int(floor) == 80 else f"_w{int(floor)}"
+            q = f"T{fmt(T)}_H{fmt(H)}_s{seed}_M{int(g['segments'])}"
+            if float(g.get("segment_length", segment)) != segment:
+                q += f"_Ts{fmt(g['segment_length'])}"
+            pid = f"{setup}/{q}"
+            out[pid] = out.get(pid, False) or bool(g.get("archive_energies", True))
+    return out
 
 
 def points_without_archive(results):
@@ -254,6 +288,8 @@ def write_page(a, rows, moved):
     bits = a.variants
 
     def label(v):
+        if v == "K":
+            return "K(t) alone"
         b, f = v.split(":")
         return f"B = {b}, F = " + ("none" if f == "none" else f"2^{f}")
 
@@ -272,11 +308,17 @@ def write_page(a, rows, moved):
           "variant, "
           "compared line by line:",
           ""]
-    for b in bits:
+    for b in [v for v in bits if v != "K"]:
         m = moved[b]
         L.append(f"- {label(b)}: " + ("identical, not one printed digit moves." if not m else
                                    f"{len(m)} lines differ, e.g. raw `{m[0][0]}` against "
                                    f"`{m[0][1]}`."))
+    if rows and "K" in bits:
+        L += ["", "K(t) alone (`--energy-columns K`, a switching archive, what the workflow "
+              "keeps of a group with `archive_energies: false`): its column shows the numbers "
+              "it can give (switching, the spectra of x_top, K and filtered K, P(K = -1 | "
+              "x_top)) and their largest change; it gives no K_l, K_r spectra and no avalanches, "
+              "so docs/beyond.md cannot be made from it."]
     if rows:
         kept = bits[0]
         unfloored = [v for v in bits if v.endswith(":none")]
@@ -301,15 +343,22 @@ def write_page(a, rows, moved):
           "results/ keeps them." if rows else ""]
     missing = points_without_archive(a.results)
     if missing and rows:
-        per_row = max(r["kept_mb"] * 1e6 / r["rows"] for r in rows)
-        need = sum(n for _, n in missing) * per_row / 1e6
+        energies = energies_kept(os.path.join(REPO, "workflow", "paper.yaml"))
+        full = max(r["kept_mb"] * 1e6 / r["rows"] for r in rows)
+        switching = (max(r["bits"]["K"][0] * 1e6 / r["rows"] for r in rows)
+                     if "K" in a.variants else full)
+        need = sum(n * (full if energies.get(p, True) else switching) for p, n in missing) / 1e6
         L += ["",
               f"{len(missing)} points of results/ have no archive yet (their raw series were not "
               f"kept when they ran; an archive needs the run again): "
-              f"{sum(n for _, n in missing):,} energy rows, about {need:.0f} MB at the largest "
-              "rate above. Those points:",
+              f"{sum(n for _, n in missing):,} energy rows. Archived as workflow/paper.yaml "
+              "says (K_l and K_r where a group keeps them, K(t) alone elsewhere), at the largest "
+              f"rates above ({full:.2f} and {switching:.2f} bytes per energy row with the top "
+              f"series), they need about {need:.0f} MB: results/ would then hold about "
+              f"{du_mb(a.results) + need:.0f} MB. Those points:",
               ""]
-        L += [f"- `{p}` ({n:,} rows)" for p, n in missing]
+        L += [f"- `{p}` ({n:,} rows; " + ("K_l, K_r" if energies.get(p, True) else "K(t) alone")
+              + ")" for p, n in missing]
     text = "\n".join(L) + "\n"
     tmp = a.out + ".tmp"
     with open(tmp, "w") as f:

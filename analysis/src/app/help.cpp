@@ -183,8 +183,8 @@ reductions change no number the report prints.
   --energy-floor N             the floor step F = 2^N of K_l and K_r, N = -126 to 0,
                                or none                                          [-19]
   --energy-columns C           K_l,K_r: the energies; K: K(t) alone, +1 where K_l < K_r,
-                               else -1, in their place (a switching archive, about a
-                               fiftieth of the size: `all` then gives the switching
+                               else -1, in their place (a switching archive, a
+                               twentieth of the size or less: `all` gives the switching
                                statistics, the spectra of x_top, K and filtered K and
                                P(K = -1 | x_top), and no K_l, K_r spectra or avalanches)
                                                                                 [K_l,K_r]

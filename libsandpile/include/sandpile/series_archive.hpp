@@ -25,8 +25,8 @@
 //
 // A switching archive (ArchiveOptions::energy_columns = K) keeps of an energy series K(t)
 // alone: the column K, +1 where K_l < K_r, else -1, in place of K_l and K_r: what the
-// switching analysis (waiting times, D, alpha_K, P(K = -1 | x_top)) reads, at about a
-// fiftieth of the size; the spectra of K_l and K_r and the avalanches cannot be computed from it.
+// switching analysis (waiting times, D, alpha_K, P(K = -1 | x_top)) reads, at a twentieth of
+// the size or less; the spectra of K_l and K_r and the avalanches cannot be computed from it.
 //
 // The root attribute `archive` states each column's storage and bound (it reads back as a
 // parameter like the run's own). An archive made from an archive appends the earlier one's
