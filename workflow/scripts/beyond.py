@@ -67,12 +67,19 @@ def conjecture_verdict(w, large, context, big):
     done = [p for p in large if p["summary"]]
     if not done:
         return
-    parts = []
+    # per T the longest run decides (a longer run continues the shorter one: the same run)
+    longest = {}
     for p in done:
+        if p["T"] not in longest or p["M"] > longest[p["T"]]["M"]:
+            longest[p["T"]] = p
+    parts = []
+    for T in sorted(longest):
+        p = longest[T]
         al, err, dof = pts.alpha(p)
         v = stats.conjecture_verdict(al, err, dof, -2.0, PLATEAU).split(" (")[0]
-        parts.append(f"T = {fnum(p['T'])}: {pm(al, err)}, {v}")
-    w("**Verdict.** " + "; ".join(parts) + ".")
+        parts.append(f"T = {fnum(T)} (M = {p['M']}): {pm(al, err)}, {v}")
+    w("**Verdict** (per T its longest run; a longer run continues the shorter one). "
+      + "; ".join(parts) + ".")
     trend = sorted(r for r in context + big if r[0] >= 20)
     if len(trend) >= 3:
         xs = [math.log(t) for t, _, _ in trend]
