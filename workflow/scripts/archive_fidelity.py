@@ -76,6 +76,20 @@ def compare(raw, kept, only_kept=False):
     return worst, where, above
 
 
+def carried_until(series):
+    """The time up to which a text series' rows hold a carried copy's archive precision (its
+    parameter series_archive_precision_until), or None."""
+    if not series.endswith(".txt"):
+        return None
+    with open(series) as f:
+        for line in f:
+            if not line.startswith("#"):
+                return None
+            if line.startswith("# series_archive_precision_until:"):
+                return float(line.split(":", 1)[1])
+    return None
+
+
 def rows_of(series):
     """The rows of a series file, text or HDF5."""
     if series.endswith(".h5"):
@@ -135,6 +149,7 @@ def main():
                 keep(os.path.join(tmp, "raw"), os.path.join(trees["raw"], setup, point))
                 row = {"point": f"{setup}/{point}",
                        "rows": rows_of(energy),
+                       "carried_until": carried_until(energy),
                        "raw_mb": size_mb(top, energy),
                        "kept_mb": size_mb(*(os.path.join(arch, f"run.{k}.h5")
                                             for k in ("top", "energy"))),
@@ -297,7 +312,9 @@ def write_page(a, rows, moved):
         f"{label(b)}: MB, largest change, > 1e-6" for b in bits) + " |"
     L += [head, "|" + "---|" * (3 + len(bits))]
     for r in rows:
-        cells = [f"`{r['point']}`", f"{r['rows']:,}", f"{r['raw_mb']:.1f}"]
+        note = (f" (rows before t = {r['carried_until']:,.0f} at a carried copy's archive "
+                "precision)" if r.get("carried_until") else "")
+        cells = [f"`{r['point']}`{note}", f"{r['rows']:,}", f"{r['raw_mb']:.1f}"]
         for b in bits:
             mb, worst, where, above, n = r["bits"][b]
             cells.append(f"{mb:.2f}; {worst:.1e} (`{where}`); {above} of {n}")
