@@ -289,7 +289,11 @@ def write_page(a, rows, moved):
          "disc of mass 0.6 moving at 0.0025 (1/2500 of sqrt(2 g H)); spectra are sums "
          "of the series' values, dominated by the avalanches, and every threshold of the "
          "avalanche rule lies where the relative bound holds. The table below shows what "
-         "each choice changes.",
+         "each choice changes. The same comparison with the 9 archives of the time before the "
+         "floor standing in for raw series (`--runs` a directory of links to them, 24 Dec "
+         "2026) moved one printed line of docs/beyond.md at F = 2^-18 and at 2^-17 (w = 160, "
+         "T = 20: 2269 avalanches against 2268) and none at 2^-19, which is why results/ keeps "
+         "2^-19.",
          "",
          "## What they change",
          "",
