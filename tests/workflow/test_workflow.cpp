@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -198,8 +199,23 @@ TEST(TinyCampaign, NothingRerunsOnAFreshCloneWithoutRunsOrCarry)
   // Without runs/ (series, checkpoints, logs): the piles are in results/ beside the points'
   // archives, so Snakemake finds nothing to redo.
   const fs::path fresh = fresh_copy("tiny-fresh-clone");
+  // a clone checks each setup's pile out after its points (git writes paths in order): newer
+  const auto later = fs::file_time_type::clock::now() + std::chrono::seconds(60);
+  int piles = 0;
+  for (const auto &entry : fs::recursive_directory_iterator(fresh / "results"))
+    if (entry.path().stem() == "pile") {
+      fs::last_write_time(entry.path(), later);
+      ++piles;
+    }
+  ASSERT_EQ(piles, 2); // the DEM's and LAMMPS's
   const auto out = snakemake_dry_run("workflow/tiny.yaml", fresh);
   EXPECT_NE(out.find("Nothing to be done"), std::string::npos) << out;
+  // a point with its summary but no archive (analysed before archives existed) is run again
+  fs::remove_all(fresh / "results" / dem_point / "archive");
+  const auto again = snakemake_dry_run("workflow/tiny.yaml", fresh);
+  EXPECT_NE(again.find("rule dem_run"), std::string::npos) << again;
+  EXPECT_NE(again.find(dem_point + "/run.top.txt"), std::string::npos) << again;
+  EXPECT_EQ(again.find("lammps_chunk"), std::string::npos) << again; // the other point stays
   fs::remove_all(fresh);
 }
 
