@@ -266,33 +266,53 @@ TEST(TinyCampaign, ACarriedRunFinishesOnAnotherMachineWithTheSameNumbers)
   fs::remove_all(fresh);
 }
 
+namespace {
+// The tiny campaign's results and runs copied to a work directory beside it, and tiny.yaml with
+// one group added to its groups (which the figures block follows) as WORK/NAME.yaml; then
+// Snakemake made to build `target` there. Returns the work directory, or an empty path (with a
+// failure recorded) if the config or the run failed.
+fs::path run_with_group(const std::string &name, const std::string &group,
+                        const std::string &target)
+{
+  const fs::path work = dir.parent_path() / ("tiny-" + name);
+  fs::remove_all(work);
+  fs::create_directories(work);
+  for (const char *part : {"results", "runs"})
+    fs::copy(dir / part, work / part, fs::copy_options::recursive);
+  std::string cfg = slurp(fs::path(SANDPILE_TEST_REPO) / "workflow/tiny.yaml");
+  const auto at = cfg.find("\nfigures:");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "workflow/tiny.yaml has no figures block";
+    return {};
+  }
+  cfg.insert(at + 1, group);
+  const fs::path config = work / (name + ".yaml");
+  std::ofstream(config) << cfg;
+  const std::string cmd = std::string("cd ") + SANDPILE_TEST_REPO + " && " +
+                          SANDPILE_TEST_SNAKEMAKE + " --cores 1 " + target + " --configfile " +
+                          config.string() + " --directory " + work.string() +
+                          " --config build=" + SANDPILE_TEST_BUILD;
+  auto [status, out] = run(cmd);
+  if (status != 0) {
+    ADD_FAILURE() << out;
+    return {};
+  }
+  return work;
+}
+} // namespace
+
 TEST(TinyCampaign, APointWithMoreSegmentsContinuesTheShorterRun)
 {
   // The DEM point with a third segment (a config adding M = 3): the same run continued, it
   // starts from the M = 2 run's last checkpoint (t = 300 of 350) instead of the pile, and its
   // series up to the end of the M = 2 run are that run's, value for value.
-  const fs::path work = dir.parent_path() / "tiny-longer";
-  fs::remove_all(work);
-  fs::create_directories(work);
-  for (const char *part : {"results", "runs"})
-    fs::copy(dir / part, work / part, fs::copy_options::recursive);
   const std::string longer = "dem_truncate_continuous/T2_H20_s1_M3";
-  {
-    // tiny.yaml with a group added to its list of groups (which the figures block follows)
-    std::string cfg = slurp(fs::path(SANDPILE_TEST_REPO) / "workflow/tiny.yaml");
-    const auto at = cfg.find("\nfigures:");
-    ASSERT_NE(at, std::string::npos);
-    cfg.insert(at + 1, "  - {name: longer, engine: dem, coulomb: truncate, diameters: continuous,\n"
-                       "     T: [2], H: [20], seeds: [1], segments: 3}\n");
-    std::ofstream(work / "longer.yaml") << cfg;
-  }
-  const std::string cmd = std::string("cd ") + SANDPILE_TEST_REPO + " && " +
-                          SANDPILE_TEST_SNAKEMAKE + " --cores 1 results/" + longer +
-                          "/summary.json --configfile " + (work / "longer.yaml").string() +
-                          " --directory " + work.string() +
-                          " --config build=" + SANDPILE_TEST_BUILD;
-  auto [status, out] = run(cmd);
-  ASSERT_EQ(status, 0) << out;
+  const fs::path work =
+      run_with_group("longer",
+                     "  - {name: longer, engine: dem, coulomb: truncate, diameters: continuous,\n"
+                     "     T: [2], H: [20], seeds: [1], segments: 3}\n",
+                     "results/" + longer + "/summary.json");
+  ASSERT_FALSE(work.empty());
   EXPECT_NE(slurp(work / "results" / longer / "run.log").find("the same run with fewer segments"),
             std::string::npos);
   for (const char *kind : {"top", "energy"}) {
@@ -317,28 +337,13 @@ TEST(TinyCampaign, AGroupWithoutEnergiesArchivesKAloneAndAnalysesIt)
 {
   // A group with `archive_energies: false`: its point's archive keeps K(t) alone (time, K), and
   // its summary has the switching statistics and no K_l spectrum or avalanches.
-  const fs::path work = dir.parent_path() / "tiny-switching";
-  fs::remove_all(work);
-  fs::create_directories(work);
-  for (const char *part : {"results", "runs"})
-    fs::copy(dir / part, work / part, fs::copy_options::recursive);
   const std::string point = "dem_truncate_continuous/T3_H20_s1_M2";
-  {
-    std::string cfg = slurp(fs::path(SANDPILE_TEST_REPO) / "workflow/tiny.yaml");
-    const auto at = cfg.find("\nfigures:");
-    ASSERT_NE(at, std::string::npos);
-    cfg.insert(at + 1,
-               "  - {name: switching, engine: dem, coulomb: truncate, diameters: continuous,\n"
-               "     T: [3], H: [20], seeds: [1], segments: 2, archive_energies: false}\n");
-    std::ofstream(work / "switching.yaml") << cfg;
-  }
-  const std::string cmd = std::string("cd ") + SANDPILE_TEST_REPO + " && " +
-                          SANDPILE_TEST_SNAKEMAKE + " --cores 1 results/" + point +
-                          "/summary.json --configfile " + (work / "switching.yaml").string() +
-                          " --directory " + work.string() +
-                          " --config build=" + SANDPILE_TEST_BUILD;
-  auto [status, out] = run(cmd);
-  ASSERT_EQ(status, 0) << out;
+  const fs::path work = run_with_group(
+      "switching",
+      "  - {name: switching, engine: dem, coulomb: truncate, diameters: continuous,\n"
+      "     T: [3], H: [20], seeds: [1], segments: 2, archive_energies: false}\n",
+      "results/" + point + "/summary.json");
+  ASSERT_FALSE(work.empty());
   const sandpile::Series e =
       sandpile::read_series((work / "results" / point / "archive/run.energy.h5").string());
   EXPECT_EQ(e.names, (std::vector<std::string>{"time", "K"}));
