@@ -197,8 +197,11 @@ def main(argv):
     colours = {4: "#b5371f", 10: "#2a8a3a"}
     series = [("Ts10000_M10", "T_s = 10,000, M = 10 (the paper campaign)", "#1f4e9c",
                sorted(context))]
-    series += [(f"Ts40000_M{m}", f"T_s = 40,000, M = {m}", colours.get(m, "#7a3fa0"),
-                sorted(big[m])) for m in sorted(big)]
+    # the runs of one T with M = 4 and 10 drawn a little apart in T
+    apart = {m: 1 + 0.06 * (k - (len(big) - 1) / 2) for k, m in enumerate(sorted(big))}
+    series += [(f"Ts40000_M{m}", f"T_s = 40,000, M = {m}" + (
+                f" (drawn at {apart[m]:.2f} T)" if apart[m] != 1 else ""),
+                colours.get(m, "#7a3fa0"), sorted(big[m]), apart[m]) for m in sorted(big)]
     fig = figures.figure_alpha_T([r for r in series if r[3]], os.path.join(img, "alpha_T.png"),
                                  img)
     if fig:

@@ -226,19 +226,21 @@ plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlines pt 7 lw 1.5 lc r
 
 def figure_alpha_T(rows, out, data_dir):
     """alpha against T: the paper campaign's points (M = 10, T_s = 10,000) and the large-T ones.
-    ROWS: (key, name, colour, [(T, alpha, error)]) per series; the data files go to DATA_DIR
-    as alpha_T_<key>.dat."""
+    ROWS: (key, name, colour, [(T, alpha, error)][, x factor]) per series: a series drawn at
+    T times its factor (series of the same T set a little apart; the data files keep T); the
+    data files go to DATA_DIR as alpha_T_<key>.dat."""
     if not rows:
         return None
     series = []
-    for key, name, colour, values in rows:
+    for key, name, colour, values, *factor in rows:
         path = os.path.join(data_dir, f"alpha_T_{key}.dat")
         write_data(path, values)
-        series.append(f"'{path}' u 1:2:3 w yerrorbars pt 7 ps 1.2 lc rgb '{colour}' t '{name}'")
+        x = f"($1*{factor[0]})" if factor and factor[0] != 1 else "1"
+        series.append(f"'{path}' u {x}:2:3 w yerrorbars pt 7 ps 1.2 lc rgb '{colour}' t '{name}'")
     gnuplot(f"""
 set title 'alpha of x_{{top}} against T (H = 20, reference DEM, paper mode, seed 1); error bars: segment SD / sqrt(M)'
 set logscale x; set xrange [1.5:450]; set yrange [-2.3:-0.7]; set grid
-set xlabel 'T'; set ylabel 'alpha'; set key bottom left
+set xlabel 'T'; set ylabel 'alpha'; set key top right
 plot {', '.join(series)}, -2 w l dt 2 lc rgb 'black' t 'alpha = -2 (the conjecture)', \\
      -1.43 w l dt 3 lc rgb 'gray40' t 'the paper''s plateau -1.43'""", out)
     return out
