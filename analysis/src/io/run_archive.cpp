@@ -76,7 +76,10 @@ std::vector<ArchivedSeries> archive_run(const std::string &top, const std::strin
       const std::string stage = path + ".staged.h5";
       staged.push_back(stage);
       a.storage = write_series_archive(stage, s, options);
-      check_read_back(kept_series(s, options), read_series(stage), a);
+      // against what was written: K in place of K_l and K_r for a switching archive
+      const bool switching = options.energy_columns == ArchiveOptions::EnergyColumns::switching;
+      const Series converted = switching ? kept_series(s, options) : Series{};
+      check_read_back(switching ? converted : s, read_series(stage), a);
       a.source_bytes = fs::file_size(source);
       a.archive_bytes = fs::file_size(stage);
       done.push_back(std::move(a));

@@ -227,7 +227,12 @@ std::vector<ColumnStorage> write_series_archive(const std::string &path, const S
   if (given.names.size() != given.columns.size())
     throw SeriesError(path + ": series has " + std::to_string(given.names.size()) + " names but " +
                       std::to_string(given.columns.size()) + " columns");
-  const Series s = kept_series(given, o);
+  // a switching archive writes K in place of K_l and K_r; else the series itself, not a copy
+  Series converted;
+  if (o.energy_columns == ArchiveOptions::EnergyColumns::switching)
+    converted = kept_series(given, o);
+  const Series &s =
+      o.energy_columns == ArchiveOptions::EnergyColumns::switching ? converted : given;
   if (s.names.size() != s.columns.size())
     throw SeriesError(path + ": series has " + std::to_string(s.names.size()) + " names but " +
                       std::to_string(s.columns.size()) + " columns");
