@@ -9,6 +9,7 @@
 // between steps, fed discs overlapping on release, a run started from a saved pile.
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -184,8 +185,12 @@ void expect_resumed_run_equals(Simulation &a, const Parameters &p, const std::st
 
 TEST(CheckpointState, AResumedRunEqualsTheUninterruptedRunComponentByComponent)
 {
-  for (Mode mode : {Mode::paper, Mode::lammps}) {
-    const Parameters p = crowded_feed_from_a_saved_pile(mode, "components");
+  for (const auto &[mode, order] :
+       {std::pair{Mode::paper, DiscOrder::insertion}, std::pair{Mode::lammps, DiscOrder::insertion},
+        std::pair{Mode::paper, DiscOrder::spatial}, std::pair{Mode::lammps, DiscOrder::spatial}}) {
+    SCOPED_TRACE(std::string(to_string(mode)) + ", disc order " + to_string(order));
+    Parameters p = crowded_feed_from_a_saved_pile(mode, "components");
+    p.disc_order = order;
     Simulation a(p);
     ASSERT_GT(a.counters().initial, 0) << "the saved pile should hold mobile discs";
     // the first step of a run from a saved pile: every disc to start, the list to rebuild

@@ -1,5 +1,6 @@
 // The Verlet list holds every touching pair as long as it claims to be valid, and carries
 // the contact history over rebuilds and index changes.
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -8,6 +9,7 @@
 #include "contact/pair_differences.hpp"
 #include "feed/random.hpp"
 #include "neighbor/verlet_list.hpp"
+#include "state/population.hpp"
 #include "test_support.hpp"
 
 using namespace sandpile::dem;
@@ -150,6 +152,102 @@ TEST(NeighborList, HistorySurvivesRebuildAndCompaction)
     if (list.second()[p] == d.size() - 1) {
       EXPECT_EQ(list.h0()[p], 0.0);
     }
+}
+
+// A renumbering reorders the discs arbitrarily, so a pair (i, j) may be (j, i) in the new
+// indices: its history (symmetric in i and j) must still follow it. The discs are reversed,
+// which swaps every pair of two mobile discs.
+TEST(NeighborList, HistoryFollowsItsPairsThroughARenumbering)
+{
+  Discs d = random_discs(200, 6);
+  VerletList list;
+  list.build(d);
+  const auto key = [&d](std::uint32_t i, std::uint32_t j) {
+    return 1000.0 * std::min(d.id[i], d.id[j]) + std::max(d.id[i], d.id[j]);
+  };
+  const VerletList::History history = list.history();
+  for (std::size_t p = 0; p < list.pairs(); ++p) {
+    history.h0[p] = key(list.first()[p], list.second()[p]);
+    history.h1[p] = -history.h0[p];
+    history.touching[p] = 1;
+  }
+  std::vector<std::size_t> old_of_new(d.size());
+  for (std::size_t k = 0; k < d.size(); ++k)
+    old_of_new[k] = k < d.n_fixed ? k : d.size() - 1 - (k - d.n_fixed);
+  d.reorder(old_of_new);
+  list.build(d, old_of_new);
+  std::size_t swapped = 0;
+  for (std::size_t p = 0; p < list.pairs(); ++p) {
+    const std::uint32_t i = list.first()[p], j = list.second()[p];
+    EXPECT_EQ(list.h0()[p], key(i, j)) << "pair of discs " << d.id[i] << ", " << d.id[j];
+    EXPECT_EQ(list.h1()[p], -key(i, j));
+    EXPECT_EQ(list.touching()[p], 1);
+    swapped += d.id[i] > d.id[j];
+  }
+  EXPECT_GT(swapped, 100u) << "the reversal should swap most pairs";
+}
+
+// Spatial order: the mobile discs in rows of unit cells from the lowest and leftmost disc, the
+// bottom row first and x within a row (computed here from the rule, independently), each disc
+// with its own state; the floor in place; and the pairs' history carried through every
+// renumbering, also of a disc inserted since the last build.
+TEST(Population, ASpatialRenumberingSortsTheDiscsInRowsAndKeepsEveryDiscAndContact)
+{
+  Population pop(0.3, Population::Order::spatial);
+  pop.build_floor(10);
+  Random rng(11);
+  for (int k = 0; k < 300; ++k) // inserted in random places, so not in row order
+    pop.add(-6.0 + 12.0 * rng.uniform(), 0.5 + 12.0 * rng.uniform(), rng.uniform() - 0.5,
+            rng.uniform() - 0.5, rng.uniform(), 0.8 + 0.2 * rng.uniform(), 2);
+  const Discs before = pop.discs();
+  const std::vector<std::size_t> moved = pop.update_pairs();
+  ASSERT_EQ(moved.size(), before.size());
+  const Discs &d = pop.discs();
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const std::size_t o = moved[k];
+    ASSERT_EQ(d.id[k], before.id[o]);
+    EXPECT_EQ(d.x[k], before.x[o]);
+    EXPECT_EQ(d.vy[k], before.vy[o]);
+    EXPECT_EQ(d.omega[k], before.omega[o]);
+    EXPECT_EQ(d.radius[k], before.radius[o]);
+    EXPECT_EQ(d.inv_inertia[k], before.inv_inertia[o]);
+    if (k < d.n_fixed) {
+      EXPECT_EQ(o, k) << "a floor disc moved";
+    }
+  }
+  double xmin = d.x[d.n_fixed], ymin = d.y[d.n_fixed];
+  for (std::size_t k = d.n_fixed; k < d.size(); ++k)
+    xmin = std::min(xmin, d.x[k]), ymin = std::min(ymin, d.y[k]);
+  for (std::size_t k = d.n_fixed + 1; k < d.size(); ++k) {
+    const auto cell = [&](std::size_t m) {
+      return std::make_pair(std::floor(d.y[m] - ymin), std::floor(d.x[m] - xmin));
+    };
+    EXPECT_LE(cell(k - 1), cell(k)) << "discs " << d.id[k - 1] << " and " << d.id[k];
+  }
+
+  const auto key = [&d](std::uint32_t i, std::uint32_t j) {
+    return 1000.0 * std::min(d.id[i], d.id[j]) + std::max(d.id[i], d.id[j]);
+  };
+  VerletList::History history = pop.pairs().history();
+  for (std::size_t p = 0; p < pop.pairs().pairs(); ++p)
+    history.h0[p] = key(pop.pairs().first()[p], pop.pairs().second()[p]);
+  // the mobile discs mirrored (x -> -x: their distances, so their pairs, stay; the order in
+  // each row reverses, which swaps the pairs within a row) and one disc inserted
+  for (std::size_t k = d.n_fixed; k < d.size(); ++k) pop.discs().x[k] = -d.x[k];
+  const long inserted = pop.discs().id[pop.add(0.0, 0.6, 0.0, 0.0, 0.0, 0.9, 2)];
+  ASSERT_FALSE(pop.update_pairs().empty()) << "the discs should move to their new rows";
+  std::size_t carried = 0;
+  for (std::size_t p = 0; p < pop.pairs().pairs(); ++p) {
+    const std::uint32_t i = pop.pairs().first()[p], j = pop.pairs().second()[p];
+    if (i < d.n_fixed) continue; // a floor disc's partners are not mirrored
+    if (d.id[i] == inserted || d.id[j] == inserted) {
+      EXPECT_EQ(pop.pairs().h0()[p], 0.0);
+    } else {
+      EXPECT_EQ(pop.pairs().h0()[p], key(i, j)) << "pair of discs " << d.id[i] << ", " << d.id[j];
+      ++carried;
+    }
+  }
+  EXPECT_GT(carried, 300u);
 }
 
 TEST(NeighborList, FreeDiscsMayMoveHalfTheWideMarginButNoFurther)

@@ -1,11 +1,14 @@
 // Whole runs: mass balance, determinism, the series files.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
 #include <gtest/gtest.h>
 #include <sandpile/series.hpp>
 
+#include "engine/checkpoint.hpp"
 #include "engine/run_outputs.hpp"
+#include "io/state_text.hpp"
 #include "test_support.hpp"
 
 using namespace sandpile::dem;
@@ -149,4 +152,61 @@ TEST(Run, InitialStateFileRowsMustBeDiscsARunCanTake)
   expect_refused("2.03333e118 2 0 3 0 0 0 0.9", "column 'id': 2.03333e+118 is not a whole number");
   expect_refused("7 2.5 0 3 0 0 0 0.9", "column 'type': 2.5 is not a whole number");
   expect_refused("7 2 1e308 3 0 0 0 0.9", "column 'x': 1e+308 is beyond +-1e300");
+}
+
+// The spatial disc order changes only the order in which each disc's contact forces are summed:
+// from the same pile, its run follows the insertion order's to rounding until the chaos of the
+// pile amplifies the last bits (runs of the w = 160 pile agree to 1e-9 after 3 time units; a
+// contact history lost in a renumbering parts them by O(1) within 0.1). The files that list the
+// discs list them by id in either order.
+TEST(Run, TheSpatialOrderFollowsTheInsertionOrderToRoundingAndListsDiscsById)
+{
+  for (Mode mode : {Mode::paper, Mode::lammps}) {
+    Parameters grow = small_fed_pile(mode, "order-grow");
+    grow.coulomb = CoulombRule::truncate;
+    grow.floor_discs = 20;
+    grow.feed_interval = 0.5;
+    grow.release_jitter = 4.0;
+    grow.duration = 60.0;
+    grow.seed = 3;
+    const std::string pile = temp_path("order-pile.ckpt");
+    {
+      Simulation g(grow);
+      g.run();
+      save_checkpoint(g, pile);
+      ASSERT_GT(g.discs().mobile(), 60u);
+    }
+    Parameters p = grow;
+    p.initial = pile;
+    p.duration = 1.0;
+    p.feed_interval = 0.25;
+    Parameters q = p;
+    q.disc_order = DiscOrder::spatial;
+    p.output = temp_path("order-insertion");
+    q.output = temp_path("order-spatial");
+    Simulation a(p), b(q);
+    a.run();
+    b.run();
+    ASSERT_EQ(a.counters().fed, b.counters().fed);
+    const auto &ea = a.energy_series().columns, &eb = b.energy_series().columns;
+    ASSERT_EQ(ea.size(), eb.size());
+    bool differs = false;
+    for (std::size_t c = 1; c < ea.size(); ++c) {
+      ASSERT_EQ(ea[c].size(), eb[c].size());
+      for (std::size_t r = 0; r < ea[c].size(); ++r) {
+        EXPECT_NEAR(ea[c][r], eb[c][r], 1e-9 * std::fabs(ea[c][r]) + 1e-15)
+            << to_string(mode) << ", column " << c << ", row " << r;
+        differs = differs || ea[c][r] != eb[c][r];
+      }
+    }
+    EXPECT_TRUE(std::is_sorted(a.discs().id.begin(), a.discs().id.end()));
+    EXPECT_FALSE(std::is_sorted(b.discs().id.begin(), b.discs().id.end()))
+        << "the spatial order should have renumbered the discs";
+    EXPECT_TRUE(differs) << "the sums' order should have changed some last bit";
+    const std::string final_state = temp_path("order-final.txt");
+    write_state_text(b, final_state);
+    const std::vector<StateDisc> listed = read_state_text(final_state);
+    ASSERT_EQ(listed.size(), b.discs().mobile());
+    for (std::size_t k = 1; k < listed.size(); ++k) EXPECT_LT(listed[k - 1].id, listed[k].id);
+  }
 }

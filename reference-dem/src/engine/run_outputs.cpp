@@ -192,9 +192,10 @@ void write_state_text(const Simulation &sim, const std::string &path)
 {
   const Discs &d = sim.discs();
   std::vector<StateDisc> out;
-  for (std::size_t k = d.n_fixed; k < d.size(); ++k)
-    out.push_back(
-        {d.id[k], d.type[k], d.x[k], d.y[k], d.vx[k], d.vy[k], d.omega[k], 2.0 * d.radius[k]});
+  for (std::size_t k : d.in_id_order())
+    if (k >= d.n_fixed)
+      out.push_back(
+          {d.id[k], d.type[k], d.x[k], d.y[k], d.vx[k], d.vy[k], d.omega[k], 2.0 * d.radius[k]});
   write_state_text_file(path, out, sim.time());
 }
 

@@ -23,7 +23,10 @@ std::variant<PaperStepper, LammpsStepper> stepper_for(const Parameters &p)
 } // namespace
 
 Simulation::Simulation(const Parameters &params)
-    : params_(params), population_(params.skin), stepper_(stepper_for(params)), feeder_(params)
+    : params_(params), population_(params.skin, params.disc_order == DiscOrder::spatial
+                                                    ? Population::Order::spatial
+                                                    : Population::Order::insertion),
+      stepper_(stepper_for(params)), feeder_(params)
 {
   params_.validate();
   energy_steps_ = params_.steps_in(params_.energy_interval, "energy_interval");

@@ -13,7 +13,8 @@ void PaperStepper::step(Population &population, ForceLoop &forces, double gx, do
     const std::size_t fed = population.insert_queued();
     if (fed != Population::none) disc_added(fed);
   }
-  population.update_pairs();
+  const std::vector<std::size_t> renumbered = population.update_pairs();
+  if (!renumbered.empty()) discs_compacted(renumbered);
   Discs &d = population.discs();
   forces.paper_forces(d, population.pairs(), law_, dt_);
   const PhaseTimer timer(Phase::integrate);

@@ -26,7 +26,7 @@ public:
 
   // a disc added between steps starts with an Euler step
   void disc_added(std::size_t k) { fresh_.push_back(k); }
-  // the indices of discs waiting for their Euler start move with a compaction
+  // the indices of discs waiting for their Euler start move with a compaction or renumbering
   void discs_compacted(const std::vector<std::size_t> &old_of_new);
   // a saved pile as a new start: every disc starts with an Euler step
   void new_start() { all_fresh_ = true; }

@@ -34,7 +34,7 @@ void DumpFile::write_frame(long step, const Discs &d)
                "%.10g %.10g\n%.10g %.10g\n-0.5 0.5\nITEM: ATOMS id type x y vx vy omegaz radius "
                "mass\n",
                step, d.size(), xlo, xhi, ylo, yhi);
-  for (std::size_t k = 0; k < d.size(); ++k)
+  for (std::size_t k : d.in_id_order())
     std::fprintf(file_, "%ld %d %.10g %.10g %.10g %.10g %.10g %.10g %.10g\n", d.id[k], d.type[k],
                  d.x[k], d.y[k], d.vx[k], d.vy[k], d.omega[k], d.radius[k], d.mass[k]);
   if (std::fflush(file_) != 0) throw std::runtime_error(path_ + ": write failed");

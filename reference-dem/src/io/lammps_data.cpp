@@ -30,14 +30,15 @@ void write_lammps_data(const std::string &path, const Discs &d, int atom_types, 
      << atom_types << " atom types\n\n"
      << num(xlo) << ' ' << num(xhi) << " xlo xhi\n"
      << num(ylo) << ' ' << num(yhi) << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
-  for (std::size_t k = 0; k < d.size(); ++k) {
+  const std::vector<std::size_t> order = d.in_id_order();
+  for (std::size_t k : order) {
     const double r = d.radius[k];
     const double density = d.mass[k] / (4.0 * pi / 3.0 * r * r * r);
     os << d.id[k] << ' ' << d.type[k] << ' ' << num(2.0 * r) << ' ' << num(density) << ' '
        << num(d.x[k]) << ' ' << num(d.y[k]) << " 0\n";
   }
   os << "\nVelocities\n\n";
-  for (std::size_t k = 0; k < d.size(); ++k)
+  for (std::size_t k : order)
     os << d.id[k] << ' ' << num(d.vx[k]) << ' ' << num(d.vy[k]) << " 0 0 0 " << num(d.omega[k])
        << '\n';
   write_file_atomically(path, os.str());

@@ -1,7 +1,9 @@
-// The discs, structure of arrays: floor first, mobile discs in insertion order.
+// The discs, structure of arrays: floor first, then the mobile discs.
 #include "model/discs.hpp"
 
+#include <algorithm>
 #include <limits>
+#include <numeric>
 #include <utility>
 
 #include "model/parameters.hpp"
@@ -65,6 +67,24 @@ std::vector<std::size_t> Discs::compact(const std::vector<char> &keep)
     v.resize(old_of_new.size());
   });
   return old_of_new;
+}
+
+void Discs::reorder(const std::vector<std::size_t> &old_of_new)
+{
+  for_each_array(*this, [&old_of_new](auto &v) {
+    auto scratch = v;
+    for (std::size_t n = 0; n < old_of_new.size(); ++n) v[n] = scratch[old_of_new[n]];
+  });
+}
+
+std::vector<std::size_t> Discs::in_id_order() const
+{
+  std::vector<std::size_t> order(size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (!std::is_sorted(id.begin(), id.end()))
+    std::sort(order.begin(), order.end(),
+              [this](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+  return order;
 }
 
 void Discs::write_state(BinaryWriter &w) const

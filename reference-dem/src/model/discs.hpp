@@ -1,6 +1,7 @@
 // Storage of all discs, structure of arrays. The first `n_fixed` entries are the floor discs
-// (never moved, never removed); mobile discs follow in insertion order. Removal keeps the
-// order of the remaining discs (stable compaction), so index order = insertion order always.
+// (never moved, never removed); mobile discs follow, in insertion order unless a run renumbers
+// them (--disc-order spatial: state/population.hpp). Removal keeps the order of the remaining
+// discs (stable compaction). A disc is known by its id, which never changes.
 #pragma once
 
 #include <cstddef>
@@ -19,7 +20,7 @@ struct Discs {
   std::vector<double> vx_prev, vy_prev, ax_prev, ay_prev, alpha_prev;
   // properties
   std::vector<double> radius, mass, inv_mass, inv_inertia;
-  std::vector<long> id;  // 1-based, unique, increasing
+  std::vector<long> id;  // 1-based, unique, increasing in insertion order
   std::vector<int> type; // 1 = floor, 2..1+K = diameter class (0 for continuous diameters)
   std::size_t n_fixed = 0;
 
@@ -32,6 +33,12 @@ struct Discs {
                   double mass_value);
   // Keep disc k iff keep[k]; keeps order. Returns old index of each new index.
   std::vector<std::size_t> compact(const std::vector<char> &keep);
+  // Renumber: disc k takes the state disc old_of_new[k] had (a permutation of 0..size()-1).
+  // The arrays keep their storage (and so their addresses: see reserve).
+  void reorder(const std::vector<std::size_t> &old_of_new);
+  // The indices of the discs in the order of their ids (identity in insertion order), for the
+  // files that list every disc.
+  std::vector<std::size_t> in_id_order() const;
   void resize(std::size_t n);
 
   // The checkpoint: n_fixed, then every array above (the arrays add, compact and resize go

@@ -69,6 +69,8 @@ constexpr Name<CoulombRule> coulomb_names[] = {{"freeze", CoulombRule::freeze},
                                                {"freeze-growth", CoulombRule::freeze_growth}};
 constexpr Name<DiameterDistribution> diameter_names[] = {
     {"classes", DiameterDistribution::classes}, {"continuous", DiameterDistribution::continuous}};
+constexpr Name<DiscOrder> disc_order_names[] = {{"insertion", DiscOrder::insertion},
+                                                {"spatial", DiscOrder::spatial}};
 
 template <class E, std::size_t N>
 E parse_name(const std::string &key, const std::string &text, const Name<E> (&names)[N])
@@ -160,6 +162,10 @@ const std::vector<Key> &keys()
        },
        [](const Parameters &p) { return std::to_string(p.seed); }},
       {"skin", "", false, "Verlet-list skin (0.3); numerics only", SPD_DOUBLE(skin)},
+      {"disc_order", "", false,
+       "insertion | spatial: the discs' order in memory, spatial = renumbered in rows at every "
+       "list build (default insertion); numerics only",
+       "ORDER", SPD_CHOICE(disc_order, disc_order_names)},
       {"output", "o", false, "series prefix: <prefix>.top.txt, .energy.txt, .top.h5, ...",
        SPD_STRING(output, "PREFIX")},
       {"formats", "", false, "comma-separated subset of txt,h5 (txt,h5)",
@@ -205,6 +211,11 @@ const char *to_string(CoulombRule c)
 {
   return name_of(c, coulomb_names);
 }
+const char *to_string(DiscOrder o)
+{
+  return name_of(o, disc_order_names);
+}
+
 const char *to_string(DiameterDistribution d)
 {
   return name_of(d, diameter_names);

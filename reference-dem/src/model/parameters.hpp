@@ -36,6 +36,11 @@ enum class DiameterDistribution {
   continuous, // uniform in [d_min, d_max]
 };
 
+enum class DiscOrder {
+  insertion, // the mobile discs stay in the order they were inserted
+  spatial,   // renumbered in rows of unit cells at every list build (state/population.hpp)
+};
+
 struct Parameters {
   // --- model ---------------------------------------------------------------------------
   Mode mode = Mode::paper;
@@ -68,6 +73,10 @@ struct Parameters {
 
   // --- numerics (do not change the physics) ----------------------------------------------
   double skin = 0.3; // Verlet-list skin
+  // The order of the discs in memory. It decides the order in which a disc's contact forces are
+  // summed, so the two orders' trajectories part in the last bits and then as any chaotic
+  // system's do; their statistics are the same (docs/performance.md).
+  DiscOrder disc_order = DiscOrder::insertion;
 
   // --- files and run control -------------------------------------------------------------
   std::string output = "sandpile";  // series go to <output>.top.txt, <output>.energy.txt, .h5
@@ -115,6 +124,7 @@ struct Parameters {
 const char *to_string(Mode m);
 const char *to_string(CoulombRule c);
 const char *to_string(DiameterDistribution d);
+const char *to_string(DiscOrder o);
 
 // The disc's mass and moment of inertia: sandpile/disc.hpp.
 inline double reduced_mass(double m_i, double m_j)

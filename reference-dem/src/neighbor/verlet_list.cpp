@@ -167,7 +167,10 @@ void VerletList::find_pairs(const Discs &d, const std::vector<std::size_t> &old_
       reduced_mass_.push_back(d.mass[i] * d.mass[k] / (d.mass[i] + d.mass[k]));
       radius_i_.push_back(d.radius[i]);
       radius_j_.push_back(d.radius[k]);
-      carry_history(oi, old_of_new.empty() ? k : old_of_new[k]);
+      // a renumbering may have swapped the pair's order (the history is symmetric in i and j:
+      // the slip and so u_t do not change sign when both n and t do)
+      const std::size_t ok = old_of_new.empty() ? k : old_of_new[k];
+      carry_history(std::min(oi, ok), std::max(oi, ok));
     }
   }
 }

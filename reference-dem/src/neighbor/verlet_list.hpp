@@ -15,7 +15,7 @@
 // touches; it learns of a new pair order from `generation()`.
 //
 // The history (h0, h1, touching) of each pair is carried over a rebuild, also across an
-// index change by stable compaction (old_of_new) or by appended discs.
+// index change (old_of_new) by stable compaction, by appended discs or by a renumbering.
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,7 @@
 // The discs and their pair list kept consistent through insertions and removals.
 #include "state/population.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -77,16 +78,71 @@ std::vector<std::size_t> Population::remove_below(double y)
   return old_of_new;
 }
 
-void Population::update_pairs()
+std::vector<std::size_t> Population::renumber_spatially()
+{
+  const std::size_t n = discs_.size(), n_fixed = discs_.n_fixed;
+  if (n - n_fixed < 2) return {};
+  double xmin = discs_.x[n_fixed], xmax = xmin, ymin = discs_.y[n_fixed], ymax = ymin;
+  for (std::size_t k = n_fixed; k < n; ++k) {
+    xmin = std::min(xmin, discs_.x[k]), xmax = std::max(xmax, discs_.x[k]);
+    ymin = std::min(ymin, discs_.y[k]), ymax = std::max(ymax, discs_.y[k]);
+  }
+  // unit cells (the largest diameter); a few far-flung discs (one falling from H = 110 above a
+  // narrow pile) must not blow up the grid: at most ~16 cells per disc
+  double cell = 1.0;
+  const double max_cells = std::max(16.0 * static_cast<double>(n - n_fixed), 4096.0);
+  while (((xmax - xmin) / cell + 1.0) * ((ymax - ymin) / cell + 1.0) > max_cells) cell *= 2.0;
+  if (!(xmax - xmin < 1e300 && ymax - ymin < 1e300)) return {}; // diverged: observe() says so
+  const double inv_cell = 1.0 / cell;
+  const auto ncx = static_cast<std::size_t>((xmax - xmin) * inv_cell) + 1;
+  const auto ncy = static_cast<std::size_t>((ymax - ymin) * inv_cell) + 1;
+  cell_of_.resize(n);
+  cell_start_.assign(ncx * ncy + 1, 0);
+  for (std::size_t k = n_fixed; k < n; ++k) {
+    const std::size_t cx =
+        std::min(ncx - 1, static_cast<std::size_t>((discs_.x[k] - xmin) * inv_cell));
+    const std::size_t cy =
+        std::min(ncy - 1, static_cast<std::size_t>((discs_.y[k] - ymin) * inv_cell));
+    cell_of_[k] = static_cast<std::uint32_t>(cx + ncx * cy);
+    ++cell_start_[cell_of_[k] + 1];
+  }
+  for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c) cell_start_[c + 1] += cell_start_[c];
+  std::vector<std::size_t> order(n);
+  bool moved = false;
+  for (std::size_t k = 0; k < n_fixed; ++k) order[k] = k;
+  for (std::size_t k = n_fixed; k < n; ++k) {
+    const std::size_t to = n_fixed + cell_start_[cell_of_[k]]++;
+    order[to] = k;
+    moved = moved || to != k;
+  }
+  if (!moved) return {};
+  discs_.reorder(order);
+  // the list's map: new index -> index at the last build (SIZE_MAX for a disc added since)
+  const std::size_t none_since = std::numeric_limits<std::size_t>::max();
+  const std::size_t n_build = list_.discs_at_build();
+  std::vector<std::size_t> list_map(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t c = order[k];
+    list_map[k] = !old_of_new_.empty() ? old_of_new_[c] : c < n_build ? c : none_since;
+  }
+  old_of_new_ = std::move(list_map);
+  rebuild_pending_ = true;
+  return order;
+}
+
+std::vector<std::size_t> Population::update_pairs()
 {
   {
     const PhaseTimer timer(Phase::list_check);
-    if (pairs_current()) return;
+    if (pairs_current()) return {};
   }
   const PhaseTimer timer(Phase::list_build);
+  std::vector<std::size_t> renumbered;
+  if (order_ == Order::spatial) renumbered = renumber_spatially();
   list_.build(discs_, old_of_new_);
   old_of_new_.clear();
   rebuild_pending_ = false;
+  return renumbered;
 }
 
 void Population::write_state(BinaryWriter &w) const

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "archive/binary.hpp"
@@ -25,7 +26,10 @@ class Population {
 public:
   static constexpr std::size_t none = static_cast<std::size_t>(-1);
 
-  explicit Population(double skin) : list_(skin) {}
+  // The order of the mobile discs in their arrays: as inserted, or renumbered spatially at
+  // every list build (--disc-order).
+  enum class Order { insertion, spatial };
+  explicit Population(double skin, Order order = Order::insertion) : list_(skin), order_(order) {}
 
   // n fixed discs of diameter 1, touching, centres y = 0, symmetric about x = 0
   void build_floor(int n);
@@ -47,9 +51,21 @@ public:
   // index of each new index, or an empty map if none was removed.
   std::vector<std::size_t> remove_below(double y);
 
+  // Renumber the mobile discs in the order of rows of unit cells over them, the bottom row first
+  // and x within a row (a disc's partners then lie within about three rows of it in every
+  // array, and a step's gathers stay in the caches however large the pile); the floor discs
+  // keep their places, and discs in one cell their order. Returns the old index of each new
+  // index, or an empty map if no disc moved. The pair list must then be rebuilt (it is marked
+  // so), and carries the history over.
+  std::vector<std::size_t> renumber_spatially();
+
   // The pair list holds every touching pair of the current positions and indices.
   bool pairs_current() const { return !rebuild_pending_ && !list_.needs_rebuild(discs_); }
-  void update_pairs();
+  // Rebuild the list if it is not current, renumbering the discs first in spatial order.
+  // Returns the renumbering (the old index of each new index), empty if none: whoever keeps
+  // disc indices between steps must move them.
+  std::vector<std::size_t> update_pairs();
+  Order order() const { return order_; }
 
   Discs &discs() { return discs_; }
   const Discs &discs() const { return discs_; }
@@ -76,10 +92,12 @@ public:
 private:
   Discs discs_;
   VerletList list_;
+  Order order_;
   RunCounters counters_;
   long next_id_ = 1;
-  bool rebuild_pending_ = true;         // an insertion or removal since the last build
-  std::vector<std::size_t> old_of_new_; // pending index map of a removal
+  bool rebuild_pending_ = true;                     // an insertion or removal since the last build
+  std::vector<std::size_t> old_of_new_;             // pending index map of a removal or renumbering
+  std::vector<std::uint32_t> cell_of_, cell_start_; // renumber_spatially's scratch
   bool insert_pending_ = false;
   FedDisc pending_{};
 };
