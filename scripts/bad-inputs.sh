@@ -173,6 +173,8 @@ D "no diameter classes (\`--classes 0\`)" "$dem" --classes 0
 D "smallest diameter above the largest (\`--d-min 1.2\`)" "$dem" --d-min 1.2
 D "unknown mode (\`--mode fast\`)" "$dem" --mode fast
 D "unknown Coulomb rule (\`--coulomb stick\`)" "$dem" --coulomb stick
+D "unknown rebuild rule (\`--rebuild-rule never\`)" "$dem" --rebuild-rule never
+D "unknown disc order (\`--disc-order random\`)" "$dem" --disc-order random
 D "unknown diameter distribution (\`--diameters gauss\`)" "$dem" --diameters gauss
 D "unknown output format (\`--formats txt,xml\`)" "$dem" --formats txt,xml
 D "empty output prefix (\`-o ''\`)" "$dem" -o ''

@@ -17,6 +17,7 @@ report_script: beyond.py  # workflow/scripts/beyond.py writes the report of this
 transient: 2000
 segment_length: 10000
 checkpoint_interval: 5000
+rebuild_rule: global         # reference DEM: the list rule all runs here were made with (reruns reproduce them)
 lammps_chunk: 5000
 lammps_ranks: 2
 

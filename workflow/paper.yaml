@@ -15,6 +15,7 @@ report: docs/reproduction.md
 transient: 2000
 segment_length: 10000
 checkpoint_interval: 5000    # reference DEM: time units between checkpoints
+rebuild_rule: global         # reference DEM: the list rule all runs here were made with (reruns reproduce them)
 lammps_chunk: 5000           # LAMMPS: time units per restartable chunk of a run
 lammps_ranks: 2              # MPI ranks of one LAMMPS run (docs/reproduction.md: faster than 1)
 

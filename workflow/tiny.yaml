@@ -12,6 +12,7 @@ report: reproduction.md
 transient: 50
 segment_length: 150
 checkpoint_interval: 100
+rebuild_rule: global  # passed to the reference DEM (the test checks it arrives)
 lammps_chunk: 200
 lammps_ranks: 1
 

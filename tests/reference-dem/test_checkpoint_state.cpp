@@ -185,37 +185,44 @@ void expect_resumed_run_equals(Simulation &a, const Parameters &p, const std::st
 
 TEST(CheckpointState, AResumedRunEqualsTheUninterruptedRunComponentByComponent)
 {
-  for (const auto &[mode, order] :
-       {std::pair{Mode::paper, DiscOrder::insertion}, std::pair{Mode::lammps, DiscOrder::insertion},
-        std::pair{Mode::paper, DiscOrder::spatial}, std::pair{Mode::lammps, DiscOrder::spatial}}) {
-    SCOPED_TRACE(std::string(to_string(mode)) + ", disc order " + to_string(order));
-    Parameters p = crowded_feed_from_a_saved_pile(mode, "components");
-    p.disc_order = order;
-    Simulation a(p);
-    ASSERT_GT(a.counters().initial, 0) << "the saved pile should hold mobile discs";
-    // the first step of a run from a saved pile: every disc to start, the list to rebuild
-    expect_resumed_run_equals(a, p, "the start of the run");
+  struct Numerics {
+    DiscOrder order;
+    RebuildRule rule;
+  };
+  for (Mode mode : {Mode::paper, Mode::lammps})
+    for (Numerics numerics : {Numerics{DiscOrder::insertion, RebuildRule::global},
+                              Numerics{DiscOrder::insertion, RebuildRule::local},
+                              Numerics{DiscOrder::spatial, RebuildRule::local}}) {
+      SCOPED_TRACE(std::string(to_string(mode)) + ", disc order " + to_string(numerics.order) +
+                   ", rebuild rule " + to_string(numerics.rule));
+      Parameters p = crowded_feed_from_a_saved_pile(mode, "components");
+      p.disc_order = numerics.order;
+      p.rebuild_rule = numerics.rule;
+      Simulation a(p);
+      ASSERT_GT(a.counters().initial, 0) << "the saved pile should hold mobile discs";
+      // the first step of a run from a saved pile: every disc to start, the list to rebuild
+      expect_resumed_run_equals(a, p, "the start of the run");
 
-    // a disc queued for release (inserted on the next step)
-    while (!a.population().has_queued()) a.step();
-    expect_resumed_run_equals(a, p, "t = " + std::to_string(a.time()) + ", a disc queued");
-    ASSERT_GT(a.counters().overlaps, 0) << "the feed should release discs inside others";
+      // a disc queued for release (inserted on the next step)
+      while (!a.population().has_queued()) a.step();
+      expect_resumed_run_equals(a, p, "t = " + std::to_string(a.time()) + ", a disc queued");
+      ASSERT_GT(a.counters().overlaps, 0) << "the feed should release discs inside others";
 
-    // a removal the pair list has not seen yet (its index map pending), of a disc before a
-    // touching pair: the pair's indices shift, and its history must follow it
-    bool shifted = false;
-    while (!shifted && a.time() < 190.0) shifted = removal_shifts_a_contact(a);
-    ASSERT_TRUE(shifted) << "the test needs a disc leaving from before a contact";
-    expect_resumed_run_equals(a, p, "t = " + std::to_string(a.time()) + ", a removal");
+      // a removal the pair list has not seen yet (its index map pending), of a disc before a
+      // touching pair: the pair's indices shift, and its history must follow it
+      bool shifted = false;
+      while (!shifted && a.time() < 190.0) shifted = removal_shifts_a_contact(a);
+      ASSERT_TRUE(shifted) << "the test needs a disc leaving from before a contact";
+      expect_resumed_run_equals(a, p, "t = " + std::to_string(a.time()) + ", a removal");
 
-    // a disc added between steps (paper mode: its Euler start; LAMMPS: the setup evaluation)
-    a.add_disc(0.0, 12.0, 0.25, -0.5, 0.125, 0.9);
-    expect_resumed_run_equals(a, p, "t = " + std::to_string(a.time()) + ", a disc added");
+      // a disc added between steps (paper mode: its Euler start; LAMMPS: the setup evaluation)
+      a.add_disc(0.0, 12.0, 0.25, -0.5, 0.125, 0.9);
+      expect_resumed_run_equals(a, p, "t = " + std::to_string(a.time()) + ", a disc added");
 
-    // an ordinary step in between: the list current, no disc waiting
-    a.step();
-    expect_resumed_run_equals(a, p, "t = " + std::to_string(a.time()));
-  }
+      // an ordinary step in between: the list current, no disc waiting
+      a.step();
+      expect_resumed_run_equals(a, p, "t = " + std::to_string(a.time()));
+    }
 }
 
 // A saved pile (the state block only) starts a new run with the discs and the pairs, with

@@ -93,6 +93,48 @@ TEST(NeighborList, StaysCompleteUntilItAsksForARebuild)
   EXPECT_GT(checks, 5);
 }
 
+// The local rule: two discs far apart roll fast (straight, 0.01 per move, through the others)
+// while every disc jitters. While the list says it is valid it holds every touching pair
+// (against a brute-force search), and it stays valid longer than under the global rule, which
+// adds the two fast discs' displacements although they can never meet.
+TEST(NeighborList, UnderTheLocalRuleTwoFastDiscsFarApartDoNotAddUp)
+{
+  const auto moves_until_rebuild = [](VerletList::RebuildRule rule) {
+    Discs d = random_discs(300, 12);
+    VerletList list(0.3, rule);
+    list.build(d);
+    std::size_t fast[2] = {0, 0};
+    for (std::size_t k = d.n_fixed; k < d.size(); ++k) {
+      if (d.x[k] < -4.0 && d.y[k] > 2.0 && d.y[k] < 6.0) fast[0] = k;
+      if (d.x[k] > 4.0 && d.y[k] > 2.0 && d.y[k] < 6.0) fast[1] = k;
+    }
+    EXPECT_TRUE(fast[0] && fast[1]);
+    Random rng(3);
+    int moves = 0;
+    for (; moves < 400; ++moves) {
+      for (std::size_t k = d.n_fixed; k < d.size(); ++k) {
+        d.x[k] += 0.002 * (rng.uniform() - 0.5);
+        d.y[k] += 0.002 * (rng.uniform() - 0.5);
+      }
+      d.x[fast[0]] += 0.01, d.y[fast[0]] += 0.004;
+      d.x[fast[1]] -= 0.01, d.y[fast[1]] -= 0.003;
+      if (list.needs_rebuild(d)) break;
+      std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+      for (std::size_t p = 0; p < list.pairs(); ++p)
+        listed.insert({list.first()[p], list.second()[p]});
+      for (const auto &pair : brute_force_pairs(d, 0.0))
+        EXPECT_TRUE(listed.count(pair)) << "move " << moves << ": discs " << d.id[pair.first]
+                                        << ", " << d.id[pair.second] << " touch unlisted";
+    }
+    return moves;
+  };
+  const int global = moves_until_rebuild(VerletList::RebuildRule::global);
+  const int local = moves_until_rebuild(VerletList::RebuildRule::local);
+  EXPECT_GE(global, 10); // (0.3 - jitter) / (2 x 0.0108)
+  EXPECT_GT(local, global + 3);
+  EXPECT_LT(local, 400) << "the fast discs should reach a disc they are not listed with";
+}
+
 // The two largest displacements together must stay below the skin: one disc alone may move
 // almost a whole skin, and the list still holds every touching pair.
 TEST(NeighborList, OneFastDiscMayMoveAlmostTheWholeSkin)

@@ -79,6 +79,9 @@ TEST(TinyCampaign, BothPointsHaveASummaryNamingTheirEngineAndCommit)
         << commit;
     EXPECT_EQ(s["T"], 2.0);
     EXPECT_EQ(s["H"], 20.0);
+    if (engine == std::string("sandpile-dem")) { // tiny.yaml's rebuild_rule, not the default
+      EXPECT_EQ(s["parameters"]["rebuild_rule"], "global");
+    }
     EXPECT_EQ(s["spectrum"]["x_top"]["segments"], 2);
     EXPECT_TRUE(s["spectrum"]["x_top"]["alpha"].is_number());
   }
@@ -231,13 +234,15 @@ TEST(TinyCampaign, ACarriedRunFinishesOnAnotherMachineWithTheSameNumbers)
   const std::string dem = std::string(SANDPILE_TEST_BUILD) + "/bin/sandpile-dem";
   const fs::path carry = fresh / "carry" / dem_point;
   fs::create_directories(carry);
-  // workflow/tiny.yaml's point as the Snakefile's dem_run runs it, from the setup's committed
-  // pile, the run stopping at t = 250 (its last checkpoint and carried copy: t = 200)
+  // workflow/tiny.yaml's point as the Snakefile's dem_run runs it (tiny.yaml's rebuild rule), from
+  // the setup's committed pile, the run stopping at t = 250 (its last checkpoint and carried copy:
+  // t = 200)
   const fs::path work = fresh / "elsewhere";
   fs::create_directories(work);
   auto [stopped, stop_out] =
       run(dem +
           " --mode paper --diameters continuous --coulomb truncate --floor-discs 80 --quiet"
+          " --rebuild-rule global"
           " --initial " +
           (fresh / "results/dem_truncate_continuous/pile.ckpt").string() +
           " --transient 50 --duration 250 -T 2 -H 20 --seed 1 --checkpoint " +

@@ -71,6 +71,8 @@ constexpr Name<DiameterDistribution> diameter_names[] = {
     {"classes", DiameterDistribution::classes}, {"continuous", DiameterDistribution::continuous}};
 constexpr Name<DiscOrder> disc_order_names[] = {{"insertion", DiscOrder::insertion},
                                                 {"spatial", DiscOrder::spatial}};
+constexpr Name<RebuildRule> rebuild_rule_names[] = {{"local", RebuildRule::local},
+                                                    {"global", RebuildRule::global}};
 
 template <class E, std::size_t N>
 E parse_name(const std::string &key, const std::string &text, const Name<E> (&names)[N])
@@ -166,6 +168,11 @@ const std::vector<Key> &keys()
        "insertion | spatial: the discs' order in memory, spatial = renumbered in rows at every "
        "list build (default insertion); numerics only",
        "ORDER", SPD_CHOICE(disc_order, disc_order_names)},
+      {"rebuild_rule", "", false,
+       "local | global: when the pair list is rebuilt, local = an unlisted pair's two "
+       "displacements reach its gap, global = the two largest displacements reach the skin "
+       "(default local; the campaigns in results/ ran with global); numerics only",
+       "RULE", SPD_CHOICE(rebuild_rule, rebuild_rule_names)},
       {"output", "o", false, "series prefix: <prefix>.top.txt, .energy.txt, .top.h5, ...",
        SPD_STRING(output, "PREFIX")},
       {"formats", "", false, "comma-separated subset of txt,h5 (txt,h5)",
@@ -211,6 +218,11 @@ const char *to_string(CoulombRule c)
 {
   return name_of(c, coulomb_names);
 }
+const char *to_string(RebuildRule r)
+{
+  return name_of(r, rebuild_rule_names);
+}
+
 const char *to_string(DiscOrder o)
 {
   return name_of(o, disc_order_names);

@@ -41,6 +41,11 @@ enum class DiscOrder {
   spatial,   // renumbered in rows of unit cells at every list build (state/population.hpp)
 };
 
+enum class RebuildRule {
+  global, // the two largest displacements since the build against the skin
+  local,  // each disc that moved more than skin/2 against the discs near it (verlet_list.hpp)
+};
+
 struct Parameters {
   // --- model ---------------------------------------------------------------------------
   Mode mode = Mode::paper;
@@ -77,6 +82,9 @@ struct Parameters {
   // summed, so the two orders' trajectories part in the last bits and then as any chaotic
   // system's do; their statistics are the same (docs/performance.md).
   DiscOrder disc_order = DiscOrder::insertion;
+  // When the pair list is rebuilt (neighbor/verlet_list.hpp); like the order, it decides the
+  // order of the sums from the rebuild on, not the physics.
+  RebuildRule rebuild_rule = RebuildRule::local;
 
   // --- files and run control -------------------------------------------------------------
   std::string output = "sandpile";  // series go to <output>.top.txt, <output>.energy.txt, .h5
@@ -125,6 +133,7 @@ const char *to_string(Mode m);
 const char *to_string(CoulombRule c);
 const char *to_string(DiameterDistribution d);
 const char *to_string(DiscOrder o);
+const char *to_string(RebuildRule r);
 
 // The disc's mass and moment of inertia: sandpile/disc.hpp.
 inline double reduced_mass(double m_i, double m_j)

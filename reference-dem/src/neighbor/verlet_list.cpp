@@ -21,10 +21,26 @@ void VerletList::build(const Discs &d, const std::vector<std::size_t> &old_of_ne
     limit_sq_.clear();
     return;
   }
-  bin_discs(d);
+  bin_discs(d, d.x, d.y);
   find_pairs(d, old_of_new);
   touching_first(d);
   set_displacement_limits(d);
+  if (rule_ == RebuildRule::local) list_partners(d.size());
+}
+
+void VerletList::list_partners(std::size_t n)
+{
+  partner_start_.assign(n + 1, 0);
+  for (std::size_t p = 0; p < first_.size(); ++p)
+    ++partner_start_[first_[p] + 1], ++partner_start_[second_[p] + 1];
+  for (std::size_t k = 0; k < n; ++k) partner_start_[k + 1] += partner_start_[k];
+  partners_.resize(2 * first_.size());
+  std::vector<std::uint32_t> &fill = pair_count_;
+  fill.assign(partner_start_.begin(), partner_start_.end() - 1);
+  for (std::size_t p = 0; p < first_.size(); ++p) {
+    partners_[fill[first_[p]]++] = second_[p];
+    partners_[fill[second_[p]]++] = first_[p];
+  }
 }
 
 void VerletList::keep_previous_list()
@@ -61,31 +77,32 @@ void VerletList::keep_previous_list()
 // indices, positions copied in cell order for the pair search). The pair order is the order in
 // which contact forces are summed, so a shared binning would change the trajectories' last bits
 // (and the series), and a common interface would cost the hot loop its flat uint32 arrays.
-void VerletList::bin_discs(const Discs &d)
+void VerletList::bin_discs(const Discs &d, const std::vector<double> &x,
+                           const std::vector<double> &y)
 {
   const std::size_t n = d.size();
   Grid &g = grid_;
-  g.xmin = d.x[0];
-  g.ymin = d.y[0];
-  double xmax = d.x[0], ymax = d.y[0];
+  g.xmin = x[0];
+  g.ymin = y[0];
+  double xmax = x[0], ymax = y[0];
   g.rmax = 0.0;
   bool in_range = true;
   for (std::size_t k = 0; k < n; ++k) {
-    g.xmin = std::min(g.xmin, d.x[k]);
-    xmax = std::max(xmax, d.x[k]);
-    g.ymin = std::min(g.ymin, d.y[k]);
-    ymax = std::max(ymax, d.y[k]);
+    g.xmin = std::min(g.xmin, x[k]);
+    xmax = std::max(xmax, x[k]);
+    g.ymin = std::min(g.ymin, y[k]);
+    ymax = std::max(ymax, y[k]);
     g.rmax = std::max(g.rmax, d.radius[k]);
-    in_range = in_range && std::fabs(d.x[k]) <= 1e300 && std::fabs(d.y[k]) <= 1e300;
+    in_range = in_range && std::fabs(x[k]) <= 1e300 && std::fabs(y[k]) <= 1e300;
   }
   // A diverged run (positions not finite, or so far apart that their span is not) would give
   // the grid a cell count that is not a number: stop with a message instead.
   if (!in_range)
     for (std::size_t k = 0; k < n; ++k)
-      if (!(std::fabs(d.x[k]) <= 1e300 && std::fabs(d.y[k]) <= 1e300)) {
+      if (!(std::fabs(x[k]) <= 1e300 && std::fabs(y[k]) <= 1e300)) {
         char what[128];
-        std::snprintf(what, sizeof what, "the run diverged: disc %ld is at (%g, %g)", d.id[k],
-                      d.x[k], d.y[k]);
+        std::snprintf(what, sizeof what, "the run diverged: disc %ld is at (%g, %g)", d.id[k], x[k],
+                      y[k]);
         throw std::runtime_error(what);
       }
   g.cell = 2.0 * g.rmax + skin_;
@@ -102,8 +119,8 @@ void VerletList::bin_discs(const Discs &d)
   cell_start_.assign(ncell + 1, 0);
   cell_items_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    std::size_t cx = std::min(g.ncx - 1, static_cast<std::size_t>((d.x[k] - g.xmin) * g.inv_cell));
-    std::size_t cy = std::min(g.ncy - 1, static_cast<std::size_t>((d.y[k] - g.ymin) * g.inv_cell));
+    std::size_t cx = std::min(g.ncx - 1, static_cast<std::size_t>((x[k] - g.xmin) * g.inv_cell));
+    std::size_t cy = std::min(g.ncy - 1, static_cast<std::size_t>((y[k] - g.ymin) * g.inv_cell));
     cell_of_[k] = static_cast<std::uint32_t>(cx + g.ncx * cy);
     ++cell_start_[cell_of_[k] + 1];
   }
@@ -119,8 +136,8 @@ void VerletList::bin_discs(const Discs &d)
   sorted_r_.resize(n);
   for (std::size_t s = 0; s < n; ++s) {
     const std::uint32_t k = cell_items_[s];
-    sorted_x_[s] = d.x[k];
-    sorted_y_[s] = d.y[k];
+    sorted_x_[s] = x[k];
+    sorted_y_[s] = y[k];
     sorted_r_[s] = d.radius[k];
   }
 }
@@ -274,34 +291,110 @@ bool VerletList::needs_rebuild(const Discs &d) const
   const double *x = d.x.data(), *y = d.y.data(), *xr = x_ref_.data(), *yr = y_ref_.data();
   const double *lim = limit_sq_.data();
   const double half_skin_sq = 0.25 * skin_ * skin_;
-  int over = 0;
-  double largest = 0.0; // largest squared displacement of a disc that is not alone
-  const std::size_t n = d.size();
-#pragma omp simd reduction(| : over) reduction(max : largest)
-  for (std::size_t k = d.n_fixed; k < n; ++k) {
+  const auto displacement_sq = [&](std::size_t k) {
     const double dx = x[k] - xr[k], dy = y[k] - yr[k];
-    const double d2 = dx * dx + dy * dy;
-    const bool alone = lim[k] > half_skin_sq;
-    over |= alone & (d2 > lim[k]);
-    largest = std::max(largest, alone ? 0.0 : d2);
+    return dx * dx + dy * dy;
+  };
+  // The largest squared displacement of the discs that are not alone, per block of
+  // check_block discs: the passes below read only the blocks that hold a disc beyond skin/2.
+  int over = 0;
+  double largest = 0.0;
+  const std::size_t n = d.size(), first = d.n_fixed;
+  block_largest_.resize((n - first + check_block - 1) / check_block);
+  for (std::size_t b = 0; b < block_largest_.size(); ++b) {
+    const std::size_t begin = first + b * check_block, end = std::min(n, begin + check_block);
+    double block = 0.0;
+#pragma omp simd reduction(| : over) reduction(max : block)
+    for (std::size_t k = begin; k < end; ++k) {
+      const double d2 = displacement_sq(k);
+      const bool alone = lim[k] > half_skin_sq;
+      over |= alone & (d2 > lim[k]);
+      block = std::max(block, alone ? 0.0 : d2);
+    }
+    block_largest_[b] = block;
+    largest = std::max(largest, block);
   }
   if (over) return true;
   if (largest <= half_skin_sq) return false;
+  if (rule_ == RebuildRule::local) {
+    // every disc within M/2 (the global rule's sum below bounds each by the skin)
+    const double half_margin = grid_.rmax + skin_;
+    if (largest > half_margin * half_margin) return true;
+  }
   // One disc beyond skin/2: the list still holds every touching pair while the two largest
-  // displacements add up to less than the skin (an unlisted pair was at least skin apart).
-  std::size_t k_largest = n;
+  // displacements add up to less than the skin (an unlisted pair was at least skin apart). The
+  // runner-up: the largest of the other blocks, and within the block of the (first) largest
+  // disc the largest of its other discs.
+  std::size_t b_largest = 0;
+  while (block_largest_[b_largest] != largest) ++b_largest;
   double runner_up = 0.0;
-  for (std::size_t k = d.n_fixed; k < n; ++k) {
+  for (std::size_t b = 0; b < block_largest_.size(); ++b)
+    if (b != b_largest) runner_up = std::max(runner_up, block_largest_[b]);
+  const std::size_t begin = first + b_largest * check_block;
+  bool seen = false;
+  for (std::size_t k = begin; k < std::min(n, begin + check_block); ++k) {
     if (lim[k] > half_skin_sq) continue;
-    const double dx = x[k] - xr[k], dy = y[k] - yr[k];
-    const double d2 = dx * dx + dy * dy;
-    if (d2 == largest && k_largest == n)
-      k_largest = k;
+    const double d2 = displacement_sq(k);
+    if (d2 == largest && !seen)
+      seen = true;
     else
       runner_up = std::max(runner_up, d2);
   }
   // a margin of 1e-9 skin for the rounding of the squares and roots
-  return std::sqrt(largest) + std::sqrt(runner_up) > skin_ * (1.0 - 1e-9);
+  const bool global_closes = std::sqrt(largest) + std::sqrt(runner_up) > skin_ * (1.0 - 1e-9);
+  // the local rule holds whenever the global one does: it tests only where that one fails
+  if (!global_closes || rule_ == RebuildRule::global) return global_closes;
+  return unlisted_pair_closes(d, largest);
+}
+
+bool VerletList::unlisted_pair_closes(const Discs &d, double largest_sq) const
+{
+  // For each disc a that moved more than skin/2 (few, mostly rolling down a slope), each disc b
+  // not listed with it and not alone, within reach of it at the build: the pair closes (may
+  // touch now) once D_a + D_b reaches its gap at the build, |x_a - x_b| - r_a - r_b. Discs
+  // farther than 2 r_max + D_a + D_max at the build cannot close on a; the cells of the build
+  // (at least 2 r_max + skin wide) are searched `rings` deep. Pairs of two discs within skin/2
+  // cannot close (their gap is at least the skin); pairs with a disc alone neither (their gap is
+  // at least M, both displacements at most M/2).
+  const double *x = d.x.data(), *y = d.y.data(), *xr = x_ref_.data(), *yr = y_ref_.data();
+  const double *lim = limit_sq_.data(), *r = d.radius.data();
+  const double half_skin_sq = 0.25 * skin_ * skin_;
+  const double d_max = std::sqrt(largest_sq);
+  const std::size_t ncx = grid_.ncx, ncy = grid_.ncy;
+  for (std::size_t a = d.n_fixed; a < d.size(); ++a) {
+    if (block_largest_[(a - d.n_fixed) / check_block] <= half_skin_sq) {
+      a += check_block - 1 - (a - d.n_fixed) % check_block; // no disc of this block is fast
+      continue;
+    }
+    if (lim[a] > half_skin_sq) continue; // alone
+    const double ax = x[a] - xr[a], ay = y[a] - yr[a];
+    const double da_sq = ax * ax + ay * ay;
+    if (da_sq <= half_skin_sq) continue;
+    const double da = std::sqrt(da_sq);
+    const double reach = 2.0 * grid_.rmax + da + d_max;
+    const std::size_t rings = static_cast<std::size_t>(reach * grid_.inv_cell) + 1;
+    if (rings > 2) return true; // a rare disc that fast: not worth searching farther
+    const std::size_t cx = cell_of_[a] % ncx, cy = cell_of_[a] / ncx;
+    const std::uint32_t *partner = partners_.data() + partner_start_[a];
+    const std::uint32_t *partner_end = partners_.data() + partner_start_[a + 1];
+    for (std::size_t yy = cy > rings ? cy - rings : 0; yy <= std::min(cy + rings, ncy - 1); ++yy)
+      for (std::size_t xx = cx > rings ? cx - rings : 0; xx <= std::min(cx + rings, ncx - 1);
+           ++xx) {
+        const std::size_t c = xx + ncx * yy;
+        for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
+          const std::uint32_t b = cell_items_[s];
+          if (b == a || lim[b] > half_skin_sq) continue;
+          if (std::find(partner, partner_end, b) != partner_end) continue;
+          const double bx = x[b] - xr[b], by = y[b] - yr[b];
+          const double db = std::sqrt(bx * bx + by * by);
+          const double gx = xr[a] - xr[b], gy = yr[a] - yr[b];
+          const double gap = std::sqrt(gx * gx + gy * gy) - r[a] - r[b];
+          // a margin of 1e-9 skin for the rounding of the squares and roots
+          if (da + db > gap - 1e-9 * skin_) return true;
+        }
+      }
+  }
+  return false;
 }
 
 void VerletList::write_state(BinaryWriter &w) const
@@ -361,6 +454,12 @@ void VerletList::read_state(BinaryReader &r, const Discs &d)
   for (std::size_t p = 0; p < first_.size(); ++p) {
     radius_i_[p] = first_[p] < n ? d.radius[first_[p]] : 0.0;
     radius_j_[p] = second_[p] < n ? d.radius[second_[p]] : 0.0;
+  }
+  // the local rule's cells and partners, as the build made them (from the build positions); a
+  // list waiting for its rebuild (other discs than at the build) needs none
+  if (rule_ == RebuildRule::local && n == x_ref_.size() && n > 0) {
+    bin_discs(d, x_ref_, y_ref_);
+    list_partners(n);
   }
 }
 

@@ -2,12 +2,19 @@
 //
 // A pair (i < j, not both floor discs) is listed if |x_i - x_j| < r_i + r_j + skin at the
 // build positions. An unlisted pair was at least `skin` apart, so the list stays valid (holds
-// every touching pair) as long as the two largest displacements since the build add up to less
-// than the skin: `needs_rebuild` tells (one fast disc, rolling down the slope, may move almost
-// a whole skin while the rest of the pile creeps). A disc with no other disc within a gap
-// M = 2 r_max + 2 skin (a fed disc falling through the air) is left out of that sum and may
-// move M/2: a pair it is in can only close if the two displacements add up to more than the
-// gap, and M/2 + skin < M. This keeps the falling discs from forcing a rebuild every few steps.
+// every touching pair) as long as no unlisted pair's two displacements since the build add up
+// to its gap at the build. `needs_rebuild` tells, by one of two rules:
+// - global: the two largest displacements add up to less than the skin (one fast disc, rolling
+//   down the slope, may move almost a whole skin while the rest of the pile creeps);
+// - local: every disc moved at most skin/2, or each disc that moved more is tested against the
+//   unlisted discs near it at the build, pair by pair (displacements against the pair's own gap).
+//   Two discs rolling far apart no longer add up, so the builds do not grow more frequent as
+//   the pile grows wider (the global rule's are: the more discs, the likelier two fast ones).
+// A disc with no other disc within a gap M = 2 r_max + 2 skin (a fed disc falling through the
+// air) is left out of either test and may move M/2; every other disc may move at most M/2 too
+// (the global rule's bound, the skin, is smaller): a pair with such a disc can only close if
+// the two displacements add up to more than the gap M. This keeps the falling discs from
+// forcing a rebuild every few steps.
 //
 // Pairs touching at the build positions come first, the others after them; each part is ordered
 // by i, then j. The order (and so the order in which forces are summed) depends only on the
@@ -37,14 +44,18 @@ public:
     double *h0, *h1;
     std::uint64_t *touching;
   };
-  explicit VerletList(double skin = 0.3) : skin_(skin) {}
+  enum class RebuildRule { global, local };
+  explicit VerletList(double skin = 0.3, RebuildRule rule = RebuildRule::global)
+      : skin_(skin), rule_(rule)
+  {}
 
   // Build from the current positions. `old_of_new[k]` = index disc k had when the current
   // list was built (SIZE_MAX for a new disc); empty = same indices (appended discs are new).
   void build(const Discs &d, const std::vector<std::size_t> &old_of_new = {});
 
-  // Since the build, the two largest displacements of the discs that are not alone add up to
-  // the skin, or a disc alone moved more than M/2 (or discs were added or removed).
+  // Since the build, a disc moved more than M/2, or discs were added or removed, or by the
+  // rule: the two largest displacements of the discs that are not alone add up to the skin
+  // (global), or those of an unlisted pair to its gap at the build (local; see above).
   bool needs_rebuild(const Discs &d) const;
 
   std::size_t pairs() const { return first_.size(); }
@@ -65,6 +76,7 @@ public:
   std::size_t discs_at_build() const { return x_ref_.size(); }
 
   double skin() const { return skin_; }
+  RebuildRule rule() const { return rule_; }
   long builds() const { return builds_; }
   // changes whenever the pairs are replaced (build, restore): the force loop's cue that the
   // pair order, and so its per-block flags, are new
@@ -95,7 +107,9 @@ private:
 
   // the steps of build()
   void keep_previous_list();
-  void bin_discs(const Discs &d);
+  void bin_discs(const Discs &d, const std::vector<double> &x, const std::vector<double> &y);
+  void list_partners(std::size_t n);
+  bool unlisted_pair_closes(const Discs &d, double largest_sq) const;
   void find_pairs(const Discs &d, const std::vector<std::size_t> &old_of_new);
   void carry_history(std::size_t old_i, std::size_t old_j);
   void touching_first(const Discs &d);
@@ -109,6 +123,7 @@ private:
   // positions of the build and the displacement limits
   std::vector<double> x_ref_, y_ref_, limit_sq_;
   double skin_;
+  RebuildRule rule_;
   long builds_ = 0;
   std::uint64_t generation_ = 0;
 
@@ -118,6 +133,12 @@ private:
   std::vector<std::uint32_t> candidates_, pair_count_;
   std::vector<double> sorted_x_, sorted_y_, sorted_r_; // positions, radii in cell order
   std::vector<unsigned char> touches_;                 // touching_first's flags
+  // needs_rebuild's scratch: the largest squared displacement in each block of check_block
+  // discs (from the first mobile one) that are not alone
+  static constexpr std::size_t check_block = 64;
+  mutable std::vector<double> block_largest_;
+  // each disc's partners in the list (the local rule's test), in rows by disc
+  std::vector<std::uint32_t> partner_start_, partners_;
   // previous list, for the history carry-over
   std::size_t n_old_ = 0;
   std::vector<std::uint32_t> old_first_, old_second_, old_row_start_, old_by_row_;

@@ -29,7 +29,10 @@ public:
   // The order of the mobile discs in their arrays: as inserted, or renumbered spatially at
   // every list build (--disc-order).
   enum class Order { insertion, spatial };
-  explicit Population(double skin, Order order = Order::insertion) : list_(skin), order_(order) {}
+  explicit Population(double skin, Order order = Order::insertion,
+                      VerletList::RebuildRule rule = VerletList::RebuildRule::global)
+      : list_(skin, rule), order_(order)
+  {}
 
   // n fixed discs of diameter 1, touching, centres y = 0, symmetric about x = 0
   void build_floor(int n);
