@@ -109,6 +109,32 @@ def conjecture_verdict(w, large, context, big):
     w("")
 
 
+def fluid_limit(w, fluid):
+    """The points whose pile is never quiet at any threshold share T_c/T_a -> 0: if alpha is a
+    function of T_c/T_a alone, they share one alpha. A constant through them (stats.constancy,
+    the collapse test's rule), and the difference of the extremes with the error rule's
+    Student's t (the smaller of their degrees of freedom)."""
+    fluid = [p for p in fluid if p["alpha_err"]]
+    if len(fluid) < 2 or len({p["floor"] for p in fluid}) < 2:
+        return
+    chi2, dof, one = stats.constancy([p["alpha"] for p in fluid], [p["alpha_err"] for p in fluid])
+    lo, hi = min(fluid, key=lambda p: p["alpha"]), max(fluid, key=lambda p: p["alpha"])
+    diff = stats.difference_verdict(lo["alpha"] - hi["alpha"],
+                                    math.hypot(hi["alpha_err"], lo["alpha_err"]),
+                                    min(lo["dof"], hi["dof"]))
+    listed = ", ".join(f"{pm(p['alpha'], p['alpha_err'])} (w = {p['floor']}, T = {fnum(p['T'])})"
+                       for p in fluid)
+    w("**The fluid-like limit.** " + f"{len(fluid)} points have no complete avalanche at any "
+      "threshold tried (the pile is never quiet: T_c/T_a -> 0 for all of them), so a function "
+      f"of T_c/T_a alone gives them one alpha. Theirs: {listed}. One value through them: "
+      f"chi2 / dof = {chi2:.1f} / {dof}; alpha(w = {lo['floor']}) - alpha(w = {hi['floor']}) "
+      f"at 95 % (Student's t, {min(lo['dof'], hi['dof'])} degrees of freedom): {diff}. " +
+      ("One alpha, as the claim needs." if one and not diff.startswith("resolved") else
+       "alpha changes with the width where T_c/T_a does not, which no function of T_c/T_a "
+       "alone can give."))
+    w("")
+
+
 def main(argv):
     """The script: writes the page and its figures (see the module's docstring)."""
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -224,15 +250,18 @@ def main(argv):
                             "both slopes (independent)"]))
     thresholds = sorted({e for p in width for e in p["avalanches"]})
     coll = {e: [] for e in thresholds}
+    fluid = []  # points without a complete avalanche at any threshold: T_c/T_a -> 0
     for p in sorted(width, key=lambda q: (q["floor"], q["T"])):
         if not p["summary"]:
             w(tables.row([p["floor"], fnum(p["T"]), "not run yet"] + [""] * 6))
             continue
-        al, err, _ = pts.alpha(p)
+        al, err, dof = pts.alpha(p)
         av = p["summary"].get("avalanches")
         if not av:
             w(tables.row([p["floor"], fnum(p["T"]), pm(al, err), "not analysed"] + [""] * 5))
             continue
+        if all(a_["T_c_over_T_a"] is None for a_ in p["avalanches"].values()):
+            fluid.append(dict(floor=p["floor"], T=p["T"], alpha=al, alpha_err=err, dof=dof))
         if av["n_avalanches"] == 0:
             w(tables.row([p["floor"], fnum(p["T"]), pm(al, err),
                           "no complete avalanche: the pile is almost never quiet (K_l + K_r "
@@ -295,6 +324,7 @@ def main(argv):
     else:
         w("The collapse test needs at least 4 analysed points on 2 widths.")
         w("")
+    fluid_limit(w, fluid)
 
     w("## C. The LAMMPS path at paper length")
     w("")
