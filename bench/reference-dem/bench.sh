@@ -31,6 +31,7 @@ coulomb=${COULOMB:-truncate}
 for exe in "$dem" "$lmp"; do
   [ -x "$exe" ] || { echo "bench: $exe is not an executable (build first)" >&2; exit 1; }
 done
+dem=$(realpath "$dem") lmp=$(realpath "$lmp") # the runs happen in a directory of their own
 work=$(mktemp -d "${TMPDIR:-/tmp}/sandpile-bench.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work"

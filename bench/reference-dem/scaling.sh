@@ -9,7 +9,8 @@
 #
 #   bash bench/reference-dem/scaling.sh [BUILD_DIR]
 #   env: PILES ("W:FILE ..."; default: grown here, see below), WIDTHS ("40 80 160 320"),
-#        STEPS (5000), RUNS (3), MODES ("paper lammps"),
+#        STEPS (5000), RUNS (3), MODES ("paper lammps"), RULES (the DEM's --rebuild-rule, each
+#        mode with each: "local"; "local global" sets them side by side),
 #        SANDPILE_DEM (<build>/bin/sandpile-dem), SANDPILE_LMP_WRAPPER (<build>/bin/lmp; set it
 #        to "" to leave LAMMPS out), RANKS ("1 2")
 # Piles grown here (LAMMPS-equivalent mode, seed 7, H = 20; the wider floors fed faster so that
@@ -29,6 +30,7 @@ widths=${WIDTHS:-40 80 160 320}
 steps=${STEPS:-5000}
 runs=${RUNS:-3}
 modes=${MODES:-paper lammps}
+rules=${RULES:-local}
 ranks=${RANKS:-1 2}
 [ -x "$dem" ] || { echo "scaling: $dem is not an executable (build first)" >&2; exit 1; }
 if [ -n "$lmp" ] && ! [ -x "$lmp" ]; then
@@ -59,10 +61,11 @@ pile_of() { # width -> checkpoint (from PILES, or grown here)
 }
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 duration=$(awk -v s="$steps" 'BEGIN {printf "%g", s * 1e-3}')
-dem_rate() { # mode pile width seed -> "cpu_rate discs pairs"
+dem_rate() { # mode-rule pile width seed -> "cpu_rate discs pairs"
   local out
-  out=$("$dem" --mode "$1" --initial "$2" --floor-discs "$3" --duration "$duration" -T 2 -H 20 \
-    --seed "$4" --formats txt -o run --quiet 2>&1) || { echo "scaling: $dem failed: $out" >&2; exit 1; }
+  out=$("$dem" --mode "${1%-*}" --rebuild-rule "${1#*-}" --initial "$2" --floor-discs "$3" \
+    --duration "$duration" -T 2 -H 20 --seed "$4" --formats txt -o run --quiet 2>&1) ||
+    { echo "scaling: $dem failed: $out" >&2; exit 1; }
   sed -n 's/.*; CPU [0-9.]* s, \([0-9.]*\) steps\/s); discs: .* = \([0-9]*\) present.*; \([0-9]*\) listed pairs.*/\1 \2 \3/p' <<<"$out"
 }
 lmp_rate() { # ranks data seed -> steps per CPU second (1 rank) or per loop second (2 ranks)
@@ -83,12 +86,14 @@ lmp_rate() { # ranks data seed -> steps per CPU second (1 rank) or per loop seco
 
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; load average $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "$steps steps per run, $runs rounds of every engine on every width; medians"
-printf '%6s %7s %7s | %-22s %12s %14s\n' width discs pairs engine "steps/CPU s" "ns/disc-step"
+printf '%6s %7s %7s | %-30s %12s %14s\n' width discs pairs engine "steps/CPU s" "ns/disc-step"
 # the piles and engines of every width first, then the runs: each round runs every engine on every
 # width, so that a drift of the machine's speed over minutes falls on all widths alike
 declare -A pile_w=() rates=() discs_w=() pairs_w=()
 engines=()
-for mode in $modes; do engines+=("dem-$mode"); done
+for mode in $modes; do
+  for rule in $rules; do engines+=("dem-$mode-$rule"); done
+done
 if [ -n "$lmp" ]; then
   for r in $ranks; do engines+=("lammps-$r"); done
 fi
@@ -120,11 +125,11 @@ for w in $widths; do
     m=$(median ${rates[$w.$e]})
     label=$e
     case $e in
-      dem-*) label="sandpile-dem ${e#dem-}" ;;
+      dem-*) e_=${e#dem-}; label="sandpile-dem ${e_%-*} (${e_#*-})" ;;
       lammps-1) label="LAMMPS, 1 rank" ;;
       lammps-*) label="LAMMPS, ${e#lammps-} ranks (wall)" ;;
     esac
-    printf '%6d %7d %7d | %-22s %12.0f %14.1f   (runs:%s)\n' "$w" "$all" "${pairs_w[$w]:-0}" "$label" \
+    printf '%6d %7d %7d | %-30s %12.0f %14.1f   (runs:%s)\n' "$w" "$all" "${pairs_w[$w]:-0}" "$label" \
       "$m" "$(awk -v r="$m" -v n="$all" 'BEGIN {print 1e9 / (r * n)}')" "${rates[$w.$e]}"
   done
 done
