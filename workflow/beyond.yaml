@@ -34,11 +34,10 @@ groups:
      floor: [40, 80, 160], T: [2, 5, 20], H: [20], seeds: [1], segments: 4}
   # The paper's conjecture, alpha -> -2 as T grows: T = 160 and 320 at H = 20 with segments of
   # T_s = 40,000, so that the fit range 5/T_s .. 1/(2T) spans 1.25e-4 .. 1.56e-3 at T = 320 (a
-  # decade and more), 4 segments each.
-  - {name: large_T, engine: dem, coulomb: truncate, diameters: continuous,
-     T: [160, 320], H: [20], seeds: [1], segments: 4, segment_length: 40000}
-  # M = 4 holds both -2 and the plateau at T = 160 and 320 (docs/beyond.md): the same runs
-  # continued to M = 10 (each from the M = 4 run's last checkpoint when it is in runs/).
+  # decade and more), 10 segments each. (They were first run to M = 4, whose 95 % intervals
+  # held both -2 and the plateau, then continued to M = 10 from the M = 4 runs' checkpoints: the
+  # first 4 segments of each M = 10 archive are the M = 4 run, whose own point was then
+  # dropped from results/ and from this list.)
   - {name: large_T, engine: dem, coulomb: truncate, diameters: continuous,
      T: [160, 320], H: [20], seeds: [1], segments: 10, segment_length: 40000}
 
