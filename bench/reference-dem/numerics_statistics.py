@@ -98,10 +98,15 @@ def main(argv):
         os.makedirs(work, exist_ok=True)
         prefix = os.path.join(work, "run")
         duration = 2000 + p["M"] * p["Ts"]
-        cmd = [dem, "--mode", "paper", "--diameters", p["diameters"], "--coulomb", p["coulomb"],
-               "--floor-discs", str(p["floor"]), "--initial", pile, "--transient", "2000",
-               "--duration", str(duration), "-T", p["T"], "-H", p["H"], "--seed", p["seed"],
-               "--formats", "h5", "-o", prefix, "--quiet", *a.numerics.split()]
+        options = {"--mode": "paper", "--diameters": p["diameters"], "--coulomb": p["coulomb"],
+                   "--floor-discs": str(p["floor"]), "--initial": pile, "--transient": "2000",
+                   "--duration": str(duration), "-T": p["T"], "-H": p["H"], "--seed": p["seed"],
+                   "--formats": "h5", "-o": prefix}
+        extra = a.numerics.split()
+        if len(extra) % 2:
+            raise SystemExit(f"numerics_statistics: --numerics '{a.numerics}': not option-value pairs")
+        options.update(zip(extra[0::2], extra[1::2]))  # the point's own options may be replaced
+        cmd = [dem, *(t for kv in options.items() for t in kv), "--quiet"]
         t0, c0 = time.time(), os.times()
         if not os.path.isfile(prefix + ".energy.h5"):
             print(f"numerics_statistics: {point}: {' '.join(cmd[1:])}", file=sys.stderr)
