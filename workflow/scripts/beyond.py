@@ -321,6 +321,13 @@ def main(argv):
                 "claim does not hold on these points" +
                 (" (nor is it one of T alone)." if not t_one else " (it is one of T alone).")))
             w("")
+            w("The fits weigh alpha's errors only. The errors of T_a, T_c and T_c/T_a above are "
+              "sd / sqrt(n) of each mean, as if consecutive avalanches were independent; they are "
+              "not, and these errors are lower bounds: runs of the w = 40 points with another "
+              "seed differ in T_a and T_c by 3 to 5 of them (docs/performance.md, the list "
+              "rule's statistics). A collapse verdict read from one threshold is therefore "
+              "weaker than that of the fluid-like limit below, which needs no T_c/T_a.")
+            w("")
     else:
         w("The collapse test needs at least 4 analysed points on 2 widths.")
         w("")
