@@ -218,24 +218,30 @@ TEST(Checkpoint, ImpossibleValuesWithAValidChecksumAreRefused)
 // naming the disc.
 TEST(Checkpoint, ARestoredStateThatDivergesStopsTheRunWithAMessage)
 {
-  Parameters p = restart_case(Mode::paper, "diverges");
-  p.duration = 20.0;
-  const std::string path = temp_path("diverges.ckpt");
-  {
-    Simulation sim(p);
-    while (sim.time() < 12.0) sim.step();
-    sim.discs().vx[7] = 1e300;
-    save_checkpoint(sim, path);
-  }
-  Parameters pr = p;
-  pr.restart = path;
-  Simulation resumed(pr);
-  try {
-    resumed.run();
-    ADD_FAILURE() << "a run at 1e300 did not diverge";
-  } catch (const std::runtime_error &e) {
-    EXPECT_NE(std::string(e.what()).find("the run diverged"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("disc "), std::string::npos) << e.what();
+  // in either disc order: the spatial renumbering at a list build must leave a diverged run to
+  // the build's message, not bin positions it cannot take
+  for (DiscOrder order : {DiscOrder::insertion, DiscOrder::spatial}) {
+    SCOPED_TRACE(to_string(order));
+    Parameters p = restart_case(Mode::paper, "diverges");
+    p.duration = 20.0;
+    p.disc_order = order;
+    const std::string path = temp_path("diverges.ckpt");
+    {
+      Simulation sim(p);
+      while (sim.time() < 12.0) sim.step();
+      sim.discs().vx[7] = 1e300;
+      save_checkpoint(sim, path);
+    }
+    Parameters pr = p;
+    pr.restart = path;
+    Simulation resumed(pr);
+    try {
+      resumed.run();
+      ADD_FAILURE() << "a run at 1e300 did not diverge";
+    } catch (const std::runtime_error &e) {
+      EXPECT_NE(std::string(e.what()).find("the run diverged"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("disc "), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -83,16 +83,19 @@ std::vector<std::size_t> Population::renumber_spatially()
   const std::size_t n = discs_.size(), n_fixed = discs_.n_fixed;
   if (n - n_fixed < 2) return {};
   double xmin = discs_.x[n_fixed], xmax = xmin, ymin = discs_.y[n_fixed], ymax = ymin;
+  bool in_range = true;
   for (std::size_t k = n_fixed; k < n; ++k) {
     xmin = std::min(xmin, discs_.x[k]), xmax = std::max(xmax, discs_.x[k]);
     ymin = std::min(ymin, discs_.y[k]), ymax = std::max(ymax, discs_.y[k]);
+    in_range = in_range && std::fabs(discs_.x[k]) <= 1e300 && std::fabs(discs_.y[k]) <= 1e300;
   }
+  // a diverged run keeps its order: the list build that follows stops it with a message
+  if (!in_range) return {};
   // unit cells (the largest diameter); a few far-flung discs (one falling from H = 110 above a
   // narrow pile) must not blow up the grid: at most ~16 cells per disc
   double cell = 1.0;
   const double max_cells = std::max(16.0 * static_cast<double>(n - n_fixed), 4096.0);
   while (((xmax - xmin) / cell + 1.0) * ((ymax - ymin) / cell + 1.0) > max_cells) cell *= 2.0;
-  if (!(xmax - xmin < 1e300 && ymax - ymin < 1e300)) return {}; // diverged: observe() says so
   const double inv_cell = 1.0 / cell;
   const auto ncx = static_cast<std::size_t>((xmax - xmin) * inv_cell) + 1;
   const auto ncy = static_cast<std::size_t>((ymax - ymin) * inv_cell) + 1;
