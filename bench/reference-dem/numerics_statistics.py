@@ -18,8 +18,9 @@ seed) with ARGS added, then analysed by workflow/scripts/analyze_point.py. Numer
 order of the force sums, so the two runs part within a few time units and are two realisations
 of one process: their numbers must agree within the errors of both. Errors: alpha's as the
 report's (segment SD / sqrt(M), Student's t with M - 1 degrees of freedom); means of events
-(T_a, T_c) and the waiting-time exponent D with the standard errors the analysis prints (many
-degrees of freedom). Prints a
+(T_a, T_c) with their block errors over the M segments (jackknife, M - 1 degrees of freedom) and
+the waiting-time exponent D with the standard error the analysis prints (many degrees of
+freedom). Prints a
 Markdown table; runs a paper-length w = 80 point in about 30 min of a free core.
 """
 
@@ -65,8 +66,14 @@ def numbers(summary):
             out[f"alpha of {series}"] = (x["alpha"], err, dof)
     av = summary.get("avalanches")
     if av and av.get("n_avalanches"):
+        # the block (jackknife) error over the run's segments where the summary has it, with
+        # blocks - 1 degrees of freedom; else sd / sqrt(n)
+        blocks = av.get("blocks") or 0
         for name in ("T_a", "T_c"):
-            out[f"mean {name}"] = (av[name]["mean"], av[name]["mean_stderr"], stats.MANY)
+            block = av[name].get("mean_block_stderr")
+            out[f"mean {name}"] = ((av[name]["mean"], block, blocks - 1) if block is not None and
+                                   blocks >= 2 else
+                                   (av[name]["mean"], av[name]["mean_stderr"], stats.MANY))
     sw = summary.get("switching") or {}
     if sw.get("D_mle") is not None and sw.get("D_mle_stderr") is not None:
         out["D of the waiting times (MLE)"] = (sw["D_mle"], sw["D_mle_stderr"], stats.MANY)

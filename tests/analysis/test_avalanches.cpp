@@ -158,7 +158,9 @@ TEST(Avalanches, RenewalProcessMeansComeBack)
     s.time.push_back(ti);
     s.energy.push_back(std::abs((on ? 4.0 : 0.1) + noise(rng)));
   }
-  auto r = detect_avalanches(s.time, s.energy, threshold(1.0));
+  AvalancheOptions o = threshold(1.0);
+  o.blocks = 20;
+  auto r = detect_avalanches(s.time, s.energy, o);
   // events shorter than one sample can be missed; all others are found
   EXPECT_GT(r.events.size(), events.size() * 95 / 100);
   EXPECT_LE(r.events.size(), events.size());
@@ -167,6 +169,91 @@ TEST(Avalanches, RenewalProcessMeansComeBack)
   EXPECT_NEAR(r.ratio, 7.5, 4 * r.ratio_stderr + 0.2);
   // exponential lifetimes: SD = mean
   EXPECT_NEAR(r.T_a.sd / r.T_a.mean, 1.0, 0.1);
+  // independent events: the block (jackknife) errors estimate what SD/sqrt(n) does; over 20
+  // blocks a jackknife error scatters by about 1/sqrt(2 * 19) = 16 %, so 0.6..1.5 is 2.5 of
+  // those either way (an error that forgot the sqrt of the blocks would be 4.5x off)
+  ASSERT_EQ(r.blocks, 20u);
+  EXPECT_NEAR(r.T_a.mean_block_stderr / r.T_a.mean_stderr, 1.0, 0.45);
+  EXPECT_GT(r.T_a.mean_block_stderr / r.T_a.mean_stderr, 0.6);
+  EXPECT_GT(r.T_c.mean_block_stderr / r.T_c.mean_stderr, 0.6);
+  EXPECT_LT(r.T_c.mean_block_stderr / r.T_c.mean_stderr, 1.5);
+  EXPECT_GT(r.ratio_block_stderr / r.ratio_stderr, 0.6);
+  EXPECT_LT(r.ratio_block_stderr / r.ratio_stderr, 1.5);
+}
+
+// Events correlated within blocks: 4 blocks of 1000 time units, each with 10 events of one
+// lifetime a_b and one quiet time c_b = 100 - a_b (so the quiet time into the next block is c_b
+// too). SD/sqrt(n) sees 40 independent events; the jackknife sees
+// 4 blocks. Its values are checked against the leave-one-block-out means computed here from the
+// placed events, and for T_a (equal counts per block) against the closed form SD(block means) /
+// sqrt(4).
+TEST(Avalanches, BlockErrorsSeeEventsCorrelatedWithinABlock)
+{
+  const double a[4] = {1.0, 3.0, 2.0, 5.0}, c[4] = {99.0, 97.0, 98.0, 95.0};
+  std::vector<std::pair<double, double>> events;
+  std::vector<int> block;
+  for (int b = 0; b < 4; ++b)
+    for (int k = 0; k < 10; ++k) {
+      events.push_back({1000.0 * b + 10.0 + k * (a[b] + c[b]), a[b]});
+      block.push_back(b);
+    }
+  const double dt = 0.1;
+  auto s = pulses(40001, dt, 0.05, events, 10.0); // 0 .. 4000: blocks of 1000
+  AvalancheOptions o = threshold(1.0);
+  o.blocks = 4;
+  auto r = detect_avalanches(s.time, s.energy, o);
+  ASSERT_EQ(r.events.size(), events.size());
+  ASSERT_EQ(r.blocks, 4u);
+
+  // the leave-one-block-out estimates, from the placed events
+  std::vector<double> ta, tc, ratio;
+  for (int out = 0; out < 4; ++out) {
+    double sa = 0, na = 0, sc = 0, nc = 0;
+    for (std::size_t k = 0; k < events.size(); ++k) {
+      if (block[k] == out) continue;
+      sa += events[k].second;
+      na += 1;
+      if (k + 1 < events.size()) {
+        sc += events[k + 1].first - (events[k].first + events[k].second);
+        nc += 1;
+      }
+    }
+    ta.push_back(sa / na);
+    tc.push_back(sc / nc);
+    ratio.push_back(tc.back() / ta.back());
+  }
+  auto jackknife = [](const std::vector<double> &t) {
+    double m = 0, ss = 0;
+    for (double v : t) m += v / t.size();
+    for (double v : t) ss += (v - m) * (v - m);
+    return std::sqrt((t.size() - 1.0) / t.size() * ss);
+  };
+  EXPECT_NEAR(r.T_a.mean_block_stderr, jackknife(ta), 1e-9);
+  EXPECT_NEAR(r.T_c.mean_block_stderr, jackknife(tc), 1e-9);
+  EXPECT_NEAR(r.ratio_block_stderr, jackknife(ratio), 1e-9);
+  // equal counts: SD of the block means (1, 3, 2, 5: SD = sqrt(35/12)) over sqrt(4)
+  EXPECT_NEAR(r.T_a.mean_block_stderr, std::sqrt(35.0 / 12.0) / 2.0, 1e-9);
+  // SD/sqrt(40) of 40 values in four clusters is far smaller
+  EXPECT_GT(r.T_a.mean_block_stderr, 2.5 * r.T_a.mean_stderr);
+  EXPECT_GT(r.T_c.mean_block_stderr, 2.5 * r.T_c.mean_stderr);
+}
+
+// No blocks (0 or 1), or all events in one block: no block error, never a made-up one.
+TEST(Avalanches, BlockErrorsAreAbsentWhereNoBlockCanBeLeftOut)
+{
+  auto s = pulses(10001, 0.1, 0.05, {{10.0, 2.0}, {30.0, 5.0}, {60.0, 0.5}}, 10.0);
+  for (std::size_t blocks : {0u, 1u, 4u}) {
+    AvalancheOptions o = threshold(1.0);
+    o.blocks = blocks;
+    auto r = detect_avalanches(s.time, s.energy, o);
+    ASSERT_EQ(r.events.size(), 3u);
+    EXPECT_TRUE(std::isfinite(r.T_a.mean_stderr));
+    // all three events lie in the first of the 4 blocks: leaving it out leaves none
+    EXPECT_TRUE(std::isnan(r.T_a.mean_block_stderr)) << blocks;
+    EXPECT_TRUE(std::isnan(r.T_c.mean_block_stderr)) << blocks;
+    EXPECT_TRUE(std::isnan(r.ratio_block_stderr)) << blocks;
+    EXPECT_EQ(r.blocks, blocks >= 2 ? blocks : 0u);
+  }
 }
 
 TEST(Avalanches, BadOptionsAndDataAreRefusedByName)

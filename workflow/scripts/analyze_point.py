@@ -7,7 +7,7 @@ beyond.py with --from-archives): written once here.
 
 Runs `sandpile-analyze all` on the point's series (its archive) with M segments into
 DIR/analysis, copies the plots to RES, writes RES's figure tables (figure_data.py), runs
-`sandpile-analyze avalanches` at each extra threshold E into RES/avalanches_E<E>.json, and
+`sandpile-analyze avalanches` at each extra threshold E (its block errors over the same M) into RES/avalanches_E<E>.json, and
 copies summary.json to RES last: a RES with a summary.json is a whole analysis.
 """
 
@@ -40,8 +40,9 @@ def analyze_point(analyze, top, energy, segments, work, results, thresholds=(0.0
             thresholds = ()
     for e in thresholds:
         name = f"avalanches_E{e}"
-        subprocess.run([analyze, "avalanches", energy, "--avalanche-threshold", str(e), "--out",
-                        os.path.join(ana, name)], check=True)
+        subprocess.run([analyze, "avalanches", energy, "--avalanche-threshold", str(e),
+                        "--segments", str(segments), "--out", os.path.join(ana, name)],
+                       check=True)
         shutil.copy(os.path.join(ana, name, "avalanches.json"),
                     os.path.join(results, name + ".json"))
     shutil.copy(os.path.join(ana, "summary.json"), os.path.join(results, "summary.json"))

@@ -206,6 +206,25 @@ def weighted_fit(xs, ys, errs, degree):
     return coef, chi2, len(xs) - n
 
 
+def weighted_fit_xy(xs, ys, xerrs, yerrs, degree, iterations=50):
+    """weighted_fit with errors in x too, by effective variance: each point weighs
+    1 / (yerr^2 + (p'(x) xerr)^2), p' the slope of the current fit at x, refitted until the
+    coefficients settle (a point's x error counts as much y error as the curve turns it into).
+    With all x errors 0 it is weighted_fit. Returns (coefficients, chi2, degrees of freedom,
+    the effective errors)."""
+    eff = list(yerrs)
+    coef, chi2, dof = weighted_fit(xs, ys, eff, degree)
+    for _ in range(iterations):
+        slope = [sum(k * c * x ** (k - 1) for k, c in enumerate(coef) if k) for x in xs]
+        eff = [math.hypot(e, d * s) for e, d, s in zip(yerrs, xerrs, slope)]
+        new, chi2, dof = weighted_fit(xs, ys, eff, degree)
+        settled = all(abs(a - b) <= 1e-12 * max(1.0, abs(a)) for a, b in zip(new, coef))
+        coef = new
+        if settled:
+            break
+    return coef, chi2, dof, eff
+
+
 def consistent(chi2, dof):
     """chi2 within dof + 2 sqrt(2 dof) (about the 95 % point for a few to tens of dof)."""
     return dof >= 1 and chi2 <= dof + 2 * math.sqrt(2 * dof)

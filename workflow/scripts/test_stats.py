@@ -84,6 +84,35 @@ class Stats(unittest.TestCase):
         _, chi2, _ = stats.weighted_fit(xs, ys2, [1.0] * 5, 2)
         self.assertGreater(chi2, 1.0)
 
+    def test_weighted_fit_xy_weighs_x_errors_through_the_slope(self):
+        xs = [0.0, 1.0, 2.0, 3.0, 4.0]
+        ys = [1.0 + 2.0 * x for x in xs]
+        ys[1] += 0.3
+        ys[3] -= 0.3
+        # no x errors: weighted_fit itself
+        coef, chi2, dof, eff = stats.weighted_fit_xy(xs, ys, [0.0] * 5, [0.1] * 5, 1)
+        c0, chi0, dof0 = stats.weighted_fit(xs, ys, [0.1] * 5, 1)
+        self.assertEqual(dof, dof0)
+        self.assertAlmostEqual(chi2, chi0)
+        for a, b in zip(coef, c0):
+            self.assertAlmostEqual(a, b)
+        # x errors of 0.2 on the fitted line, slope b = 2 - 0.6 / 10 = 1.94: each point's
+        # effective error is hypot(0.1, 0.2 b), equal for all points, so the line stays and chi2
+        # shrinks by 0.1^2 / (0.1^2 + (0.2 b)^2)
+        b = 1.94
+        self.assertAlmostEqual(c0[1], b)
+        coef, chi2, dof, eff = stats.weighted_fit_xy(xs, ys, [0.2] * 5, [0.1] * 5, 1)
+        for a, c in zip(coef, c0):
+            self.assertAlmostEqual(a, c)
+        self.assertAlmostEqual(chi2, chi0 * 0.01 / (0.01 + (0.2 * b) ** 2))
+        for e in eff:
+            self.assertAlmostEqual(e, math.hypot(0.1, 0.2 * b))
+        # on a flat curve x errors cost nothing
+        flat = [1.0, 1.1, 0.9, 1.0, 1.05]
+        _, chi_f, _, eff = stats.weighted_fit_xy(xs, flat, [5.0] * 5, [0.1] * 5, 0)
+        _, chi_f0, _ = stats.weighted_fit(xs, flat, [0.1] * 5, 0)
+        self.assertAlmostEqual(chi_f, chi_f0)
+
     def test_consistent(self):
         self.assertTrue(stats.consistent(3.0, 3))
         self.assertFalse(stats.consistent(30.0, 3))

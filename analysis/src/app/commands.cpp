@@ -156,10 +156,13 @@ void print_avalanches(const AvalancheStatistics &a)
   std::printf("avalanches  %zu with E = K_l + K_r > %g (ending below %g, gaps < %g merged), "
               "%.1f %% of the time\n"
               "            T_a = %.3g +- %.2g (median %.3g), T_c = %.3g +- %.2g (median %.3g), "
-              "T_c/T_a = %.3g +- %.2g\n",
+              "T_c/T_a = %.3g +- %.2g\n"
+              "            errors over %zu blocks (jackknife): T_a +- %.2g, T_c +- %.2g, "
+              "T_c/T_a +- %.2g\n",
               a.events.size(), a.threshold_on, a.threshold_off, a.merge_gap,
               100 * a.active_fraction, a.T_a.mean, a.T_a.mean_stderr, a.T_a.median, a.T_c.mean,
-              a.T_c.mean_stderr, a.T_c.median, a.ratio, a.ratio_stderr);
+              a.T_c.mean_stderr, a.T_c.median, a.ratio, a.ratio_stderr, a.blocks,
+              a.T_a.mean_block_stderr, a.T_c.mean_block_stderr, a.ratio_block_stderr);
 }
 
 void print_run_summary(const RunResults &r)

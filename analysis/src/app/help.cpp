@@ -141,7 +141,10 @@ E above --avalanche-threshold after a quiet spell and ends at the first sample b
 --avalanche-end-fraction times it; quiet spells shorter than --avalanche-merge-gap do not end
 it; an avalanche cut by the start or the end of the series is not counted. T_a = its lifetime
 (end - start), T_c = the quiet time from its end to the next one's start. Mean, standard
-error, SD, median, max and MLE power-law tail of both, T_c/T_a with its error.
+error, SD, median, max and MLE power-law tail of both, T_c/T_a with its error. The means
+and T_c/T_a also get a block error: the series is cut into --segments equal blocks (an event
+belongs to the block its start lies in) and the delete-one-block jackknife gives the error,
+which, unlike SD/sqrt(n), sees the correlation between successive events.
 Writes DIR/avalanches.txt (start end T_a peak work, one row per avalanche) and
 DIR/avalanches.json (DIR = --out, default ENERGYFILE.avalanches).
 )"

@@ -15,7 +15,7 @@ DurationStatistics duration_statistics(const std::vector<double> &values,
   DurationStatistics s;
   s.count = values.size();
   if (values.empty()) {
-    s.mean = s.mean_stderr = s.sd = s.median = s.max = std::nan("");
+    s.mean = s.mean_stderr = s.sd = s.median = s.max = s.mean_block_stderr = std::nan("");
     return s;
   }
   double sum = 0;
@@ -25,6 +25,7 @@ DurationStatistics duration_statistics(const std::vector<double> &values,
   for (double v : values) ss += (v - s.mean) * (v - s.mean);
   s.sd = s.count > 1 ? std::sqrt(ss / static_cast<double>(s.count - 1)) : std::nan("");
   s.mean_stderr = s.count > 1 ? s.sd / std::sqrt(static_cast<double>(s.count)) : std::nan("");
+  s.mean_block_stderr = std::nan("");
   std::vector<double> sorted = values;
   std::sort(sorted.begin(), sorted.end());
   const std::size_t h = s.count / 2;
@@ -37,6 +38,61 @@ DurationStatistics duration_statistics(const std::vector<double> &values,
   }
   return s;
 }
+
+double jackknife_stderr(const std::vector<double> &leave_one_out)
+{
+  const std::size_t b = leave_one_out.size();
+  if (b < 2) return std::nan("");
+  double mean = 0;
+  for (double t : leave_one_out) mean += t;
+  mean /= static_cast<double>(b);
+  double ss = 0;
+  for (double t : leave_one_out) ss += (t - mean) * (t - mean);
+  // NaN propagates: a leave-one-out estimate without values makes the error NaN
+  return std::sqrt(static_cast<double>(b - 1) / static_cast<double>(b) * ss);
+}
+
+namespace {
+
+// The block errors of mean T_a, mean T_c and their ratio (avalanches.hpp): event k's T_a and the
+// T_c after it belong to the block of its start.
+void block_errors(AvalancheStatistics &r, double t0, std::size_t blocks)
+{
+  r.blocks = blocks >= 2 ? blocks : 0;
+  r.T_a.mean_block_stderr = r.T_c.mean_block_stderr = r.ratio_block_stderr = std::nan("");
+  if (r.blocks == 0 || !(r.observed_time > 0)) return;
+  std::vector<double> a_sum(blocks, 0), a_n(blocks, 0), c_sum(blocks, 0), c_n(blocks, 0);
+  for (std::size_t k = 0; k < r.events.size(); ++k) {
+    const double u = (r.events[k].start - t0) / r.observed_time * static_cast<double>(blocks);
+    const auto b = std::min(blocks - 1, static_cast<std::size_t>(std::max(0.0, u)));
+    a_sum[b] += r.lifetimes[k];
+    a_n[b] += 1;
+    if (k < r.causing.size()) {
+      c_sum[b] += r.causing[k];
+      c_n[b] += 1;
+    }
+  }
+  double A = 0, NA = 0, C = 0, NC = 0;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    A += a_sum[b];
+    NA += a_n[b];
+    C += c_sum[b];
+    NC += c_n[b];
+  }
+  const double nan = std::nan("");
+  std::vector<double> ta(blocks), tc(blocks), ratio(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const double na = NA - a_n[b], nc = NC - c_n[b];
+    ta[b] = na > 0 ? (A - a_sum[b]) / na : nan;
+    tc[b] = nc > 0 ? (C - c_sum[b]) / nc : nan;
+    ratio[b] = ta[b] > 0 ? tc[b] / ta[b] : nan;
+  }
+  r.T_a.mean_block_stderr = jackknife_stderr(ta);
+  r.T_c.mean_block_stderr = jackknife_stderr(tc);
+  if (std::isfinite(r.ratio)) r.ratio_block_stderr = jackknife_stderr(ratio);
+}
+
+} // namespace
 
 AvalancheStatistics detect_avalanches(const std::vector<double> &time,
                                       const std::vector<double> &energy,
@@ -118,6 +174,7 @@ AvalancheStatistics detect_avalanches(const std::vector<double> &time,
   } else {
     r.ratio = r.ratio_stderr = std::nan("");
   }
+  block_errors(r, time.front(), options.blocks);
   r.both_slopes = r.both_slopes_independent = std::nan("");
   return r;
 }

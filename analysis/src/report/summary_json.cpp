@@ -135,6 +135,7 @@ nlohmann::json duration_json(const DurationStatistics &d)
   j["count"] = d.count;
   j["mean"] = number_or_null(d.mean);
   j["mean_stderr"] = number_or_null(d.mean_stderr);
+  j["mean_block_stderr"] = number_or_null(d.mean_block_stderr);
   j["sd"] = number_or_null(d.sd);
   j["median"] = number_or_null(d.median);
   j["max"] = number_or_null(d.max);
@@ -165,6 +166,8 @@ nlohmann::json avalanches_json(const AvalancheStatistics &a)
   j["T_c"] = duration_json(a.T_c);
   j["T_c_over_T_a"] = number_or_null(a.ratio);
   j["T_c_over_T_a_stderr"] = number_or_null(a.ratio_stderr);
+  j["T_c_over_T_a_block_stderr"] = number_or_null(a.ratio_block_stderr);
+  j["blocks"] = a.blocks;
   j["both_slopes_fraction"] = number_or_null(a.both_slopes);
   j["both_slopes_fraction_independent"] = number_or_null(a.both_slopes_independent);
   return j;

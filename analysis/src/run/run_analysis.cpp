@@ -29,8 +29,14 @@ AvalancheStatistics analyze_avalanches(const Series &energy, const AnalysisOptio
   const auto &kr = read_column(energy, EnergyColumn::K_r);
   std::vector<double> e(kl.size());
   for (std::size_t i = 0; i < e.size(); ++i) e[i] = kl[i] + kr[i];
-  AvalancheStatistics a = detect_avalanches(read_column(energy, EnergyColumn::time), e,
-                                            options.avalanche, energy.source + " (K_l + K_r)");
+  // the jackknife's blocks: the run's segments, as the spectra cut it
+  AvalancheOptions o = options.avalanche;
+  if (o.blocks == 0) {
+    const std::size_t n = samples_per_segment_for(column_name(EnergyColumn::K_l), options);
+    o.blocks = n > 0 ? e.size() / n : options.spectrum.segments;
+  }
+  AvalancheStatistics a = detect_avalanches(read_column(energy, EnergyColumn::time), e, o,
+                                            energy.source + " (K_l + K_r)");
   measure_both_slopes(a, read_column(energy, EnergyColumn::time), kl, kr);
   return a;
 }
