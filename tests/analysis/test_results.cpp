@@ -92,7 +92,8 @@ TEST(Results, EveryArchivedPointReanalysesToItsCommittedNumbers)
       const std::string av_out = out + "/avalanches_E" + e[1].str();
       const auto av =
           run_analyze(dir, "avalanches '" + (point / "archive" / "run.energy.h5").string() +
-                               "' --avalanche-threshold " + e[1].str() + " --out '" + av_out + "'");
+                               "' --avalanche-threshold " + e[1].str() + " --segments " +
+                               m[1].str() + " --out '" + av_out + "'");
       ASSERT_EQ(av.status, 0) << av.err;
       compare(nlohmann::json::parse(slurp_file(entry.path().string())),
               nlohmann::json::parse(slurp_file(av_out + "/avalanches.json")), "/" + f, diffs);
