@@ -39,17 +39,25 @@ PLATEAU = -1.43
 
 def collapse(coll):
     """The collapse test of alpha against ln(T_c/T_a) (and, for comparison, ln T): a weighted
-    polynomial through every point (stats.weighted_fit), of degree 2 from 6 points on; returns
-    the degree and, for each of the two fits, chi2, its degrees of freedom and whether that is
-    one curve (stats.consistent)."""
+    polynomial through every point, of degree 2 from 6 points on, weighing alpha's error and,
+    through the curve's slope, that of ln(T_c/T_a) (effective variance,
+    stats.weighted_fit_xy; T has none); returns the degree and, for each of the two fits, chi2,
+    its degrees of freedom and whether that is one curve (stats.consistent)."""
     xs = [math.log(p["ratio"]) for p in coll]
+    xerrs = [p["ratio_err"] / p["ratio"] for p in coll]
     ys = [p["alpha"] for p in coll]
     es = [p["alpha_err"] for p in coll]
     deg = 2 if len(coll) >= 6 else 1
-    _, chi2, dof = stats.weighted_fit(xs, ys, es, deg)
+    _, chi2, dof, _ = stats.weighted_fit_xy(xs, ys, xerrs, es, deg)
     _, chi2_t, dof_t = stats.weighted_fit([math.log(p["T"]) for p in coll], ys, es, deg)
     one, one_t = stats.consistent(chi2, dof), stats.consistent(chi2_t, dof_t)
     return deg, chi2, dof, one, chi2_t, dof_t, one_t
+
+
+def block_error(d, key="mean"):
+    """The block (jackknife) error of a mean of summary's avalanches (or of T_c/T_a with
+    key "T_c_over_T_a" on the avalanches themselves); None where the summary has none."""
+    return d.get(f"{key}_block_stderr")
 
 
 def longest_per_T(large):
@@ -243,7 +251,10 @@ def main(argv):
       "to cause one, T_c; it is fluid-like when T_a ~ T_c, solid-like when T_a << T_c, and "
       "alpha is a function of T_c/T_a alone. Avalanches are found in K_l + K_r by the rule of "
       "[analysis.md](analysis.md) (start above 0.05, end below 0.025, quiet spells under 1 time "
-      "unit merged); T_c/T_a is the ratio of the means, its error from theirs.")
+      "unit merged); T_c/T_a is the ratio of the means. Their errors are block errors: the "
+      "run is cut into its M segments and the delete-one-block jackknife of each mean and of "
+      "the ratio gives the error ([analysis.md](analysis.md)), with M - 1 degrees of freedom; "
+      "sd / sqrt(n) would treat successive avalanches as independent, which they are not.")
     w("")
     width = [p for p in points if p["group"] == "width"]
     L.extend(tables.header(["w", "T", "alpha", "avalanches", "T_a", "T_c", "T_c / T_a", "active",
@@ -251,6 +262,8 @@ def main(argv):
     thresholds = sorted({e for p in width for e in p["avalanches"]})
     coll = {e: [] for e in thresholds}
     fluid = []  # points without a complete avalanche at any threshold: T_c/T_a -> 0
+    naive = []  # (block error / sd-over-sqrt(n)) of T_a, T_c and T_c/T_a at the default threshold
+    no_block = []  # collapse points left out: no block error of T_c/T_a
     for p in sorted(width, key=lambda q: (q["floor"], q["T"])):
         if not p["summary"]:
             w(tables.row([p["floor"], fnum(p["T"]), "not run yet"] + [""] * 6))
@@ -271,18 +284,31 @@ def main(argv):
         ta, tc = av["T_a"], av["T_c"]
         both = av.get("both_slopes_fraction")
         both_i = av.get("both_slopes_fraction_independent")
-        w(tables.row([p["floor"], fnum(p["T"]), pm(al, err), av["n_avalanches"],
-                      tables.pm_sig(ta["mean"], ta["mean_stderr"]),
-                      tables.pm_sig(tc["mean"], tc["mean_stderr"]),
-                      tables.pm_sig(av["T_c_over_T_a"], av["T_c_over_T_a_stderr"]),
+        blocks = [block_error(ta), block_error(tc), block_error(av, "T_c_over_T_a")]
+        plain = [ta["mean_stderr"], tc["mean_stderr"], av["T_c_over_T_a_stderr"]]
+        naive += [b / e for b, e in zip(blocks, plain) if b is not None and e]
+        # the block error where there is one, else sd / sqrt(n) marked with a *
+        shown = [tables.pm_sig(v, b) if b is not None else tables.pm_sig(v, e) + "*"
+                 for v, b, e in zip([ta["mean"], tc["mean"], av["T_c_over_T_a"]], blocks, plain)]
+        w(tables.row([p["floor"], fnum(p["T"]), pm(al, err), av["n_avalanches"], *shown,
                       f"{100 * av['active_fraction']:.0f} %",
                       f"{100 * both:.0f} % ({100 * both_i:.0f} %)" if both is not None else "n/a"]))
         for e, a_ in p["avalanches"].items():
             if a_["T_c_over_T_a"] is not None and err:
+                if block_error(a_, "T_c_over_T_a") is None:
+                    no_block.append(f"w = {p['floor']}, T = {fnum(p['T'])} at E = {e:g}")
+                    continue
                 coll[e].append(dict(floor=p["floor"], T=p["T"], alpha=al, alpha_err=err,
                                     ratio=a_["T_c_over_T_a"],
-                                    ratio_err=a_["T_c_over_T_a_stderr"]))
+                                    ratio_err=block_error(a_, "T_c_over_T_a")))
     w("")
+    if naive:
+        naive.sort()
+        w(f"Errors of T_a, T_c and T_c / T_a: block errors over the run's segments (* where a "
+          f"point has none: sd / sqrt(n)). They are {naive[0]:.1f} to {naive[-1]:.1f} times "
+          f"sd / sqrt(n) (median {naive[len(naive) // 2]:.1f}): successive avalanches are "
+          f"correlated.")
+        w("")
     w("Both slopes: the share of the avalanche time in which K_l and K_r are both above the end "
       "threshold (in brackets: the product of the two slopes' own shares, what independent "
       "slopes would give).")
@@ -321,12 +347,16 @@ def main(argv):
                 "claim does not hold on these points" +
                 (" (nor is it one of T alone)." if not t_one else " (it is one of T alone).")))
             w("")
-            w("The fits weigh alpha's errors only. The errors of T_a, T_c and T_c/T_a above are "
-              "sd / sqrt(n) of each mean, as if consecutive avalanches were independent; they are "
-              "not, and these errors are lower bounds: runs of the w = 40 points with another "
-              "seed differ in T_a and T_c by 3 to 5 of them (docs/performance.md, the list "
-              "rule's statistics). A collapse verdict read from one threshold is therefore "
-              "weaker than that of the fluid-like limit below, which needs no T_c/T_a.")
+            w("The fits in ln(T_c/T_a) weigh the errors of both coordinates: a point's "
+              "effective error is hypot(error of alpha, slope of the curve x error of "
+              "ln(T_c/T_a)), the latter from T_c/T_a's block error (effective variance, "
+              "`stats.weighted_fit_xy`); the fits in ln T weigh alpha's alone (T is set, not "
+              "measured). Block errors from M = 4 segments have 3 degrees of freedom and are "
+              "themselves uncertain by about 40 %: of the mean T_a and T_c of runs with another "
+              "seed, one in four still lies apart by them (docs/performance.md, the list rule's "
+              "statistics), so the x errors, like the verdict at one threshold, are a guide." +
+              (" Left out for want of a block error: " + "; ".join(no_block) +
+                              "." if no_block else ""))
             w("")
     else:
         w("The collapse test needs at least 4 analysed points on 2 widths.")
