@@ -271,6 +271,50 @@ TEST(TinyCampaign, ACarriedRunFinishesOnAnotherMachineWithTheSameNumbers)
   fs::remove_all(fresh);
 }
 
+TEST(TinyCampaign, ACarriedLammpsRunFinishesOnAnotherMachineWithTheSameNumbers)
+{
+  // The LAMMPS point's first chunk (of two) run on one machine, which leaves its carried copy
+  // (carry/: the chunk's series as archives and its restart); then, on a fresh clone without
+  // runs/ or Snakemake's state, the workflow runs the second chunk alone, from the carried
+  // restart, joins the carried series with it, removes the copy once the point is archived,
+  // and gets the uninterrupted run's numbers.
+  const fs::path fresh = fresh_copy("tiny-lammps-carried");
+  fs::remove_all(fresh / "results" / lammps_point);
+  // targets before --config, which takes every word after it
+  const auto snakemake = [&fresh](const std::string &targets) {
+    return std::string("cd ") + SANDPILE_TEST_REPO + " && " + SANDPILE_TEST_SNAKEMAKE +
+           " --cores 1 " + targets + " --configfile workflow/tiny.yaml --directory " +
+           fresh.string() + " --config build=" + SANDPILE_TEST_BUILD;
+  };
+  const std::string chunk0 = "runs/" + lammps_point + "/chunk0";
+  auto [first, first_out] =
+      run(snakemake(chunk0 + ".top.txt " + chunk0 + ".energy.txt " + chunk0 + ".end.restart"));
+  ASSERT_EQ(first, 0) << first_out;
+  const fs::path carry = fresh / "carry" / lammps_point;
+  for (const char *f : {"chunk0.top.h5", "chunk0.energy.h5", "chunk0.end.restart"})
+    ASSERT_TRUE(fs::exists(carry / f)) << f << " was not carried";
+  // the other machine
+  fs::remove_all(fresh / "runs");
+  fs::remove_all(fresh / ".snakemake");
+  auto [status, out] = run(snakemake("results/" + lammps_point + "/summary.json"));
+  ASSERT_EQ(status, 0) << out;
+  std::size_t chunks = 0;
+  for (std::size_t at = out.find("rule lammps_chunk:"); at != std::string::npos;
+       at = out.find("rule lammps_chunk:", at + 1))
+    ++chunks;
+  EXPECT_EQ(chunks, 1u) << "not the second chunk alone:\n" << out;
+  EXPECT_NE(out.find("chunk1.top.txt"), std::string::npos) << out;
+  EXPECT_EQ(out.find("rule lammps_pile"), std::string::npos) << "a pile was grown:\n" << out;
+  EXPECT_FALSE(fs::exists(carry)) << "the carried copy outlived the point's archive";
+
+  const auto again =
+      nlohmann::json::parse(slurp(fresh / "results" / lammps_point / "summary.json"));
+  const auto once = summary(lammps_point);
+  for (const char *part : {"spectrum", "switching", "avalanches", "conditional"})
+    EXPECT_EQ(again[part], once[part]) << part;
+  fs::remove_all(fresh);
+}
+
 namespace {
 // The tiny campaign's results and runs copied to a work directory beside it, and tiny.yaml with
 // one group added to its groups (which the figures block follows) as WORK/NAME.yaml; then
