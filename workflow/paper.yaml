@@ -56,6 +56,13 @@ groups:
      T: [2], H: [20], seeds: [1], segments: 2}
   - {name: lammps_plateau, engine: lammps, coulomb: truncate, diameters: classes,
      T: [20], H: [20], seeds: [1], segments: 4, archive_energies: false}
+  # the same two at the reference DEM's length, M = 10 on lammps_ranks ranks (new runs from
+  # the pile: the shorter points ran on 1 rank, and their chunks are gone); the shorter points
+  # stay until these are analysed
+  - {name: lammps_m10, engine: lammps, coulomb: truncate, diameters: classes,
+     T: [2], H: [20], seeds: [1], segments: 10}
+  - {name: lammps_plateau_m10, engine: lammps, coulomb: truncate, diameters: classes,
+     T: [20], H: [20], seeds: [1], segments: 10, archive_energies: false}
 
 # Points the report draws its figures from (name -> point id, see `point_id` in the Snakefile).
 figures:
