@@ -60,7 +60,8 @@ def engine_commits(w, done):
             commits.setdefault(c, []).append(p)
         if not commits:
             continue
-        names = ", ".join(f"`{c[:10]}` ({len(ps)} runs)" for c, ps in sorted(commits.items()))
+        names = ", ".join(f"`{c[:10]}` ({len(ps)} run{'s' if len(ps) > 1 else ''})"
+                          for c, ps in sorted(commits.items()))
         clean = [c.replace("-dirty", "") for c in commits]
         same, changed = None, set()
         if len(set(clean)) > 1 and "unknown" not in clean:
@@ -78,9 +79,15 @@ def engine_commits(w, done):
         if same is True:
             note = f"; the engine's sources ({', '.join(paths)}) are the same in all of them"
         elif same is False:
-            files = ", ".join(f"`{f}`" for f in sorted(changed))
+            # by folder (two levels), with the command that lists them
+            folders = {}
+            for f in changed:
+                top = "/".join(f.split("/")[:2]) if "/" in f else f
+                folders[top] = folders.get(top, 0) + 1
+            by = ", ".join(f"{k}: {n}" for k, n in sorted(folders.items()))
             note = (f"; the engine's sources ({', '.join(paths)}) differ between them in "
-                    f"{len(changed)} files: {files}")
+                    f"{len(changed)} files ({by}; `git diff --name-only A B -- "
+                    f"{' '.join(paths)}` lists them for two of the commits)")
         if any(c.endswith("-dirty") for c in commits):
             note += "; `-dirty`: built from a tree with uncommitted changes"
         w(f"{'Reference DEM' if engine == 'dem' else 'LAMMPS path'} runs built from {names}"
@@ -272,8 +279,11 @@ def main(argv):
       + (f"; missing: {', '.join('`' + p['pid'] + '`' for p in missing)}." if missing else "."))
     walls = [p["wall_s"] for p in done if p["wall_s"]]
     if walls:
+        resumed = sum(1 for p in done if p["wall_s"] and p["resumed"])
         w(f"Simulation time of the analysed runs: {sum(walls) / 3600:.1f} core-hours in all "
-          f"(median {statistics.median(walls) / 60:.0f} min per run, from the runs' logs).")
+          f"(median {statistics.median(walls) / 60:.0f} min per run, from the runs' logs" +
+          (f"; a lower bound: {resumed} runs were resumed, and their logs time the last part "
+           "only)." if resumed else ")."))
     w("")
     engine_commits(w, done)
     w("Protocol (SPEC section 3, the paper's): every run starts from a pile grown on the empty "
