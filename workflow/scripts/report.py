@@ -247,6 +247,7 @@ def main(argv):
                     "those results alone")
     ap.add_argument("--build", default="build")
     a = ap.parse_args(argv[1:])
+    committed = a.results  # where the archives are (--from-archives analyses a copy)
     if a.from_archives:
         work = tempfile.mkdtemp(prefix="from-archives-")
         a.results = analyze_point.rederive_results(
@@ -277,6 +278,14 @@ def main(argv):
     w("")
     w(f"{len(done)} of {len(points)} points of the campaign are analysed"
       + (f"; missing: {', '.join('`' + p['pid'] + '`' for p in missing)}." if missing else "."))
+    archived = [p for p in done
+                if os.path.isfile(os.path.join(committed, p["pid"], "archive", "run.top.h5"))]
+    bare = [p for p in done if p not in archived]
+    w(f"{len(archived)} of the {len(done)} analysed points keep their series in `results/` "
+      "(`archive/`, docs/archive.md), from which their numbers here are computed, and which "
+      "`ctest -R Results.` analyses again, number for number"
+      + (f"; without an archive (their summaries only): "
+         f"{', '.join('`' + p['pid'] + '`' for p in bare)}." if bare else "."))
     walls = [p["wall_s"] for p in done if p["wall_s"]]
     if walls:
         resumed = sum(1 for p in done if p["wall_s"] and p["resumed"])
