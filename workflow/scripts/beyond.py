@@ -143,6 +143,70 @@ def fluid_limit(w, fluid):
     w("")
 
 
+def lammps_at_paper_length(w, results):
+    """Part C: the LAMMPS points of workflow/paper.yaml at M = 10 (H = 20), each beside the
+    reference DEM's point of the same T (seed 1, M = 10): alpha of x_top and of K(t), and D of
+    the waiting times where both have it, with the difference and its verdict (the error rule's
+    Student's t, the smaller of the two degrees of freedom)."""
+    w("## C. The LAMMPS path at paper length")
+    w("")
+    found = []
+    for path in sorted(glob.glob(os.path.join(results, "lammps_truncate_classes",
+                                              "T*_H20_s1_M10", "summary.json"))):
+        with open(path) as f:
+            lam = json.load(f)
+        dem_path = os.path.join(results, "dem_truncate_continuous",
+                                os.path.basename(os.path.dirname(path)), "summary.json")
+        dem = None
+        if os.path.exists(dem_path):
+            with open(dem_path) as f:
+                dem = json.load(f)
+        found.append((float(lam["T"]), lam, dem))
+    if not found:
+        w("Not run yet: the LAMMPS points of workflow/paper.yaml at M = 10 "
+          "(`lammps_truncate_classes/T2_H20_s1_M10`, `T20_H20_s1_M10`).")
+        w("")
+        return
+    w("The LAMMPS path (inputs/sandpile.in: K = 10 diameter classes, LAMMPS's granular pair "
+      "style; docs/lammps.md) at the reference DEM's length, M = 10 segments, run on the "
+      "MPI ranks of workflow/paper.yaml's `lammps_ranks`, each number beside the reference DEM's at the same T (paper "
+      "mode, continuous diameters, seed 1, M = 10). The two engines differ in their diameters "
+      "and their integrators, so agreement is what the model's robustness predicts, not an "
+      "identity.")
+    w("")
+    L = tables.header(["T", "number", "LAMMPS path", "reference DEM", "difference at 95 %"])
+    for line in L:
+        w(line)
+    verdicts = []
+    for T, lam, dem in sorted(found, key=lambda r: r[0]):
+        rows = [("alpha of x_top", pts.alpha_of(lam["spectrum"].get("x_top")),
+                 pts.alpha_of(dem["spectrum"].get("x_top")) if dem else (None, None, 0)),
+                ("alpha of K(t)", pts.alpha_of(lam["spectrum"].get("K")),
+                 pts.alpha_of(dem["spectrum"].get("K")) if dem else (None, None, 0))]
+        sw_l, sw_d = lam.get("switching") or {}, (dem or {}).get("switching") or {}
+        if sw_l.get("D_mle") is not None and sw_d.get("D_mle") is not None:
+            rows.append(("D of the waiting times (MLE)",
+                         (sw_l["D_mle"], sw_l["D_mle_stderr"], stats.MANY),
+                         (sw_d["D_mle"], sw_d["D_mle_stderr"], stats.MANY)))
+        for name, (vl, el, dl), (vd, ed, dd) in rows:
+            if vl is None:
+                continue
+            if vd is None or el is None or ed is None:
+                w(tables.row([fnum(T), name, pm(vl, el), "n/a", ""]))
+                continue
+            v = stats.difference_verdict(vl - vd, math.hypot(el, ed), min(dl, dd))
+            verdicts.append(v.startswith("resolved"))
+            w(tables.row([fnum(T), name, pm(vl, el), pm(vd, ed), v]))
+    w("")
+    if verdicts:
+        n = sum(verdicts)
+        w(f"**Verdict.** {n} of {len(verdicts)} differences resolved at 95 % (about "
+          f"{0.05 * len(verdicts):.1f} expected by chance): " +
+          ("the LAMMPS path gives the reference DEM's statistics at paper length." if n == 0 else
+           "where a difference is resolved, the two approximations of the model part."))
+        w("")
+
+
 def main(argv):
     """The script: writes the page and its figures (see the module's docstring)."""
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -363,10 +427,7 @@ def main(argv):
         w("")
     fluid_limit(w, fluid)
 
-    w("## C. The LAMMPS path at paper length")
-    w("")
-    w("Not run yet: the LAMMPS points of workflow/paper.yaml extended to M = 10 on 2 ranks.")
-    w("")
+    lammps_at_paper_length(w, a.results)
     with open(a.out + ".tmp", "w") as f:
         f.write("\n".join(L))
     os.replace(a.out + ".tmp", a.out)
