@@ -169,8 +169,9 @@ def lammps_at_paper_length(w, results):
         return
     w("The LAMMPS path (inputs/sandpile.in: K = 10 diameter classes, LAMMPS's granular pair "
       "style; docs/lammps.md) at the reference DEM's length, M = 10 segments, run on the "
-      "MPI ranks of workflow/paper.yaml's `lammps_ranks`, each number beside the reference DEM's at the same T (paper "
-      "mode, continuous diameters, seed 1, M = 10). The two engines differ in their diameters "
+      "MPI ranks of workflow/paper.yaml's `lammps_ranks`, each number beside the reference "
+      "DEM's at the same T (paper mode, continuous diameters, seed 1, M = 10). The two "
+      "engines differ in their diameters "
       "and their integrators, so agreement is what the model's robustness predicts, not an "
       "identity.")
     w("")
