@@ -23,12 +23,7 @@ std::variant<PaperStepper, LammpsStepper> stepper_for(const Parameters &p)
 } // namespace
 
 Simulation::Simulation(const Parameters &params)
-    : params_(params),
-      population_(params.skin,
-                  params.disc_order == DiscOrder::spatial ? Population::Order::spatial
-                                                          : Population::Order::insertion,
-                  params.rebuild_rule == RebuildRule::local ? VerletList::RebuildRule::local
-                                                            : VerletList::RebuildRule::global),
+    : params_(params), population_(params.skin, params.disc_order, params.rebuild_rule),
       stepper_(stepper_for(params)), feeder_(params)
 {
   params_.validate();

@@ -31,6 +31,7 @@
 
 #include "archive/binary.hpp"
 #include "model/discs.hpp"
+#include "model/parameters.hpp"
 
 namespace sandpile::dem {
 
@@ -44,7 +45,7 @@ public:
     double *h0, *h1;
     std::uint64_t *touching;
   };
-  enum class RebuildRule { global, local };
+  using RebuildRule = dem::RebuildRule; // --rebuild-rule (model/parameters.hpp)
   explicit VerletList(double skin = 0.3, RebuildRule rule = RebuildRule::global)
       : skin_(skin), rule_(rule)
   {}

@@ -27,8 +27,8 @@ public:
   static constexpr std::size_t none = static_cast<std::size_t>(-1);
 
   // The order of the mobile discs in their arrays: as inserted, or renumbered spatially at
-  // every list build (--disc-order).
-  enum class Order { insertion, spatial };
+  // every list build (--disc-order, model/parameters.hpp).
+  using Order = DiscOrder;
   explicit Population(double skin, Order order = Order::insertion,
                       VerletList::RebuildRule rule = VerletList::RebuildRule::global)
       : list_(skin, rule), order_(order)
