@@ -14,7 +14,8 @@ how far two runs of one process lie apart by these errors.
 POINT: a results/ point such as dem_truncate_continuous_w40/T2_H20_s1_M4 (default: the three
 w = 40 points, then T = 2 and T = 20 at w = 80, M = 10). Each is run as the workflow's dem_run
 runs it (the setup's committed pile, transient 2000, M segments of 10,000, the point's T, H and
-seed) with ARGS added, then analysed by workflow/scripts/analyze_point.py. Numerics change the
+seed) with ARGS added, checkpointed every 5,000 time units (run the script again and a stopped
+run resumes), then analysed by workflow/scripts/analyze_point.py. Numerics change the
 order of the force sums, so the two runs part within a few time units and are two realisations
 of one process: their numbers must agree within the errors of both. Errors: alpha's as the
 report's (segment SD / sqrt(M), Student's t with M - 1 degrees of freedom); means of events
@@ -113,6 +114,12 @@ def main(argv):
         if len(extra) % 2:
             raise SystemExit(f"numerics_statistics: --numerics '{a.numerics}': not option-value pairs")
         options.update(zip(extra[0::2], extra[1::2]))  # the point's own options may be replaced
+        # checkpointed, so that a run stopped part way resumes when the script is run again
+        ckpt = prefix + ".ckpt"
+        options.update({"--checkpoint": ckpt, "--checkpoint-interval": "5000"})
+        if os.path.isfile(ckpt):
+            del options["--initial"]
+            options["--restart"] = ckpt
         cmd = [dem, *(t for kv in options.items() for t in kv), "--quiet"]
         t0, c0 = time.time(), os.times()
         if not os.path.isfile(prefix + ".energy.h5"):
