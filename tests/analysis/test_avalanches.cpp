@@ -173,8 +173,8 @@ TEST(Avalanches, RenewalProcessMeansComeBack)
   // blocks a jackknife error scatters by about 1/sqrt(2 * 19) = 16 %, so 0.6..1.5 is 2.5 of
   // those either way (an error that forgot the sqrt of the blocks would be 4.5x off)
   ASSERT_EQ(r.blocks, 20u);
-  EXPECT_NEAR(r.T_a.mean_block_stderr / r.T_a.mean_stderr, 1.0, 0.45);
   EXPECT_GT(r.T_a.mean_block_stderr / r.T_a.mean_stderr, 0.6);
+  EXPECT_LT(r.T_a.mean_block_stderr / r.T_a.mean_stderr, 1.5);
   EXPECT_GT(r.T_c.mean_block_stderr / r.T_c.mean_stderr, 0.6);
   EXPECT_LT(r.T_c.mean_block_stderr / r.T_c.mean_stderr, 1.5);
   EXPECT_GT(r.ratio_block_stderr / r.ratio_stderr, 0.6);
