@@ -143,6 +143,11 @@ def fluid_limit(w, fluid):
     w("")
 
 
+# The feed intervals of workflow/paper.yaml's LAMMPS points at M = 10 (groups lammps_m10 and
+# lammps_plateau_m10), which part C sets beside the reference DEM's.
+PAPER_LENGTH_LAMMPS_T = (2.0, 20.0)
+
+
 def lammps_at_paper_length(w, results):
     """Part C: the LAMMPS points of workflow/paper.yaml at M = 10 (H = 20), each beside the
     reference DEM's point of the same T (seed 1, M = 10): alpha of x_top and of K(t), and D of
@@ -162,9 +167,11 @@ def lammps_at_paper_length(w, results):
             with open(dem_path) as f:
                 dem = json.load(f)
         found.append((float(lam["T"]), lam, dem))
+    missing = [f"`lammps_truncate_classes/T{T:g}_H20_s1_M10`" for T in PAPER_LENGTH_LAMMPS_T
+               if T not in {t for t, _, _ in found}]
     if not found:
         w("Not run yet: the LAMMPS points of workflow/paper.yaml at M = 10 "
-          "(`lammps_truncate_classes/T2_H20_s1_M10`, `T20_H20_s1_M10`).")
+          f"({', '.join(missing)}).")
         w("")
         return
     w("The LAMMPS path (inputs/sandpile.in: K = 10 diameter classes, LAMMPS's granular pair "
@@ -174,6 +181,9 @@ def lammps_at_paper_length(w, results):
       "engines differ in their diameters "
       "and their integrators, so agreement is what the model's robustness predicts, not an "
       "identity.")
+    if missing:
+        w("")
+        w(f"Not run yet: {', '.join(missing)}.")
     w("")
     L = tables.header(["T", "number", "LAMMPS path", "reference DEM", "difference at 95 %"])
     for line in L:

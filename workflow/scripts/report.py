@@ -327,9 +327,13 @@ def main(argv):
     lam = [p for p in done if p["engine"] == "lammps"]
     if lam:
         segs = ", ".join(f"M = {p['M']} at T = {float(p['T']):g}" for p in lam)
+        dem_m = max(int(p["M"]) for p in done if p["engine"] == "dem")
+        shorter = [p for p in lam if int(p["M"]) < dem_m]
+        length = (f"some of its points have fewer segments than the reference DEM's M = {dem_m} "
+                  f"({segs}), so their errors are larger" if shorter else
+                  f"its points have the reference DEM's length ({segs})")
         w("The LAMMPS path runs the paper's contact law with LAMMPS's velocity Verlet and "
-          f"K = 10 diameter classes (docs/lammps.md); its points have fewer segments ({segs}), "
-          "so their errors are larger.")
+          f"K = 10 diameter classes (docs/lammps.md); {length}.")
         w("")
 
     # ---- all points
