@@ -14,6 +14,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import points as pts  # noqa: E402  (the points and their numbers)
+import series  # noqa: E402  (numbers of the archived series)
 import stats  # noqa: E402  (the error rule and the verdicts)
 from points import fnum  # noqa: E402
 from tables import fmt_num, pm  # noqa: E402  (the number formats)
@@ -24,11 +25,87 @@ PAPER_PLATEAU = (-1.43, 0.03)
 ENGINES = [("dem_truncate_continuous", "reference DEM (paper mode, truncate)"),
            ("lammps_truncate_classes", "LAMMPS path (inputs/sandpile.in)")]
 H_VALUES = (20, 40, 60, 80, 110)  # the paper's Fig. 4(a)
+# "Avalanches rarely occur on both slopes at once": both slopes above a threshold together at
+# least 5 % less often than independent slopes would be (a smaller deviation, however well
+# resolved, is no rarity)
+RARER_THAN_CHANCE = 0.95
 
 
-def claims(points):
-    """The rows of the claims table: (claim, paper, [(ours, verdict) per engine])."""
+def claims(points, archives=None):
+    """The rows of the claims table: (claim, paper, [(ours, verdict) per engine]). ARCHIVES:
+    the results directory whose points keep their archives (series.py reads them for the claims
+    no summary holds); None: the points' own directories."""
     rows = []
+    series_of = {}
+
+    def archived(p):
+        """The point's archived series (series.point_series), read once; None without one."""
+        if p["pid"] not in series_of:
+            root = archives if archives else os.path.dirname(os.path.dirname(p["dir"]))
+            series_of[p["pid"]] = series.point_series(root, p, p["Ts"])
+        return series_of[p["pid"]]
+
+    def both_slopes_cell(setup):
+        """Both slopes at once at T = 2, H = 20: every seed's run that keeps K_l and K_r."""
+        runs = [(p, archived(p)) for p in analysed(setup, 2, 20)]
+        runs = [(p, s) for p, s in runs if s and s["K_l"] is not None]
+        if not runs:
+            return (absent(setup, (2, 20))[0] if not analysed(setup, 2, 20) else
+                    "not measured: no run at T = 2, H = 20 keeps K_l and K_r", "—")
+        parts, rare, independent = [], set(), set()
+        for p, s in runs:
+            b = series.both_slopes(s["K_l"], s["K_r"], s["energy_segment"], s["M"])
+            cells = []
+            for E, v in b.items():
+                q, qe, dof = v["ratio"]
+                cells.append(f"E = {E:g}: {100 * v['both'][0]:.1f} %, ratio {pm(q, qe)}")
+                # rarer than chance: the ratio's 95 % interval lies below RARER_THAN_CHANCE
+                below = qe is not None and q + stats.t975(dof) * qe < RARER_THAN_CHANCE
+                (rare if below else independent).add(E)
+            parts.append(f"seed {p['seed']}: " + "; ".join(cells))
+        rare -= independent  # rare at E: in every run
+        lo = min(rare) if rare else None
+        if lo is None:
+            verdict = "differs: at no threshold are both slopes active together less than chance"
+        elif all(E < lo for E in independent):
+            verdict = (f"agrees from E = {lo:g} on (rarer than independent slopes at 95 % in "
+                       f"every run); at E = {', '.join(f'{E:g}' for E in sorted(independent))} "
+                       "nearly every disc moves, and the slopes are active together as often "
+                       "as chance" if independent else
+                       "agrees at every threshold (rarer than independent slopes at 95 %)")
+        else:
+            verdict = "not resolved: rarer than chance at some thresholds, not at others above them"
+        return ("; ".join(parts) + f" (M = {runs[0][1]['M']}; the ratio ± its error over the "
+                "segments)", verdict)
+
+    def k_xtop_cell(setup):
+        """The correlation of K(t) and x_top(t) at H = 20 for each T with an archive (seed 1)."""
+        rows_r = []
+        for p in sorted((q for q in points if q["setup"] == setup and q["H"] == 20 and
+                         q["summary"] and str(q["seed"]) == "1"), key=lambda q: q["T"]):
+            s = archived(p)
+            if s is None:
+                continue
+            r, e, dof = series.k_xtop_correlation(s["x_top"], s["K"], s["top_segment"], s["M"])
+            if r is not None and e is not None:
+                rows_r.append((p["T"], r, e, dof))
+        if not rows_r:
+            return (absent(setup, (2, 20))[0] if not analysed(setup, 2, 20) else
+                    "not measured: no archive at H = 20", "—")
+        txt = "; ".join(f"T = {fnum(T)}: {pm(r, e)}" for T, r, e, _ in rows_r)
+        T0, r0, e0, d0 = rows_r[0]
+        strong = r0 < 0 and stats.resolved(r0, e0, d0)
+        if len(rows_r) > 1:
+            T1, r1, e1, d1 = rows_r[-1]
+            fades = stats.resolved(r1 - r0, math.hypot(e0, e1), min(d0, d1)) and r1 > r0
+            verdict = (f"agrees: K(t) follows -x_top(t) at T = {fnum(T0)} (r = {r0:.2f}), and "
+                       f"less as T grows (T = {fnum(T1)}: r = {r1:.2f})" if strong and fades else
+                       "agrees at small T; the fall with T is not resolved" if strong else
+                       "differs")
+        else:
+            verdict = (f"agrees: K(t) follows -x_top(t) at T = {fnum(T0)} (r = {r0:.2f})" if strong
+                       else "differs")
+        return (txt + " (seed 1; ± the error over the segments)", verdict)
 
     def claim(text, paper, cells):
         rows.append((text, paper, cells))
@@ -376,13 +453,15 @@ def claims(points):
                      "lies between the cut and the uncut law"),
                     ("not measured (the same contact law, granular hooke with limit_damping; "
                      "velocity Verlet)", "—")])
-    claim("avalanches rarely occur on both slopes at once", "rare",
-          [("not measured on these points: it needs the energy series, which the committed "
-            "results do not hold (the avalanche analysis of the width campaign measures it, "
-            "docs/beyond.md)", "—"), ("not measured", "—")])
-    claim("K(t) looks like x_top(t) (small T)", "similar",
-          [("not drawn: an excerpt of K(t) is not among the committed results; P(K = -1 "
-            "given x_top) above measures the relation", "—"), ("not drawn", "—")])
+    claim("avalanches rarely occur on both slopes at once (T = 2, H = 20): the share of time "
+          "with K_l > E and K_r > E, and its ratio to the product of the two slopes' shares "
+          f"(1: slopes active independently; rare: the ratio's 95 % interval below "
+          f"{RARER_THAN_CHANCE:g})", "rare",
+          [both_slopes_cell(setup) for setup, _ in ENGINES])
+    claim("K(t) looks like x_top(t) (small T; H = 20): Pearson's correlation of K(t) and "
+          "x_top(t) (K = -1 when K_l >= K_r, and x_top > 0 then, P(K = -1 given x_top) above: "
+          "a negative correlation), figure K(t) below", "similar",
+          [k_xtop_cell(setup) for setup, _ in ENGINES])
     claim("alpha -> -2 as T grows (Discussion)", "-> -2",
           [("tested beyond the paper, T = 160 and 320 with T_s = 40,000: "
             "[beyond.md](beyond.md)", "see there"), ("not in the campaign", "—")])

@@ -221,6 +221,29 @@ plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlines pt 7 lw 1.5 lc r
     return out
 
 
+def figure_k_xtop(p, s, out, data_dir, span=5000.0):
+    """x_top(t) and K(t) of point P over the first SPAN time units of its record, one above the
+    other (S: its archived series, series.point_series; every top sample, K at the top's
+    times); the data go to DATA_DIR as k_xtop.dat."""
+    if s is None:
+        return None
+    n = int(span)  # the top series samples every time unit
+    path = os.path.join(data_dir, "k_xtop.dat")
+    with open(path, "w") as f:  # x_top as archived (float32: 7 digits), K an integer
+        for t, x, k in zip(range(n), s["x_top"][:n], s["K"][:n]):
+            f.write(f"{t} {x:.7g} {int(k)}\n")
+    gnuplot(f"""
+set multiplot layout 2,1 title 'x_{{top}}(t) and K(t), T = {fnum(p['T'])}, H = {fnum(p['H'])}, seed {p['seed']}: the first {n} time units of the record (every time unit)'
+set grid; set xrange [0:{n}]; set lmargin 10
+set ylabel 'x_{{top}}'; set format x ''
+plot '{path}' u 1:2 w l lw 1 lc rgb '#1f4e9c' notitle
+set ylabel 'K'; set yrange [-1.4:1.4]; set ytics (-1, 1); set format x '%g'
+set xlabel 't - (start of the record)'
+plot '{path}' u 1:3 w steps lw 1 lc rgb '#b5371f' t 'K = +1: K_l < K_r, -1: K_l >= K_r'
+unset multiplot""", out, 1000, 620)
+    return out
+
+
 # --- docs/beyond.md ----------------------------------------------------------------------------
 
 

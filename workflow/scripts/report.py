@@ -30,6 +30,7 @@ import analyze_point  # noqa: E402  (the workflow's analysis of a point)
 import claims  # noqa: E402  (the paper's claims and their verdicts)
 import figures  # noqa: E402  (the figures)
 import points as pts  # noqa: E402  (the points and their numbers)
+import series  # noqa: E402  (numbers of the archived series)
 import stats  # noqa: E402  (the error rule and the verdicts, written once)
 import tables  # noqa: E402  (the tables and the number formats)
 from points import fnum  # noqa: E402
@@ -316,7 +317,7 @@ def main(argv):
 
     w("## The paper's claims beside ours")
     w("")
-    L.extend(tables.claims_table(claims.ENGINES, claims.claims(points)))
+    L.extend(tables.claims_table(claims.ENGINES, claims.claims(points, committed)))
     w("")
     w("**alpha + D = -3.** With alpha_K over the paper's whole fit range the sum agrees with -3 "
       "(least squares D) or nearly (MLE D), but that alpha_K is itself not the paper's -1 (the "
@@ -401,6 +402,11 @@ def main(argv):
         fc = figures.figure_conditional(p5, os.path.join(img, "conditional.png"))
         if fc:
             w(f"![P(K = -1 | x_top)]({rel(fc)})")
+            w("")
+        fk = figures.figure_k_xtop(p5, series.point_series(committed, p5, p5["Ts"]),
+                                   os.path.join(img, "k_xtop.png"), img)
+        if fk:
+            w(f"![x_top(t) and K(t)]({rel(fk)})")
             w("")
     else:
         w("Figs. 5, 6 and P(K = -1 | x_top) (T = 2, H = 20): not run yet.")

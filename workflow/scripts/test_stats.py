@@ -1,7 +1,8 @@
 """Tests of the reports' rules on made-up inputs with known answers: the error rule, the
 verdicts and the fits (stats.py), the points' names and numbers (points.py), the number
-formats and the tables (tables.py) and the figures' data files (figures.py). Run by ctest
-(workflow.ReportStatisticsRules) as python3 test_stats.py."""
+formats and the tables (tables.py), the figures' data files (figures.py) and the numbers read
+from archived series (series.py). Run by ctest (workflow.ReportStatisticsRules) as
+python3 test_stats.py."""
 
 import math
 import os
@@ -9,9 +10,13 @@ import sys
 import tempfile
 import unittest
 
+import h5py
+import numpy as np
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import figures  # noqa: E402
 import points  # noqa: E402
+import series  # noqa: E402
 import stats  # noqa: E402
 import tables  # noqa: E402
 
@@ -330,6 +335,89 @@ class Figures(unittest.TestCase):
             figures.write_data(path, [(2, -1.0, 0.1), (20, -1.43, 1 / 3)])
             with open(path) as f:
                 self.assertEqual(f.read(), "2.0 -1.0 0.1\n20.0 -1.43 0.3333333333333333\n")
+
+
+class Series(unittest.TestCase):
+    """series.py: the claims' numbers from archived series, on made-up series."""
+
+    def test_segments_count_from_the_first_sample(self):
+        t = np.array([2001.0, 2500.0, 12000.0, 12001.0, 22000.0, 22001.0])
+        self.assertEqual(series.segment_of(t, 2001.0, 10000.0, 2).tolist(), [0, 0, 0, 1, 1, -1])
+
+    def test_mean_over_segments(self):
+        m, e, dof = series.mean_over_segments([1.0, 2.0, 3.0, 4.0])
+        self.assertAlmostEqual(m, 2.5)
+        self.assertAlmostEqual(e, math.sqrt(5.0 / 3.0) / 2.0)  # SD 1.29, / sqrt(4)
+        self.assertEqual(dof, 3)
+        self.assertEqual(series.mean_over_segments([1.0, math.nan]), (1.0, None, 0))
+
+    def test_both_slopes_independent_and_exclusive(self):
+        # 2 segments of 400 samples. Independent: the left slope active in the first half of
+        # each segment, the right one on every other sample: both 1/4 = 1/2 x 1/2, ratio 1.
+        n = 400
+        seg = np.repeat([0, 1], n)
+        left = np.tile(np.r_[np.full(n // 2, 3.0), np.zeros(n // 2)], 2)
+        right = np.tile([3.0, 0.0], n)
+        b = series.both_slopes(left, right, seg, 2, thresholds=(1.0,))[1.0]
+        self.assertAlmostEqual(b["left"][0], 0.5)
+        self.assertAlmostEqual(b["both"][0], 0.25)
+        self.assertAlmostEqual(b["ratio"][0], 1.0)
+        self.assertAlmostEqual(b["ratio"][1], 0.0)
+        # Exclusive: the right slope active exactly where the left is not: never both
+        b = series.both_slopes(left, 3.0 - left, seg, 2, thresholds=(1.0, 5.0))
+        self.assertEqual(b[1.0]["both"][0], 0.0)
+        self.assertEqual(b[1.0]["ratio"][0], 0.0)
+        # above every value: no slope active, no ratio
+        self.assertIsNone(b[5.0]["ratio"][0])
+
+    def test_k_at_the_top_times(self):
+        # energies every 0.1 from 0.1, the top every 1 from 1: K = +1 where K_l < K_r, else -1
+        t_e = np.round(np.arange(1, 31) * 0.1, 10)
+        K_l = np.where(np.arange(30) % 20 < 10, 0.0, 2.0)  # left quiet on t in 0.1..1.0, 2.1..3.0
+        K_r = np.ones(30)
+        K_l[9] = 1.0  # t = 1.0: a tie, K = -1 (K_l >= K_r)
+        k = series.k_at(np.array([1.0, 2.0, 3.0, 3.05, 0.5]), t_e, K_l, K_r)
+        self.assertEqual(k[:3].tolist(), [-1.0, -1.0, 1.0])
+        self.assertEqual(k[4], 1.0)  # t = 0.5: K_l quiet
+        self.assertTrue(math.isnan(k[3]))  # no energy sample at t = 3.05
+
+    def test_k_following_minus_x_top_correlates_at_minus_one(self):
+        rng = np.random.default_rng(3)
+        x = rng.normal(size=2000)
+        seg = np.repeat([0, 1, 2, 3], 500)
+        r, e, dof = series.k_xtop_correlation(x, np.where(x > 0, -1.0, 1.0), seg, 4)
+        self.assertLess(r, -0.7)  # -sign(x) against x: sqrt(2 / pi) = 0.80 for a normal x
+        self.assertAlmostEqual(r, -math.sqrt(2 / math.pi), delta=0.05)
+        self.assertEqual(dof, 3)
+        r, _, _ = series.k_xtop_correlation(x, np.where(rng.normal(size=2000) > 0, -1.0, 1.0),
+                                            seg, 4)
+        self.assertLess(abs(r), 0.1)  # an independent K
+
+    def test_point_series_reads_both_kinds_of_archive(self):
+        with tempfile.TemporaryDirectory() as d:
+            pid = "dem_x/T2_H20_s1_M2"
+            a = os.path.join(d, pid, "archive")
+            os.makedirs(a)
+            t_top = np.arange(2001.0, 2021.0)  # 20 samples: 2 segments of 10
+            with h5py.File(os.path.join(a, "run.top.h5"), "w") as h5:
+                h5["time"] = t_top
+                h5["x_top"] = np.where(t_top < 2011, -1.0, 1.0).astype(np.float32)
+            t_e = np.round(np.arange(20001, 20201) * 0.1, 10)
+            with h5py.File(os.path.join(a, "run.energy.h5"), "w") as h5:
+                h5["time"] = t_e
+                h5["K_l"] = np.where(t_e < 2011, 0.0, 1.0).astype(np.float32)
+                h5["K_r"] = np.full(len(t_e), 0.5, dtype=np.float32)
+            s = series.point_series(d, {"pid": pid, "M": 2}, 10.0)
+            self.assertEqual(s["top_segment"].tolist(), [0] * 10 + [1] * 10)
+            self.assertEqual(s["K"].tolist(), [1.0] * 10 + [-1.0] * 10)
+            self.assertEqual(len(s["K_l"]), 200)
+            with h5py.File(os.path.join(a, "run.energy.h5"), "w") as h5:  # K(t) alone
+                h5["time"] = t_e
+                h5["K"] = np.where(t_e < 2011, 1, -1).astype(np.int8)
+            s = series.point_series(d, {"pid": pid, "M": 2}, 10.0)
+            self.assertIsNone(s["K_l"])
+            self.assertEqual(s["K"].tolist(), [1.0] * 10 + [-1.0] * 10)
+            self.assertIsNone(series.point_series(d, {"pid": "dem_x/none", "M": 2}, 10.0))
 
 
 if __name__ == "__main__":

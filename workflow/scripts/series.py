@@ -1,0 +1,122 @@
+"""Numbers read from a point's archived series (results/<point>/archive, docs/archive.md), for the
+claims that no summary holds: whether avalanches run on both slopes at once, and how closely K(t)
+follows x_top(t).
+
+Each number is measured in every one of the run's M segments (T_s time units each, after the
+transient) and given as the mean over the segments with the error of that mean, SD / sqrt(M),
+with M - 1 degrees of freedom: the error rule of stats.py, applied to the segments as the
+spectra's alpha is.
+"""
+
+import math
+import os
+
+import h5py
+import numpy as np
+
+# Thresholds of a slope's kinetic energy (units m g d, d = 1: a disc of mean diameter 0.9 has
+# mass about 0.64 and so about 0.6 of energy per diameter of fall) at which "both slopes at
+# once" is counted: 0.05, where the avalanche rule of `sandpile-analyze avalanches` starts an
+# avalanche (any disc moving), and 0.5, 1 and 2, about the median of K_l at T = 2, H = 20 and
+# the energy of one or more discs falling a diameter or more: a flow, not a single rolling disc.
+BOTH_SLOPES_THRESHOLDS = (0.05, 0.5, 1.0, 2.0)
+
+
+def archive_path(archives, pid, kind):
+    """results/<pid>/archive/run.<kind>.h5 under ARCHIVES, None when the point has none."""
+    path = os.path.join(archives, pid, "archive", f"run.{kind}.h5")
+    return path if os.path.isfile(path) else None
+
+
+def read_columns(path, names):
+    """The named columns of an archive as float arrays, None when one of them is absent."""
+    with h5py.File(path, "r") as h5:
+        if any(n not in h5 for n in names):
+            return None
+        return [h5[n][()].astype(float) for n in names]
+
+
+def segment_of(time, t0, segment_length, segments):
+    """Each sample's segment index, counted from time T0 (0..segments-1; -1 before T0 or past
+    the last segment)."""
+    k = np.floor((time - t0) / segment_length).astype(np.int64)
+    k[(k < 0) | (k >= segments)] = -1
+    return k
+
+
+def mean_over_segments(values):
+    """(mean, SD / sqrt(M), M - 1) of the per-segment VALUES (NaNs dropped)."""
+    v = np.asarray([x for x in values if not math.isnan(x)], dtype=float)
+    if len(v) < 2:
+        return (float(v[0]) if len(v) else None), None, 0
+    return float(v.mean()), float(v.std(ddof=1) / math.sqrt(len(v))), len(v) - 1
+
+
+def both_slopes(K_l, K_r, seg, segments, thresholds=BOTH_SLOPES_THRESHOLDS):
+    """Per threshold E: the shares of time with K_l > E, K_r > E and both, and the ratio of the
+    last to the product of the first two (1 for slopes active independently of each other,
+    below 1 when they are rarely active together), each as (mean, error, dof) over the
+    segments."""
+    out = {}
+    for E in thresholds:
+        l_, r_, b_, q_ = [], [], [], []
+        for k in range(segments):
+            m = seg == k
+            if not m.any():
+                continue
+            left, right = K_l[m] > E, K_r[m] > E
+            pl, pr, pb = left.mean(), right.mean(), (left & right).mean()
+            l_.append(pl)
+            r_.append(pr)
+            b_.append(pb)
+            q_.append(pb / (pl * pr) if pl * pr > 0 else math.nan)
+        out[E] = {"left": mean_over_segments(l_), "right": mean_over_segments(r_),
+                  "both": mean_over_segments(b_), "ratio": mean_over_segments(q_)}
+    return out
+
+
+def k_at(t_top, t_energy, K_l, K_r):
+    """K(t) = +1 where K_l < K_r, -1 where K_l >= K_r (the paper's eq. for K), at the times of
+    the top series: the energy sample at each top sample's time (the energy series samples
+    every 0.1 and the top series every 1, both from the same start, so every top time is an
+    energy time; a top time with no energy sample within 1e-6 gives NaN)."""
+    idx = np.clip(np.searchsorted(t_energy, t_top - 1e-6), 0, len(t_energy) - 1)
+    k = np.where(K_l[idx] < K_r[idx], 1.0, -1.0)
+    k[np.abs(t_energy[idx] - t_top) > 1e-6] = math.nan
+    return k
+
+
+def k_xtop_correlation(x_top, K, seg, segments):
+    """Pearson's correlation of K(t) and x_top(t) per segment, as (mean, error, dof)."""
+    r = []
+    for k in range(segments):
+        m = (seg == k) & ~np.isnan(K)
+        if m.sum() < 3 or x_top[m].std() == 0 or K[m].std() == 0:
+            continue
+        r.append(float(np.corrcoef(x_top[m], K[m])[0, 1]))
+    return mean_over_segments(r)
+
+
+def point_series(archives, p, segment_length):
+    """What the claims read of point P's archives: x_top, K(t) at x_top's times, the segment of
+    each top sample, and K_l, K_r with the segment of each energy sample (those None where the
+    archive keeps K(t) alone). Each series' segments count from its own first sample, as the
+    analysis cuts them. None when the point has no archive."""
+    top_path = archive_path(archives, p["pid"], "top")
+    energy_path = archive_path(archives, p["pid"], "energy")
+    if not top_path or not energy_path:
+        return None
+    M = int(p["M"])
+    t_top, x_top = read_columns(top_path, ["time", "x_top"])
+    out = {"M": M, "x_top": x_top, "top_segment": segment_of(t_top, t_top[0], segment_length, M),
+           "K_l": None, "K_r": None, "energy_segment": None}
+    energies = read_columns(energy_path, ["time", "K_l", "K_r"])
+    if energies:
+        t_e, K_l, K_r = energies
+        out.update(K_l=K_l, K_r=K_r, energy_segment=segment_of(t_e, t_e[0], segment_length, M),
+                   K=k_at(t_top, t_e, K_l, K_r))
+    else:
+        t_e, K = read_columns(energy_path, ["time", "K"])
+        idx = np.clip(np.searchsorted(t_e, t_top - 1e-6), 0, len(t_e) - 1)
+        out["K"] = np.where(np.abs(t_e[idx] - t_top) > 1e-6, math.nan, K[idx])
+    return out
