@@ -158,7 +158,7 @@ def figure_alpha(points, by, fixed, out, paper_lines):
     script = f"""
 set title 'Fig. 4({"b" if by == "T" else "a"}): alpha against {by} at {other} = {fnum(fixed)} (error bars: the error of the mean over segments)'
 set xlabel '{by}'; set ylabel 'alpha'; set grid
-set key outside below vertical maxrows 5
+set key outside below center vertical maxrows 5 Left reverse
 set yrange [{lo - pad:.3f}:{hi + pad:.3f}]
 {"set logscale x; set xrange [1.5:120]" if by == "T" else "set xrange [0:130]"}
 {paper_lines}

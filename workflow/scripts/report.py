@@ -380,7 +380,7 @@ def main(argv):
         "set label 'grey band: the paper, plateau -1.43 ± 0.03 (10 < T < 60)' "
         "at graph 0.35, graph 0.05\n"
         "set arrow from 2, first -1 to 3, first -1 nohead lw 2 lc rgb 'black'\n"
-        "set label 'paper: -1' at 1.6, first -0.93")
+        "set label 'paper: -1' at 1.62, first -1.12")
     w(f"![Fig. 4(b)]({rel(f4b)})" if f4b else "Fig. 4(b): not run yet.")
     w("")
     p5 = figs.get("fig5")
