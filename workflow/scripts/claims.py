@@ -29,6 +29,9 @@ H_VALUES = (20, 40, 60, 80, 110)  # the paper's Fig. 4(a)
 # least 5 % less often than independent slopes would be (a smaller deviation, however well
 # resolved, is no rarity)
 RARER_THAN_CHANCE = 0.95
+# ... counted where a slope's kinetic energy E is that of a flow, more than one disc falling a
+# diameter (series.BOTH_SLOPES_THRESHOLDS); the lowest threshold, any disc moving, is shown too
+FLOW_ENERGY = 0.5
 
 
 def claims(points, archives=None):
@@ -52,29 +55,34 @@ def claims(points, archives=None):
         if not runs:
             return (absent(setup, (2, 20))[0] if not analysed(setup, 2, 20) else
                     "not measured: no run at T = 2, H = 20 keeps K_l and K_r", "—")
-        parts, rare, independent = [], set(), set()
+        parts, state = [], {}
         for p, s in runs:
             b = series.both_slopes(s["K_l"], s["K_r"], s["energy_segment"], s["M"])
             cells = []
             for E, v in b.items():
                 q, qe, dof = v["ratio"]
                 cells.append(f"E = {E:g}: {100 * v['both'][0]:.1f} %, ratio {pm(q, qe)}")
-                # rarer than chance: the ratio's 95 % interval lies below RARER_THAN_CHANCE
-                below = qe is not None and q + stats.t975(dof) * qe < RARER_THAN_CHANCE
-                (rare if below else independent).add(E)
+                # rare: the ratio's 95 % interval below RARER_THAN_CHANCE; not rare: above it
+                run_state = {"below": "rare", "not below": "not rare"}.get(
+                    stats.side_of(q, qe, dof, RARER_THAN_CHANCE), "not resolved")
+                # a threshold's state: the runs' where they agree, else not resolved
+                state[E] = run_state if state.get(E, run_state) == run_state else "not resolved"
             parts.append(f"seed {p['seed']}: " + "; ".join(cells))
-        rare -= independent  # rare at E: in every run
-        lo = min(rare) if rare else None
-        if lo is None:
-            verdict = "differs: at no threshold are both slopes active together less than chance"
-        elif all(E < lo for E in independent):
-            verdict = (f"agrees from E = {lo:g} on (rarer than independent slopes at 95 % in "
-                       f"every run); at E = {', '.join(f'{E:g}' for E in sorted(independent))} "
-                       "nearly every disc moves, and the slopes are active together as often "
-                       "as chance" if independent else
-                       "agrees at every threshold (rarer than independent slopes at 95 %)")
+        flows = [E for E in state if E >= FLOW_ENERGY]
+        if flows and all(state[E] == "rare" for E in flows):
+            word = "agrees"
+        elif any(state[E] == "not rare" for E in flows):
+            word = "differs"
         else:
-            verdict = "not resolved: rarer than chance at some thresholds, not at others above them"
+            word = "not resolved"
+        by_state = {}
+        for E in sorted(state):
+            by_state.setdefault(state[E], []).append(f"{E:g}")
+        said = {"rare": "rarer than independent slopes", "not rare": "as often as independent "
+                "slopes or more", "not resolved": "not resolved"}
+        verdict = word + ": " + "; ".join(f"{said[k]} at E = {', '.join(v)}"
+                                          for k, v in by_state.items()) + \
+            (" (in every run)" if len(runs) > 1 else "")
         return ("; ".join(parts) + f" (M = {runs[0][1]['M']}; the ratio ± its error over the "
                 "segments)", verdict)
 
@@ -94,17 +102,18 @@ def claims(points, archives=None):
                     "not measured: no archive at H = 20", "—")
         txt = "; ".join(f"T = {fnum(T)}: {pm(r, e)}" for T, r, e, _ in rows_r)
         T0, r0, e0, d0 = rows_r[0]
+        # at the smallest T: a negative correlation resolved from 0 agrees, one resolved at or
+        # above 0 differs
         strong = r0 < 0 and stats.resolved(r0, e0, d0)
+        if not strong:
+            return (txt + " (seed 1; ± the error over the segments)",
+                    "differs" if r0 >= 0 and stats.resolved(r0, e0, d0) else "not resolved")
+        verdict = f"agrees: K(t) follows -x_top(t) at T = {fnum(T0)} (r = {r0:.2f})"
         if len(rows_r) > 1:
             T1, r1, e1, d1 = rows_r[-1]
             fades = stats.resolved(r1 - r0, math.hypot(e0, e1), min(d0, d1)) and r1 > r0
-            verdict = (f"agrees: K(t) follows -x_top(t) at T = {fnum(T0)} (r = {r0:.2f}), and "
-                       f"less as T grows (T = {fnum(T1)}: r = {r1:.2f})" if strong and fades else
-                       "agrees at small T; the fall with T is not resolved" if strong else
-                       "differs")
-        else:
-            verdict = (f"agrees: K(t) follows -x_top(t) at T = {fnum(T0)} (r = {r0:.2f})" if strong
-                       else "differs")
+            verdict += (f", and less as T grows (T = {fnum(T1)}: r = {r1:.2f})" if fades else
+                        f"; its fall with T is not resolved (T = {fnum(T1)}: r = {r1:.2f})")
         return (txt + " (seed 1; ± the error over the segments)", verdict)
 
     def claim(text, paper, cells):
@@ -456,7 +465,8 @@ def claims(points, archives=None):
     claim("avalanches rarely occur on both slopes at once (T = 2, H = 20): the share of time "
           "with K_l > E and K_r > E, and its ratio to the product of the two slopes' shares "
           f"(1: slopes active independently; rare: the ratio's 95 % interval below "
-          f"{RARER_THAN_CHANCE:g})", "rare",
+          f"{RARER_THAN_CHANCE:g} at every E >= {FLOW_ENERGY:g}, a flow; E = 0.05: any disc "
+          "moving)", "rare",
           [both_slopes_cell(setup) for setup, _ in ENGINES])
     claim("K(t) looks like x_top(t) (small T; H = 20): Pearson's correlation of K(t) and "
           "x_top(t) (K = -1 when K_l >= K_r, and x_top > 0 then, P(K = -1 given x_top) above: "

@@ -124,6 +124,18 @@ def difference_verdict(diff, err, dof):
     return f"resolved: {'negative' if diff < 0 else 'positive'} ({diff:+.3f} ± {err:.3f})"
 
 
+def side_of(value, err, dof, bound):
+    """Where VALUE lies against BOUND at 95 %: 'below' when its whole interval
+    value ± t975(dof) err is below, 'not below' when the interval lies at or above, 'not
+    resolved' when it holds BOUND (or there is no error)."""
+    if value is None or err is None or dof < 1:
+        return "not resolved"
+    t = t975(dof)
+    if value + t * err < bound:
+        return "below"
+    return "not below" if value - t * err >= bound else "not resolved"
+
+
 def sign_verdict(value, err, dof):
     """A claim that value is positive (e.g. a slope that increases): 'agrees' when value lies
     beyond its 95 % interval above zero, 'not resolved' when it is positive but inside, 'differs'

@@ -33,6 +33,17 @@ class Stats(unittest.TestCase):
         self.assertTrue(stats.conjecture_verdict(-1.5, 0.1, 3, -2, -1.43).startswith("against"))
         self.assertEqual(stats.conjecture_verdict(None, 0.1, 3, -2, -1.43), "not run yet")
 
+    def test_side_of(self):
+        # 9 dof, t = 2.262: 0.8 +- 0.05 spans 0.687..0.913, below 0.95
+        self.assertEqual(stats.side_of(0.8, 0.05, 9, 0.95), "below")
+        # 1.0 +- 0.02: 0.955..1.045, at or above
+        self.assertEqual(stats.side_of(1.0, 0.02, 9, 0.95), "not below")
+        # 0.9 +- 0.05: 0.787..1.013 holds 0.95
+        self.assertEqual(stats.side_of(0.9, 0.05, 9, 0.95), "not resolved")
+        # the same at 1 dof (t = 12.7) is not resolved; no error, no verdict
+        self.assertEqual(stats.side_of(0.8, 0.05, 1, 0.95), "not resolved")
+        self.assertEqual(stats.side_of(0.8, None, 9, 0.95), "not resolved")
+
     def test_t_quantiles(self):
         self.assertAlmostEqual(stats.t975(1), 12.706)
         self.assertAlmostEqual(stats.t975(9), 2.262)
