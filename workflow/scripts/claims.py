@@ -465,12 +465,13 @@ def claims(points, archives=None):
     claim("avalanches rarely occur on both slopes at once (T = 2, H = 20): the share of time "
           "with K_l > E and K_r > E, and its ratio to the product of the two slopes' shares "
           f"(1: slopes active independently; rare: the ratio's 95 % interval below "
-          f"{RARER_THAN_CHANCE:g} at every E >= {FLOW_ENERGY:g}, a flow; E = 0.05: any disc "
-          "moving)", "rare",
+          f"{RARER_THAN_CHANCE:g} at every E >= {FLOW_ENERGY:g}, a flow; "
+          f"E = {min(series.BOTH_SLOPES_THRESHOLDS):g}: any disc moving)", "rare",
           [both_slopes_cell(setup) for setup, _ in ENGINES])
     claim("K(t) looks like x_top(t) (small T; H = 20): Pearson's correlation of K(t) and "
-          "x_top(t) (K = -1 when K_l >= K_r, and x_top > 0 then, P(K = -1 given x_top) above: "
-          "a negative correlation), figure K(t) below", "similar",
+          "x_top(t) per segment (K = -1 means K_l >= K_r, and the paper finds x_top mostly on "
+          "the side opposite the avalanches, so the correlation it implies is negative; the "
+          "figure of x_top(t) and K(t) below)", "similar",
           [k_xtop_cell(setup) for setup, _ in ENGINES])
     claim("alpha -> -2 as T grows (Discussion)", "-> -2",
           [("tested beyond the paper, T = 160 and 320 with T_s = 40,000: "
