@@ -50,13 +50,9 @@ groups:
   # the friction rule's effect
   - {name: friction, engine: dem, coulomb: freeze-growth, diameters: continuous,
      T: [2, 20], H: [20], seeds: [1], segments: 2, archive_energies: false}
-  # the LAMMPS approximation of the model on the same curve (inputs/sandpile.in); at T = 20
-  # 4 segments (the spread of single-segment alphas grows with T), until its M = 10 run lands
-  - {name: lammps_plateau, engine: lammps, coulomb: truncate, diameters: classes,
-     T: [20], H: [20], seeds: [1], segments: 4, archive_energies: false}
-  # the LAMMPS path at the reference DEM's length, M = 10 on lammps_ranks ranks (new runs from
-  # the pile: the shorter points ran on 1 rank, and their chunks are gone); a shorter point
-  # stays until its M = 10 run is analysed (two runs of one T would count as two seeds)
+  # the LAMMPS approximation of the model on the same curve (inputs/sandpile.in), at the
+  # reference DEM's length, M = 10 on lammps_ranks ranks (runs from the pile; the shorter points
+  # of M = 2 and 4 they replace ran on 1 rank)
   - {name: lammps_m10, engine: lammps, coulomb: truncate, diameters: classes,
      T: [2], H: [20], seeds: [1], segments: 10}
   - {name: lammps_plateau_m10, engine: lammps, coulomb: truncate, diameters: classes,

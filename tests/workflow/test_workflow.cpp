@@ -426,8 +426,12 @@ TEST(PaperCampaign, DryRunListsEveryPointOfTheIssue)
   for (const char *p :
        {"dem_truncate_continuous/T80_H110_s1_M10", "dem_truncate_continuous/T2_H20_s2_M10",
         "dem_truncate_continuous/T20_H20_s2_M10", "dem_freeze-growth_continuous/T2_H20_s1_M2",
-        "dem_freeze-growth_continuous/T20_H20_s1_M2", "lammps_truncate_classes/T20_H20_s1_M4",
-        "lammps_truncate_classes/T2_H20_s1_M10", "lammps_truncate_classes/T20_H20_s1_M10"})
+        "dem_freeze-growth_continuous/T20_H20_s1_M2", "lammps_truncate_classes/T2_H20_s1_M10",
+        "lammps_truncate_classes/T20_H20_s1_M10"})
     EXPECT_NE(out.find(p), std::string::npos) << p;
+  // the shorter LAMMPS runs the M = 10 ones replace: two runs of one T would count as two seeds
+  for (const char *p :
+       {"lammps_truncate_classes/T2_H20_s1_M2", "lammps_truncate_classes/T20_H20_s1_M4"})
+    EXPECT_EQ(out.find(p), std::string::npos) << p;
   fs::remove_all(empty);
 }
