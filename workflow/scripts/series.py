@@ -75,15 +75,21 @@ def both_slopes(K_l, K_r, seg, segments, thresholds=BOTH_SLOPES_THRESHOLDS):
     return out
 
 
-def k_at(t_top, t_energy, K_l, K_r):
-    """K(t) = +1 where K_l < K_r, -1 where K_l >= K_r (the paper's eq. for K), at the times of
-    the top series: the energy sample at each top sample's time (the energy series samples
-    every 0.1 and the top series every 1, both from the same start, so every top time is an
-    energy time; a top time with no energy sample within 1e-6 gives NaN)."""
+def at_top_times(t_top, t_energy, values):
+    """VALUES of the energy series at the times of the top series: the energy sample at each
+    top sample's time (the energy series samples every 0.1 and the top series every 1, both
+    from the same start, so every top time is an energy time; a top time with no energy sample
+    within 1e-6 gives NaN)."""
     idx = np.clip(np.searchsorted(t_energy, t_top - 1e-6), 0, len(t_energy) - 1)
-    k = np.where(K_l[idx] < K_r[idx], 1.0, -1.0)
-    k[np.abs(t_energy[idx] - t_top) > 1e-6] = math.nan
-    return k
+    out = np.asarray(values, dtype=float)[idx]
+    out[np.abs(t_energy[idx] - t_top) > 1e-6] = math.nan
+    return out
+
+
+def k_at(t_top, t_energy, K_l, K_r):
+    """K(t) = +1 where K_l < K_r, -1 where K_l >= K_r (the paper's eq. for K) at the times of
+    the top series (at_top_times)."""
+    return at_top_times(t_top, t_energy, np.where(K_l < K_r, 1.0, -1.0))
 
 
 def k_xtop_correlation(x_top, K, seg, segments):
@@ -117,6 +123,5 @@ def point_series(archives, p, segment_length):
                    K=k_at(t_top, t_e, K_l, K_r))
     else:
         t_e, K = read_columns(energy_path, ["time", "K"])
-        idx = np.clip(np.searchsorted(t_e, t_top - 1e-6), 0, len(t_e) - 1)
-        out["K"] = np.where(np.abs(t_e[idx] - t_top) > 1e-6, math.nan, K[idx])
+        out["K"] = at_top_times(t_top, t_e, K)
     return out
