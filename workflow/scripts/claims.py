@@ -39,14 +39,10 @@ def claims(points, archives=None):
     the results directory whose points keep their archives (series.py reads them for the claims
     no summary holds); None: the points' own directories."""
     rows = []
-    series_of = {}
-
     def archived(p):
-        """The point's archived series (series.point_series), read once; None without one."""
-        if p["pid"] not in series_of:
-            root = archives if archives else os.path.dirname(os.path.dirname(p["dir"]))
-            series_of[p["pid"]] = series.point_series(root, p, p["Ts"])
-        return series_of[p["pid"]]
+        """The point's archived series (series.point_series); None without one."""
+        root = archives if archives else os.path.dirname(os.path.dirname(p["dir"]))
+        return series.point_series(root, p, p["Ts"])
 
     def both_slopes_cell(setup):
         """Both slopes at once at T = 2, H = 20: every seed's run that keeps K_l and K_r."""

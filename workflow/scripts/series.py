@@ -8,6 +8,7 @@ with M - 1 degrees of freedom: the error rule of stats.py, applied to the segmen
 spectra's alpha is.
 """
 
+import functools
 import math
 import os
 
@@ -104,15 +105,20 @@ def k_xtop_correlation(x_top, K, seg, segments):
 
 
 def point_series(archives, p, segment_length):
-    """What the claims read of point P's archives: x_top, K(t) at x_top's times, the segment of
-    each top sample, and K_l, K_r with the segment of each energy sample (those None where the
-    archive keeps K(t) alone). Each series' segments count from its own first sample, as the
-    analysis cuts them. None when the point has no archive."""
-    top_path = archive_path(archives, p["pid"], "top")
-    energy_path = archive_path(archives, p["pid"], "energy")
+    """What the claims and figures read of point P's archives under ARCHIVES: x_top, K(t) at
+    x_top's times, the segment of each top sample, and K_l, K_r with the segment of each energy
+    sample (those None where the archive keeps K(t) alone). Each series' segments count from its
+    own first sample, as the analysis cuts them. None when the point has no archive. Read once
+    per point and process (the claims and a figure may ask for the same point)."""
+    return _read_point(archives, p["pid"], int(p["M"]), float(segment_length))
+
+
+@functools.lru_cache(maxsize=None)
+def _read_point(archives, pid, M, segment_length):
+    top_path = archive_path(archives, pid, "top")
+    energy_path = archive_path(archives, pid, "energy")
     if not top_path or not energy_path:
         return None
-    M = int(p["M"])
     t_top, x_top = read_columns(top_path, ["time", "x_top"])
     out = {"M": M, "x_top": x_top, "top_segment": segment_of(t_top, t_top[0], segment_length, M),
            "K_l": None, "K_r": None, "energy_segment": None}

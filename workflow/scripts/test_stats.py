@@ -6,6 +6,7 @@ python3 test_stats.py."""
 
 import math
 import os
+import shutil
 import sys
 import tempfile
 import unittest
@@ -422,10 +423,14 @@ class Series(unittest.TestCase):
             self.assertEqual(s["top_segment"].tolist(), [0] * 10 + [1] * 10)
             self.assertEqual(s["K"].tolist(), [1.0] * 10 + [-1.0] * 10)
             self.assertEqual(len(s["K_l"]), 200)
-            with h5py.File(os.path.join(a, "run.energy.h5"), "w") as h5:  # K(t) alone
+            k_pid = "dem_x/T2_H20_s2_M2"  # a point whose archive keeps K(t) alone
+            k_dir = os.path.join(d, k_pid, "archive")
+            os.makedirs(k_dir)
+            shutil.copy(os.path.join(a, "run.top.h5"), k_dir)
+            with h5py.File(os.path.join(k_dir, "run.energy.h5"), "w") as h5:
                 h5["time"] = t_e
                 h5["K"] = np.where(t_e < 2011, 1, -1).astype(np.int8)
-            s = series.point_series(d, {"pid": pid, "M": 2}, 10.0)
+            s = series.point_series(d, {"pid": k_pid, "M": 2}, 10.0)
             self.assertIsNone(s["K_l"])
             self.assertEqual(s["K"].tolist(), [1.0] * 10 + [-1.0] * 10)
             self.assertIsNone(series.point_series(d, {"pid": "dem_x/none", "M": 2}, 10.0))
