@@ -15,7 +15,10 @@
 #   env: RUNS (5), STEPS (20000), PILE (a pile checkpoint; default: grown here, ~1 min),
 #        SANDPILE_DEM (<build>/bin/sandpile-dem), SANDPILE_LMP_WRAPPER (<build>/bin/lmp),
 #        MODE (lammps: the DEM's LAMMPS-equivalent mode; paper: its AB2 paper mode),
-#        COULOMB (truncate; paper mode's rule: truncate, freeze-growth or freeze)
+#        COULOMB (truncate; paper mode's rule: truncate, freeze-growth or freeze),
+#        FEED (yes; no: the pile without feeding, both engines removing the discs that fall off
+#        the floor, as issue 19 measured it; STEPS=30000 for its figures),
+#        HH_SKIN (0.2; the neighbour skin of the gran/hooke/history runs: 0.5 is Debian's stock input's)
 # Last, bench/reference-dem/floors.cpp (if built) times what the hardware allows for the DEM's
 # hot loops at this pile's disc and pair counts.
 set -euo pipefail
@@ -28,6 +31,13 @@ runs=${RUNS:-5}
 steps=${STEPS:-20000}
 mode=${MODE:-lammps}
 coulomb=${COULOMB:-truncate}
+feed=${FEED:-yes}
+hh_skin=${HH_SKIN:-0.2}
+case $feed in
+  yes) dem_T=2 ;;
+  no) dem_T=0 ;;
+  *) echo "bench: FEED must be yes or no, not '$feed'" >&2; exit 2 ;;
+esac
 for exe in "$dem" "$lmp"; do
   [ -x "$exe" ] || { echo "bench: $exe is not an executable (build first)" >&2; exit 1; }
 done
@@ -54,18 +64,18 @@ lmp_cpu_rate() { # screen-file
   awk -v t="$loop" -v s="$steps" -v c="$cpu" 'BEGIN {printf "%.0f", s / t * 100 / c}'
 }
 for r in $(seq 1 "$runs"); do
-  out=$("$dem" --mode "$mode" --coulomb "$coulomb" --initial "$pile" --duration "$duration" --T 2 \
+  out=$("$dem" --mode "$mode" --coulomb "$coulomb" --initial "$pile" --duration "$duration" --T "$dem_T" \
     --H 20 --seed "$r" --formats txt -o dem --quiet 2>&1)
   dem_rate=$(sed -n 's/.*steps in [0-9.]* s (\([0-9.]*\) steps\/s;.*/\1/p' <<<"$out")
   dem_cpu=$(sed -n 's/.*; CPU [0-9.]* s, \([0-9.]*\) steps\/s).*/\1/p' <<<"$out")
   "$lmp" -in "$here/lammps-pile.in" -var data pile.data -var steps "$steps" -var seed "$r" \
-    -log none -screen lmp.out >/dev/null 2>&1 || true
+    -var feed "$feed" -log none -screen lmp.out >/dev/null 2>&1 || true
   loop=$(awk '/^Loop time of/ {print $4}' lmp.out)
   [ -n "$loop" ] || { echo "bench: LAMMPS failed:" >&2; tail -20 lmp.out >&2; exit 1; }
   lmp_rate=$(awk -v t="$loop" -v s="$steps" 'BEGIN {printf "%.0f", s / t}')
   lmp_cpu=$(lmp_cpu_rate lmp.out)
   "$lmp" -in "$here/lammps-pile.in" -var data pile.data -var steps "$steps" -var seed "$r" \
-    -var pair hooke/history -log none -screen hh.out >/dev/null 2>&1 || true
+    -var feed "$feed" -var pair hooke/history -var skin "$hh_skin" -log none -screen hh.out >/dev/null 2>&1 || true
   hh_cpu=$(lmp_cpu_rate hh.out)
   printf 'run %d: wall: sandpile-dem %7.0f  lammps %7.0f steps/s | CPU: sandpile-dem %7.0f  lammps %7.0f  lammps gran/hooke/history %7.0f steps/s\n' \
     "$r" "$dem_rate" "$lmp_rate" "$dem_cpu" "$lmp_cpu" "$hh_cpu"
@@ -78,7 +88,7 @@ done
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 dem_med=$(median "${dem_rates[@]}")
 lmp_med=$(median "${lmp_rates[@]}")
-echo "pile: $discs discs on 80 floor discs; $steps steps per run, $runs runs each, alternating"
+echo "pile: $discs discs on 80 floor discs; $steps steps per run, $runs runs each, alternating; feed: $feed"
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; load average $(cut -d' ' -f1-3 /proc/loadavg)"
 dem_cmed=$(median "${dem_cpus[@]}")
 lmp_cmed=$(median "${lmp_cpus[@]}")
@@ -88,8 +98,8 @@ printf 'median wall: sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS %.0f step
 printf 'median CPU:  sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS %.0f steps/s, ratio %s\n' \
   "$mode" "$dem_cmed" "$lmp_cmed" "$(ratio "$dem_cmed" "$lmp_cmed")"
 hh_cmed=$(median "${hh_cpus[@]}")
-printf 'median CPU:  sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS gran/hooke/history %.0f steps/s, ratio %s\n' \
-  "$mode" "$dem_cmed" "$hh_cmed" "$(ratio "$dem_cmed" "$hh_cmed")"
+printf 'median CPU:  sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS gran/hooke/history (skin %s) %.0f steps/s, ratio %s\n' \
+  "$mode" "$dem_cmed" "$hh_skin" "$hh_cmed" "$(ratio "$dem_cmed" "$hh_cmed")"
 printf 'paper-length point (1.02e8 steps) at the median CPU rate: sandpile-dem %.0f min, LAMMPS %.0f min, gran/hooke/history %.0f min\n' \
   "$(awk -v r="$dem_cmed" 'BEGIN {print 1.02e8 / r / 60}')" "$(awk -v r="$lmp_cmed" 'BEGIN {print 1.02e8 / r / 60}')" \
   "$(awk -v r="$hh_cmed" 'BEGIN {print 1.02e8 / r / 60}')"
