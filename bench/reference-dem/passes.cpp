@@ -3,7 +3,7 @@
 // from the pile leaves them); before that, main() measures the CPU's own limits in thread CPU
 // time (load and store bandwidth from L1 and L2, square-root/division throughput, the clock) and
 // prints, per pass, the bytes it moves and the flops it does per pair (per disc for the
-// integrator) against them.
+// integrator) against them, and how much of the list a run evaluates (print_evaluated_share).
 //
 //   sandpile-dem-passes PILE.ckpt [--benchmark_repetitions=5 ...]
 //
@@ -73,6 +73,38 @@ BenchPile load_pile(const std::string &path, Mode mode)
               subnormals(d.ax_prev), subnormals(d.ay_prev), subnormals(d.alpha_prev),
               subnormals(b.list.h0()));
   return b;
+}
+
+// How much of the list the law and the accumulation run over in a run (feeding at T = 2, H = 20,
+// 20,000 steps from the pile, sampled every 50 steps): the share of the listed pairs that touch,
+// and the share of the blocks of pair_block_size pairs that are evaluated (a pair of the block
+// touches now or touched at the last evaluation; the list puts the pairs touching at its build
+// first, so the blocks of the others are mostly skipped).
+void print_evaluated_share(const std::string &path, Mode mode)
+{
+  Parameters p;
+  p.mode = mode;
+  p.initial = path;
+  p.feed_interval = 2.0;
+  p.drop_height = 20.0;
+  p.duration = 20.0;
+  p.progress = 0;
+  Simulation sim(p);
+  double pairs = 0.0, touching = 0.0, blocks = 0.0, live = 0.0;
+  long samples = 0;
+  for (long s = 0; s < 20000; ++s) {
+    sim.step();
+    if (s % 50 != 49) continue;
+    for (unsigned char b : sim.forces().block_live()) live += b;
+    blocks += static_cast<double>(sim.forces().block_live().size());
+    for (std::uint64_t t : sim.pairs().touching()) touching += static_cast<double>(t);
+    pairs += static_cast<double>(sim.pairs().pairs());
+    ++samples;
+  }
+  std::printf("%s mode, 20,000 steps feeding at T = 2: listed pairs %.0f, touching %.1f %%, blocks "
+              "of %zu evaluated %.1f %% (mean of %ld samples; %ld list builds)\n",
+              mode == Mode::paper ? "paper" : "lammps", pairs / samples, 100.0 * touching / pairs,
+              pair_block_size, 100.0 * live / blocks, samples, sim.pairs().builds());
 }
 
 std::string pile_path;
@@ -479,6 +511,8 @@ int main(int argc, char **argv)
   }
   pile_path = argv[1];
   print_floors();
+  print_evaluated_share(pile_path, Mode::paper);
+  print_evaluated_share(pile_path, Mode::lammps);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return sink > 0.0 ? 0 : 1;

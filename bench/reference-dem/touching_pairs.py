@@ -7,10 +7,12 @@
 PILE.data: a LAMMPS data file as `sandpile-dem --write-lammps-data` writes it (atom style
 sphere: id, type, diameter, density, x, y, z). The pairs are those the reference DEM lists: the
 discs closer than r_i + r_j + skin, floor disc pairs left out (the first FLOOR_DISCS ids). A
-pair touches when its centres are closer than r_i + r_j. The blocks are BLOCK consecutive pairs
-in (i, j) order; the DEM's list keeps the pairs of each i together, in its own order of j, so
-its blocks can differ a little. Prints the counts and the fractions: the contact law and the
-accumulation run over every pair of a block that holds a touching one.
+pair touches when its centres are closer than r_i + r_j. The blocks are BLOCK consecutive pairs,
+in two orders: (i, j), and the DEM's, where a list build puts the touching pairs first (each part
+in (i, j) order, verlet_list.hpp). Prints the counts and the fractions: the contact law and the
+accumulation run over every pair of a block that holds a touching one. In the DEM's order this
+is the share at a build; over a run it grows as the pairs listed apart come into contact
+(`sandpile-dem-passes` prints a run's mean).
 """
 
 import argparse
@@ -57,12 +59,16 @@ def main(argv):
     touch = (dist < r[i] + r[j])[listed]
     n = len(touch)
     nb = (n + a.block - 1) // a.block
-    live = np.array([touch[b * a.block:(b + 1) * a.block].any() for b in range(nb)])
-    print(f"{len(x)} discs, {n} listed pairs (skin {a.skin:g}), {int(touch.sum())} touching "
-          f"({touch.mean():.3f}); blocks of {a.block}: {nb}, {int(live.sum())} with a touching "
-          f"pair ({live.mean():.3f}); pairs evaluated {min(n, int(live.sum()) * a.block)} "
-          f"against {int(touch.sum())} touching")
 
+    def live_blocks(t):
+        return np.array([t[b * a.block:(b + 1) * a.block].any() for b in range(nb)])
+
+    live = live_blocks(touch)
+    live_dem = live_blocks(np.concatenate([touch[touch], touch[~touch]]))
+    print(f"{len(x)} discs, {n} listed pairs (skin {a.skin:g}), {int(touch.sum())} touching "
+          f"({touch.mean():.3f}); blocks of {a.block}: {nb}, with a touching pair: "
+          f"{int(live.sum())} in (i, j) order ({live.mean():.3f}), {int(live_dem.sum())} in the "
+          f"DEM's order, touching first ({live_dem.mean():.3f})")
 
 if __name__ == "__main__":
     main(sys.argv)
