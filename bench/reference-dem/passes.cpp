@@ -61,7 +61,7 @@ BenchPile load_pile(const std::string &path, Mode mode)
   b.pairs = b.list.pairs();
   b.discs_n = b.discs.size();
   // subnormal numbers cost a microcode assist per vector operation that meets one
-  const auto subnormals = [](const std::vector<double> &v) {
+  const auto subnormals = [](const auto &v) {
     return std::count_if(v.begin(), v.end(),
                          [](double x) { return std::fpclassify(x) == FP_SUBNORMAL; });
   };

@@ -1,13 +1,17 @@
 // The Verlet list holds every touching pair as long as it claims to be valid, and carries
-// the contact history over rebuilds and index changes.
+// the contact history over rebuilds and index changes; its arrays keep their lanes.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "archive/binary.hpp"
 #include "contact/pair_differences.hpp"
 #include "feed/random.hpp"
+#include "model/staggered_array.hpp"
 #include "neighbor/verlet_list.hpp"
 #include "state/population.hpp"
 #include "test_support.hpp"
@@ -357,4 +361,75 @@ TEST(NeighborList, PairDifferencesAreTheStateDifferencesOfEveryPair)
   }
   EXPECT_TRUE(saw_remainder);
   RecordProperty("avx512", pair_differences_use_avx512() ? "yes" : "no");
+}
+
+// Each per-pair array starts at its own lane past a 4 KiB boundary (staggered_array.hpp), also
+// after growing, and the lane travels with the storage when arrays swap, move or are copied.
+TEST(StaggeredArray, StartsAtItsLaneAndKeepsItThroughGrowthSwapAndCopy)
+{
+  const auto offset = [](const auto &v) {
+    return reinterpret_cast<std::uintptr_t>(v.data()) % stagger_page;
+  };
+  for (std::size_t lane = 0; lane < stagger_lanes; ++lane) {
+    StaggeredArray<double> v = staggered<double>(lane);
+    for (int k = 0; k < 5000; ++k) {
+      v.push_back(k);
+      ASSERT_EQ(offset(v), lane * stagger_bytes) << "lane " << lane << ", " << v.size();
+    }
+    EXPECT_EQ(v[4999], 4999.0);
+  }
+  EXPECT_EQ(staggered<double>(stagger_lanes + 3).get_allocator().lane, 3u); // lanes wrap
+  StaggeredArray<double> a = staggered<double>(2), b = staggered<double>(9);
+  a.assign(100, 1.0);
+  b.assign(300, 2.0);
+  const double *a_data = a.data();
+  a.swap(b);
+  EXPECT_EQ(b.data(), a_data);
+  EXPECT_EQ(offset(a), 9 * stagger_bytes);
+  EXPECT_EQ(offset(b), 2 * stagger_bytes);
+  a.resize(100000); // regrows on its own lane
+  EXPECT_EQ(offset(a), 9 * stagger_bytes);
+  const StaggeredArray<double> c = b;
+  EXPECT_EQ(offset(c), 2 * stagger_bytes);
+  EXPECT_EQ(c, b);
+  StaggeredArray<double> m = std::move(a);
+  EXPECT_EQ(offset(m), 9 * stagger_bytes);
+  EXPECT_EQ(m.size(), 100000u);
+}
+
+// The list's per-pair arrays and the pair differences stay on distinct lanes through builds,
+// the touching-first permutation and a checkpoint round trip: a run's speed depends on it
+// (docs/performance.md), its results do not.
+TEST(StaggeredArray, TheListsAndTheDifferencesArraysKeepDistinctLanes)
+{
+  Discs d = random_discs(400, 5);
+  VerletList list;
+  PairDifferences diff;
+  const auto lanes = [&] {
+    std::vector<std::uintptr_t> at;
+    const auto add = [&at](const void *p) {
+      at.push_back(reinterpret_cast<std::uintptr_t>(p) % stagger_page / stagger_bytes);
+    };
+    add(list.first().data()), add(list.second().data()), add(list.reduced_mass().data());
+    add(list.radius_i().data()), add(list.radius_j().data()), add(list.h0().data());
+    add(list.h1().data()), add(list.touching().data());
+    add(diff.dx.data()), add(diff.dy.data()), add(diff.dvx.data()), add(diff.dvy.data());
+    return at;
+  };
+  std::vector<std::uintptr_t> expected(12);
+  for (std::size_t k = 0; k < expected.size(); ++k) expected[k] = k;
+  for (int build = 0; build < 4; ++build) {
+    for (std::size_t k = d.n_fixed; k < d.size(); ++k) d.y[k] -= 0.05 * static_cast<double>(build);
+    list.build(d);
+    pair_differences(d, list, diff);
+    ASSERT_GT(list.pairs(), 100u);
+    EXPECT_EQ(lanes(), expected) << "build " << build;
+  }
+  BinaryWriter w;
+  list.write_state(w);
+  VerletList restored;
+  BinaryReader r(w.bytes, "list");
+  restored.read_state(r, d);
+  std::swap(list, restored);
+  EXPECT_EQ(lanes(), expected) << "after a checkpoint's list";
 }

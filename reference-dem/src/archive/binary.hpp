@@ -35,7 +35,7 @@ public:
     const char *p = reinterpret_cast<const char *>(&v);
     bytes.append(p, sizeof(T));
   }
-  template <class T> void put(const std::vector<T> &v)
+  template <class T, class A> void put(const std::vector<T, A> &v)
   {
     put<std::uint64_t>(v.size());
     if (!v.empty()) bytes.append(reinterpret_cast<const char *>(v.data()), v.size() * sizeof(T));
@@ -61,7 +61,7 @@ public:
     pos_ += sizeof(T);
     return v;
   }
-  template <class T> void get(std::vector<T> &v)
+  template <class T, class A> void get(std::vector<T, A> &v)
   {
     std::uint64_t n = get<std::uint64_t>();
     if (n > (data_.size() - pos_) / sizeof(T)) fail("array length beyond the end of the data");

@@ -51,7 +51,9 @@ private:
 
   PairDifferences differences_;
   // each pair's force on i and torques on i and j
-  std::vector<double> pair_fx_, pair_fy_, pair_torque_i_, pair_torque_j_;
+  StaggeredArray<double> pair_fx_ = staggered<double>(12), pair_fy_ = staggered<double>(13);
+  StaggeredArray<double> pair_torque_i_ = staggered<double>(14),
+                         pair_torque_j_ = staggered<double>(15);
   // per block: some pair touched at the last evaluation (all 1 for a new pair order)
   std::vector<unsigned char> block_touching_;
   std::vector<unsigned char> block_live_; // blocks evaluated this time

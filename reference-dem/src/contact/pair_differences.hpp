@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "model/discs.hpp"
+#include "model/staggered_array.hpp"
 #include "neighbor/verlet_list.hpp"
 
 namespace sandpile::dem {
@@ -23,7 +24,9 @@ namespace sandpile::dem {
 inline constexpr std::size_t pair_block_size = 8;
 
 struct PairDifferences {
-  std::vector<double> dx, dy, dvx, dvy;          // per pair
+  // per pair (lanes 8-11 of staggered_array.hpp; the list's arrays take 0-7, the forces 12-15)
+  StaggeredArray<double> dx = staggered<double>(8), dy = staggered<double>(9);
+  StaggeredArray<double> dvx = staggered<double>(10), dvy = staggered<double>(11);
   std::vector<unsigned char> block_touching_now; // per block: a pair of it touches now
   std::vector<double> packed_state;              // (x, y, vx, vy) per disc (AVX-512 path)
 };

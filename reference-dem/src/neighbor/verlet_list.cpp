@@ -270,9 +270,9 @@ void VerletList::touching_first(const Discs &d)
   std::size_t next_touch = 0, next_apart = n_touch;
   for (std::size_t p = 0; p < np; ++p)
     order[touches[p] ? next_touch++ : next_apart++] = static_cast<std::uint32_t>(p);
+  // in place through a copy, so that each array keeps its storage (and its lane)
   const auto permute = [&order, np](auto &v, auto &scratch) {
-    scratch.swap(v);
-    v.resize(np);
+    scratch.assign(v.begin(), v.end());
     for (std::size_t q = 0; q < np; ++q) v[q] = scratch[order[q]];
   };
   permute(first_, old_first_); // the old list is not needed any more
@@ -437,11 +437,11 @@ void VerletList::read_state(BinaryReader &r, const Discs &d)
   r.check_range(limit_sq, "disc", "displacement limit", 0.0, any);
 
   ++generation_;
-  first_ = std::move(first);
-  second_ = std::move(second);
-  reduced_mass_ = std::move(reduced_mass);
-  h0_ = std::move(h0);
-  h1_ = std::move(h1);
+  first_.assign(first.begin(), first.end());
+  second_.assign(second.begin(), second.end());
+  reduced_mass_.assign(reduced_mass.begin(), reduced_mass.end());
+  h0_.assign(h0.begin(), h0.end());
+  h1_.assign(h1.begin(), h1.end());
   touching_.assign(touching.begin(), touching.end());
   x_ref_ = std::move(x_ref);
   y_ref_ = std::move(y_ref);

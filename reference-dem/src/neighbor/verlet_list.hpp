@@ -32,6 +32,7 @@
 #include "archive/binary.hpp"
 #include "model/discs.hpp"
 #include "model/parameters.hpp"
+#include "model/staggered_array.hpp"
 
 namespace sandpile::dem {
 
@@ -61,14 +62,14 @@ public:
 
   std::size_t pairs() const { return first_.size(); }
   // pair p is (first()[p], second()[p]), first < second
-  const std::vector<std::uint32_t> &first() const { return first_; }
-  const std::vector<std::uint32_t> &second() const { return second_; }
-  const std::vector<double> &reduced_mass() const { return reduced_mass_; }
-  const std::vector<double> &radius_i() const { return radius_i_; }
-  const std::vector<double> &radius_j() const { return radius_j_; }
-  const std::vector<double> &h0() const { return h0_; }
-  const std::vector<double> &h1() const { return h1_; }
-  const std::vector<std::uint64_t> &touching() const { return touching_; }
+  const StaggeredArray<std::uint32_t> &first() const { return first_; }
+  const StaggeredArray<std::uint32_t> &second() const { return second_; }
+  const StaggeredArray<double> &reduced_mass() const { return reduced_mass_; }
+  const StaggeredArray<double> &radius_i() const { return radius_i_; }
+  const StaggeredArray<double> &radius_j() const { return radius_j_; }
+  const StaggeredArray<double> &h0() const { return h0_; }
+  const StaggeredArray<double> &h1() const { return h1_; }
+  const StaggeredArray<std::uint64_t> &touching() const { return touching_; }
   History history() { return {h0_.data(), h1_.data(), touching_.data()}; }
   // each disc's squared displacement limit since the build: (M/2)^2 for a disc alone,
   // (skin/2)^2 for the others (which needs_rebuild holds to the two-largest rule)
@@ -116,11 +117,15 @@ private:
   void touching_first(const Discs &d);
   void set_displacement_limits(const Discs &d);
 
-  // the pairs (structure of arrays) and their history
-  std::vector<std::uint32_t> first_, second_;
-  std::vector<double> reduced_mass_, radius_i_, radius_j_;
-  std::vector<double> h0_, h1_;
-  std::vector<std::uint64_t> touching_;
+  // the pairs (structure of arrays) and their history, on lanes 0-7 of staggered_array.hpp (the
+  // force loop's per-pair scratch takes 8-15); each array keeps its storage, and so its lane,
+  // across builds
+  StaggeredArray<std::uint32_t> first_ = staggered<std::uint32_t>(0);
+  StaggeredArray<std::uint32_t> second_ = staggered<std::uint32_t>(1);
+  StaggeredArray<double> reduced_mass_ = staggered<double>(2);
+  StaggeredArray<double> radius_i_ = staggered<double>(3), radius_j_ = staggered<double>(4);
+  StaggeredArray<double> h0_ = staggered<double>(5), h1_ = staggered<double>(6);
+  StaggeredArray<std::uint64_t> touching_ = staggered<std::uint64_t>(7);
   // positions of the build and the displacement limits
   std::vector<double> x_ref_, y_ref_, limit_sq_;
   double skin_;
@@ -142,9 +147,12 @@ private:
   std::vector<std::uint32_t> partner_start_, partners_;
   // previous list, for the history carry-over
   std::size_t n_old_ = 0;
-  std::vector<std::uint32_t> old_first_, old_second_, old_row_start_, old_by_row_;
-  std::vector<double> old_h0_, old_h1_;
-  std::vector<std::uint64_t> old_touching_;
+  // (the same lanes as the arrays they swap with)
+  StaggeredArray<std::uint32_t> old_first_ = staggered<std::uint32_t>(0);
+  StaggeredArray<std::uint32_t> old_second_ = staggered<std::uint32_t>(1);
+  std::vector<std::uint32_t> old_row_start_, old_by_row_;
+  StaggeredArray<double> old_h0_ = staggered<double>(5), old_h1_ = staggered<double>(6);
+  StaggeredArray<std::uint64_t> old_touching_ = staggered<std::uint64_t>(7);
 };
 
 } // namespace sandpile::dem
