@@ -1,6 +1,7 @@
 // Whole runs: mass balance, determinism, the series files.
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -208,5 +209,44 @@ TEST(Run, TheSpatialOrderFollowsTheInsertionOrderToRoundingAndListsDiscsById)
     const std::vector<StateDisc> listed = read_state_text(final_state);
     ASSERT_EQ(listed.size(), b.discs().mobile());
     for (std::size_t k = 1; k < listed.size(); ++k) EXPECT_LT(listed[k - 1].id, listed[k].id);
+  }
+}
+
+// run() lets the LAMMPS-equivalent mode do the second half kick of a step with the first of the
+// next when nothing happens between them (Simulation::quiet_after): every disc's state, the
+// series and the counters must be those of the same run taken one step() at a time, bit for bit,
+// at the end and where a stop flag ends the run early (with feeding, removals and checkpoints).
+TEST(Run, RunLeavesTheStateOfOneStepAtATime)
+{
+  for (Mode mode : {Mode::lammps, Mode::paper}) {
+    Parameters p = small_pile(mode, "fused");
+    p.duration = 40.0;
+    p.checkpoint = temp_path("fused.ckpt");
+    p.checkpoint_interval = 7.0;
+    Simulation whole(p), stepped(p);
+    whole.run();
+    while (stepped.steps_done() < stepped.total_steps()) stepped.step();
+    ASSERT_GT(whole.counters().removed, 0) << to_string(mode) << ": the test needs removals";
+    const auto same_state = [&](const Simulation &a, const Simulation &b, const char *when) {
+      const Discs &da = a.discs(), &db = b.discs();
+      ASSERT_EQ(da.size(), db.size()) << when;
+      EXPECT_EQ(da.x, db.x) << when;
+      EXPECT_EQ(da.y, db.y) << when;
+      EXPECT_EQ(da.vx, db.vx) << when;
+      EXPECT_EQ(da.vy, db.vy) << when;
+      EXPECT_EQ(da.omega, db.omega) << when;
+      EXPECT_EQ(a.pairs().h0(), b.pairs().h0()) << when;
+      EXPECT_EQ(a.top_series().columns, b.top_series().columns) << when;
+      EXPECT_EQ(a.energy_series().columns, b.energy_series().columns) << when;
+      EXPECT_EQ(a.counters().removed, b.counters().removed) << when;
+    };
+    same_state(whole, stepped, (std::string(to_string(mode)) + ", at the end").c_str());
+    // a stop flag (checked every 1024 steps) ends run_until with a complete state
+    Simulation stopped(p), stepped_to(p);
+    volatile std::sig_atomic_t stop = 1;
+    EXPECT_FALSE(stopped.run_until(&stop));
+    ASSERT_EQ(stopped.steps_done(), 1024);
+    while (stepped_to.steps_done() < 1024) stepped_to.step();
+    same_state(stopped, stepped_to, (std::string(to_string(mode)) + ", stopped").c_str());
   }
 }

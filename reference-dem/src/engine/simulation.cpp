@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <type_traits>
 
 #include "engine/checkpoint.hpp"
 #include "io/checkpoint_file.hpp"
@@ -85,12 +86,35 @@ void Simulation::load_initial(const std::string &path)
 
 void Simulation::step()
 {
+  advance(false);
+}
+
+void Simulation::advance(bool defer_final)
+{
   const PhaseTimer timer(Phase::step);
   const double gx = params_.gravity * std::sin(params_.gravity_angle);
   const double gy = -params_.gravity * std::cos(params_.gravity_angle);
-  std::visit([&](auto &stepper) { stepper.step(population_, forces_, gx, gy); }, stepper_);
+  std::visit(
+      [&](auto &stepper) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(stepper)>, LammpsStepper>)
+          stepper.step(population_, forces_, gx, gy, defer_final);
+        else
+          stepper.step(population_, forces_, gx, gy);
+      },
+      stepper_);
   ++step_;
   after_step();
+}
+
+bool Simulation::quiet_after(long s) const
+{
+  // every condition under which after_step() or run_until() does something at step s
+  if (s >= total_steps_ || (s & 1023) == 0) return false;
+  if (s % energy_steps_ == 0) return false;
+  if (feed_steps_ > 0 && s % feed_steps_ == 0) return false;
+  if (dump_steps_ > 0 && s % dump_steps_ == 0) return false;
+  if (checkpoint_steps_ > 0 && s % checkpoint_steps_ == 0) return false;
+  return true;
 }
 
 void Simulation::remove_fallen()
@@ -177,7 +201,7 @@ bool Simulation::run_until(const volatile std::sig_atomic_t *stop,
 {
   if (progress) progress(*this);
   while (step_ < total_steps_) {
-    step();
+    advance(quiet_after(step_ + 1));
     if ((step_ & 1023) == 0) {
       if (progress) progress(*this);
       if (stop && *stop) return false;

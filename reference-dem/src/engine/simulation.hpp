@@ -95,6 +95,12 @@ public:
   void read_saved_pile(BinaryReader &r);
 
 private:
+  // One step; with defer_final the LAMMPS-equivalent mode leaves its second half kick for the
+  // next step (run_until, for a step after which nothing happens).
+  void advance(bool defer_final);
+  // after_step() at step s reads and changes nothing, and run_until() neither reports progress
+  // nor checks its stop flag there (the state may be half a kick short at such a step)
+  bool quiet_after(long s) const;
   void read_state_block(BinaryReader &r);
   void load_initial(const std::string &path);
   void after_step();

@@ -21,8 +21,14 @@ class LammpsStepper {
 public:
   explicit LammpsStepper(const Parameters &p) : law_(LammpsContactLaw::from(p)), dt_(p.dt) {}
 
-  // One step from t to t + dt under gravity (gx, gy).
-  void step(Population &population, ForceLoop &forces, double gx, double gy);
+  // One step from t to t + dt under gravity (gx, gy). With defer_final the second half kick is
+  // left pending (final_pending()), for the next step to do in one pass with its first half
+  // kick and drift: only for two steps with nothing between them (Simulation::run_until), the
+  // velocities being half a kick short until then. complete() does a pending kick alone.
+  void step(Population &population, ForceLoop &forces, double gx, double gy,
+            bool defer_final = false);
+  void complete(Population &population, double gx, double gy);
+  bool final_pending() const { return final_pending_; }
 
   // forces on a disc added between steps are computed before its first kick
   void disc_added(std::size_t) { setup_done_ = false; }
@@ -42,7 +48,8 @@ public:
 private:
   LammpsContactLaw law_;
   double dt_;
-  bool setup_done_ = false; // the setup() force evaluation is done
+  bool setup_done_ = false;    // the setup() force evaluation is done
+  bool final_pending_ = false; // the last step's second half kick is not done yet
 };
 
 } // namespace sandpile::dem
