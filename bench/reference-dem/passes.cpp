@@ -72,6 +72,20 @@ BenchPile load_pile(const std::string &path, Mode mode)
               subnormals(d.torque), subnormals(d.vx), subnormals(d.vy), subnormals(d.omega),
               subnormals(d.ax_prev), subnormals(d.ay_prev), subnormals(d.alpha_prev),
               subnormals(b.list.h0()));
+  // where the arrays lie modulo 4 KiB (model/staggered_array.hpp): the list's per-pair arrays
+  // on lanes of their own (copies keep them); the discs' arrays are this benchmark's copies,
+  // placed by malloc, not staggered as Discs::reserve staggers a run's: one reason a pass
+  // alone can take another time than in a run
+  const auto at = [](const void *q) { return reinterpret_cast<std::uintptr_t>(q) % 4096; };
+  const VerletList &l = b.list;
+  std::printf("%s mode pile: offsets modulo 4096 of the pair arrays first %zu, second %zu, "
+              "reduced_mass %zu, radius_i %zu, radius_j %zu, h0 %zu, h1 %zu, touching %zu; of the "
+              "copied disc arrays x %zu, y %zu, vx %zu, vy %zu, fx %zu, fy %zu, torque %zu\n",
+              mode == Mode::paper ? "paper" : "lammps", at(l.first().data()), at(l.second().data()),
+              at(l.reduced_mass().data()), at(l.radius_i().data()), at(l.radius_j().data()),
+              at(l.h0().data()), at(l.h1().data()), at(l.touching().data()), at(d.x.data()),
+              at(d.y.data()), at(d.vx.data()), at(d.vy.data()), at(d.fx.data()), at(d.fy.data()),
+              at(d.torque.data()));
   return b;
 }
 
