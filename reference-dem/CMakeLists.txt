@@ -2,8 +2,8 @@
 # Folder per job under src/, each including only folders listed above it:
 #   timing     the phase clock of a benchmark build (SANDPILE_DEM_PHASE_CLOCK)
 #   archive    the byte buffer each component writes its checkpoint state into and reads it from
-#   model      the model's data types: the parameters of a run, the disc storage, and the
-#              spring-dashpot's physics (restitution, collision time)
+#   model      the model's data types: the parameters of a run, the disc storage, the
+#              spring-dashpot's physics (restitution, collision time), the staggered arrays
 #   neighbor   the cell/Verlet pair list
 #   feed       feeding: where and what to drop
 #   io         file formats: config, dumps, LAMMPS data, state text, the checkpoint container
