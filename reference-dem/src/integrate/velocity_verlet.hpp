@@ -14,36 +14,51 @@ namespace sandpile::dem {
 
 // The arrays of one Discs never overlap: `omp simd` lets the compiler vectorise without
 // runtime alias checks (-fopenmp-simd, no threads).
+struct VerletArrays {
+  double *x, *y, *vx, *vy, *w;
+  const double *fx, *fy, *tq, *inv_mass, *inv_inertia;
+  std::size_t first, n; // the mobile discs [first, n)
+  explicit VerletArrays(Discs &d)
+      : x(d.x.data()), y(d.y.data()), vx(d.vx.data()), vy(d.vy.data()), w(d.omega.data()),
+        fx(d.fx.data()), fy(d.fy.data()), tq(d.torque.data()), inv_mass(d.inv_mass.data()),
+        inv_inertia(d.inv_inertia.data()), first(d.n_fixed), n(d.size())
+  {}
+  // disc k's half kick: dt/2 (F/m + g) and dt/2 torque/I
+  struct Kick {
+    double vx, vy, w;
+  };
+  Kick half_kick(std::size_t k, double dtf, double gx, double gy) const
+  {
+    return {dtf * (fx[k] * inv_mass[k] + gx), dtf * (fy[k] * inv_mass[k] + gy),
+            dtf * tq[k] * inv_inertia[k]};
+  }
+};
+
 inline void verlet_initial(Discs &d, double dt, double gx, double gy)
 {
+  const VerletArrays a(d);
   const double dtf = 0.5 * dt;
-  double *x = d.x.data(), *y = d.y.data(), *vx = d.vx.data(), *vy = d.vy.data();
-  double *w = d.omega.data();
-  const double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
-  const double *im = d.inv_mass.data(), *ii = d.inv_inertia.data();
-  const std::size_t n = d.size();
 #pragma omp simd
-  for (std::size_t k = d.n_fixed; k < n; ++k) {
-    vx[k] += dtf * (fx[k] * im[k] + gx);
-    vy[k] += dtf * (fy[k] * im[k] + gy);
-    x[k] += dt * vx[k];
-    y[k] += dt * vy[k];
-    w[k] += dtf * tq[k] * ii[k];
+  for (std::size_t k = a.first; k < a.n; ++k) {
+    const VerletArrays::Kick kick = a.half_kick(k, dtf, gx, gy);
+    a.vx[k] += kick.vx;
+    a.vy[k] += kick.vy;
+    a.x[k] += dt * a.vx[k];
+    a.y[k] += dt * a.vy[k];
+    a.w[k] += kick.w;
   }
 }
 
 inline void verlet_final(Discs &d, double dt, double gx, double gy)
 {
+  const VerletArrays a(d);
   const double dtf = 0.5 * dt;
-  double *vx = d.vx.data(), *vy = d.vy.data(), *w = d.omega.data();
-  const double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
-  const double *im = d.inv_mass.data(), *ii = d.inv_inertia.data();
-  const std::size_t n = d.size();
 #pragma omp simd
-  for (std::size_t k = d.n_fixed; k < n; ++k) {
-    vx[k] += dtf * (fx[k] * im[k] + gx);
-    vy[k] += dtf * (fy[k] * im[k] + gy);
-    w[k] += dtf * tq[k] * ii[k];
+  for (std::size_t k = a.first; k < a.n; ++k) {
+    const VerletArrays::Kick kick = a.half_kick(k, dtf, gx, gy);
+    a.vx[k] += kick.vx;
+    a.vy[k] += kick.vy;
+    a.w[k] += kick.w;
   }
 }
 
@@ -52,21 +67,16 @@ inline void verlet_final(Discs &d, double dt, double gx, double gy)
 // same order, the two kicks being the same value added twice.
 inline void verlet_final_initial(Discs &d, double dt, double gx, double gy)
 {
+  const VerletArrays a(d);
   const double dtf = 0.5 * dt;
-  double *x = d.x.data(), *y = d.y.data(), *vx = d.vx.data(), *vy = d.vy.data();
-  double *w = d.omega.data();
-  const double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
-  const double *im = d.inv_mass.data(), *ii = d.inv_inertia.data();
-  const std::size_t n = d.size();
 #pragma omp simd
-  for (std::size_t k = d.n_fixed; k < n; ++k) {
-    const double kick_x = dtf * (fx[k] * im[k] + gx), kick_y = dtf * (fy[k] * im[k] + gy);
-    const double kick_w = dtf * tq[k] * ii[k];
-    vx[k] = (vx[k] + kick_x) + kick_x;
-    vy[k] = (vy[k] + kick_y) + kick_y;
-    x[k] += dt * vx[k];
-    y[k] += dt * vy[k];
-    w[k] = (w[k] + kick_w) + kick_w;
+  for (std::size_t k = a.first; k < a.n; ++k) {
+    const VerletArrays::Kick kick = a.half_kick(k, dtf, gx, gy);
+    a.vx[k] = (a.vx[k] + kick.vx) + kick.vx;
+    a.vy[k] = (a.vy[k] + kick.vy) + kick.vy;
+    a.x[k] += dt * a.vx[k];
+    a.y[k] += dt * a.vy[k];
+    a.w[k] = (a.w[k] + kick.w) + kick.w;
   }
 }
 
