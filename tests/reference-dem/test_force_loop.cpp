@@ -132,3 +132,46 @@ TEST(ForceLoop, PileObservablesMatchThePileLibrary)
     EXPECT_GT(in_pile, compared / 2) << to_string(mode) << ": the runs must build a pile";
   }
 }
+
+// accumulate() (with AVX2: each disc's sums as one 256-bit record) and accumulate_scalar() add the
+// same doubles in the same order: fx, fy and torque agree bit for bit, along a fed run, with
+// skipped blocks (the second evaluation of one list skips the blocks that touched in neither).
+TEST(ForceLoop, VectorAndScalarAccumulationGiveTheSameBits)
+{
+  Parameters p = small_fed_pile(Mode::paper, "accumulate");
+  p.coulomb = CoulombRule::truncate;
+  p.duration = 40.0;
+  p.seed = 11;
+  Simulation sim(p);
+  const PaperContactLaw law = PaperContactLaw::from(sim.params());
+  int checked = 0, skipped_blocks = 0, nonzero = 0;
+  while (sim.steps_done() < sim.total_steps()) {
+    sim.step();
+    if (sim.steps_done() % 89 != 0) continue;
+    Discs d = sim.discs();
+    VerletList list = sim.pairs();
+    ForceLoop loop;
+    for (int evaluation = 0; evaluation < 2; ++evaluation) {
+      loop.prepare(d, list);
+      loop.paper_pass(d, list, law, p.dt);
+    }
+    for (unsigned char live : loop.block_live()) skipped_blocks += live == 0;
+    Discs vector_sums = d, scalar_sums = d;
+    vector_sums.fx.assign(d.size(), 7.0); // both must overwrite what was there
+    loop.accumulate(vector_sums, list);
+    loop.accumulate_scalar(scalar_sums, list);
+    ASSERT_EQ(vector_sums.fx, scalar_sums.fx) << "step " << sim.steps_done();
+    ASSERT_EQ(vector_sums.fy, scalar_sums.fy) << "step " << sim.steps_done();
+    ASSERT_EQ(vector_sums.torque, scalar_sums.torque) << "step " << sim.steps_done();
+    for (std::size_t k = d.n_fixed; k < d.size(); ++k) nonzero += scalar_sums.torque[k] != 0.0;
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
+  EXPECT_GT(skipped_blocks, 0) << "the run must exercise skipped blocks";
+  EXPECT_GT(nonzero, 500) << "the run must have contacts with torque";
+#if defined(__AVX2__)
+  RecordProperty("avx2", "yes");
+#else
+  RecordProperty("avx2", "no: both are the scalar form");
+#endif
+}

@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 #include "timing/phase_clock.hpp"
 
 namespace sandpile::dem {
@@ -119,9 +123,65 @@ void ForceLoop::prepare(const Discs &d, VerletList &list)
   }
 }
 
-void ForceLoop::accumulate(Discs &d, const VerletList &list) const
+// Pairs come in runs of equal i: a run's sums are kept in registers (no store-to-load chain
+// through fx[i]) and added to i when the next run begins, the partners j are scattered to pair by
+// pair. The additions into each disc are in pair order. The pairs of a skipped block have no
+// force. One loop over the pairs, not a loop per run: the same additions in the same order, 4-8 %
+// faster on AMD EPYC Zen 5, where GCC spills the nested form's registers. (A branch-free form,
+// storing fx[i] + the run's sum so far at every pair, adds the same in the same order but was
+// measured 30% slower on AMD EPYC Zen 4: the runs' pattern repeats every step between list
+// builds, and the branch predictor learns it; docs/performance.md.)
+void ForceLoop::accumulate(Discs &d, const VerletList &list)
 {
   const PhaseTimer timer(Phase::accumulate);
+#if defined(__AVX2__)
+  // Each disc's sums as one record (fx, fy, torque, unused) of disc_forces_, so that a pair adds
+  // into its partner with one 256-bit read-modify-write, (fx, fy, torque)_j + (-f_x, -f_y,
+  // torque_j), and into its run's sums with one 256-bit addition of (f_x, f_y, torque_i). Lane by
+  // lane these are the scalar form's operations (a - b is a + (-b) in IEEE arithmetic, and the
+  // sign flip is exact), in the same order: the same bits. 20 % faster than three scalar
+  // read-modify-writes per pair on AMD EPYC Zen 5 (docs/performance.md).
+  const std::size_t n = d.size();
+  disc_forces_.assign(4 * n, 0.0);
+  const std::uint32_t *first = list.first().data(), *second = list.second().data();
+  const double *pfx = pair_fx_.data(), *pfy = pair_fy_.data();
+  const double *pti = pair_torque_i_.data(), *ptj = pair_torque_j_.data();
+  double *f = disc_forces_.data();
+  // (f_x, f_y, torque_i, torque_j) -> (-f_x, -f_y, torque_j, torque_j)
+  const __m256d negate_xy = _mm256_set_pd(0.0, 0.0, -0.0, -0.0);
+  const auto add_to = [f](std::uint32_t k, __m256d v) {
+    double *record = f + 4 * std::size_t{k};
+    _mm256_storeu_pd(record, _mm256_add_pd(_mm256_loadu_pd(record), v));
+  };
+  for_live_ranges(block_live_, list.pairs(), [=](std::size_t p, std::size_t end) {
+    std::uint32_t i = first[p];
+    __m256d sums = _mm256_setzero_pd();
+    for (; p < end; ++p) {
+      const std::uint32_t ip = first[p];
+      if (ip != i) { // the run of i ends: its sums go to i before the next pair's scatter
+        add_to(i, sums);
+        sums = _mm256_setzero_pd();
+        i = ip;
+      }
+      const __m256d pair = _mm256_set_pd(ptj[p], pti[p], pfy[p], pfx[p]);
+      sums = _mm256_add_pd(sums, pair);
+      add_to(second[p], _mm256_xor_pd(_mm256_permute4x64_pd(pair, 0xF4), negate_xy));
+    }
+    add_to(i, sums);
+  });
+  double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    fx[k] = f[4 * k];
+    fy[k] = f[4 * k + 1];
+    tq[k] = f[4 * k + 2];
+  }
+#else
+  accumulate_scalar(d, list);
+#endif
+}
+
+void ForceLoop::accumulate_scalar(Discs &d, const VerletList &list) const
+{
   std::fill(d.fx.begin(), d.fx.end(), 0.0);
   std::fill(d.fy.begin(), d.fy.end(), 0.0);
   std::fill(d.torque.begin(), d.torque.end(), 0.0);
@@ -129,14 +189,6 @@ void ForceLoop::accumulate(Discs &d, const VerletList &list) const
   const double *pfx = pair_fx_.data(), *pfy = pair_fy_.data();
   const double *pti = pair_torque_i_.data(), *ptj = pair_torque_j_.data();
   double *fx = d.fx.data(), *fy = d.fy.data(), *tq = d.torque.data();
-  // Pairs come in runs of equal i: sum a run in registers (no store-to-load chain through
-  // fx[i]), scatter to the partners j. The additions into each disc are in pair order. The
-  // pairs of a skipped block have no force. One loop over the pairs, flushing a run's sums when
-  // the next begins: the same additions in the same order as a loop per run, 4-8 % faster on
-  // AMD EPYC Zen 5, where GCC spills the nested form's registers. (A branch-free form, storing
-  // fx[i] + the run's sum so far at every pair, adds the same in the same order but was
-  // measured 30% slower on AMD EPYC Zen 4: the runs' pattern repeats every step between list
-  // builds, and the branch predictor learns it; docs/performance.md.)
   for_live_ranges(block_live_, list.pairs(), [=](std::size_t p, std::size_t end) {
     std::uint32_t i = first[p];
     double sx = 0.0, sy = 0.0, st = 0.0;

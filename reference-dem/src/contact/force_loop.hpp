@@ -41,7 +41,10 @@ public:
   void paper_pass(Discs &d, VerletList &list, const PaperContactLaw &law, double dt);
   void lammps_pass(Discs &d, VerletList &list, const LammpsContactLaw &law, double dt,
                    LammpsEvaluation evaluation);
-  void accumulate(Discs &d, const VerletList &list) const;
+  void accumulate(Discs &d, const VerletList &list);
+  // The same sums one double at a time: accumulate() where the CPU has no AVX2, and the
+  // reference tests compare its AVX2 form with, bit for bit.
+  void accumulate_scalar(Discs &d, const VerletList &list) const;
 
 private:
   template <CoulombRule Rule>
@@ -57,6 +60,9 @@ private:
   // per block: some pair touched at the last evaluation (all 1 for a new pair order)
   std::vector<unsigned char> block_touching_;
   std::vector<unsigned char> block_live_; // blocks evaluated this time
+  // accumulate()'s sums per disc, (fx, fy, torque, unused): one 32-byte record read and
+  // written per partner (AVX2 form)
+  std::vector<double> disc_forces_;
   std::uint64_t list_generation_ = std::numeric_limits<std::uint64_t>::max();
 };
 
