@@ -222,7 +222,7 @@ TEST(Run, RunLeavesTheStateOfOneStepAtATime)
     Parameters p = small_pile(mode, "fused");
     p.duration = 40.0;
     p.checkpoint = temp_path("fused.ckpt");
-    p.checkpoint_interval = 7.0;
+    p.checkpoint_interval = 7.05; // not a multiple of the sampling interval
     Simulation whole(p), stepped(p);
     whole.run();
     while (stepped.steps_done() < stepped.total_steps()) stepped.step();

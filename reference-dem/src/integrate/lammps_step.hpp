@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 #include "archive/binary.hpp"
@@ -37,7 +38,13 @@ public:
 
   // The checkpoint (integrate/stepper_flags.hpp): whether the setup() evaluation is done, for a
   // run of `discs` discs.
-  void write_state(BinaryWriter &w) const { StepperFlags{{}, false, setup_done_}.write(w); }
+  // (never with a half kick pending: Simulation writes checkpoints only at steps that complete)
+  void write_state(BinaryWriter &w) const
+  {
+    if (final_pending_)
+      throw std::logic_error("LammpsStepper: a checkpoint with the second half kick pending");
+    StepperFlags{{}, false, setup_done_}.write(w);
+  }
   void read_state(BinaryReader &r, std::size_t discs)
   {
     StepperFlags flags;
