@@ -3,6 +3,7 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <sandpile/series.hpp>
@@ -214,39 +215,56 @@ TEST(Run, TheSpatialOrderFollowsTheInsertionOrderToRoundingAndListsDiscsById)
 
 // run() lets the LAMMPS-equivalent mode do the second half kick of a step with the first of the
 // next when nothing happens between them (Simulation::quiet_after): every disc's state, the
-// series and the counters must be those of the same run taken one step() at a time, bit for bit,
-// at the end and where a stop flag ends the run early (with feeding, removals and checkpoints).
+// series, the counters and the dumped frames must be those of the same run taken one step() at
+// a time, bit for bit, at the end and where a stop flag ends the run early (with feeding,
+// removals, and checkpoints and dumps at intervals that are not multiples of the sampling one).
 TEST(Run, RunLeavesTheStateOfOneStepAtATime)
 {
+  const auto same_state = [](const Simulation &a, const Simulation &b, const std::string &when) {
+    const Discs &da = a.discs(), &db = b.discs();
+    ASSERT_EQ(da.size(), db.size()) << when;
+    EXPECT_EQ(da.x, db.x) << when;
+    EXPECT_EQ(da.y, db.y) << when;
+    EXPECT_EQ(da.vx, db.vx) << when;
+    EXPECT_EQ(da.vy, db.vy) << when;
+    EXPECT_EQ(da.omega, db.omega) << when;
+    EXPECT_EQ(a.pairs().h0(), b.pairs().h0()) << when;
+    EXPECT_EQ(a.top_series().columns, b.top_series().columns) << when;
+    EXPECT_EQ(a.energy_series().columns, b.energy_series().columns) << when;
+    EXPECT_EQ(a.counters().removed, b.counters().removed) << when;
+  };
+  const auto contents = [](const std::string &path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
   for (Mode mode : {Mode::lammps, Mode::paper}) {
+    const std::string name = to_string(mode);
     Parameters p = small_pile(mode, "fused");
     p.duration = 40.0;
     p.checkpoint = temp_path("fused.ckpt");
-    p.checkpoint_interval = 7.05; // not a multiple of the sampling interval
-    Simulation whole(p), stepped(p);
-    whole.run();
-    while (stepped.steps_done() < stepped.total_steps()) stepped.step();
-    ASSERT_GT(whole.counters().removed, 0) << to_string(mode) << ": the test needs removals";
-    const auto same_state = [&](const Simulation &a, const Simulation &b, const char *when) {
-      const Discs &da = a.discs(), &db = b.discs();
-      ASSERT_EQ(da.size(), db.size()) << when;
-      EXPECT_EQ(da.x, db.x) << when;
-      EXPECT_EQ(da.y, db.y) << when;
-      EXPECT_EQ(da.vx, db.vx) << when;
-      EXPECT_EQ(da.vy, db.vy) << when;
-      EXPECT_EQ(da.omega, db.omega) << when;
-      EXPECT_EQ(a.pairs().h0(), b.pairs().h0()) << when;
-      EXPECT_EQ(a.top_series().columns, b.top_series().columns) << when;
-      EXPECT_EQ(a.energy_series().columns, b.energy_series().columns) << when;
-      EXPECT_EQ(a.counters().removed, b.counters().removed) << when;
-    };
-    same_state(whole, stepped, (std::string(to_string(mode)) + ", at the end").c_str());
+    p.checkpoint_interval = 7.05;
+    Parameters p_run = p, p_step = p;
+    p_run.dump_interval = p_step.dump_interval = 0.35;
+    p_run.dump = temp_path("fused-run.dump");
+    p_step.dump = temp_path("fused-step.dump");
+    {
+      Simulation whole(p_run), stepped(p_step);
+      whole.run();
+      while (stepped.steps_done() < stepped.total_steps()) stepped.step();
+      ASSERT_GT(whole.counters().removed, 0) << name << ": the test needs removals";
+      same_state(whole, stepped, name + ", at the end");
+    }
+    const std::string run_frames = contents(p_run.dump);
+    EXPECT_GT(run_frames.size(), 20000u) << name; // about 85 frames after the transient
+    EXPECT_EQ(run_frames, contents(p_step.dump)) << name << ": the dumped frames";
     // a stop flag (checked every 1024 steps) ends run_until with a complete state
     Simulation stopped(p), stepped_to(p);
     volatile std::sig_atomic_t stop = 1;
     EXPECT_FALSE(stopped.run_until(&stop));
     ASSERT_EQ(stopped.steps_done(), 1024);
     while (stepped_to.steps_done() < 1024) stepped_to.step();
-    same_state(stopped, stepped_to, (std::string(to_string(mode)) + ", stopped").c_str());
+    same_state(stopped, stepped_to, name + ", stopped");
   }
 }
