@@ -25,10 +25,9 @@ public:
   // One step from t to t + dt under gravity (gx, gy). With defer_final the second half kick is
   // left pending (final_pending()), for the next step to do in one pass with its first half
   // kick and drift: only for two steps with nothing between them (Simulation::run_until), the
-  // velocities being half a kick short until then. complete() does a pending kick alone.
+  // velocities being half a kick short until then.
   void step(Population &population, ForceLoop &forces, double gx, double gy,
             bool defer_final = false);
-  void complete(Population &population, double gx, double gy);
   bool final_pending() const { return final_pending_; }
 
   // forces on a disc added between steps are computed before its first kick
@@ -53,6 +52,9 @@ public:
   }
 
 private:
+  // a pending second half kick alone (before a setup() evaluation changes the forces)
+  void complete(Population &population, double gx, double gy);
+
   LammpsContactLaw law_;
   double dt_;
   bool setup_done_ = false;    // the setup() force evaluation is done
