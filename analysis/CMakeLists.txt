@@ -38,6 +38,8 @@ add_library(sandpile_analysis
   src/switching/waiting_time_density.cpp
   src/switching/conditional_probability.cpp
   src/avalanche/avalanches.cpp
+  src/avalanche/feed_phase.cpp
+  src/avalanche/outflow.cpp
   src/io/run_archive.cpp
   src/run/sampling.cpp
   src/run/run_analysis.cpp

@@ -165,6 +165,20 @@ void print_avalanches(const AvalancheStatistics &a)
               a.T_a.mean_block_stderr, a.T_c.mean_block_stderr, a.ratio_block_stderr);
 }
 
+void print_outflow(const OutflowAvalancheStatistics &o)
+{
+  const AvalancheStatistics &a = o.avalanches;
+  std::printf("outflow     %.0f discs left in %zu avalanches (gaps < %g merged), %.1f %% of the "
+              "time, size %.3g (max %.0f)\n"
+              "            T_a = %.3g, T_c = %.3g, T_c/T_a = %.3g +- %.2g (%zu blocks)",
+              o.departures, a.events.size(), a.merge_gap, 100 * a.active_fraction, o.size.mean,
+              o.size.max, a.T_a.mean, a.T_c.mean, a.ratio, a.ratio_block_stderr, a.blocks);
+  if (o.start_phase)
+    std::printf(", feed phase of the starts R = %.3f (Rayleigh p = %.2g)", o.start_phase->resultant,
+                o.start_phase->rayleigh_p);
+  std::printf("\n");
+}
+
 void print_run_summary(const RunResults &r)
 {
   for (const auto &s : r.spectra) {
@@ -192,6 +206,7 @@ void print_run_summary(const RunResults &r)
     std::printf("\n");
   }
   if (r.avalanches) print_avalanches(*r.avalanches);
+  if (r.outflow) print_outflow(*r.outflow);
   std::fflush(stdout);
 }
 

@@ -20,6 +20,7 @@
 // delete-one-block jackknife of the pooled mean (and of mean T_c / mean T_a) gives the error.
 #pragma once
 
+#include "avalanche/feed_phase.hpp"
 #include "fit/power_law_mle.hpp"
 
 #include <cstddef>
@@ -68,6 +69,8 @@ struct AvalancheStatistics {
   // K_r each above E_off), and what that fraction would be were the two slopes independent
   // (the product of each one's fraction). NaN without the two slopes' series or avalanches.
   double both_slopes = 0, both_slopes_independent = 0;
+  // The feed phase of the starts (feed_phase.hpp), when the run's T is known.
+  std::optional<FeedPhase> start_phase;
 };
 
 // Fills both_slopes and both_slopes_independent of `a` (detected on K_l + K_r at these times).

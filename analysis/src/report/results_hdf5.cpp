@@ -107,6 +107,21 @@ void write_results_hdf5(const std::string &path, const RunResults &r, const nloh
       g.write("T_c", a.causing);
       attributes_from_json(g, summary["avalanches"]);
     }
+    if (r.outflow) {
+      const auto &o = *r.outflow;
+      const auto g = file.create_group("outflow_avalanches");
+      std::vector<double> start, end;
+      for (const auto &e : o.avalanches.events) {
+        start.push_back(e.start);
+        end.push_back(e.end);
+      }
+      g.write("start", start);
+      g.write("end", end);
+      g.write("size", o.sizes);
+      g.write("T_a", o.avalanches.lifetimes);
+      g.write("T_c", o.avalanches.causing);
+      attributes_from_json(g, summary["outflow_avalanches"]);
+    }
     if (r.conditional) {
       const auto &c = *r.conditional;
       const auto g = file.create_group("conditional");

@@ -153,6 +153,51 @@ nlohmann::json duration_json(const DurationStatistics &d)
   return j;
 }
 
+nlohmann::json feed_phase_json(const std::optional<FeedPhase> &p)
+{
+  if (!p) return nullptr;
+  nlohmann::json j;
+  j["events"] = p->events;
+  j["resultant"] = number_or_null(p->resultant);
+  j["mean_phase"] = number_or_null(p->mean_phase);
+  j["rayleigh_p"] = number_or_null(p->rayleigh_p);
+  j["histogram"] = p->histogram;
+  return j;
+}
+
+nlohmann::json outflow_json(const OutflowAvalancheStatistics &o)
+{
+  const AvalancheStatistics &a = o.avalanches;
+  nlohmann::json j;
+  j["merge_gap"] = a.merge_gap;
+  j["observed_time"] = a.observed_time;
+  j["sample_interval"] = o.sample_interval;
+  j["departures"] = o.departures;
+  j["departures_per_feed"] = number_or_null(o.departures_per_feed);
+  j["n_avalanches"] = a.events.size();
+  j["avalanches_per_feed"] = number_or_null(o.avalanches_per_feed);
+  j["active_fraction"] = a.active_fraction;
+  j["T_a"] = duration_json(a.T_a);
+  j["T_c"] = duration_json(a.T_c);
+  j["size"] = duration_json(o.size);
+  j["T_c_over_T_a"] = number_or_null(a.ratio);
+  j["T_c_over_T_a_stderr"] = number_or_null(a.ratio_stderr);
+  j["T_c_over_T_a_block_stderr"] = number_or_null(a.ratio_block_stderr);
+  j["blocks"] = a.blocks;
+  j["start_phase"] = feed_phase_json(o.start_phase);
+  nlohmann::json scan = nlohmann::json::array();
+  for (const auto &s : o.scan)
+    scan.push_back({{"merge_gap", s.merge_gap},
+                    {"n_avalanches", s.count},
+                    {"T_a_mean", number_or_null(s.T_a)},
+                    {"T_c_mean", number_or_null(s.T_c)},
+                    {"T_c_over_T_a", number_or_null(s.ratio)},
+                    {"T_c_over_T_a_block_stderr", number_or_null(s.ratio_block_stderr)},
+                    {"size_mean", number_or_null(s.mean_size)}});
+  j["merge_gap_scan"] = scan;
+  return j;
+}
+
 nlohmann::json avalanches_json(const AvalancheStatistics &a)
 {
   nlohmann::json j;
@@ -170,6 +215,7 @@ nlohmann::json avalanches_json(const AvalancheStatistics &a)
   j["blocks"] = a.blocks;
   j["both_slopes_fraction"] = number_or_null(a.both_slopes);
   j["both_slopes_fraction_independent"] = number_or_null(a.both_slopes_independent);
+  j["start_phase"] = feed_phase_json(a.start_phase);
   return j;
 }
 
@@ -204,6 +250,7 @@ nlohmann::json run_summary_json(const RunResults &r, const AnalysisOptions &opti
   j["spectrum"] = spectra;
   j["switching"] = r.switching ? switching_json(r, options) : nlohmann::json(nullptr);
   j["avalanches"] = r.avalanches ? avalanches_json(*r.avalanches) : nlohmann::json(nullptr);
+  j["outflow_avalanches"] = r.outflow ? outflow_json(*r.outflow) : nlohmann::json(nullptr);
   if (r.conditional) {
     const auto &c = *r.conditional;
     nlohmann::json p = nlohmann::json::array();

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +16,8 @@ namespace sandpile {
 nlohmann::json spectrum_json(const SpectrumResult &r, const AnalysisOptions &options);
 nlohmann::json switching_json(const RunResults &r, const AnalysisOptions &options);
 nlohmann::json avalanches_json(const AvalancheStatistics &a);
+nlohmann::json outflow_json(const OutflowAvalancheStatistics &o);
+nlohmann::json feed_phase_json(const std::optional<FeedPhase> &p);
 // The whole summary: {"sandpile_analyze_version", "inputs", "parameters", "T", "H",
 // "spectrum": {name: ...}, "switching": {...}, "conditional": {...}}.
 // The summary's "inputs": the files read (role -> path, or how a series in memory is named),

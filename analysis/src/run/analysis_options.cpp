@@ -183,6 +183,15 @@ const std::vector<OptionGroup> &groups()
            if (!(v >= 0)) throw OptionError("--avalanche-merge-gap must be >= 0 (time units)");
            o.avalanche.merge_gap = v;
          }}}},
+      {"Outflow avalanche options (n_removed of the top series; docs/analysis.md, \"Avalanches "
+       "of the outflow\"):",
+       {{"outflow-merge-gap", "G", "quiet spells of the outflow shorter than G do not end one",
+         [](const AnalysisOptions &o) { return shown(o.outflow.merge_gap); },
+         [](AnalysisOptions &o, const std::string &t) {
+           const double v = number("outflow-merge-gap", t);
+           if (!(v >= 0)) throw OptionError("--outflow-merge-gap must be >= 0 (time units)");
+           o.outflow.merge_gap = v;
+         }}}},
   };
   return all;
 }

@@ -23,6 +23,14 @@ AvalancheOptions default_avalanche_options()
   return o;
 }
 
+OutflowOptions default_outflow_options()
+{
+  OutflowOptions o;
+  o.merge_gap = 0;
+  o.gap_scan = {0, 2, 3, 5, 10, 20, 50};
+  return o;
+}
+
 AvalancheStatistics analyze_avalanches(const Series &energy, const AnalysisOptions &options)
 {
   const auto &kl = read_column(energy, EnergyColumn::K_l);
@@ -38,7 +46,28 @@ AvalancheStatistics analyze_avalanches(const Series &energy, const AnalysisOptio
   AvalancheStatistics a = detect_avalanches(read_column(energy, EnergyColumn::time), e, o,
                                             energy.source + " (K_l + K_r)");
   measure_both_slopes(a, read_column(energy, EnergyColumn::time), kl, kr);
+  if (const auto T = feed_interval_of(options.feed_interval, energy, Series{}, energy.source)) {
+    const auto &t = read_column(energy, EnergyColumn::time);
+    std::vector<double> starts;
+    for (const auto &event : a.events) starts.push_back(event.start);
+    a.start_phase = feed_phase(starts, *T, t.size() > 1 ? 0.5 * (t[1] - t[0]) : 0.0);
+  }
   return a;
+}
+
+std::optional<OutflowAvalancheStatistics> analyze_outflow(const Series &top,
+                                                          std::optional<double> feed_interval,
+                                                          const AnalysisOptions &options)
+{
+  const std::string column = column_name(TopColumn::n_removed);
+  if (!top.has(column)) return std::nullopt;
+  OutflowOptions o = options.outflow;
+  if (o.blocks == 0) {
+    const std::size_t n = options.spectrum.samples_per_segment;
+    o.blocks = n > 0 ? top.rows() / n : options.spectrum.segments;
+  }
+  return detect_outflow_avalanches(read_column(top, TopColumn::time), top.column(column),
+                                   feed_interval, o, top.source);
 }
 
 const SpectrumResult *RunResults::find(const std::string &name) const
@@ -250,6 +279,7 @@ RunResults analyze_run(const RunInput &in, const AnalysisOptions &options)
                       options.spectrum.samples_per_segment, in.feed_interval};
     x.lorentzian = true;
     out.spectra.push_back(analyze_spectrum(in.top.column(options.x_column), x, options));
+    out.outflow = analyze_outflow(in.top, in.feed_interval, options);
   }
   if (in.energy.rows() > 0) {
     const std::size_t n = options.energy_samples_per_segment;

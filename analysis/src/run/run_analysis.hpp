@@ -4,6 +4,7 @@
 #pragma once
 
 #include "avalanche/avalanches.hpp"
+#include "avalanche/outflow.hpp"
 #include "fit/lorentzian_fit.hpp"
 #include "fit/power_law_bootstrap.hpp"
 #include "fit/power_law_mle.hpp"
@@ -29,6 +30,11 @@ namespace sandpile {
 // end one.
 AvalancheOptions default_avalanche_options();
 
+// The outflow rule's defaults (docs/analysis.md, "Avalanches of the outflow"): no merging (the
+// primary rule has no parameter), and the sensitivity scan over merge gaps of 0, 2, 3, 5, 10,
+// 20 and 50 time units.
+OutflowOptions default_outflow_options();
+
 struct AnalysisOptions {
   SpectrumOptions spectrum;                   // segments, samples per segment, window, mean removal
   std::size_t energy_samples_per_segment = 0; // N for K_l, K_r, K (0: rows / M)
@@ -46,6 +52,8 @@ struct AnalysisOptions {
   std::string x_column = column_name(TopColumn::x_top);
   // Avalanches of E = K_l + K_r
   AvalancheOptions avalanche = default_avalanche_options();
+  // Avalanches of the outflow (n_removed of the top series)
+  OutflowOptions outflow = default_outflow_options();
   double skip = 0; // drop the samples with time < first time + skip of every series read
 };
 
@@ -84,7 +92,8 @@ struct RunResults {
   std::vector<SpectrumResult> spectra; // x_top, K_l, K_r, K, K_filtered (those available)
   std::optional<SwitchingResult> switching;
   std::optional<ConditionalProbability> conditional;
-  std::optional<AvalancheStatistics> avalanches; // of K_l + K_r
+  std::optional<AvalancheStatistics> avalanches;     // of K_l + K_r
+  std::optional<OutflowAvalancheStatistics> outflow; // of n_removed (a top series with it)
   const SpectrumResult *find(const std::string &name) const;
 };
 
@@ -150,8 +159,15 @@ std::vector<std::int8_t> switching_series_of(const Series &energy);
 
 SwitchingResult analyze_switching(const Series &energy, double dt, const AnalysisOptions &options);
 
-// Avalanches of K_l + K_r of an energy series (columns time, K_l, K_r).
+// Avalanches of K_l + K_r of an energy series (columns time, K_l, K_r); with the feed phase of
+// their starts when T is known (the options' or the series' parameter T).
 AvalancheStatistics analyze_avalanches(const Series &energy, const AnalysisOptions &options);
+
+// Avalanches of the outflow of a top series with the column n_removed (nullopt without it), with
+// the jackknife's blocks the run's segments and the feed phase of the starts when T is given.
+std::optional<OutflowAvalancheStatistics> analyze_outflow(const Series &top,
+                                                          std::optional<double> feed_interval,
+                                                          const AnalysisOptions &options);
 
 RunResults analyze_run(const RunInput &in, const AnalysisOptions &options);
 
