@@ -25,6 +25,7 @@ import yaml
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import analyze_point  # noqa: E402  (the workflow's analysis of a point)
 import figures  # noqa: E402  (the figures)
+import followup  # noqa: E402  (part B1: the follow-up on avalanches of the outflow)
 import points as pts  # noqa: E402  (the points and their numbers)
 import stats  # noqa: E402  (the error rule and the verdicts)
 import tables  # noqa: E402  (the table layout and the number formats)
@@ -132,14 +133,16 @@ def fluid_limit(w, fluid):
                                     min(lo["dof"], hi["dof"]))
     listed = ", ".join(f"{pm(p['alpha'], p['alpha_err'])} (w = {p['floor']}, T = {fnum(p['T'])})"
                        for p in fluid)
-    w("**The fluid-like limit.** " + f"{len(fluid)} points have no complete avalanche at any "
-      "threshold tried (the pile is never quiet: T_c/T_a -> 0 for all of them), so a function "
-      f"of T_c/T_a alone gives them one alpha. Theirs: {listed}. One value through them: "
-      f"chi2 / dof = {chi2:.1f} / {dof}; alpha(w = {lo['floor']}) - alpha(w = {hi['floor']}) "
-      f"at 95 % (Student's t, {min(lo['dof'], hi['dof'])} degrees of freedom): {diff}. " +
-      ("One alpha, as the claim needs." if one and not diff.startswith("resolved") else
-       "alpha changes with the width where T_c/T_a does not, which no function of T_c/T_a "
-       "alone can give."))
+    w("**The energy rule's fluid-like limit.** " + f"{len(fluid)} points have no complete "
+      "avalanche of K_l + K_r at any threshold tried (the summed energy never falls below "
+      "them: on this rule T_c/T_a -> 0 for all of them). Theirs: "
+      f"{listed}. One value through them: chi2 / dof = {chi2:.1f} / {dof}; "
+      f"alpha(w = {lo['floor']}) - alpha(w = {hi['floor']}) at 95 % (Student's t, "
+      f"{min(lo['dof'], hi['dof'])} degrees of freedom): {diff}. " +
+      ("One alpha." if one and not diff.startswith("resolved") else
+       "alpha changes with the width where this rule's T_c/T_a cannot: the energy summed "
+       "over a pile that grows with w never rests, while its outflow does (B1: T_c/T_a of "
+       "the outflow is finite at T = 2 and grows with w)."))
     w("")
 
 
@@ -324,12 +327,19 @@ def main(argv):
     w("The follow-up (C. Urabe, arXiv:0706.3432): alpha depends on T and on the floor width w; "
       "the surface is characterised by the lifetime of an avalanche, T_a, and the time needed "
       "to cause one, T_c; it is fluid-like when T_a ~ T_c, solid-like when T_a << T_c, and "
-      "alpha is a function of T_c/T_a alone. Avalanches are found in K_l + K_r by the rule of "
-      "[analysis.md](analysis.md) (start above 0.05, end below 0.025, quiet spells under 1 time "
-      "unit merged); T_c/T_a is the ratio of the means. Their errors are block errors: the "
-      "run is cut into its M segments and the delete-one-block jackknife of each mean and of "
-      "the ratio gives the error ([analysis.md](analysis.md)), with M - 1 degrees of freedom; "
-      "sd / sqrt(n) would treat successive avalanches as independent, which they are not.")
+      "alpha is a function of T_c/T_a. B1 tests that on avalanches of the outflow, over every "
+      "point the campaign has; B2 keeps the energy rule's numbers at the width points and says "
+      "why they are not the test.")
+    w("")
+    followup.section(w, a.results, img, rel)
+    w("### B2. The energy rule")
+    w("")
+    w("Avalanches found in K_l + K_r by the rule of [analysis.md](analysis.md) (start above "
+      "0.05, end below 0.025, quiet spells under 1 time unit merged); T_c/T_a is the ratio of "
+      "the means. Their errors are block errors: the run is cut into its M segments and the "
+      "delete-one-block jackknife of each mean and of the ratio gives the error "
+      "([analysis.md](analysis.md)), with M - 1 degrees of freedom; sd / sqrt(n) would treat "
+      "successive avalanches as independent, which they are not.")
     w("")
     width = [p for p in points if p["group"] == "width"]
     L.extend(tables.header(["w", "T", "alpha", "avalanches", "T_a", "T_c", "T_c / T_a", "active",
@@ -395,7 +405,7 @@ def main(argv):
         fig = figures.figure_collapse(main, os.path.join(img, "collapse.png"), img)
         w(f"![alpha against T_c/T_a]({rel(fig)})")
         w("")
-        w("**Collapse** (alpha as one polynomial in ln(T_c/T_a) through every point, against "
+        w("**Collapse on the energy rule** (alpha as one polynomial in ln(T_c/T_a) through every point, against "
           "the same fit in ln T; one curve when chi2 <= dof + 2 sqrt(2 dof)):")
         w("")
         L.extend(tables.header(["avalanche threshold", "points", "fit in ln(T_c/T_a): chi2 / dof",
@@ -413,14 +423,14 @@ def main(argv):
         if verdicts:
             all_one = all(v[1] for v in verdicts)
             t_one = all(v[2] for v in verdicts)
-            w("**Verdict.** " + (
-                "alpha is one function of T_c/T_a at every threshold" +
-                ("; so is T alone over these widths: the data do not tell the two apart."
-                 if t_one else ", where T alone does not order the widths: the follow-up's claim "
-                 "holds on these points.") if all_one else
-                "alpha is not one function of T_c/T_a at every threshold tried: the follow-up's "
-                "claim does not hold on these points" +
-                (" (nor is it one of T alone)." if not t_one else " (it is one of T alone).")))
+            w("**On the energy rule** (not a verdict on the claim: at T >= 20 its starts follow "
+              "the landings, R in B1's table, and one threshold means a quieter pile at every "
+              "larger width). " + (
+                "alpha is one function of its T_c/T_a at every threshold" +
+                ("; so is T alone over these widths." if t_one else
+                 ", where T alone does not order the widths.") if all_one else
+                "alpha is not one function of its T_c/T_a at every threshold tried" +
+                (" (nor of T alone)." if not t_one else " (it is one of T alone).")))
             w("")
             w("The fits in ln(T_c/T_a) weigh the errors of both coordinates: a point's "
               "effective error is hypot(error of alpha, slope of the curve x error of "

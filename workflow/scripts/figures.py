@@ -23,7 +23,8 @@ SETUP_STYLES = {"dem_truncate_continuous": ("#1f4e9c", "reference DEM, truncate"
                 "lammps_truncate_classes": ("#b5371f", "LAMMPS path")}
 SEGMENT_SYMBOLS = {10: 7, 4: 5, 2: 9}
 # the collapse figure: one colour per floor width
-FLOOR_COLOURS = {40: "#1f77b4", 80: "#2ca02c", 160: "#d62728", 320: "#9467bd"}
+FLOOR_COLOURS = {40: "#1f77b4", 80: "#2ca02c", 160: "#d62728", 240: "#ff7f0e",
+                 320: "#9467bd"}
 
 
 def gnuplot(script, out_png, width=900, height=620):
@@ -288,4 +289,59 @@ set title 'alpha against T_c / T_a, every (w, T) point'
 set logscale x; set grid; set xlabel 'T_c / T_a (quiet time / avalanche lifetime)'
 set ylabel 'alpha'; set key top right
 plot {', '.join(series)}""", out)
+    return out
+
+
+def point_label(floor, T):
+    """A point's label in the figures of docs/beyond.md."""
+    return f"w {floor}, T {fnum(T)}"
+
+
+def figure_ratio_gap(curves, out, data_dir):
+    """T_c / T_a of the outflow against the merge gap, one curve per point; CURVES: (floor, T,
+    seed, [(gap, ratio), ...]); the gap axis is shifted by 1 so that gap 0 shows on a log axis."""
+    series = []
+    for k, (floor, T, seed, rows) in enumerate(curves):
+        rows = [(g + 1, r) for g, r in rows if r is not None and r > 0]
+        if not rows:
+            continue
+        path = os.path.join(data_dir, f"ratio_gap_w{floor}_T{fnum(T)}_s{seed}.dat")
+        write_data(path, rows)
+        colour = FLOOR_COLOURS.get(floor, "black")
+        series.append(f"'{path}' u 1:2 w lp pt {4 + k % 9} ps 1 lc rgb '{colour}' "
+                      f"t '{point_label(floor, T)}{' s' + str(seed) if seed != 1 else ''}'")
+    gnuplot(f"""
+set title 'T_c / T_a of the outflow against the merge gap (primary: gap 0)'
+set logscale xy; set grid; set xrange [0.9:70]; set xlabel 'merge gap + 1 (time units)'
+set ylabel 'T_c / T_a'; set key outside right font ',9'
+plot {', '.join(series)}""", out, width=1100, height=650)
+    return out
+
+
+def figure_collapse_fit(points, coef, out, data_dir):
+    """alpha against T_c / T_a with the errors of both and the fitted curve alpha = sum c_k
+    (ln x)^k, one colour per floor width, each point labelled with its T; POINTS: dicts of floor,
+    T, ratio, ratio_err, alpha, alpha_err."""
+    by_w = {}
+    for p in points:
+        by_w.setdefault(p["floor"], []).append((p["ratio"], p["alpha"], p["alpha_err"],
+                                                p["ratio_err"], p["T"]))
+    series, labels = [], []
+    for w in sorted(by_w):
+        path = os.path.join(data_dir, f"collapse_outflow_w{w}.dat")
+        write_data(path, sorted(by_w[w]))
+        series.append(f"'{path}' u 1:2:4:3 w xyerrorbars pt 7 ps 1.3 "
+                      f"lc rgb '{FLOOR_COLOURS.get(w, 'black')}' t 'w = {w}'")
+        labels.append(f"'{path}' u 1:2:(sprintf('%g', $5)) w labels offset 1.2,0.6 "
+                      f"font ',9' tc rgb '{FLOOR_COLOURS.get(w, 'black')}' notitle")
+    lo = min(p["ratio"] for p in points) / 1.5
+    hi = max(p["ratio"] for p in points) * 1.5
+    curve = " + ".join(f"({c!r})*log(x)**{k}" for k, c in enumerate(coef))
+    gnuplot(f"""
+set title 'alpha against T_c / T_a of the outflow (labels: T), with the fitted quadratic in ln'
+set logscale x; set grid; set xrange [{lo!r}:{hi!r}]
+set xlabel 'T_c / T_a (quiet time / avalanche lifetime, outflow)'
+set ylabel 'alpha'; set key top right
+plot {', '.join(series)}, {', '.join(labels)}, {curve} w l lw 2 lc rgb '#444444' t 'fit'""",
+            out)
     return out
