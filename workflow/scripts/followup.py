@@ -140,6 +140,46 @@ def table(w, ps):
     w("")
 
 
+def fluid_solid(w, ps):
+    """The fluid-like / solid-like description as a statement of its own: along T_c/T_a of the
+    outflow, whether the outflow's starts lock to the feed (a solid surface that one landing
+    sets off; Rayleigh's p < 1e-3) and the fraction of the time the outflow runs."""
+    rows = []
+    for p in ps:
+        o = p["summary"]["outflow_avalanches"]
+        ph = o.get("start_phase")
+        if o["T_c_over_T_a"] is None or not ph or ph["rayleigh_p"] is None:
+            continue
+        rows.append((o["T_c_over_T_a"], ph["rayleigh_p"] < 1e-3, ph["resultant"],
+                     o["active_fraction"], p))
+    if not rows:
+        return
+    rows.sort(key=lambda r: r[0])
+    free = [r for r in rows if not r[1]]
+    locked = [r for r in rows if r[1]]
+    line = ("**Fluid-like and solid-like, as a statement of its own.** Along T_c/T_a of the "
+            "outflow, the outflow runs " +
+            f"{100 * rows[0][3]:.0f} % of the time at the smallest ratio ({rows[0][0]:.3g}) and "
+            f"{100 * rows[-1][3]:.1f} % at the largest ({rows[-1][0]:.3g}). ")
+    if locked and free:
+        first_locked = locked[0]
+        line += (f"Its starts are independent of the feed (Rayleigh's p >= 1e-3) at every ratio "
+                 f"up to {max(r[0] for r in free):.3g} and locked to it from "
+                 f"{first_locked[0]:.3g} (w = {first_locked[4]['floor']}, T = "
+                 f"{fnum(first_locked[4]['T'])}, R = {first_locked[2]:.2f}) on"
+                 + ("" if all(r[0] >= first_locked[0] for r in locked) and
+                    all(r[0] < first_locked[0] for r in free) else
+                    " (the two ranges overlap)") +
+                 ": a surface whose avalanches are each set off by one landing, which is what "
+                 f"solid-like means, appears from T_c/T_a ~ {first_locked[0]:.2g} on, not "
+                 f"where T_c/T_a passes 1; no point here has T_c/T_a below {rows[0][0]:.2g}.")
+    else:
+        line += ("Its starts are " + ("all locked to" if locked else "nowhere locked to") +
+                 " the feed.")
+    w(line)
+    w("")
+
+
 def section(w, results, img, rel):
     """Part B of docs/beyond.md (w: the page's line writer; img: the figures' directory; rel:
     a figure's path relative to the page)."""
@@ -188,6 +228,7 @@ def section(w, results, img, rel):
          for p in with_outflow], os.path.join(img, "ratio_gap.png"), img)
     w(f"![T_c/T_a against the merge gap]({rel(fig)})")
     w("")
+    fluid_solid(w, with_outflow)
     rows, primary = [], None
     for g in gaps:
         cs = collapse_points(with_outflow, g)
