@@ -39,6 +39,7 @@ sandpile_analysis_test(test_analysis_spectrum SOURCES test_spectrum.cpp LIBS san
 sandpile_analysis_test(test_analysis_switching SOURCES test_switching.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_avalanches SOURCES test_avalanches.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_outflow SOURCES test_outflow.cpp LIBS sandpile::analysis)
+sandpile_analysis_test(test_analysis_fit_parts SOURCES test_fit_parts.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_goodness_of_fit SOURCES test_goodness_of_fit.cpp
                        LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_sampling SOURCES test_sampling.cpp LIBS sandpile::analysis)

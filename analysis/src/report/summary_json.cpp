@@ -45,6 +45,19 @@ nlohmann::json spectrum_json(const SpectrumResult &r, const AnalysisOptions &opt
   j["samples_used"] = s.samples_used;
   j["hann_window"] = options.spectrum.hann_window;
   j["remove_mean"] = options.spectrum.remove_mean;
+  const auto part = [](const std::optional<SpectrumFit> &f) {
+    if (!f) return nlohmann::json(nullptr);
+    return nlohmann::json{{"alpha", number_or_null(f->alpha)},
+                          {"alpha_stderr", number_or_null(f->alpha_stderr)},
+                          {"alpha_segment_sd", number_or_null(f->alpha_segment_sd)},
+                          {"segments_fitted", f->segments_fitted},
+                          {"fit_fmin", f->f_min},
+                          {"fit_fmax", f->f_max},
+                          {"n_fit_points", f->points}};
+  };
+  j["long_times"] = part(r.long_times_fit);
+  j["middle_times"] = part(r.middle_times_fit);
+  j["short_times"] = part(r.short_times_fit);
   if (r.log_binned_fit) {
     j["log_binned"] = {{"alpha", number_or_null(r.log_binned_fit->alpha)},
                        {"alpha_stderr", number_or_null(r.log_binned_fit->alpha_stderr)},

@@ -100,6 +100,20 @@ const std::vector<OptionGroup> &groups()
          [](const AnalysisOptions &o) { return shown(o.log_bins_per_decade); },
          [](AnalysisOptions &o, const std::string &t) {
            o.log_bins_per_decade = count("log-bins", t);
+         }},
+        {"long-times-fmax", "F", "alpha also fitted over the long times, up to F",
+         [](const AnalysisOptions &o) { return shown(o.long_times_f_max); },
+         [](AnalysisOptions &o, const std::string &t) {
+           const double v = number("long-times-fmax", t);
+           if (!(v > 0)) throw OptionError("--long-times-fmax must be > 0");
+           o.long_times_f_max = v;
+         }},
+        {"short-times-fmin", "F", "and over the short times, from F",
+         [](const AnalysisOptions &o) { return shown(o.short_times_f_min); },
+         [](AnalysisOptions &o, const std::string &t) {
+           const double v = number("short-times-fmin", t);
+           if (!(v > 0)) throw OptionError("--short-times-fmin must be > 0");
+           o.short_times_f_min = v;
          }}}},
       {"Switching options:",
        {{"median-width", "W", "median filter width in time units",

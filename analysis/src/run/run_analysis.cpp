@@ -6,6 +6,7 @@
 #include "run/sampling.hpp"
 #include "switching/binary_series.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -186,6 +187,23 @@ SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequ
     r.fit.segment_alpha.assign(r.spectrum.segments, std::nan(""));
     return r;
   }
+  // the parts of the range actually fitted, each fitted apart on the raw frequencies
+  const auto part = [&](double lo, double hi) -> std::optional<SpectrumFit> {
+    if (!(hi > lo)) return std::nullopt;
+    SpectrumFitOptions po = fo;
+    po.f_min = lo;
+    po.f_max = hi;
+    try {
+      return fit_spectrum(r.spectrum, po, what);
+    } catch (const std::invalid_argument &) {
+      return std::nullopt; // fewer than 3 frequencies in the part
+    }
+  };
+  const double lo = std::max(r.fit.f_min, std::min(r.fit.f_max, options.long_times_f_max));
+  const double hi = std::min(r.fit.f_max, std::max(lo, options.short_times_f_min));
+  r.long_times_fit = part(r.fit.f_min, lo);
+  r.middle_times_fit = part(lo, hi);
+  r.short_times_fit = part(hi, r.fit.f_max);
   if (options.log_bins_per_decade > 0) {
     fo.log_bins_per_decade = options.log_bins_per_decade;
     try {

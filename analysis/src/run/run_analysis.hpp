@@ -40,9 +40,13 @@ struct AnalysisOptions {
   std::size_t energy_samples_per_segment = 0; // N for K_l, K_r, K (0: rows / M)
   double f_min = 0, f_max = 0;                // alpha fit range (0: 5/T_s and 1/(2T))
   std::size_t log_bins_per_decade = 10;       // the additional log-binned alpha fit (0: none)
-  std::optional<double> feed_interval;        // T (else the files' parameter T)
-  std::optional<double> drop_height;          // H (else the files' parameter H)
-  double median_width = 60.0;                 // median filter width in time units
+  // The fit range cut in three, each part fitted apart with its segment SD (the error rule of
+  // alpha): long times f_min..long_times_f_max, middle times long_times_f_max..short_times_f_min,
+  // short times short_times_f_min..f_max (time scales above 100 and below 20 time units).
+  double long_times_f_max = 0.01, short_times_f_min = 0.05;
+  std::optional<double> feed_interval; // T (else the files' parameter T)
+  std::optional<double> drop_height;   // H (else the files' parameter H)
+  double median_width = 60.0;          // median filter width in time units
   std::size_t density_bins_per_decade = 5;
   double d_lsq_tau_min = -1; // fit D_lsq on bins with tau >= this (< 0: median_width)
   PowerLawMleOptions mle;
@@ -62,6 +66,9 @@ struct SpectrumResult {
   Spectrum spectrum;
   SpectrumFit fit;
   std::optional<SpectrumFit> log_binned_fit;
+  // the fit over the parts of the fit range (AnalysisOptions::long_times_f_max): absent where a
+  // part holds fewer than 3 frequencies
+  std::optional<SpectrumFit> long_times_fit, middle_times_fit, short_times_fit;
   std::optional<LorentzianFit> lorentzian;
 };
 
