@@ -133,23 +133,38 @@ TEST(TinyCampaign, TablesAndReportCoverBothPoints)
     EXPECT_TRUE(fs::exists(dir / "results" / "tables" / t)) << t;
 }
 
-TEST(TinyCampaign, ReportRefitsTheSpectrumToTheSummarysAlpha)
+TEST(TinyCampaign, ReportPartsCarryTheAnalysisFitsWithTheErrorRule)
 {
-  // report.py fits alpha again from the committed spectrum table (its "shape of S(f)"
-  // table); over the whole fit range it must give the analysis tool's alpha, which it
-  // computed from the full-precision spectrum.
+  // report.py's "shape of S(f)" table prints the analysis tool's fits over the parts of the
+  // range (summary.json's long_times, ..., and the whole range), each with the error rule of
+  // alpha: the SD of the single-segment fits over sqrt(M), not a least-squares error.
   const std::string report = slurp(dir / "reproduction.md");
   const auto row = report.find("| `" + dem_point + "` | ", report.find("## The shape of S(f)"));
   ASSERT_NE(row, std::string::npos) << report;
   const std::string line = report.substr(row, report.find('\n', row) - row);
-  // | point | 5/T_s..0.01 | 0.01..0.05 | 0.05..1/(2T) | whole range | ...: the fifth cell
+  // | point | 5/T_s..0.01 | 0.01..0.05 | 0.05..1/(2T) | whole range | ...
   std::vector<std::string> cells;
   std::istringstream in(line);
   for (std::string cell; std::getline(in, cell, '|');) cells.push_back(cell);
   ASSERT_GT(cells.size(), 5U) << line;
-  const double refit = std::stod(cells[5]); // "alpha ± stderr"
-  const double alpha = summary(dem_point)["spectrum"]["x_top"]["alpha"];
-  EXPECT_NEAR(refit, alpha, 1.5e-3) << line; // the report prints 3 decimals
+  const auto x = summary(dem_point)["spectrum"]["x_top"];
+  const double M = x["segments"];
+  const auto check = [&](const std::string &cell, const nlohmann::json &fit) {
+    if (fit.is_null()) { // a part without 3 frequencies (T_s = 150: none below 0.01)
+      EXPECT_NE(cell.find("n/a"), std::string::npos) << line;
+      return;
+    }
+    const auto pm = cell.find("±");
+    ASSERT_NE(pm, std::string::npos) << cell;
+    EXPECT_NEAR(std::stod(cell), fit["alpha"].get<double>(), 1.5e-3) << line;
+    EXPECT_NEAR(std::stod(cell.substr(pm + std::string("±").size())),
+                fit["alpha_segment_sd"].get<double>() / std::sqrt(M), 1.5e-3)
+        << line;
+  };
+  check(cells[2], x["long_times"]);
+  check(cells[4], x["short_times"]);
+  check(cells[5], x);
+  EXPECT_FALSE(x["short_times"].is_null()) << line; // 0.05..0.25 holds 30 frequencies
 }
 
 TEST(TinyCampaign, NothingRerunsOnceTheRawSeriesAreGone)

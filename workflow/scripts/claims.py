@@ -34,6 +34,31 @@ RARER_THAN_CHANCE = 0.95
 FLOW_ENERGY = 0.5
 
 
+def alpha_plus_d_rows(p):
+    """alpha + D of point P for every pairing: alpha of K(t) and of the filtered K(t), over the
+    whole fit range and over the long times (5/T_s..0.01), each with the error rule of alpha,
+    plus D_lsq (its error with Student's t for the fit's bins - 2 degrees of freedom) and D_mle
+    (asymptotic); the sum's error in quadrature, its degrees of freedom the smaller of the two.
+    Rows: dicts of alpha_label, alpha, D_label, D, sum, err, dof."""
+    sw = p["summary"].get("switching") or {}
+    rows = []
+    for name, label in (("K", "alpha_K"), ("K_filtered", "alpha_K filtered")):
+        for part, part_label in (("whole", "whole range"), ("long", "long times")):
+            fit = pts.slope_over(p, part, name)
+            if not fit or fit[0] is None or not fit[1]:
+                continue
+            a, ae, ad = fit
+            for d_key, d_dof in (("D_lsq", (sw.get("D_lsq_bins") or 3) - 2),
+                                 ("D_mle", stats.MANY)):
+                dv, de = sw.get(d_key), sw.get(d_key + "_stderr")
+                if dv is None or de is None:
+                    continue
+                rows.append(dict(alpha_label=f"{label} ({part_label})", alpha=a, D_label=d_key,
+                                 D=dv, sum=a + dv, err=math.hypot(ae, de),
+                                 dof=max(1, min(ad, d_dof))))
+    return rows
+
+
 def claims(points, archives=None):
     """The rows of the claims table: (claim, paper, [(ours, verdict) per engine]). ARCHIVES:
     the results directory whose points keep their archives (series.py reads them for the claims
@@ -269,12 +294,10 @@ def claims(points, archives=None):
         if not long_k:
             cells.append(absent(setup, (2, 20)))
             continue
-        b_, e_ = long_k
-        cells.append((pm(b_, e_) + seed_note(ps),
-                      stats.verdict(b_, e_, stats.MANY, -1.0) if b_ is not None else "n/a"))
-    claim("alpha_K of K(t) at long times, T = 2, H = 20: 5/T_s..0.01 (log-binned spectrum, "
-          "least-squares error: no per-segment fit of a part of the range; "
-          "\"-1 in the long time scale\")", "≈ -1", cells)
+        b_, e_, d_ = long_k
+        cells.append((pm(b_, e_) + seed_note(ps), stats.verdict(b_, e_, d_, -1.0)))
+    claim("alpha_K of K(t) at long times, T = 2, H = 20: 5/T_s..0.01 (the error rule of "
+          "alpha; \"-1 in the long time scale\")", "≈ -1", cells)
     # P(K=-1|x_top) increasing
     cells = []
     for setup, _ in ENGINES:
@@ -329,29 +352,22 @@ def claims(points, archives=None):
                       "power law rejected (p <= 0.1)"))
     claim("p(tau') is a power law (T = 2, H = 40): KS bootstrap p-value, likelihood ratios "
           "(R > 0 favours the power law)", "power law", cells)
-    # alpha + D: alpha_K over the whole fit range (error: segment SD / sqrt(M), the rule of
-    # alpha) and at long times (log-binned, least-squares error), each with D_lsq and D_mle
+    # alpha + D: every pairing of a spectrum of the binary series (K(t), the filtered K(t)) over
+    # the whole fit range and over the long times, each with the error rule of alpha, with
+    # D_lsq (Student's t for the fit's bins - 2 degrees of freedom) and D_mle (asymptotic)
     cells = []
     for setup, _ in ENGINES:
         ps = analysed(setup, 2, 40)
         if not ps or ps[0]["summary"].get("switching") is None:
             cells.append(absent(setup, (2, 40)))
             continue
-        sw = ps[0]["summary"]["switching"]
-        whole = pts.alpha(ps[0], "K")[:2]
-        longt = pts.slope_over(ps[0], "long", "K") or (None, None)
         parts, verdicts = [], []
-        for a_label, (av, ae) in (("alpha_K (whole range)", whole),
-                                  ("alpha_K (long times)", longt)):
-            for d_key in ("D_lsq", "D_mle"):
-                dv = sw.get(d_key)
-                if av is None or dv is None:
-                    continue
-                e = math.hypot(ae or 0, sw.get(d_key + "_stderr") or 0)
-                parts.append(f"{a_label} {av:.3f} + {d_key} {dv:.3f} = {pm(av + dv, e)}")
-                verdicts.append(stats.verdict(av + dv, e, stats.MANY, -3.0))
+        for row in alpha_plus_d_rows(ps[0]):
+            parts.append(f"{row['alpha_label']} {row['alpha']:.3f} + {row['D_label']} "
+                         f"{row['D']:.3f} = {pm(row['sum'], row['err'])}")
+            verdicts.append(stats.verdict(row["sum"], row["err"], row["dof"], -3.0))
         cells.append(("; ".join(parts) + seed_note(ps) or "n/a", "; ".join(verdicts) or "—"))
-    claim("alpha + D = -3 (T = 2, H = 40; alpha of K(t))", "-3", cells)
+    claim("alpha + D = -3 (T = 2, H = 40; alpha of K(t) and of the filtered K(t))", "-3", cells)
 
     # ---- claims the paper makes in passing
     # Fig. 3: above f = 1/T the spectrum is not the fitted power law (T = 80, H = 110)
@@ -379,9 +395,9 @@ def claims(points, archives=None):
             continue
         a_, e_, dof = pts.alpha(ps[0])
         parts = pts.parts_of(ps[0])
-        lo = parts[0] if parts else (None, None)
-        long_verdict = stats.verdict(*lo, stats.MANY, -1.0) if lo[0] is not None else "n/a"
-        cells.append((f"whole range {pm(a_, e_)}; long times 5/T_s..0.01 {pm(*lo)}",
+        lo = parts[0] if parts else (None, None, 0)
+        long_verdict = stats.verdict(*lo, -1.0) if lo[0] is not None else "n/a"
+        cells.append((f"whole range {pm(a_, e_)}; long times 5/T_s..0.01 {pm(*lo[:2])}",
                       f"whole range: {stats.verdict(a_, e_, dof, -1.0)}; long times: "
                       f"{long_verdict}"))
     claim("S(f) of x_top ~ 1/f at T = 2, H = 110 (Fig. 3)", "≈ -1", cells)
@@ -393,14 +409,14 @@ def claims(points, archives=None):
         if not long_k:
             cells.append(absent(setup, (2, 20)))
             continue
-        ak, ake = long_k
+        ak, ake, akd = long_k
         parts = pts.parts_of(ps[0])
-        ax, axe = parts[0] if parts else (None, None)
+        ax, axe, axd = parts[0] if parts else (None, None, 0)
         if ak is None or ax is None:
             cells.append(("n/a", "—"))
             continue
         d, de = ak - ax, math.hypot(ake, axe)
-        dv = stats.difference_verdict(d, de, stats.MANY)
+        dv = stats.difference_verdict(d, de, min(akd, axd))
         cells.append((f"long times: alpha_K {pm(ak, ake)}, alpha of x_top {pm(ax, axe)}"
                       + seed_note(ps), "agrees" if dv.startswith("not resolved") else
                       f"differs ({d:+.2f} ± {de:.2f})"))

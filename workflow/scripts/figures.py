@@ -115,7 +115,7 @@ def figure_alpha(points, by, fixed, out, paper_lines):
     error bars of points.combine (several seeds of a point combined), one colour per setup
     (SETUP_STYLES) and one symbol per M; lines join only a setup's full sweep (3 values or
     more), and such a sweep of the truncated reference DEM also gets its long-time alpha
-    (points.parts_of, seed 1, least-squares error). PAPER_LINES: gnuplot commands drawing the
+    (points.parts_of, seed 1, the error rule of alpha). PAPER_LINES: gnuplot commands drawing the
     paper's values. The y range follows the data and their error bars."""
     other = "H" if by == "T" else "T"
     series = {}
@@ -151,7 +151,7 @@ def figure_alpha(points, by, fixed, out, paper_lines):
             files.append(lpath)
             plots.append(f"'{lpath}' u 1:2:3 w yerrorlines pt 6 ps 1.4 lw 1.2 dt 2 "
                          f"lc rgb '{col}' t '{label}, M = {M}: long times, 5/T_s..min(0.01, 1/(2T)) "
-                         "(least-squares error)'")
+                         "(segment error)'")
     if not plots:
         return None
     lo, hi = min(ys + [-1.0]), max(ys + [-1.0])

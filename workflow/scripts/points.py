@@ -181,18 +181,29 @@ def fit_ranges(p):
             "whole": (fmin, fmax)}
 
 
+PART_KEYS = {"long": "long_times", "middle": "middle_times", "short": "short_times"}
+
+
 def slope_over(p, part, name="x_top"):
-    """alpha of series NAME over a part of the fit range (fit_ranges), from the committed
-    spectrum table, with its least-squares standard error (stats.power_law_slope); None
-    when the point has no such table."""
-    table = f"spectrum_{name}.tsv"
-    if not have(p, table):
+    """alpha of series NAME over a part of the fit range (fit_ranges: long, middle, short or
+    whole), fitted by sandpile-analyze on the raw frequencies of the part with the error rule
+    of alpha (stats.segment_error: the SD of the single-segment fits / sqrt(M), M - 1 degrees
+    of freedom): (alpha, error, degrees of freedom), or None when the summary has no such fit."""
+    x = spectrum(p, name) if p is not None and p.get("summary") else None
+    if not x:
         return None
-    return stats.power_law_slope(read_tsv(os.path.join(p["dir"], table)), *fit_ranges(p)[part])
+    if part == "whole":
+        return alpha_of(x) if x["alpha"] is not None else None
+    f = x.get(PART_KEYS[part])
+    if not f or f["alpha"] is None:
+        return None
+    err, dof = stats.segment_error(f["alpha_segment_sd"], x["segments"])
+    return f["alpha"], err, dof
 
 
 def parts_of(p):
     """alpha of x_top over the long times and over the short times (slope_over), or None."""
-    if not have(p, "spectrum_x_top.tsv"):
+    lo, hi = slope_over(p, "long"), slope_over(p, "short")
+    if lo is None and hi is None:
         return None
-    return slope_over(p, "long"), slope_over(p, "short")
+    return lo or (None, None, 0), hi or (None, None, 0)

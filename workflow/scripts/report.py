@@ -112,7 +112,7 @@ def discussion(w, cfg, points):
         a, e, _ = pts.alpha(p)
         parts = pts.parts_of(p)
         if parts:
-            (lo, lo_e), (hi, hi_e) = parts
+            (lo, lo_e, _), (hi, hi_e, _) = parts
             w(f"**alpha at T = 2, H = 20.** Over the paper's fit range alpha = {pm(a, e)}, "
               f"{abs(a + 1):.2f} from the paper's 1/f. The least squares run over every "
               "frequency of that range, so most of the weight sits at its upper end. Fitted "
@@ -127,7 +127,7 @@ def discussion(w, cfg, points):
         k = p["summary"]["spectrum"].get("K")
         long_k = pts.slope_over(p, "long", "K")
         if k and long_k:
-            lo_k, lo_ke = long_k
+            lo_k, lo_ke, _ = long_k
             w(f"**The spectrum of K(t).** Over the whole fit range alpha_K = {k['alpha']:.2f}, "
               f"steeper than -1; at long times (5/T_s..0.01) {pm(lo_k, lo_ke)}. The paper says "
               "\"-1 in the long time scale\" without a range; ours comes near -1 only there. "
@@ -150,9 +150,9 @@ def discussion(w, cfg, points):
             w(line)
         for p in hs:
             a, e, _ = pts.alpha(p)
-            parts = pts.parts_of(p) or ((None, None), (None, None))
+            parts = pts.parts_of(p) or ((None, None, 0), (None, None, 0))
             o = pts.observables(p) or {}
-            w(tables.row([fnum(p["H"]), pm(a, e), pm(*parts[0]), pm(*parts[1]),
+            w(tables.row([fnum(p["H"]), pm(a, e), pm(*parts[0][:2]), pm(*parts[1][:2]),
                           fmt_num(o.get("y_top", {}).get("mean"), 2),
                           fmt_num(o.get("x_top", {}).get("sd"), 2),
                           fmt_num(o.get("x_top_jump_fraction"), 3)]))
@@ -176,14 +176,14 @@ def discussion(w, cfg, points):
               "most.")
             p0, p1 = pts.parts_of(first), pts.parts_of(last)
             if p0 and p1 and p0[0][0] is not None and p1[0][0] is not None:
-                (l0, le0), (h0, he0) = p0
-                (l1, le1), (h1, he1) = p1
+                (l0, le0, ld0), (h0, he0, _) = p0
+                (l1, le1, ld1), (h1, he1, _) = p1
                 nl = stats.sigmas(l1, le1, l0, le0)
                 nh = stats.sigmas(h1, he1, h0, he0)
-                both_one_over_f = (stats.agrees(l0, le0, stats.MANY, -1.0)
-                                   and stats.agrees(l1, le1, stats.MANY, -1.0))
+                both_one_over_f = (stats.agrees(l0, le0, ld0, -1.0)
+                                   and stats.agrees(l1, le1, ld1, -1.0))
                 w("")
-                if not stats.resolved(l1 - l0, math.hypot(le0, le1), stats.MANY):
+                if not stats.resolved(l1 - l0, math.hypot(le0, le1), min(ld0, ld1)):
                     w(f"Over the long times alone the exponent does not depend on H: "
                       f"{pm(l0, le0)} at H = {fnum(first['H'])} and {pm(l1, le1)} at "
                       f"H = {fnum(last['H'])} ({nl:.1f} σ apart)"
@@ -233,6 +233,43 @@ def discussion(w, cfg, points):
 
 
 # --- the report ------------------------------------------------------------------------------
+
+
+def alpha_plus_d(w, points):
+    """alpha + D = -3 as a table of every pairing at T = 2, H = 40 (claims.alpha_plus_d_rows),
+    and D with its KS p-value at every T = 2 point of the reference DEM."""
+    dem = "dem_truncate_continuous"
+    ps = [p for p in pts.find(points, setup=dem, T=2, H=40) if p["summary"]]
+    if ps:
+        w("**alpha + D = -3** (T = 2, H = 40, reference DEM): the relation ties the spectrum of a "
+          "binary series to the waiting times of that series; D is measured on the filtered "
+          "K(t), so the filtered K(t)'s alpha over the long times (f well below 1/60, the "
+          "filter's width) is the one the relation is about. Every pairing, each alpha with "
+          "the error rule (segment SD / sqrt(M), M - 1 degrees of freedom), D_lsq with "
+          "Student's t for its fit's bins - 2, D_mle asymptotic:")
+        w("")
+        w("| alpha | D | alpha + D | against -3 at 95 % |")
+        w("|---|---|---|---|")
+        for r in claims.alpha_plus_d_rows(ps[0]):
+            w(tables.row([f"{r['alpha_label']}: {r['alpha']:.3f}", f"{r['D_label']}: "
+                          f"{r['D']:.3f}", pm(r["sum"], r["err"]),
+                          stats.verdict(r["sum"], r["err"], r["dof"], -3.0)]))
+        w("")
+    t2 = sorted((p for p in points if p["setup"] == dem and float(p["T"]) == 2 and p["summary"]
+                 and p["summary"].get("switching")), key=lambda p: (float(p["H"]), str(p["seed"])))
+    if t2:
+        w("D of the waiting times at every T = 2 point (reference DEM; the paper: D = -2 at "
+          "H = 40):")
+        w("")
+        w("| H | seed | M | D_mle | tau_min | tail | KS p | D_lsq |")
+        w("|---|---|---|---|---|---|---|---|")
+        for p in t2:
+            sw = p["summary"]["switching"]
+            w(tables.row([fnum(p["H"]), p["seed"], p["M"], pm(sw.get("D_mle"),
+                          sw.get("D_mle_stderr")), fmt_num(sw.get("tau_min_mle"), 1),
+                          sw.get("n_tail_mle"), fmt_num(sw.get("D_mle_ks_p_value"), 3),
+                          pm(sw.get("D_lsq"), sw.get("D_lsq_stderr"))]))
+        w("")
 
 
 def main(argv):
@@ -319,12 +356,7 @@ def main(argv):
     w("")
     L.extend(tables.claims_table(claims.ENGINES, claims.claims(points, committed)))
     w("")
-    w("**alpha + D = -3.** With alpha_K over the paper's whole fit range the sum agrees with -3 "
-      "(least squares D) or nearly (MLE D), but that alpha_K is itself not the paper's -1 (the "
-      "alpha_K row above): the agreement comes from two deviations that cancel. With the "
-      "long-time alpha_K, the one that is close to -1 at T = 2, H = 20, the sums are about 4 σ "
-      "above -3.")
-    w("")
+    alpha_plus_d(w, points)
     lam = [p for p in done if p["engine"] == "lammps"]
     if lam:
         segs = ", ".join(f"M = {p['M']} at T = {float(p['T']):g}" for p in lam)
@@ -418,9 +450,10 @@ def main(argv):
     # ---- alpha of x_top in parts of the fit range (the H dependence)
     w("## The shape of S(f) over the fit range")
     w("")
-    w("alpha fitted on the lower and the upper part of the fit range separately "
-      "(least squares on every frequency, as the main fit; ± the least-squares standard error, "
-      "which is what the parts in this page carry), for the points at T = 2, with "
+    w("alpha fitted on the parts of the fit range separately by sandpile-analyze (least "
+      "squares on every frequency of the part, as the main fit; ± the error rule of alpha, "
+      "the SD of the single-segment fits / sqrt(M), as every fit on this page), for the "
+      "points at T = 2, with "
       "the height of the top, the spread of x_top and the fraction of consecutive samples "
       "(1 time unit apart) whose x_top differ by more than 2 diameters:")
     w("")

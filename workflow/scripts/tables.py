@@ -121,11 +121,12 @@ def parts_table(points):
     lines = header(["point", "5/T_s..0.01", "0.01..0.05", "0.05..1/(2T)", "whole range",
                     "y_top", "x_top sd", "jumps of x_top > 2 d"])
     for p in points:
-        if not pts.have(p, "spectrum_x_top.tsv") or float(p["T"]) != 2:
+        if not p["summary"] or float(p["T"]) != 2:
             continue
-        fits = [pts.slope_over(p, part) for part in ("long", "middle", "short", "whole")]
+        fits = [pts.slope_over(p, part) or (None, None, 0)
+                for part in ("long", "middle", "short", "whole")]
         obs = pts.observables(p) or {}
-        lines.append(row([f"`{p['pid']}`"] + [pm(b, e) for b, e in fits] + [
+        lines.append(row([f"`{p['pid']}`"] + [pm(b, e) for b, e, _ in fits] + [
             fmt_num(obs["y_top"]["mean"], 2) if "y_top" in obs else "",
             fmt_num(obs["x_top"]["sd"], 2) if "x_top" in obs else "",
             fmt_num(obs.get("x_top_jump_fraction"), 3) if obs else ""]))

@@ -270,23 +270,23 @@ class Points(unittest.TestCase):
         self.assertEqual(r["long"], (1.25e-4, 1 / 160))
         self.assertEqual(r["whole"], (1.25e-4, 1 / 160))
 
-    def test_slope_over_reads_the_spectrum_table(self):
-        with tempfile.TemporaryDirectory() as d:
-            with open(os.path.join(d, "spectrum_x_top.tsv"), "w") as f:
-                f.write("# f S\n")
-                for k in range(1, 2501):
-                    fk = k / 10000
-                    # f^-1 below 0.01, f^-0.5 above (continuous at 0.01)
-                    s = fk ** -1 if fk <= 0.01 else 10 * fk ** -0.5
-                    f.write(f"{fk:.10g}\t{s:.10g}\n")
-            p = {"summary": summary(-1.0, 0.1, 10), "dir": d, "T": 2.0, "Ts": 10000.0}
-            self.assertAlmostEqual(points.slope_over(p, "long")[0], -1.0, places=6)
-            self.assertAlmostEqual(points.slope_over(p, "short")[0], -0.5, places=6)
-            (lo, _), (hi, _) = points.parts_of(p)
-            self.assertAlmostEqual(lo, -1.0, places=6)
-            self.assertAlmostEqual(hi, -0.5, places=6)
-            self.assertIsNone(points.slope_over(p, "long", "K"))
-            self.assertIsNone(points.parts_of(dict(p, summary=None)))
+    def test_slope_over_reads_the_analysis_part_fits_with_the_error_rule(self):
+        s = summary(-1.2, 0.1, 10)
+        s["spectrum"]["x_top"]["long_times"] = {"alpha": -1.0, "alpha_segment_sd": 0.2}
+        s["spectrum"]["x_top"]["short_times"] = {"alpha": -0.5, "alpha_segment_sd": 0.4}
+        s["spectrum"]["x_top"]["middle_times"] = None
+        p = {"summary": s, "T": 2.0, "Ts": 10000.0}
+        lo = points.slope_over(p, "long")
+        self.assertEqual(lo[0], -1.0)
+        self.assertAlmostEqual(lo[1], 0.2 / math.sqrt(10))
+        self.assertEqual(lo[2], 9)
+        self.assertAlmostEqual(points.slope_over(p, "short")[1], 0.4 / math.sqrt(10))
+        self.assertEqual(points.slope_over(p, "whole"), points.alpha(p))
+        self.assertIsNone(points.slope_over(p, "middle"))
+        (a, _, _), (b, _, _) = points.parts_of(p)
+        self.assertEqual((a, b), (-1.0, -0.5))
+        self.assertIsNone(points.slope_over(p, "long", "K"))
+        self.assertIsNone(points.parts_of(dict(p, summary=None)))
 
 
 class Tables(unittest.TestCase):
