@@ -274,8 +274,10 @@ def claims(points, archives=None):
                 continue
             sw = ps[0]["summary"]["switching"]
             v, e = sw.get(key), sw.get(err_key)
+            # a least-squares D: Student's t for its fit's bins - 2 degrees of freedom
+            dof = max(1, (sw.get("D_lsq_bins") or 3) - 2) if key == "D_lsq" else stats.MANY
             cells.append((pm(v, e) + seed_note(ps),
-                          stats.verdict(v, e, stats.MANY, paper) if v is not None else "n/a"))
+                          stats.verdict(v, e, dof, paper) if v is not None else "n/a"))
         return cells
 
     cells = []
