@@ -32,6 +32,11 @@ groups:
   # segments of 10,000 each, T = 2, 5 and 20 at H = 20.
   - {name: width, engine: dem, coulomb: truncate, diameters: continuous,
      floor: [40, 80, 160, 240, 320], T: [2, 5, 20], H: [20], seeds: [1], segments: 4}
+  # The width effect in the other engine: the LAMMPS path at w = 40, T = 2, M = 4 (on
+  # lammps_ranks ranks), beside the reference DEM's w = 40 point, so that the steepening with
+  # the width is not a property of one engine.
+  - {name: width_lammps, engine: lammps, coulomb: truncate, diameters: classes,
+     floor: [40], T: [2], H: [20], seeds: [1], segments: 4}
   # The paper's conjecture, alpha -> -2 as T grows: T = 160 and 320 at H = 20 with segments of
   # T_s = 40,000, so that the fit range 5/T_s .. 1/(2T) spans 1.25e-4 .. 1.56e-3 at T = 320 (a
   # decade and more), 10 segments each. (They were first run to M = 4, whose 95 % intervals
