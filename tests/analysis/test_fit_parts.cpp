@@ -105,3 +105,43 @@ TEST(FitParts, PartsOutsideTheFitRangeAreAbsent)
   EXPECT_FALSE(r.middle_times_fit);
   EXPECT_FALSE(r.short_times_fit);
 }
+
+// A Lorentzian spectrum with its corner at 0.005: the fit above the corner starts at the fitted
+// f_c and is steeper than the fit over the whole range (the local slope runs from -1 at f_c to
+// -2); with T = 2 and the default range, the fit to the feed frequency ends below 1/T = 0.5
+// (the feed's line, here the Nyquist bin, left out) and above 1/(2T).
+TEST(FitParts, AboveTheCornerAndUpToTheFeedFrequency)
+{
+  const std::size_t M = 4, N = 4096;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> phase(0, 2 * pi);
+  std::vector<double> x;
+  for (std::size_t m = 0; m < M; ++m) {
+    std::vector<double> seg(N, 0);
+    for (std::size_t k = 1; k < N / 2; ++k) {
+      const double f = static_cast<double>(k) / static_cast<double>(N);
+      const double a = std::sqrt(1 / (1 + (f / 0.005) * (f / 0.005)));
+      const double p = phase(rng);
+      for (std::size_t i = 0; i < N; ++i)
+        seg[i] += a * std::cos(2 * pi * f * static_cast<double>(i) + p);
+    }
+    x.insert(x.end(), seg.begin(), seg.end());
+  }
+  AnalysisOptions o;
+  o.spectrum.segments = M;
+  SpectrumRequest q{"x_top", "synthetic", 1.0, N, 2.0};
+  q.lorentzian = true;
+  const SpectrumResult r = analyze_spectrum(x, q, o);
+  ASSERT_TRUE(r.lorentzian);
+  EXPECT_NEAR(r.lorentzian->corner_frequency, 0.005, 2e-4);
+  ASSERT_TRUE(r.above_corner_fit);
+  EXPECT_DOUBLE_EQ(r.above_corner_fit->f_min, r.lorentzian->corner_frequency);
+  EXPECT_LT(r.above_corner_fit->alpha, r.fit.alpha);
+  EXPECT_GT(r.above_corner_fit->alpha, -2.0);
+  EXPECT_LT(r.above_corner_fit->alpha, -1.8);
+  ASSERT_TRUE(r.to_feed_frequency_fit);
+  EXPECT_DOUBLE_EQ(r.fit.f_max, 0.25);
+  EXPECT_GT(r.to_feed_frequency_fit->f_max, 0.25);
+  EXPECT_LT(r.to_feed_frequency_fit->f_max, 0.5);
+  EXPECT_DOUBLE_EQ(r.to_feed_frequency_fit->f_min, r.fit.f_min);
+}

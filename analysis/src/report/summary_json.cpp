@@ -58,6 +58,8 @@ nlohmann::json spectrum_json(const SpectrumResult &r, const AnalysisOptions &opt
   j["long_times"] = part(r.long_times_fit);
   j["middle_times"] = part(r.middle_times_fit);
   j["short_times"] = part(r.short_times_fit);
+  j["above_corner"] = part(r.above_corner_fit);
+  j["to_feed_frequency"] = part(r.to_feed_frequency_fit);
   if (r.log_binned_fit) {
     j["log_binned"] = {{"alpha", number_or_null(r.log_binned_fit->alpha)},
                        {"alpha_stderr", number_or_null(r.log_binned_fit->alpha_stderr)},

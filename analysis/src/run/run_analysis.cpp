@@ -212,8 +212,18 @@ SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequ
       // Too few bins in a narrow range: the raw fit stands alone, the summary says so.
     }
   }
-  if (request.lorentzian)
+  if (request.lorentzian) {
     r.lorentzian = fit_lorentzian(r.spectrum, options.lorentz_f_min, options.lorentz_f_max, what);
+    // where the paper's range holds the Lorentzian's corner: the power law above it alone
+    if (!r.lorentzian->corner_at_range_edge)
+      r.above_corner_fit = part(std::max(r.fit.f_min, r.lorentzian->corner_frequency), r.fit.f_max);
+  }
+  // the paper's range stretched up to the feed frequency 1/T, the feed's own line at 1/T left
+  // out (the hold between landings, sinc^2(pi f T), bends S(f) between 1/(2T) and 1/T)
+  if (request.feed_interval && !(options.f_max > 0)) {
+    const double to = std::min((1 - 1e-9) / *request.feed_interval, r.spectrum.frequency.back());
+    if (to > r.fit.f_max) r.to_feed_frequency_fit = part(r.fit.f_min, to);
+  }
   return r;
 }
 

@@ -69,6 +69,10 @@ struct SpectrumResult {
   // the fit over the parts of the fit range (AnalysisOptions::long_times_f_max): absent where a
   // part holds fewer than 3 frequencies
   std::optional<SpectrumFit> long_times_fit, middle_times_fit, short_times_fit;
+  // the fit from the Lorentzian's corner f_c up to f_max (with a Lorentzian whose corner is
+  // inside its search range), and the fit from f_min up to the feed frequency 1/T, its line at
+  // 1/T left out (with T and the default f_max)
+  std::optional<SpectrumFit> above_corner_fit, to_feed_frequency_fit;
   std::optional<LorentzianFit> lorentzian;
 };
 
