@@ -118,6 +118,89 @@ def conjecture_verdict(w, large, context, big):
     w("")
 
 
+def local_exponents(w, results, img, rel):
+    """Part A, how far its verdict goes: the local exponent of S(f) of x_top against f T at every
+    T (w = 80, H = 20, seed 1, each T's longest run), and alpha over the paper's range beside
+    the analysis' fits above the Lorentzian's corner and up to the feed frequency; whether the
+    T = 320 run is steady (n_pile and y_top per tenth)."""
+    best = {}
+    for path in glob.glob(os.path.join(results, "dem_truncate_continuous", "T*_H20_s1_M*",
+                                       "summary.json")):
+        d = os.path.dirname(path)
+        with open(path) as f:
+            s = json.load(f)
+        M = int(os.path.basename(d).split("_M")[1].split("_")[0])
+        if s["T"] not in best or M > best[s["T"]][0]:
+            best[s["T"]] = (M, d, s)
+    if not best:
+        return
+    curves = [(T, pts.read_tsv(os.path.join(d, "spectrum_x_top.tsv")))
+              for T, (_, d, _) in best.items()
+              if os.path.exists(os.path.join(d, "spectrum_x_top.tsv"))]
+    fig = figures.figure_local_exponent(curves, os.path.join(img, "local_exponent.png"), img)
+    w("**How far the verdict goes.** The local exponent of S(f) of x_top at every T (w = 80, "
+      "H = 20), against f T, with the local exponent of the hold between landings (a top that "
+      "changes only when a disc lands is a sampled-and-held series: its spectrum carries "
+      "sinc^2(pi f T), which falls to 0.41 at f = 1/(2T), the paper's fit range's end, and to 0 "
+      "at 1/T):")
+    w("")
+    w(f"![local exponent against f T]({rel(fig)})")
+    w("")
+    w("| T | alpha, 5/T_s..1/(2T) (the paper's) | corner f_c | alpha, f_c..1/(2T) | "
+      "alpha, 5/T_s..1/T (the line at 1/T left out) |")
+    w("|---|---|---|---|---|")
+    for T in sorted(best):
+        M, d, s = best[T]
+        x = s["spectrum"]["x_top"]
+        al, err, _ = pts.alpha_of(x)
+        cells = [fnum(T), pm(al, err)]
+        lor = x.get("lorentzian")
+        cells.append(f"{lor['f_c']:.3g}" if lor and not lor["f_c_at_search_edge"] else "edge")
+        for key in ("above_corner", "to_feed_frequency"):
+            fit = x.get(key)
+            if fit and fit["alpha"] is not None:
+                e, _ = stats.segment_error(fit["alpha_segment_sd"], x["segments"])
+                cells.append(f"{pm(fit['alpha'], e)} ({fit['fit_fmin']:.3g}..{fit['fit_fmax']:.3g})")
+            else:
+                cells.append("n/a")
+        w(tables.row(cells))
+    w("")
+    big = []
+    for T in sorted(best):
+        if T < 160:
+            continue
+        M, d, s = best[T]
+        x = s["spectrum"]["x_top"]
+        for key, label in (("above_corner", "above f_c"), ("to_feed_frequency", "up to 1/T")):
+            fit = x.get(key)
+            if fit and fit["alpha"] is not None:
+                e, dof = stats.segment_error(fit["alpha_segment_sd"], x["segments"])
+                v = stats.conjecture_verdict(fit["alpha"], e, dof, -2.0, PLATEAU).split(" (")[0]
+                big.append(f"T = {fnum(T)} {label}: {pm(fit['alpha'], e)}, {v}")
+    w("With the paper's fit definition (5/T_s..1/(2T)) there is no approach to -2 up to "
+      "T = 320 (the verdict above). The other ranges, judged against -2 and the plateau by the "
+      "same rule: " + ("; ".join(big) if big else "none at T >= 160") + ". The local exponents "
+      "between f_c and 1/(2T) scatter about the plateau's value at every T from 20 on; beyond 1/(2T) they "
+      "fall with the hold. So the verdict is \"no approach to -2 up to T = 320 with the paper's "
+      "fit definition\", and with the corner's or the feed frequency's range it does not "
+      "change sign.")
+    w("")
+    M, d, s = best[max(best)]
+    obs = os.path.join(d, "observables.json")
+    if os.path.exists(obs):
+        with open(obs) as f:
+            o = json.load(f)
+        n, y = o["n_pile"]["tenths"], o["y_top"]["tenths"]
+        w(f"**Is the T = {fnum(max(best))} run steady?** Its pile per tenth of the record: "
+          f"n_pile {min(n):.0f}..{max(n):.0f} (first tenth {n[0]:.0f}, last {n[-1]:.0f}), y_top "
+          f"{min(y):.2f}..{max(y):.2f}: no drift in mass or height. x_top's mean over the run "
+          f"is {o['x_top']['mean']:.2f} (sd {o['x_top']['sd']:.2f}): over "
+          f"{s['spectrum']['x_top']['samples_used'] / max(best):.0f} fed discs the top's "
+          "slowest wandering is not averaged out, which is what the lowest frequencies of its "
+          "spectrum carry and why their segment errors are large.")
+        w("")
+
+
 def fluid_limit(w, fluid):
     """The points whose pile is never quiet at any threshold share T_c/T_a -> 0: if alpha is a
     function of T_c/T_a alone, they share one alpha. A constant through them (stats.constancy,
@@ -320,6 +403,7 @@ def main(argv):
         w(f"![alpha against T]({rel(fig)})")
         w("")
     conjecture_verdict(w, large, context, longest_per_T(large))
+    local_exponents(w, a.results, img, rel)
 
     # ---- B: the floor width and the avalanche time scales
     w("## B. What sets alpha: the floor width and the avalanche time scales")

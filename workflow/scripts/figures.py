@@ -345,3 +345,52 @@ set ylabel 'alpha'; set key top right
 plot {', '.join(series)}, {', '.join(labels)}, {curve} w l lw 2 lc rgb '#444444' t 'fit'""",
             out)
     return out
+
+
+def local_exponents(rows, per_decade=10, half_window=0.3):
+    """The local exponent d ln S / d ln f of a spectrum table (f, S rows, every frequency): ln S
+    averaged over log bins (PER_DECADE a decade), then the least-squares slope of those bins
+    within +- HALF_WINDOW decades of each; returns (f, slope) pairs. A figure's smoothing, not
+    a reported number."""
+    bins = {}
+    for f, s in rows:
+        if f > 0 and s > 0:
+            bins.setdefault(math.floor(math.log10(f) * per_decade), []).append(
+                (math.log(f), math.log(s)))
+    pts_ = sorted((sum(x for x, _ in b) / len(b), sum(y for _, y in b) / len(b))
+                  for b in bins.values())
+    out = []
+    w = half_window * math.log(10)
+    for x0, _ in pts_:
+        near = [(x, y) for x, y in pts_ if abs(x - x0) <= w + 1e-12]
+        if len(near) < 3:
+            continue
+        mx = sum(x for x, _ in near) / len(near)
+        my = sum(y for _, y in near) / len(near)
+        sxx = sum((x - mx) ** 2 for x, _ in near)
+        out.append((math.exp(x0), sum((x - mx) * (y - my) for x, y in near) / sxx))
+    return out
+
+
+def figure_local_exponent(curves, out, data_dir):
+    """The local exponent of S(f) of x_top against f T, one curve per T (CURVES: (T, rows of
+    the spectrum table)), with the local exponent of the hold between landings, sinc^2(pi f T),
+    2 (pi f T cot(pi f T) - 1), dashed: what a top held constant between feeds alone would add."""
+    series = []
+    for k, (T, rows) in enumerate(sorted(curves)):
+        le = [(f * T, s) for f, s in local_exponents(rows) if f * T <= 0.95]
+        if not le:
+            continue
+        path = os.path.join(data_dir, f"local_exponent_T{fnum(T)}.dat")
+        write_data(path, le)
+        series.append(f"'{path}' u 1:2 w l lw 2 lc palette frac {k / max(1, len(curves) - 1):.3f} "
+                      f"t 'T = {fnum(T)}'")
+    gnuplot(f"""
+set title 'local exponent d ln S / d ln f of the top position against f T (dashed: the hold, sinc^2(pi f T))' noenhanced
+set logscale x; set grid; set xrange [1e-3:1]; set yrange [-4:0.5]
+set xlabel 'f T'; set ylabel 'd ln S / d ln f'; set key outside right
+set palette defined (0 '#1f4e9c', 0.5 '#2ca02c', 1 '#b5371f'); unset colorbox
+set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 3 lc rgb 'gray'
+plot {', '.join(series)}, 2*(pi*x/tan(pi*x) - 1) w l dt 2 lw 2 lc rgb 'black' t 'the hold'""",
+            out, width=1000, height=620)
+    return out
