@@ -26,10 +26,12 @@ namespace {
 // disc 11 on top of it (the top), disc 12 resting on the floor at x = 1.5, disc 13 falling
 // (touching nothing, highest). Columns deliberately out of order, with z, vz, fx extra, and
 // `diameter` instead of radius.
+// With a time, ITEM: TIME comes before ITEM: TIMESTEP, as LAMMPS writes it.
 std::string snapshot(long step, double vx10, bool with_time = false, double time = 0)
 {
-  std::string s = "ITEM: TIMESTEP\n" + std::to_string(step) + "\n";
+  std::string s;
   if (with_time) s += "ITEM: TIME\n" + std::to_string(time) + "\n";
+  s += "ITEM: TIMESTEP\n" + std::to_string(step) + "\n";
   s += "ITEM: NUMBER OF ATOMS\n8\nITEM: BOX BOUNDS pp fm pp\n-40 40\n-5 100\n-0.5 0.5\n"
        "ITEM: ATOMS type id x z y vx vy vz fx omegaz mass diameter\n"
        "1 1 -1.5 0 0 0 0 0 0 0 1 1\n"
@@ -168,6 +170,63 @@ TEST(Dump, EverySnapshotKeepsTheTypeAndIdOfEachDisc)
   EXPECT_EQ(snap.discs.id, (std::vector<long>{7, 3}));
   EXPECT_EQ(snap.discs.fixed, (std::vector<char>{0, 1}));
   EXPECT_FALSE(reader.next(snap));
+}
+
+// LAMMPS's order (dump_custom.cpp, header_item): ITEM: UNITS once, at the file's first snapshot,
+// then ITEM: TIME, then ITEM: TIMESTEP. The dumps of the real lmp are read in
+// tests/plugin/test_dump_header.cpp; here the same order by hand, and the orders LAMMPS never
+// writes.
+TEST(Dump, UnitsAndTimeComeBeforeTheTimestepAsLammpsWritesThem)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/a.dump";
+  write_text(p, "ITEM: UNITS\nlj\n" + snapshot(100, 0.1, true, 0.25) +
+                    snapshot(200, -0.2, true, 0.5) + snapshot(300, 0.3));
+  DumpReader reader(p);
+  DumpSnapshot snap;
+  ASSERT_TRUE(reader.next(snap));
+  EXPECT_EQ(snap.timestep, 100);
+  EXPECT_TRUE(snap.has_time);
+  EXPECT_EQ(snap.time, 0.25);
+  EXPECT_EQ(snap.discs.vx[4], 0.1);
+  ASSERT_TRUE(reader.next(snap));
+  EXPECT_EQ(snap.timestep, 200);
+  EXPECT_EQ(snap.time, 0.5);
+  EXPECT_EQ(snap.discs.vx[4], -0.2);
+  ASSERT_TRUE(reader.next(snap));
+  EXPECT_EQ(snap.timestep, 300);
+  EXPECT_FALSE(snap.has_time);
+  EXPECT_FALSE(reader.next(snap));
+  // recompute takes the times from ITEM: TIME, not timestep x dt
+  const RecomputedSeries r = recompute_from_dumps({p}, RecomputeOptions{});
+  const std::vector<double> &t = r.top.column("time");
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0], 0.25);
+  EXPECT_EQ(t[1], 0.5);
+  EXPECT_DOUBLE_EQ(t[2], 300 * 1e-3);
+
+  // TIME or UNITS after TIMESTEP: an error that says where LAMMPS writes them.
+  const std::string late = "ITEM: TIMESTEP\n100\nITEM: TIME\n0.1\n" +
+                           snapshot(0, 0.0).substr(std::string("ITEM: TIMESTEP\n0\n").size());
+  write_text(p, late);
+  expect_dump_error([&] { DumpReader(p).next(snap); },
+                    {p + ":3:", "'ITEM: TIME' after ITEM: TIMESTEP", "before it"});
+  write_text(p, "ITEM: TIMESTEP\n100\nITEM: UNITS\nlj\n");
+  expect_dump_error([&] { DumpReader(p).next(snap); }, {p + ":3:", "'ITEM: UNITS' after"});
+  // UNITS after TIME, or a file that ends after the time
+  write_text(p, "ITEM: TIME\n0.1\nITEM: UNITS\nlj\n" + snapshot(0, 0.0));
+  expect_dump_error([&] { DumpReader(p).next(snap); }, {p + ":3:", "expected 'ITEM: TIMESTEP'"});
+  write_text(p, "ITEM: UNITS\nlj\nITEM: TIME\n0.1\n");
+  expect_dump_error([&] { DumpReader(p).next(snap); },
+                    {p + ":4:", "file ends where ITEM: TIMESTEP"});
+  write_text(p, "ITEM: TIME\nsoon\n" + snapshot(0, 0.0));
+  expect_dump_error([&] { DumpReader(p).next(snap); }, {p + ":2:", "'soon' is not a number"});
+  // dump_modify header no: atom lines alone
+  std::string atoms = snapshot(0, 0.0);
+  atoms = atoms.substr(atoms.find("1 1 -1.5"));
+  write_text(p, atoms);
+  expect_dump_error([&] { DumpReader(p).next(snap); },
+                    {p + ":1:", "expected 'ITEM: TIMESTEP'", "dump_modify header no"});
 }
 
 TEST(Dump, BadInputsNameFileLineAndProblem)

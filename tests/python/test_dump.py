@@ -14,12 +14,14 @@ from conftest import run_cli
 
 
 def write_dump(path, snapshots):
-    """snapshots: (timestep, time or None, dict of columns id type x y vx vy omegaz radius)."""
+    """snapshots: (timestep, time or None, dict of columns id type x y vx vy omegaz radius),
+    in LAMMPS's order: ITEM: UNITS at the first snapshot, ITEM: TIME before ITEM: TIMESTEP."""
     with open(path, "w") as f:
+        f.write("ITEM: UNITS\nlj\n")
         for step, time, c in snapshots:
-            f.write(f"ITEM: TIMESTEP\n{step}\n")
             if time is not None:
                 f.write(f"ITEM: TIME\n{time!r}\n")
+            f.write(f"ITEM: TIMESTEP\n{step}\n")
             f.write(f"ITEM: NUMBER OF ATOMS\n{len(c['id'])}\n")
             f.write("ITEM: BOX BOUNDS mm mm pp\n-40 40\n-1 40\n-0.5 0.5\n")
             f.write("ITEM: ATOMS id type x y vx vy omegaz radius\n")

@@ -42,6 +42,16 @@ inline bool is_blank(char c)
   return c == ' ' || c == '\t' || c == '\r';
 }
 
+// The line is the item `item` and nothing else but trailing blanks ("ITEM: TIME" is not
+// "ITEM: TIMESTEP").
+bool is_item(std::string_view line, std::string_view item)
+{
+  if (line.substr(0, item.size()) != item) return false;
+  for (const char c : line.substr(item.size()))
+    if (!is_blank(c)) return false;
+  return true;
+}
+
 } // namespace
 
 // Significant digits of a number as written ("17.1234" 6, "0.00125" 3, "1.5e-3" 2): the
@@ -105,22 +115,16 @@ struct DumpReader::Impl {
   }
 
   // The lines of a snapshot's header after ITEM: TIMESTEP, up to ITEM: ATOMS (left in `line`):
-  // ITEM: TIME into snap, the box bounds into box; returns NUMBER OF ATOMS.
-  long read_header(DumpSnapshot &snap, std::string_view &line, double box[3][2])
+  // the box bounds into box; returns NUMBER OF ATOMS.
+  long read_header(std::string_view &line, double box[3][2])
   {
     auto starts = [](std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; };
     long natoms = -1;
     while (true) {
       require_line(line, "an ITEM: line");
-      if (starts(line, "ITEM: TIME")) {
-        require_line(line, "the time");
-        std::string_view t = line;
-        while (!t.empty() && is_blank(t.back())) t.remove_suffix(1);
-        while (!t.empty() && is_blank(t.front())) t.remove_prefix(1);
-        snap.time = parse_double(t.data(), t.data() + t.size(), "TIME");
-        snap.has_time = true;
-      } else if (starts(line, "ITEM: UNITS")) {
-        require_line(line, "the units");
+      if (is_item(line, "ITEM: TIME") || is_item(line, "ITEM: UNITS")) {
+        fail("'" + quoted_input(line) +
+             "' after ITEM: TIMESTEP: LAMMPS writes ITEM: UNITS and ITEM: TIME before it");
       } else if (starts(line, "ITEM: NUMBER OF ATOMS")) {
         require_line(line, "the number of atoms");
         natoms = parse_long(line, "number of atoms");
@@ -260,16 +264,36 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
     if (!d.next_line(line)) return false;
   } while (line.find_first_not_of(" \t\r") == std::string_view::npos);
 
-  auto starts = [](std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; };
-  if (!starts(line, "ITEM: TIMESTEP"))
-    d.fail("expected 'ITEM: TIMESTEP' at the start of a snapshot, found '" + quoted_input(line) +
-           "'");
+  // LAMMPS's order (header_item of dump_custom.cpp and dump_atom.cpp): ITEM: UNITS (dump_modify
+  // units yes: the first snapshot of a file only), ITEM: TIME (dump_modify time yes: every
+  // snapshot), then ITEM: TIMESTEP.
+  snap.has_time = false;
+  if (is_item(line, "ITEM: UNITS")) {
+    d.require_line(line, "the units");
+    d.require_line(line, "ITEM: TIME or ITEM: TIMESTEP");
+  }
+  if (is_item(line, "ITEM: TIME")) {
+    d.require_line(line, "the time");
+    std::string_view t = line;
+    while (!t.empty() && is_blank(t.back())) t.remove_suffix(1);
+    while (!t.empty() && is_blank(t.front())) t.remove_prefix(1);
+    snap.time = d.parse_double(t.data(), t.data() + t.size(), "TIME");
+    snap.has_time = true;
+    d.require_line(line, "ITEM: TIMESTEP");
+  }
+  if (!is_item(line, "ITEM: TIMESTEP")) {
+    std::string problem =
+        "expected 'ITEM: TIMESTEP' at the start of a snapshot, found '" + quoted_input(line) + "'";
+    if (line.substr(0, 5) != "ITEM:")
+      problem += " (not a dump's header line: a dump written with dump_modify header no has "
+                 "none and cannot be read)";
+    d.fail(problem);
+  }
   d.require_line(line, "the timestep");
   snap.timestep = d.parse_long(line, "timestep");
-  snap.has_time = false;
 
   double box[3][2] = {{0, 0}, {0, 0}, {0, 0}};
-  const long natoms = d.read_header(snap, line, box);
+  const long natoms = d.read_header(line, box);
   if (natoms < 0) d.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS");
 
   const AtomColumns columns = d.atom_columns(line);

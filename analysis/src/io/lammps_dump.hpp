@@ -2,8 +2,10 @@
 // io/dump_sequence.hpp, the recomputation of the pile observables from them
 // io/dump_recompute.hpp).
 //
-// Each snapshot: ITEM: TIMESTEP, [ITEM: TIME, ITEM: UNITS,] ITEM: NUMBER OF ATOMS, ITEM: BOX
-// BOUNDS (3 lines), ITEM: ATOMS <columns>, then one line per atom. Columns are found by name
+// Each snapshot, in the order LAMMPS writes it (header_item of its dump_custom.cpp and
+// dump_atom.cpp): [ITEM: UNITS (dump_modify units yes; the file's first snapshot),] [ITEM: TIME
+// (dump_modify time yes),] ITEM: TIMESTEP, ITEM: NUMBER OF ATOMS, ITEM: BOX BOUNDS (3 lines),
+// ITEM: ATOMS <columns>, then one line per atom. Columns are found by name
 // from the ITEM: ATOMS header: id, type, x (or xu, or scaled xs/xsu), y (yu, ys, ysu), vx, vy,
 // omegaz, radius or diameter, and mass (optional: if absent m = (2 r)^2, the project's rho0 =
 // 4/pi). Other columns are skipped. Floor discs are those of `floor_type` (default 1); the
