@@ -102,6 +102,8 @@ else()
       -DPKG_GRANULAR=ON
       # dump image (PNG, JPEG) and dump movie (through the ffmpeg executable)
       -DWITH_JPEG=ON -DWITH_PNG=ON -DWITH_FFMPEG=ON -DWITH_GZIP=ON
+      # dump custom/gz and dump atom/gz (zlib), which the analysis' dump reader reads
+      -DPKG_COMPRESS=ON
       -DCMAKE_SKIP_BUILD_RPATH=OFF
     BUILD_BYPRODUCTS ${_lmp_exe}
     LOG_CONFIGURE ON
