@@ -14,7 +14,8 @@ add_executable(test_plugin
   test_restart.cpp
   test_errors.cpp
   test_input.cpp
-  test_image.cpp)
+  test_image.cpp
+  test_dump_header.cpp)
 # sandpile::rules (header-only): the series' column schema the LAMMPS input's files must follow
 target_link_libraries(test_plugin PRIVATE sandpile::series sandpile::dump sandpile::rules GTest::gtest_main
                                           PNG::PNG)

@@ -11,6 +11,12 @@ if(_sandpile_pytest_missing)
                       "-DSANDPILE_PYTHON=OFF")
 endif()
 
+# The lmp of the build (test_dump.py reads the dumps it writes), when the build has LAMMPS.
+set(_lmp "")
+if(SANDPILE_WITH_LAMMPS AND SANDPILE_LMP)
+  set(_lmp ";SANDPILE_LMP=${SANDPILE_LMP};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
 # pytest makes each file's --basetemp afresh (its parent must exist).
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 foreach(name Series Dump Analysis Errors Install)
@@ -23,7 +29,7 @@ foreach(name Series Dump Analysis Errors Install)
     ENVIRONMENT "PYTHONPATH=${SANDPILE_PYTHON_PATH};PYTHONDONTWRITEBYTECODE=1;\
 SANDPILE_ANALYZE=$<TARGET_FILE:sandpile-analyze>;SANDPILE_DEM=$<TARGET_FILE:sandpile-dem>;\
 SANDPILE_CMAKE=${CMAKE_COMMAND};SANDPILE_BUILD_DIR=${CMAKE_BINARY_DIR};\
-SANDPILE_PYTHON_INSTALL_DIR=${SANDPILE_PYTHON_INSTALL_DIR}")
+SANDPILE_PYTHON_INSTALL_DIR=${SANDPILE_PYTHON_INSTALL_DIR}${_lmp}")
 endforeach()
 
 # The tests compare the module with the programs of the same build, down to the commit in

@@ -1,10 +1,12 @@
 """Dumps and the pile rule from Python: DumpReader's arrays are the file's numbers (plain and
-gzipped), measure_pile on a snapshot or on arrays gives what `sandpile-analyze recompute`
+gzipped; the dumps the build's lmp writes with units, time and sorted IDs too), measure_pile on a snapshot or on arrays gives what `sandpile-analyze recompute`
 writes for the same dump (a reference-DEM run's), and a hand-made pile gives the observables
 SPEC section 2 defines."""
 
 import gzip
+import os
 import shutil
+import subprocess
 
 import numpy as np
 import pytest
@@ -74,6 +76,82 @@ def test_reader_gives_the_file_numbers(tmp_path):
     np.testing.assert_array_equal(again[1].y, pile["y"])
     # floor discs by another type
     assert not list(sandpile.DumpReader(path, floor_type=2))[0].fixed[0]
+
+
+LMP_INPUT = """units lj
+dimension 2
+atom_style sphere
+atom_modify map array
+comm_modify vel yes
+boundary m m p
+region box block -20 20 -3 20 -0.5 0.5
+create_box 2 box
+variable i loop 30
+label floor
+create_atoms 1 single $(-15.5+v_i) 0.0 0.0
+next i
+jump SELF floor
+variable j loop 20
+label discs
+create_atoms 2 single $(-10.0+v_j*1.003) $(2.0+0.017*v_j) 0.0
+next j
+jump SELF discs
+set type 1 diameter 1.0
+set type 2 diameter 0.9
+group mobile type 2
+velocity mobile create 0.5 4711 loop geom rot no
+timestep 0.001
+pair_style granular
+pair_coeff * * hooke 5000.0 100.0 tangential linear_history 1000.0 0.0 0.5 damping mass_velocity
+fix move mobile nve/sphere disc
+fix down mobile gravity 1.0 vector 0 -1 0
+fix plane all enforce2d
+dump ref all custom 100 ref.dump id type x y vx vy omegaz radius
+dump_modify ref format float %.17g
+dump ut all custom 100 ut.dump id type x y vx vy omegaz radius
+dump_modify ut format float %.17g units yes time yes sort id
+dump gz all custom/gz 100 ut.dump.gz id type x y vx vy omegaz radius
+dump_modify gz format float %.17g units yes time yes sort id
+run 200
+"""
+
+
+def test_reader_reads_the_dumps_lmp_writes(analyze_cli, tmp_path):
+    """LAMMPS writes ITEM: UNITS (first snapshot) and ITEM: TIME before ITEM: TIMESTEP
+    (dump_modify units yes time yes); sort id reorders the atom lines; custom/gz is zlib."""
+    lmp = os.environ.get("SANDPILE_LMP")
+    if not lmp:
+        pytest.skip("the build has no LAMMPS (SANDPILE_WITH_LAMMPS=OFF): no lmp to write dumps")
+    (tmp_path / "in.lmp").write_text(LMP_INPUT)
+    p = subprocess.run([lmp, "-in", "in.lmp", "-log", "none"], capture_output=True, text=True,
+                       cwd=tmp_path)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert (tmp_path / "ut.dump").read_text().startswith(
+        "ITEM: UNITS\nlj\nITEM: TIME\n0\nITEM: TIMESTEP\n0\n")
+    ref = list(sandpile.DumpReader(tmp_path / "ref.dump"))
+    assert [s.timestep for s in ref] == [0, 100, 200] and not any(s.has_time for s in ref)
+    for name in ("ut.dump", "ut.dump.gz"):
+        snaps = list(sandpile.DumpReader(tmp_path / name))
+        assert [s.timestep for s in snaps] == [0, 100, 200], name
+        assert all(s.has_time for s in snaps), name
+        np.testing.assert_allclose([s.time for s in snaps], [0.0, 0.1, 0.2], rtol=0, atol=1e-15)
+        for s, r in zip(snaps, ref):
+            assert list(s.id) == sorted(r.id), name
+            order = np.argsort(r.id)
+            for field in ("x", "y", "vx", "vy", "omega", "radius", "mass", "type"):
+                np.testing.assert_array_equal(getattr(s, field), getattr(r, field)[order],
+                                              err_msg=f"{name} {field}")
+    assert not np.array_equal(ref[2].y, ref[0].y)
+    # sandpile-analyze recompute: the same series from both, the times from ITEM: TIME
+    series = {}
+    for name in ("ref.dump", "ut.dump"):
+        prefix = str(tmp_path / ("series-" + name))
+        status, _, err = run_cli(analyze_cli, "recompute", tmp_path / name, "--prefix", prefix)
+        assert status == 0, err
+        series[name] = sandpile.read_series(prefix + ".top.txt")
+    for column in ("x_top", "y_top", "n_pile", "top_id"):
+        np.testing.assert_array_equal(series["ut.dump"][column], series["ref.dump"][column])
+    np.testing.assert_allclose(series["ut.dump"]["time"], [0.0, 0.1, 0.2], rtol=0, atol=1e-15)
 
 
 def test_measure_pile_of_a_small_pile_by_hand(tmp_path):
