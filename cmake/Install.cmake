@@ -13,7 +13,8 @@
 # HDF5, and the file helpers of sandpile/io/), sandpile::pile (the pile observables of a
 # snapshot) and sandpile::rules (the header-only pile rule, disc, number format and column
 # schemas), with the public headers of libsandpile/include. The libraries are static and
-# position independent; HDF5 is found again by the package (a link dependency of the series).
+# position independent; HDF5 is found again by the package (a link dependency of the series),
+# through pkg-config, so that a consumer needs no C compiler (cmake/sandpileConfig.cmake.in).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

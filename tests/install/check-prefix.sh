@@ -9,8 +9,9 @@
 #     analyze() gives summary.json's alpha;
 #   - PREFIX/bin/lmp runs PREFIX/share/sandpile/inputs/sandpile.in, the plugin found through
 #     SANDPILE_PLUGIN / LAMMPS_PLUGIN_PATH in PREFIX (LAMMPS=1);
-#   - tests/install/consumer, configured with only PREFIX on CMAKE_PREFIX_PATH,
-#     find_package(sandpile), links sandpile::sandpile and reads the DEM's HDF5 series.
+#   - tests/install/consumer, a project of C++ alone (no C compiler enabled) configured with only
+#     PREFIX on CMAKE_PREFIX_PATH, find_package(sandpile), links sandpile::sandpile and reads the
+#     DEM's HDF5 series.
 set -euo pipefail
 prefix=$(cd "$1" && pwd -P)
 work=$2
@@ -133,6 +134,9 @@ run cmake -S "$source_dir/tests/install/consumer" -B "$work/consumer" -DCMAKE_BU
   fail "consumer configure: $(tail -20 consumer.log)"
 grep -q "sandpile_DIR:PATH=$prefix/" consumer/CMakeCache.txt ||
   fail "find_package(sandpile) did not find the prefix's: $(grep sandpile_DIR consumer/CMakeCache.txt)"
+if grep -q '^CMAKE_C_COMPILER:' consumer/CMakeCache.txt; then
+  fail "the consumer, a project of C++ alone, has a C compiler configured: $(grep '^CMAKE_C_COMPILER:' consumer/CMakeCache.txt)"
+fi
 run cmake --build "$work/consumer" -j1 >>consumer.log 2>&1 || fail "consumer build: $(tail -20 consumer.log)"
 out=$(run "$work/consumer/series-rows" "$work/dem.top.h5") || fail "series-rows: $out"
 last=$(grep -v '^#' dem.top.txt | tail -1 | awk '{print $4}')

@@ -1,7 +1,8 @@
 # A project of its own that uses an installed libsandpile (tests/install/check-prefix.sh builds
 # it with only the prefix on CMAKE_PREFIX_PATH).
 cmake_minimum_required(VERSION 3.16)
-project(sandpile_consumer LANGUAGES C CXX)
+# C++ alone: find_package(sandpile) must not need a C compiler (HDF5 comes through pkg-config).
+project(sandpile_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
