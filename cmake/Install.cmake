@@ -1,13 +1,17 @@
 # cmake --install <build> --prefix P (README.md, "Install"):
 #   P/bin/sandpile-dem, P/bin/sandpile-analyze          the two programs (no run path)
-#   P/bin/lmp                                           with LAMMPS: the lmp with the plugin
+#   P/bin/sandpile-lmp                                  with LAMMPS: the lmp with the plugin (a
+#                                                       name of its own: Debian's lammps package
+#                                                       owns /usr/bin/lmp)
 #   P/lib/lammps-plugins/sandpileplugin.so              the plugin
-#   P/lib/sandpile/lammps/{lmp,liblammps.so*}           the LAMMPS bin/lmp runs (run path $ORIGIN)
+#   P/lib/sandpile/lammps/{lmp,liblammps.so*}           the LAMMPS bin/sandpile-lmp runs (run path
+#                                                       $ORIGIN)
 #   P/share/sandpile/inputs/*.in                        the LAMMPS inputs
 #   P/<SANDPILE_PYTHON_INSTALL_DIR>/sandpile            the Python module (python/CMakeLists.txt;
 #                                                       lib/python3/dist-packages when P is /usr)
 #   P/include/sandpile/, P/lib/libsandpile_*.a          libsandpile
 #   P/lib/cmake/sandpile/                               find_package(sandpile) -> sandpile::sandpile
+#   P/share/doc/sandpile-top/copyright                  the copyright of what is installed
 #
 # sandpile::sandpile is libsandpile as a whole: sandpile::series (the series files, text and
 # HDF5, and the file helpers of sandpile/io/), sandpile::pile (the pile observables of a
@@ -31,6 +35,10 @@ install(TARGETS sandpile-dem sandpile-analyze RUNTIME DESTINATION ${CMAKE_INSTAL
         COMPONENT programs)
 install(FILES ${PROJECT_SOURCE_DIR}/inputs/sandpile.in ${PROJECT_SOURCE_DIR}/inputs/ensemble.in
         DESTINATION ${SANDPILE_INSTALL_INPUTDIR} COMPONENT programs)
+# The copyright file (Debian's place for it, the .deb's too): the project's files, and the
+# LAMMPS that is copied in below with the plugin (GPL-2).
+install(FILES ${PROJECT_SOURCE_DIR}/cmake/copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/sandpile-top
+        COMPONENT programs)
 
 # --- libsandpile and its CMake package ------------------------------------------------------
 # The targets name their include directory as a source path; the exported targets name the
@@ -95,7 +103,7 @@ if(TARGET sandpile_python)
     endif()" COMPONENT python)
 endif()
 
-# --- LAMMPS: the plugin, the LAMMPS it runs in, bin/lmp -------------------------------------
+# --- LAMMPS: the plugin, the LAMMPS it runs in, bin/sandpile-lmp ----------------------------
 if(NOT SANDPILE_WITH_LAMMPS OR NOT TARGET sandpileplugin)
   return()
 endif()
@@ -106,24 +114,30 @@ endif()
 
 set_target_properties(sandpileplugin PROPERTIES INSTALL_RPATH "")
 install(TARGETS sandpileplugin LIBRARY DESTINATION ${SANDPILE_INSTALL_PLUGINDIR} COMPONENT lammps)
+# LAMMPS's licence, beside the copyright file that names it
+if(EXISTS ${SANDPILE_LAMMPS_HEADER_DIR}/../LICENSE)
+  install(FILES ${SANDPILE_LAMMPS_HEADER_DIR}/../LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/sandpile-top
+          RENAME LICENSE.lammps COMPONENT lammps)
+endif()
 
 # The LAMMPS the build uses is copied into the prefix (lmp and the liblammps.so* beside it:
 # the one this build made, or an own LAMMPS's shared build tree), with lmp's run path set to
 # its own directory, so that it loads this liblammps and never Debian's (same soname) nor the
-# build tree's. OFF: bin/lmp runs SANDPILE_LMP_BINARY where it is (an own, installed LAMMPS).
+# build tree's. OFF: bin/sandpile-lmp runs SANDPILE_LMP_BINARY where it is (an own, installed
+# LAMMPS).
 option(SANDPILE_INSTALL_LAMMPS "cmake --install copies the lmp the build uses (and its \
-liblammps.so) into <prefix>/${SANDPILE_INSTALL_LAMMPSDIR}; OFF: the installed bin/lmp runs \
+liblammps.so) into <prefix>/${SANDPILE_INSTALL_LAMMPSDIR}; OFF: the installed bin/sandpile-lmp runs \
 SANDPILE_LMP_BINARY in place" ON)
 if(SANDPILE_INSTALL_LAMMPS AND CMAKE_VERSION VERSION_LESS 3.21)
   message(WARNING "CMake ${CMAKE_VERSION}: setting the copied lmp's run path needs CMake 3.21; "
-                  "the installed bin/lmp runs ${SANDPILE_LMP_BINARY} in place")
+                  "the installed bin/sandpile-lmp runs ${SANDPILE_LMP_BINARY} in place")
   set(SANDPILE_INSTALL_LAMMPS OFF)
 endif()
 set(SANDPILE_INSTALLED_LMP ${SANDPILE_LMP_BINARY})
 if(SANDPILE_INSTALL_LAMMPS)
   set(SANDPILE_INSTALLED_LMP "\${prefix}/${SANDPILE_INSTALL_LAMMPSDIR}/lmp")
 endif()
-# bin/lmp: lammps-plugin/lmp-wrapper.sh.in's job for the prefix, its paths relative to the
+# bin/sandpile-lmp: lammps-plugin/lmp-wrapper.sh.in's job for the prefix, its paths relative to the
 # wrapper's own place and the commit that the build recorded written in at install time.
 file(RELATIVE_PATH SANDPILE_BIN_TO_PREFIX /${CMAKE_INSTALL_BINDIR} /)
 set(SANDPILE_GIT_COMMIT_AT_INSTALL "@SANDPILE_GIT_COMMIT@")

@@ -1,7 +1,8 @@
 # Run by cmake --install (cmake/Install.cmake, component lammps): copies the lmp the build uses
 # and the liblammps.so* beside it into <prefix>/${SANDPILE_INSTALL_LAMMPSDIR} with run paths
 # that name no build tree (lmp: $ORIGIN, so that it loads this liblammps, not Debian's of the
-# same soname), then writes <prefix>/bin/lmp with the commit the build recorded.
+# same soname), then writes <prefix>/bin/sandpile-lmp with the commit the build recorded (never
+# bin/lmp: that is Debian's lammps package's /usr/bin/lmp).
 # file(INSTALL) adds DESTDIR itself; the other file commands need it spelled out.
 set(_prefix "${CMAKE_INSTALL_PREFIX}")
 set(_staged "$ENV{DESTDIR}${CMAKE_INSTALL_PREFIX}")
@@ -32,9 +33,9 @@ if(EXISTS "${SANDPILE_COMMIT_HEADER}")
   endif()
 endif()
 # Configured beside its destination (not in the build tree: installs may run side by side).
-set(_configured "${_staged}/${SANDPILE_INSTALL_BINDIR}/.lmp.configured")
+set(_configured "${_staged}/${SANDPILE_INSTALL_BINDIR}/.sandpile-lmp.configured")
 configure_file("${SANDPILE_WRAPPER_IN}" "${_configured}" @ONLY)
-file(INSTALL "${_configured}" DESTINATION "${_prefix}/${SANDPILE_INSTALL_BINDIR}" RENAME lmp
+file(INSTALL "${_configured}" DESTINATION "${_prefix}/${SANDPILE_INSTALL_BINDIR}" RENAME sandpile-lmp
      FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
                       WORLD_READ WORLD_EXECUTE)
 file(REMOVE "${_configured}")

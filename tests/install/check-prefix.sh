@@ -7,8 +7,8 @@
 #   - PREFIX/bin/sandpile-analyze all analyses it (summary.json with a finite alpha);
 #   - python3 with only PREFIX/PYTHON_DIR on its path imports sandpile from there and its
 #     analyze() gives summary.json's alpha;
-#   - PREFIX/bin/lmp runs PREFIX/share/sandpile/inputs/sandpile.in, the plugin found through
-#     SANDPILE_PLUGIN / LAMMPS_PLUGIN_PATH in PREFIX (LAMMPS=1);
+#   - PREFIX/bin/sandpile-lmp runs PREFIX/share/sandpile/inputs/sandpile.in, the plugin found
+#     through SANDPILE_PLUGIN / LAMMPS_PLUGIN_PATH in PREFIX (LAMMPS=1);
 #   - tests/install/consumer, a project of C++ alone (no C compiler enabled) configured with only
 #     PREFIX on CMAKE_PREFIX_PATH, find_package(sandpile), links sandpile::sandpile and reads the
 #     DEM's HDF5 series.
@@ -36,7 +36,8 @@ cd "$work"
 
 # --- what is there, and no run path into the build ------------------------------------------
 for f in bin/sandpile-dem bin/sandpile-analyze share/sandpile/inputs/sandpile.in \
-  share/sandpile/inputs/ensemble.in include/sandpile/series.hpp include/sandpile/pile.hpp; do
+  share/sandpile/inputs/ensemble.in include/sandpile/series.hpp include/sandpile/pile.hpp \
+  share/doc/sandpile-top/copyright; do
   [ -f "$prefix/$f" ] || fail "$prefix/$f is not installed"
 done
 ls "$prefix"/lib*/cmake/sandpile/sandpileConfig.cmake >/dev/null 2>&1 ||
@@ -101,7 +102,7 @@ fi
 
 # --- lmp with the plugin, from the prefix ----------------------------------------------------
 if [ "$with_lammps" = 1 ]; then
-  [ -x "$prefix/bin/lmp" ] || fail "no $prefix/bin/lmp"
+  [ -x "$prefix/bin/sandpile-lmp" ] || fail "no $prefix/bin/sandpile-lmp"
   [ -f "$prefix/lib/lammps-plugins/sandpileplugin.so" ] || fail "no lib/lammps-plugins/sandpileplugin.so"
   if [ -x "$prefix/lib/sandpile/lammps/lmp" ]; then
     lib=$(run ldd "$prefix/lib/sandpile/lammps/lmp" | awk '$1 ~ /^liblammps\.so/ && !p {print $3; p = 1}')
@@ -113,19 +114,20 @@ if [ "$with_lammps" = 1 ]; then
   # shellcheck disable=SC2016 # LAMMPS's ${p}, not the shell's
   printf '%s\n' 'variable p getenv SANDPILE_PLUGIN' 'variable q getenv LAMMPS_PLUGIN_PATH' \
     'print "plugin=${p}"' 'print "path=${q}"' >env.in
-  run lmp -in env.in -log none -screen env.txt >/dev/null 2>&1 || fail "lmp -in env.in: $(cat env.txt)"
+  run sandpile-lmp -in env.in -log none -screen env.txt >/dev/null 2>&1 ||
+    fail "sandpile-lmp -in env.in: $(cat env.txt)"
   grep -qx "plugin=$prefix/lib/lammps-plugins/sandpileplugin.so" env.txt ||
-    fail "lmp's SANDPILE_PLUGIN is not the prefix's: $(grep plugin= env.txt)"
+    fail "sandpile-lmp's SANDPILE_PLUGIN is not the prefix's: $(grep plugin= env.txt)"
   grep -qx "path=$prefix/lib/lammps-plugins" env.txt ||
-    fail "lmp's LAMMPS_PLUGIN_PATH is not the prefix's: $(grep path= env.txt)"
-  run lmp -in "$prefix/share/sandpile/inputs/sandpile.in" -log lmp.log -var T 2 -var H 20 \
+    fail "sandpile-lmp's LAMMPS_PLUGIN_PATH is not the prefix's: $(grep path= env.txt)"
+  run sandpile-lmp -in "$prefix/share/sandpile/inputs/sandpile.in" -log lmp.log -var T 2 -var H 20 \
     -var run 30 -var thermo 10 -var prefix "$work/lmp" >lmp.screen 2>&1 ||
-    fail "lmp -in share/sandpile/inputs/sandpile.in: $(tail -5 lmp.screen)"
+    fail "sandpile-lmp -in share/sandpile/inputs/sandpile.in: $(tail -5 lmp.screen)"
   lrows=$(grep -vc '^#' lmp.top.txt)
   [ "$lrows" -ge 30 ] || fail "lmp.top.txt has $lrows rows, expected 31"
   grep -q '^# engine: lammps+sandpile-plugin' lmp.top.txt || fail "lmp.top.txt: no lammps engine line"
   grep -q '^# engine_commit: [0-9a-f]' lmp.top.txt || fail "lmp.top.txt: no engine_commit"
-  echo "OK: lmp ran share/sandpile/inputs/sandpile.in with the prefix's plugin ($lrows rows)"
+  echo "OK: sandpile-lmp ran share/sandpile/inputs/sandpile.in with the prefix's plugin ($lrows rows)"
 fi
 
 # --- a project of its own: find_package(sandpile) --------------------------------------------
