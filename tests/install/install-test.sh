@@ -90,12 +90,19 @@ install_beside_debian_lammps() {
 
   dpkg --root="$droot" --purge sandpile-top >"$tmp/dpkg-purge.log" 2>&1 ||
     fail "dpkg --purge sandpile-top: $(tail -5 "$tmp/dpkg-purge.log")"
-  [ -z "$(dpkg-query --root="$droot" -W -f='${Status}' sandpile-top 2>/dev/null | grep installed)" ] ||
-    fail "sandpile-top still installed after the purge"
-  while IFS= read -r f; do
-    [ -d "$droot$f" ] && continue
-    [ ! -e "$droot$f" ] && [ ! -L "$droot$f" ] || fail "$f is left after the purge"
-  done <"$tmp/ours.list"
+  local status
+  status=$(dpkg-query --root="$droot" -W -f='${Status}' sandpile-top 2>/dev/null || true)
+  case "$status" in
+  '' | *' not-installed') ;;
+  *) fail "sandpile-top is '$status' after the purge" ;;
+  esac
+  # what is left in the root (but dpkg's database) is Debian's lammps, to the directory
+  dpkg-query --root="$droot" -L lammps liblammps0 | sort -u >"$tmp/debian.list"
+  (cd "$droot" && find . -mindepth 1 -path ./var/lib/dpkg -prune -o -print | sed 's/^\.//') |
+    sort >"$tmp/left.list"
+  local left
+  left=$(comm -23 "$tmp/left.list" "$tmp/debian.list" | grep -vx -e /var -e /var/lib || true)
+  [ -z "$left" ] || fail "left in the root after the purge, not Debian's lammps: $(echo "$left" | head -5)"
   (cd "$droot" && md5sum --quiet -c "$tmp/debian.md5") || fail "purging sandpile-top changed Debian's files"
   dpkg --root="$droot" --verify lammps liblammps0 || fail "dpkg --verify lammps liblammps0 after the purge"
   [ -x "$droot/usr/bin/lmp" ] || fail "usr/bin/lmp is gone after the purge"
