@@ -21,14 +21,17 @@ Analysis (SPEC section 4; the options are sandpile-analyze's, see ANALYSIS_OPTIO
 
 Errors are Python exceptions with the library's message, the one the command line prints
 (file, line, problem): SeriesError and DumpError (both ValueError) for bad files, ValueError
-for bad values, TypeError for unknown options.
+for bad values, TypeError for unknown options and for options the function does not use. A
+file that does not exist raises FileNotFoundError (an OSError), as open() does.
 """
 
+import errno as _errno
+import os as _os
 import textwrap as _textwrap
 
 from . import _core
-from ._core import (DumpError, DumpReader, Hdf5Error, PileObservables, Series, SeriesError,
-                    Snapshot, __version__, measure_pile, pile_membership)
+from ._core import (DumpError, Hdf5Error, PileObservables, Series, SeriesError, Snapshot,
+                    __version__, measure_pile, pile_membership)
 
 __all__ = [
     "ANALYSIS_OPTIONS", "DumpError", "DumpReader", "Hdf5Error", "PileObservables", "Series",
@@ -45,6 +48,86 @@ them, with its messages:
 """ + _core.analysis_options_help()
 
 
+SeriesError.__doc__ = """A series file the library refuses (a ValueError): the message names the
+file, the line and the problem, as sandpile-analyze prints it after 'error:'."""
+DumpError.__doc__ = """A LAMMPS dump the library refuses (a ValueError): the message names the
+file, the line and the problem, as sandpile-analyze prints it after 'error:'."""
+Hdf5Error.__doc__ = """An HDF5 failure outside a series file (a ValueError), with HDF5's
+message."""
+
+
+def _not_found(path, note=""):
+    return FileNotFoundError(_errno.ENOENT, _os.strerror(_errno.ENOENT) + note,
+                             _os.fsdecode(path))
+
+
+def _is_path(data):
+    return isinstance(data, (str, bytes, _os.PathLike))
+
+
+def _calling(function, *args, files=(), runs=(), into=None):
+    """function(*args); when the library refuses a file (SeriesError, DumpError, Hdf5Error)
+    and the reason is that an input does not exist, FileNotFoundError instead, as open() raises
+    it (errno ENOENT, the file's name), chained to the library's error. ``files``: input paths
+    (other data are not paths); ``runs``: (prefix, kind) pairs, the files PREFIX.KIND.txt, .h5
+    or .hdf5; ``into``: a path written, whose directory must exist. The library checks the
+    options first, so a bad option is reported before a missing file, as on the command line."""
+    try:
+        return function(*args)
+    except (SeriesError, DumpError, Hdf5Error) as error:
+        for path in files:
+            if _is_path(path) and not _os.path.exists(path):
+                raise _not_found(path) from error
+        for prefix, kind in runs:
+            names = [f"{_os.fsdecode(prefix)}.{kind}{ext}" for ext in (".txt", ".h5", ".hdf5")]
+            if not any(_os.path.exists(n) for n in names):
+                raise _not_found(names[0], f" (nor .{kind}.h5 / .{kind}.hdf5)") from error
+        if _is_path(into) and not _os.path.isdir(_os.path.dirname(_os.path.abspath(into))):
+            raise _not_found(into) from error
+        raise
+
+
+# The option groups of ANALYSIS_OPTIONS by their first word (Input, Spectrum, Switching,
+# Avalanche), the keywords as Python spells them.
+_OPTION_GROUPS = {title.split()[0].rstrip(":"): set(names)
+                  for title, names in _core.analysis_option_groups()}
+# The options each function does not use: spectrum neither the switching statistics (but the
+# Lorentzian fit's range) nor the avalanches; avalanches no spectrum fit (their jackknife
+# blocks are the spectra's segments) and no switching statistics; switching no avalanches.
+_NOT_USED = {
+    "spectrum": (_OPTION_GROUPS["Switching"] - {"lorentz_fmin", "lorentz_fmax"})
+                | _OPTION_GROUPS["Avalanche"],
+    "avalanches": _OPTION_GROUPS["Switching"] | {"hann", "remove_mean", "fmin", "fmax",
+                                                 "log_bins"},
+    "switching": _OPTION_GROUPS["Avalanche"],
+}
+
+
+def _refuse_unused(function, options):
+    """TypeError for an option ``function`` takes but does not use (it would be ignored)."""
+    for keyword, value in options.items():
+        if value is not None and keyword in _NOT_USED[function]:
+            group = next(g for g, names in _OPTION_GROUPS.items() if keyword in names)
+            raise TypeError(f"{function}() does not use {keyword} (one of the {group.lower()} "
+                            f"options); its options are in help(sandpile.{function})")
+
+
+class DumpReader(_core.DumpReader):
+    """The snapshots of one LAMMPS dump file (plain or gzipped), read as they are iterated.
+
+    ``DumpReader(path, floor_type=1)`` is a one-pass iterator over Snapshot objects, as a file
+    object is over its lines: it reads the file once, from the start to the end, and a second
+    loop over the same reader yields nothing; make a new DumpReader to read the file again.
+    The atoms of type ``floor_type`` are the floor (Snapshot.fixed). Properties: path, bytes,
+    text_bytes, compressed, coordinate_digits, low_precision (the coordinates were written
+    with LAMMPS's default %g). A bad snapshot raises DumpError (a ValueError) naming the file,
+    the line and the problem; a missing file raises FileNotFoundError.
+    """
+
+    def __init__(self, path, floor_type=1):
+        _calling(super().__init__, path, floor_type, files=[path])
+
+
 def _with_options(function):
     """Appends ANALYSIS_OPTIONS to a function's docstring, at its indentation."""
     function.__doc__ += _textwrap.indent(ANALYSIS_OPTIONS, "    ")
@@ -59,11 +142,11 @@ def read_series(path):
     ``s.columns["x_top"]`` (a numpy float64 array viewing the Series' own storage: no copy),
     ``len(s)`` rows, ``s.source`` the path.
 
-    Raises SeriesError (a ValueError) naming the file, the line and the problem: a missing or
+    Raises SeriesError (a ValueError) naming the file, the line and the problem: an
     empty file, no header, duplicate column names, ragged rows, non-numeric fields, NaN or
-    infinite values, no data rows.
+    infinite values, no data rows; FileNotFoundError if there is no such file.
     """
-    return _core.read_series(path)
+    return _calling(_core.read_series, path, files=[path])
 
 
 def write_series(path, data, parameters=None):
@@ -73,13 +156,13 @@ def write_series(path, data, parameters=None):
     analysis wants a "time" column). ``parameters`` (a mapping key -> str or number; numbers
     are written in the shortest form that reads back to the same double) replaces the
     Series' own. The file is written under a temporary name and renamed when complete;
-    doubles read back bit for bit.
+    doubles read back bit for bit. FileNotFoundError if the directory does not exist.
     """
     if not isinstance(data, Series):
         data = dict(data)
     if parameters is not None:
         parameters = dict(parameters)
-    _core.write_series(path, data, parameters)
+    _calling(_core.write_series, path, data, parameters, into=path)
 
 
 @_with_options
@@ -99,9 +182,10 @@ def spectrum(data, column=None, *, lorentzian=False, dt=None, **options):
     segment_alpha, fit_f and fit_S (the points fitted; also in log_binned), with name and T
     (the feed interval used, or None).
     """
+    _refuse_unused("spectrum", options)
     if column is not None:
         options["column"] = column
-    return _core.spectrum(data, lorentzian, dt, options)
+    return _calling(_core.spectrum, data, lorentzian, dt, options, files=[data])
 
 
 @_with_options
@@ -122,7 +206,8 @@ def switching(energy, top=None, **options):
     a dict of arrays bin_lower, bin_upper, bin_centre, density, count), named as in
     analysis.h5's switching group.
     """
-    return _core.switching(energy, top, options)
+    _refuse_unused("switching", options)
+    return _calling(_core.switching, energy, top, options, files=[energy, top])
 
 
 @_with_options
@@ -138,7 +223,8 @@ def avalanches(energy, **options):
     Returns a dict: the keys of avalanches.json (T_a, T_c, T_c_over_T_a, ...; docs/analysis.md),
     and the arrays events (a dict of start, end, peak, work), lifetimes and causing (T_c).
     """
-    return _core.avalanches(energy, options)
+    _refuse_unused("avalanches", options)
+    return _calling(_core.avalanches, energy, options, files=[energy])
 
 
 @_with_options
@@ -154,4 +240,6 @@ def analyze(prefix=None, top=None, energy=None, **options):
 
     Example: ``sandpile.analyze("runs/T2-H20-s7")["spectrum"]["x_top"]["alpha"]``.
     """
-    return _core.analyze(prefix, top, energy, options)
+    runs = [(prefix, kind) for path, kind in ((top, "top"), (energy, "energy"))
+            if path is None and prefix is not None]
+    return _calling(_core.analyze, prefix, top, energy, options, files=[top, energy], runs=runs)

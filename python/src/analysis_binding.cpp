@@ -210,6 +210,22 @@ py::object analyze(py::handle prefix, py::handle top, py::handle energy, const p
 void bind_analysis(py::module_ &m)
 {
   m.def("analysis_options_help", &analysis_options_help);
+  // [(group title, [keywords])]: the option groups of analysis_options_help, the keywords
+  // spelled as Python takes them (_ for -)
+  m.def("analysis_option_groups", [] {
+    py::list groups;
+    for (const auto &group : analysis_option_groups()) {
+      py::list names;
+      for (const auto &option : group.options) {
+        std::string name = option.name;
+        for (char &c : name)
+          if (c == '-') c = '_';
+        names.append(name);
+      }
+      groups.append(py::make_tuple(group.title, names));
+    }
+    return groups;
+  });
   m.def("spectrum", &spectrum, py::arg("data"), py::arg("lorentzian"), py::arg("dt"),
         py::arg("options"));
   m.def("switching", &switching, py::arg("energy"), py::arg("top"), py::arg("options"));

@@ -140,7 +140,11 @@ py::array_t<bool> membership_array(const std::vector<char> &in_pile)
 
 void bind_dump(py::module_ &m)
 {
-  py::class_<PileObservables>(m, "PileObservables")
+  py::class_<PileObservables>(m, "PileObservables",
+                              "The pile observables of one snapshot (SPEC section 2), as "
+                              "measure_pile finds them:\nx_top, y_top (the top disc's centre), "
+                              "K_l, K_r (the kinetic energies left of -w and right of w), "
+                              "n_pile (discs in the pile) and top_id (the top disc's atom ID).")
       .def_readonly("x_top", &PileObservables::x_top)
       .def_readonly("y_top", &PileObservables::y_top)
       .def_readonly("K_l", &PileObservables::K_l)
@@ -155,7 +159,12 @@ void bind_dump(py::module_ &m)
       return array_view(self.cast<const DumpSnapshot &>().discs.*member, self);
     };
   };
-  py::class_<DumpSnapshot>(m, "Snapshot")
+  py::class_<DumpSnapshot>(m, "Snapshot",
+                           "One snapshot of a dump, as DumpReader gives it: timestep, time and "
+                           "has_time (whether the dump gave ITEM: TIME),\nlen() discs and their "
+                           "numpy arrays x, y, vx, vy, omega, radius, mass (float64), id, type "
+                           "(int64) and fixed\n(bool: the floor), views kept alive by the "
+                           "snapshot.")
       .def_readonly("timestep", &DumpSnapshot::timestep)
       .def_readonly("time", &DumpSnapshot::time)
       .def_readonly("has_time", &DumpSnapshot::has_time)
@@ -177,6 +186,8 @@ void bind_dump(py::module_ &m)
                std::to_string(s.time) + ", " + std::to_string(s.discs.x.size()) + " discs>";
       });
 
+  // (sandpile.DumpReader is a subclass of this one, with its docstring:
+  // python/sandpile/__init__.py)
   py::class_<DumpFile>(m, "DumpReader")
       .def(py::init([](py::handle path, int floor_type) {
              return std::make_unique<DumpFile>(path_string(path), floor_type);

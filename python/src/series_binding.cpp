@@ -83,7 +83,15 @@ std::string describe(const Series &s)
 
 void bind_series(py::module_ &m)
 {
-  py::class_<Series>(m, "Series")
+  py::class_<Series>(m, "Series",
+                     R"(A time series: named columns of float64 of one length, and parameters.
+
+Series(columns, parameters=None) makes one from a mapping name -> 1-D array (copied once);
+read_series(path) reads one from a file. As a table of rows by columns (as pandas' DataFrame):
+len(s) is the number of rows, iter(s) gives the column names in order, "x_top" in s asks for
+a column, s["x_top"] is that column (a numpy view of the Series' own storage, no copy), and
+numpy.asarray(s) is a new rows x columns float64 array, the columns in the order of s.names.
+s.parameters is a dict of str (the '# key: value' lines or the HDF5 attributes).)")
       .def(py::init([](const py::dict &columns, py::object parameters) {
              return series_from(columns, parameters);
            }),
@@ -104,6 +112,21 @@ void bind_series(py::module_ &m)
       .def_property_readonly("rows", &Series::rows)
       .def("__len__", &Series::rows)
       .def("__contains__", &Series::has)
+      .def("__iter__", [](const Series &s) { return py::iter(py::cast(s.names)); })
+      .def(
+          "__array__",
+          [](const Series &s, py::object dtype, py::object /*copy*/) {
+            const auto rows = static_cast<py::ssize_t>(s.rows());
+            const auto cols = static_cast<py::ssize_t>(s.names.size());
+            py::array_t<double> out({rows, cols});
+            auto a = out.mutable_unchecked<2>();
+            for (py::ssize_t c = 0; c < cols; ++c)
+              for (py::ssize_t r = 0; r < rows; ++r)
+                a(r, c) = s.columns[static_cast<std::size_t>(c)][static_cast<std::size_t>(r)];
+            if (dtype.is_none()) return py::object(out);
+            return out.attr("astype")(dtype);
+          },
+          py::arg("dtype") = py::none(), py::arg("copy") = py::none())
       .def("__getitem__",
            [](py::object self, const std::string &name) {
              return array_view(self.cast<const Series &>().column(name), self);

@@ -73,6 +73,12 @@ def test_reader_gives_the_file_numbers(tmp_path):
     reader = sandpile.DumpReader(str(gz))
     again = list(reader)
     assert reader.compressed and len(again) == 2
+    # one pass, as over a file object's lines: a second loop over the reader yields nothing
+    assert iter(reader) is reader and list(reader) == []
+    with pytest.raises(StopIteration):
+        next(reader)
+    assert "one-pass iterator" in sandpile.DumpReader.__doc__
+    assert len(list(sandpile.DumpReader(str(gz)))) == 2  # a new reader reads it again
     np.testing.assert_array_equal(again[1].y, pile["y"])
     # floor discs by another type
     assert not list(sandpile.DumpReader(path, floor_type=2))[0].fixed[0]

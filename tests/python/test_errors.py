@@ -1,7 +1,10 @@
 """Bad input raises a ValueError (SeriesError, DumpError) carrying the message
 sandpile-analyze prints for the same file (file, line, problem); a bad option value raises
-ValueError with the command line's message for it; unknown options and values of the wrong
-type raise TypeError."""
+ValueError with the command line's message for it; unknown options, options the function does
+not use and values of the wrong type raise TypeError; a file that does not exist raises
+FileNotFoundError, as open() does."""
+
+import errno
 
 import numpy as np
 import pytest
@@ -44,11 +47,49 @@ def test_bad_series_gives_the_command_line_message(tmp_path, analyze_cli, conten
     assert str(error) == cli_error(analyze_cli, "spectrum", path)
 
 
-def test_missing_and_broken_files(tmp_path, analyze_cli):
+def not_found(call, *args, **kwargs):
+    """The FileNotFoundError of a call, as open() raises it: errno ENOENT, the file's name."""
+    with pytest.raises(FileNotFoundError) as info:
+        call(*args, **kwargs)
+    error = info.value
+    assert isinstance(error, OSError) and not isinstance(error, ValueError)
+    assert error.errno == errno.ENOENT
+    return error
+
+
+def test_missing_files_raise_file_not_found_error(tmp_path, analyze_cli):
     missing = tmp_path / "nothing.top.txt"
-    error = raised(sandpile.read_series, missing)
-    assert str(missing) in str(error)
-    assert str(error) == cli_error(analyze_cli, "spectrum", missing)
+    for call in (sandpile.read_series, sandpile.spectrum, sandpile.switching,
+                 sandpile.avalanches, sandpile.DumpReader):
+        error = not_found(call, missing)
+        assert error.filename == str(missing), call
+        with pytest.raises(FileNotFoundError) as opened:
+            open(missing)
+        assert str(error) == str(opened.value), call
+    assert not_found(sandpile.read_series, str(tmp_path / "nothing.h5")).filename == \
+        str(tmp_path / "nothing.h5")
+    # the command line fails on the same file (its message names it)
+    assert str(missing) in cli_error(analyze_cli, "spectrum", missing)
+    # a run: neither PREFIX.top.txt nor its .h5 / .hdf5
+    prefix = tmp_path / "no-run"
+    error = not_found(sandpile.analyze, prefix)
+    assert error.filename == f"{prefix}.top.txt" and ".top.h5" in str(error)
+    write_text_series(f"{prefix}.top.txt", {"T": 2}, ["time", "x_top"],
+                      [np.arange(10.0), np.arange(10.0)])
+    assert not_found(sandpile.analyze, prefix).filename == f"{prefix}.energy.txt"
+    assert not_found(sandpile.analyze, top=f"{prefix}.top.txt",
+                     energy=missing).filename == str(missing)
+    assert not_found(sandpile.switching, f"{prefix}.top.txt", top=missing).filename == str(missing)
+    # writing into a directory that does not exist
+    into = tmp_path / "no-dir" / "a.txt"
+    assert not_found(sandpile.write_series, into, {"time": [0.0, 1.0]}).filename == str(into)
+    # a file that is there is read, or refused for what it holds
+    assert len(sandpile.read_series(f"{prefix}.top.txt")) == 10
+    with pytest.raises(sandpile.DumpError, match="expected 'ITEM: TIMESTEP'"):
+        next(sandpile.DumpReader(f"{prefix}.top.txt"))
+
+
+def test_missing_and_broken_files(tmp_path, analyze_cli):
 
     broken = tmp_path / "broken.top.h5"
     broken.write_bytes(b"\x89HDF\r\n\x1a\n" + b"\0" * 40)
@@ -56,10 +97,6 @@ def test_missing_and_broken_files(tmp_path, analyze_cli):
     assert isinstance(error, sandpile.SeriesError) and str(broken) in str(error)
     assert str(error) == cli_error(analyze_cli, "spectrum", broken)
 
-    prefix = tmp_path / "no-run"
-    error = raised(sandpile.analyze, prefix)
-    assert str(error) == cli_error(analyze_cli, "all", prefix, "--no-plots")
-    assert f"{prefix}.top.txt" in str(error)
 
 
 def test_bad_energy_series_in_a_run(tmp_path, analyze_cli):
@@ -85,8 +122,6 @@ def test_bad_dump_names_file_and_line(tmp_path, analyze_cli):
     error = info.value
     assert isinstance(error, sandpile.DumpError) and str(error).startswith(f"{path}:11:")
     assert str(error) == cli_error(analyze_cli, "recompute", path, "--prefix", tmp_path / "x")
-    with pytest.raises(ValueError, match="nothing.dump"):
-        sandpile.DumpReader(tmp_path / "nothing.dump")
 
 
 @pytest.mark.parametrize("keywords, arguments", [
@@ -104,8 +139,35 @@ def test_bad_option_values_give_the_command_line_message(tmp_path, analyze_cli, 
     path = tmp_path / "ok.top.txt"
     t = np.arange(200.0)
     write_text_series(path, {"T": 2}, ["time", "x_top"], [t, np.cos(t / 7)])
-    error = raised(sandpile.spectrum, path, **keywords)
+    # analyze() takes every option (spectrum() refuses the ones it does not use)
+    error = raised(sandpile.analyze, top=path, energy=path, **keywords)
     assert str(error) == cli_usage_error(analyze_cli, "spectrum", path, *arguments)
+
+
+def test_options_a_function_does_not_use_are_refused(tmp_path):
+    """Each would be ignored: a TypeError names it and its group."""
+    path = tmp_path / "ok.top.txt"
+    t = np.arange(200.0)
+    write_text_series(path, {"T": 2}, ["time", "x_top"], [t, np.cos(t / 7)])
+    energy = tmp_path / "ok.energy.txt"
+    write_text_series(energy, {"T": 2}, ["time", "K_l", "K_r"],
+                      [t, 1 + np.cos(t / 7), 1 + np.sin(t / 5)])
+    for call, data, keywords, group in (
+            (sandpile.spectrum, path, {"median_width": 60}, "switching"),
+            (sandpile.spectrum, path, {"bootstrap": 10}, "switching"),
+            (sandpile.spectrum, path, {"avalanche_threshold": 0.1}, "avalanche"),
+            (sandpile.avalanches, energy, {"hann": True}, "spectrum"),
+            (sandpile.avalanches, energy, {"tau_min": 3}, "switching"),
+            (sandpile.switching, energy, {"avalanche_merge_gap": 1}, "avalanche")):
+        keyword = next(iter(keywords))
+        with pytest.raises(TypeError, match=f"{call.__name__}\\(\\) does not use {keyword} "
+                                            f"\\(one of the {group} options\\)"):
+            call(data, **keywords)
+    # the ones they use are taken, and None is an absent option
+    assert sandpile.spectrum(path, lorentzian=True, lorentz_fmin=0.01, median_width=None,
+                             segments=4)["lorentzian"] is not None
+    assert sandpile.avalanches(energy, segments=4, skip=1.0)["inputs"] is not None
+    assert sandpile.switching(energy, median_width=3, hann=True, fmin=0.02) is not None
 
 
 def test_bad_values_and_unknown_options(tmp_path):
@@ -126,3 +188,13 @@ def test_bad_values_and_unknown_options(tmp_path):
         sandpile.measure_pile([0, 1, 2], [0, 1], [0] * 3, [0] * 3, [0] * 3, [0.5] * 3, [1] * 3)
     with pytest.raises(ValueError, match="radius"):
         sandpile.measure_pile([0.0], [0.0], [0.0], [0.0], [0.0], [0.0], [1.0])
+
+
+def test_classes_and_exceptions_say_what_they_are():
+    for thing in (sandpile.Series, sandpile.DumpReader, sandpile.Snapshot,
+                  sandpile.PileObservables, sandpile.SeriesError, sandpile.DumpError,
+                  sandpile.Hdf5Error):
+        doc = thing.__doc__ or ""
+        assert len(doc) > 60 and "pybind11" not in doc, thing
+    assert "ValueError" in sandpile.SeriesError.__doc__
+    assert issubclass(sandpile.SeriesError, ValueError)

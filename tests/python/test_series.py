@@ -103,3 +103,23 @@ def test_series_from_python_values(tmp_path):
         sandpile.Series({"time": np.zeros((2, 2))})
     with pytest.raises(TypeError):
         sandpile.Series({"time": [0, 1]}, {"flag": True})
+
+
+def test_series_is_a_table_of_rows_by_columns(tmp_path):
+    """As pandas' DataFrame: len() counts rows, iteration gives the column names, and numpy
+    makes a rows x columns array of it."""
+    path = tmp_path / "run.top.txt"
+    data = columns()
+    sandpile.write_series(path, data)
+    s = sandpile.read_series(path)
+    assert len(s) == 50 and list(s) == list(data) == s.names
+    assert "x_top" in s and "nothing" not in s
+    table = np.asarray(s)
+    assert table.shape == (50, len(data)) and table.dtype == np.float64
+    for k, name in enumerate(s):
+        np.testing.assert_array_equal(table[:, k], data[name], err_msg=name)
+    assert not np.shares_memory(table, s["x_top"])  # a copy: the columns are apart in memory
+    assert np.asarray(s, dtype=np.float32).dtype == np.float32
+    assert dict(zip(s, np.array(s).T))["time"].tolist() == list(data["time"])
+    empty = sandpile.Series({})
+    assert len(empty) == 0 and list(empty) == [] and np.asarray(empty).shape == (0, 0)
