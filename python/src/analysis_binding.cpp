@@ -111,6 +111,7 @@ py::dict spectrum(py::handle data, bool lorentzian, std::optional<double> dt,
     const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(data);
     if (!a || a.ndim() != 1)
       throw py::type_error("spectrum wants a series file, a Series or a 1-D array of numbers");
+    require_finite(a.data(), static_cast<std::size_t>(a.size()), "spectrum: the array");
     T = o.feed_interval;
     SpectrumRequest request{column, "array", *dt, n, T};
     request.lorentzian = lorentzian;

@@ -53,6 +53,7 @@ Series series_from(const py::dict &columns, py::handle parameters)
     if (a.ndim() != 1)
       throw std::invalid_argument("column '" + name + "' has " + std::to_string(a.ndim()) +
                                   " dimensions, not 1");
+    require_finite(a.data(), static_cast<std::size_t>(a.size()), "column '" + name + "'");
     s.names.push_back(name);
     s.columns.emplace_back(a.data(), a.data() + a.size());
     if (s.columns.back().size() != s.columns.front().size())
@@ -69,6 +70,20 @@ py::dict parameters_dict(const Series &s)
   py::dict d;
   for (const auto &[k, v] : s.parameters) d[py::str(k)] = py::str(v);
   return d;
+}
+
+// What read_series would refuse in the file written (both formats): a series of no columns or
+// no rows; a column name that is empty or holds whitespace (the text header splits there) or a
+// '/' (an HDF5 group path). The values are finite already (series_from, read_series).
+void require_writable(const Series &s, const std::string &path)
+{
+  if (s.names.empty()) throw SeriesError(path + ": no columns to write");
+  if (s.rows() == 0)
+    throw SeriesError(path + ": no rows to write (read_series refuses a series without data rows)");
+  for (const auto &name : s.names)
+    if (name.empty() || name.find_first_of(" \t\r\n\v\f/") != std::string::npos)
+      throw SeriesError(path + ": column name '" + name +
+                        "' is empty or holds whitespace or '/' (it would not read back)");
 }
 
 std::string describe(const Series &s)
@@ -139,14 +154,18 @@ s.parameters is a dict of str (the '# key: value' lines or the HDF5 attributes).
   m.def(
       "write_series",
       [](py::handle path, py::handle data, py::object parameters) {
+        const std::string file = path_string(path);
         if (py::isinstance<Series>(data)) {
-          if (parameters.is_none())
-            return write_series(path_string(path), data.cast<const Series &>());
-          Series s = data.cast<Series>();
+          const Series &given = data.cast<const Series &>();
+          require_writable(given, file);
+          if (parameters.is_none()) return write_series(file, given);
+          Series s = given;
           s.parameters = parameters_from(parameters);
-          return write_series(path_string(path), s);
+          return write_series(file, s);
         }
-        write_series(path_string(path), series_from(data.cast<py::dict>(), parameters));
+        const Series s = series_from(data.cast<py::dict>(), parameters);
+        require_writable(s, file);
+        write_series(file, s);
       },
       py::arg("path"), py::arg("data"), py::arg("parameters") = py::none());
 }

@@ -1,5 +1,9 @@
-// nlohmann::json to Python objects, and paths from Python objects (to_python.hpp).
+// nlohmann::json to Python objects, paths from Python objects and the finiteness of arrays
+// (to_python.hpp).
 #include "to_python.hpp"
+
+#include <cmath>
+#include <stdexcept>
 
 namespace py = pybind11;
 
@@ -45,6 +49,16 @@ std::string path_string(py::handle path)
 {
   const py::object s = py::module_::import("os").attr("fsdecode")(path);
   return s.cast<std::string>();
+}
+
+void require_finite(const double *v, std::size_t n, const std::string &what)
+{
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::isfinite(v[i])) continue;
+    const char *value = std::isnan(v[i]) ? "NaN" : v[i] > 0 ? "inf" : "-inf";
+    throw std::invalid_argument(what + " [" + std::to_string(i) + "] is " + value +
+                                " (the values must be finite numbers, as in a series file)");
+  }
 }
 
 } // namespace sandpile::python

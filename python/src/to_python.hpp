@@ -41,4 +41,9 @@ std::string path_string(pybind11::handle path);
 // True for a str, bytes or os.PathLike: something path_string accepts.
 bool is_path(pybind11::handle obj);
 
+// Throws std::invalid_argument (ValueError) naming the first value of v[0..n) that is not
+// finite, as NaN, inf or -inf, and its index: "<what> [10] is NaN (...)". The files refuse such
+// values (read_series), and the analysis would report them as something else.
+void require_finite(const double *v, std::size_t n, const std::string &what);
+
 } // namespace sandpile::python

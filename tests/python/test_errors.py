@@ -198,3 +198,53 @@ def test_classes_and_exceptions_say_what_they_are():
         assert len(doc) > 60 and "pybind11" not in doc, thing
     assert "ValueError" in sandpile.SeriesError.__doc__
     assert issubclass(sandpile.SeriesError, ValueError)
+
+
+def test_a_nan_is_named_as_a_nan():
+    t = np.arange(1000) * 0.1
+    x = np.sin(t)
+    for value, name in ((np.nan, "NaN"), (np.inf, "inf"), (-np.inf, "-inf")):
+        bad = x.copy()
+        bad[10] = value
+        with pytest.raises(ValueError, match=rf"spectrum: the array \[10\] is {name} "):
+            sandpile.spectrum(bad, dt=0.1)
+        with pytest.raises(ValueError, match=rf"column 'x_top' \[10\] is {name} "):
+            sandpile.Series({"time": t, "x_top": bad})
+        with pytest.raises(ValueError, match=rf"column 'time' \[10\] is {name} "):
+            sandpile.Series({"time": np.where(np.arange(1000) == 10, value, t), "x_top": x})
+    assert sandpile.spectrum(x, dt=0.1, segments=4)["alpha"] < 0  # the finite array is taken
+
+
+@pytest.mark.parametrize("extension", [".txt", ".h5"])
+def test_write_series_refuses_what_read_series_refuses(tmp_path, extension):
+    """What write_series writes reads back (the same names, values and parameters); what would
+    not read back is refused, naming the file and nothing written."""
+    t = [0.0, 1.0]
+    refused = [
+        ({"time": t, "x y": [1.0, 2.0]}, None, "column name 'x y'"),
+        ({"time": t, "": [1.0, 2.0]}, None, "column name ''"),
+        ({"time": t, "a\nb": [1.0, 2.0]}, None, "column name 'a\nb'"),
+        ({"time": t, "a/b": [1.0, 2.0]}, None, "column name 'a/b'"),
+        ({"time": [], "x_top": []}, None, "no rows"),
+        ({}, None, "no columns"),
+    ]
+    for k, (data, parameters, message) in enumerate(refused):
+        path = tmp_path / f"refused{k}{extension}"
+        with pytest.raises(ValueError, match=message):
+            sandpile.write_series(path, data, parameters)
+        assert not path.exists(), message
+    with pytest.raises(ValueError, match="is NaN"):
+        sandpile.write_series(tmp_path / f"nan{extension}", {"time": t, "x": [np.nan, 1.0]})
+    written = [
+        ({"time": t, "#x": [1.0, 2.0]}, {"T": "2"}),
+        ({"time": t}, {"note": "a value with spaces"}),
+        ({"time": t, "x_top": [-0.0, 5e-324]}, {"T": 2.5}),
+    ]
+    for k, (data, parameters) in enumerate(written):
+        path = tmp_path / f"written{k}{extension}"
+        sandpile.write_series(path, data, parameters)
+        back = sandpile.read_series(path)
+        assert back.names == list(data)
+        for name in data:
+            np.testing.assert_array_equal(back[name], data[name])
+        assert back.parameters == {key: str(v) for key, v in parameters.items()}
