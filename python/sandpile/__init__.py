@@ -27,6 +27,7 @@ file that does not exist raises FileNotFoundError (an OSError), as open() does.
 
 import errno as _errno
 import os as _os
+import re as _re
 import textwrap as _textwrap
 
 from . import _core
@@ -39,13 +40,26 @@ __all__ = [
     "read_series", "spectrum", "switching", "write_series", "__version__",
 ]
 
+def _python_spelling(text):
+    """sandpile-analyze's option listing spelled for Python: the entry --segment-samples N is
+    segment_samples=N, a switch --hann is hann=True (the columns kept), and --fmin in the text
+    is fmin."""
+    def entry(match):
+        indent, name, value, gap = match.groups()
+        keyword = name.replace("-", "_") + "=" + (value or "True")
+        width = len(match.group(0)) - len(indent)
+        return indent + keyword.ljust(width - 1) + " "
+    text = _re.sub(r"^( +)--([A-Za-z][A-Za-z-]*)(?: ([A-Z_]+))?( +)", entry, text, flags=_re.M)
+    return _re.sub(r"--([A-Za-z][A-Za-z-]*)", lambda m: m.group(1).replace("-", "_"), text)
+
+
 # The options' listing of sandpile-analyze's --help, made from the same declarations.
 ANALYSIS_OPTIONS = """
-Options: keyword arguments named as sandpile-analyze's options with _ for - (segment_samples=N
-for --segment-samples N; a switch such as --hann is hann=True); an option absent or None keeps
-the default in brackets, the command line's; the values are checked as the command line checks
-them, with its messages:
-""" + _core.analysis_options_help()
+Options: keyword arguments, sandpile-analyze's options spelled for Python (segment_samples=N is
+--segment-samples N, hann=True the switch --hann); an option absent or None keeps the default
+in brackets, the command line's; the values are checked as the command line checks them, with
+its messages; an option the function does not use is a TypeError:
+""" + _python_spelling(_core.analysis_options_help())
 
 
 SeriesError.__doc__ = """A series file the library refuses (a ValueError): the message names the
@@ -175,6 +189,16 @@ def spectrum(data, column=None, *, lorentzian=False, dt=None, **options):
     S(f) over M segments of N samples, alpha by least squares over [fmin, fmax] (default
     [5/T_s, 1/(2T)]; without T up to the Nyquist frequency), with its standard error and
     the SD over single-segment fits; ``lorentzian=True`` also fits A / (1 + (f/f_c)^2).
+
+    Normalisation (eqs. Sm and S of the paper, docs/analysis.md): the series is cut into M
+    consecutive segments of N samples from its start, and
+    S(f_j) = (1/M) sum_m (1/N) |sum_n x_(m,n) exp(-2 pi i n j / N)|^2,
+    f_j = j / (N dt), j = 0 .. N/2: no factor dt, and one-sided without doubling. With
+    hann=True each segment is multiplied by w_n = sin^2(pi n / N) and S divided by mean(w^2);
+    remove_mean=True subtracts each segment's mean first. S equals
+    scipy.signal.welch(x[:M*N], fs=1/dt, window="boxcar", nperseg=N, noverlap=0,
+    detrend=False)[1] divided by 2 dt, and by 1 dt at f = 0 and at the Nyquist frequency
+    (window="hann" for hann=True, detrend="constant" for remove_mean=True).
 
     Returns a dict: the keys of summary.json's "spectrum" entry (alpha, alpha_stderr,
     alpha_segment_sd, fit_fmin, fit_fmax, n_fit_points, log_binned, lorentzian, ...;

@@ -1,13 +1,13 @@
 # The Python module's tests (pytest, Debian python3-pytest), one ctest per test file, labelled
 # python: the module against sandpile-analyze on the same files, series round trips through
 # numpy, dumps and the pile rule, bad input, the module installed by cmake --install. Run with `ctest -L python` (or -R python).
-execute_process(COMMAND ${SANDPILE_PYTHON_EXECUTABLE} -c "import h5py, numpy, pytest"
+execute_process(COMMAND ${SANDPILE_PYTHON_EXECUTABLE} -c "import h5py, numpy, pytest, scipy.signal"
                 RESULT_VARIABLE _sandpile_pytest_missing OUTPUT_QUIET ERROR_QUIET)
 if(_sandpile_pytest_missing)
-  message(FATAL_ERROR "${SANDPILE_PYTHON_EXECUTABLE} cannot import h5py, numpy and pytest, "
+  message(FATAL_ERROR "${SANDPILE_PYTHON_EXECUTABLE} cannot import h5py, numpy, pytest and scipy, "
                       "which the Python module's tests need: install them with "
                       "scripts/install-deps.sh "
-                      "(Debian python3-h5py, python3-numpy, python3-pytest), or configure with "
+                      "(Debian python3-h5py, python3-numpy, python3-pytest, python3-scipy), or configure with "
                       "-DSANDPILE_PYTHON=OFF")
 endif()
 

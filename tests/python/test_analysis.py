@@ -9,6 +9,7 @@ import re
 import h5py
 import numpy as np
 import pytest
+import scipy.signal
 
 import sandpile
 from conftest import assert_same, cli_summary, count_numbers, run_cli
@@ -107,6 +108,22 @@ def test_spectrum_of_a_series_and_of_an_array_is_that_of_the_file(run_prefix):
     np.testing.assert_allclose(from_file["S"], reference, rtol=1e-9,
                                atol=1e-12 * reference.max())
     np.testing.assert_allclose(from_file["f"], np.arange(N // 2 + 1) / N, rtol=1e-15)
+    # what help(spectrum) states: S = scipy.signal.welch (boxcar, no overlap) / (2 dt), / dt at
+    # f = 0 and at the Nyquist frequency; also with hann=True and remove_mean=True
+    dt = 0.25
+    x = np.asarray(series["x_top"])
+    for options, window, detrend in (({}, "boxcar", False), ({"hann": True}, "hann", False),
+                                     ({"remove_mean": True}, "boxcar", "constant")):
+        ours = sandpile.spectrum(x, dt=dt, segments=M, **options)["S"]
+        f, welch = scipy.signal.welch(x[:M * N], fs=1 / dt, window=window, nperseg=N,
+                                      noverlap=0, detrend=detrend)
+        factor = np.full(welch.size, 2 * dt)
+        factor[0] = dt
+        if N % 2 == 0:
+            factor[-1] = dt
+        np.testing.assert_allclose(ours, welch / factor, rtol=1e-9, atol=1e-12 * ours.max(),
+                                   err_msg=str(options))
+    assert "scipy.signal.welch" in sandpile.spectrum.__doc__
     assert from_file["S_segments"].shape == (M, N // 2 + 1)
 
 
@@ -161,9 +178,11 @@ def test_the_options_are_the_command_lines(analyze_cli):
     _, text, _ = run_cli(analyze_cli, "all", "--help")
     cli = {name[2:] for name in re.findall(r"--[A-Za-z][A-Za-z-]*", text)}
     cli -= {"top", "energy", "column", "out", "no-plots"}  # files, outputs: arguments of their own
-    assert cli == {name[2:] for name in re.findall(r"--[A-Za-z][A-Za-z-]*",
-                                                   sandpile.ANALYSIS_OPTIONS)}
-    assert "--segments M" in sandpile.analyze.__doc__
+    # listed in Python's spelling: segment_samples=N, hann=True
+    listed = re.findall(r"^ +([A-Za-z][A-Za-z_]*)=", sandpile.ANALYSIS_OPTIONS, flags=re.M)
+    assert {name.replace("-", "_") for name in cli} == set(listed)
+    assert "--" not in sandpile.ANALYSIS_OPTIONS.split("\nInput:", 1)[1]  # (the intro says both)
+    assert "segments=M " in sandpile.analyze.__doc__ and "hann=True " in sandpile.spectrum.__doc__
     for name in sorted(cli):
         keyword = name.replace("-", "_")
         # accepted (a value of the wrong type is refused by name, not as unknown)
