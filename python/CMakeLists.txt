@@ -51,6 +51,9 @@ set_target_properties(sandpile_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${SANDPILE_PYTHON_PACKAGE_DIR})
 sandpile_set_warnings(sandpile_python)
 configure_file(sandpile/__init__.py ${SANDPILE_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
+# the type stubs (PEP 561: __init__.pyi, and py.typed to say the package has them)
+configure_file(sandpile/__init__.pyi ${SANDPILE_PYTHON_PACKAGE_DIR}/__init__.pyi COPYONLY)
+configure_file(sandpile/py.typed ${SANDPILE_PYTHON_PACKAGE_DIR}/py.typed COPYONLY)
 
 # Where the tests find the package and the interpreter that runs them.
 set(SANDPILE_PYTHON_PATH ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
@@ -71,6 +74,7 @@ set(SANDPILE_PYTHON_INSTALL_DIR ${_sandpile_site} CACHE STRING
     "Where cmake --install puts the Python package sandpile, relative to the prefix")
 install(TARGETS sandpile_python LIBRARY DESTINATION ${SANDPILE_PYTHON_INSTALL_DIR}/sandpile
         COMPONENT python)
-install(FILES sandpile/__init__.py DESTINATION ${SANDPILE_PYTHON_INSTALL_DIR}/sandpile
+install(FILES sandpile/__init__.py sandpile/__init__.pyi sandpile/py.typed
+        DESTINATION ${SANDPILE_PYTHON_INSTALL_DIR}/sandpile
         COMPONENT python)
 set(SANDPILE_PYTHON_INSTALL_DIR ${SANDPILE_PYTHON_INSTALL_DIR} PARENT_SCOPE)

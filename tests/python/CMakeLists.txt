@@ -19,7 +19,7 @@ endif()
 
 # pytest makes each file's --basetemp afresh (its parent must exist).
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
-foreach(name Series Dump Analysis Errors Install)
+foreach(name Series Dump Analysis Errors Install Stubs)
   string(TOLOWER ${name} part)
   add_test(NAME python.${name}
            COMMAND ${SANDPILE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider

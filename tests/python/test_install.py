@@ -21,6 +21,7 @@ def test_installed_module_runs_from_the_prefix_alone(tmp_path):
     site = prefix / os.environ["SANDPILE_PYTHON_INSTALL_DIR"]
     installed = sorted(p.name for p in (site / "sandpile").iterdir())
     assert "__init__.py" in installed and any(n.startswith("_core.") for n in installed)
+    assert {"__init__.pyi", "py.typed"} <= set(installed)  # the type stubs (PEP 561)
 
     run = synthetic_run(str(tmp_path / "run"), seed=5, top_rows=3000)
     code = ("import json, sys, sandpile; "
