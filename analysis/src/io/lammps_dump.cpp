@@ -284,9 +284,9 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
   if (!is_item(line, "ITEM: TIMESTEP")) {
     std::string problem =
         "expected 'ITEM: TIMESTEP' at the start of a snapshot, found '" + quoted_input(line) + "'";
-    if (line.substr(0, 5) != "ITEM:")
-      problem += " (not a dump's header line: a dump written with dump_modify header no has "
-                 "none and cannot be read)";
+    if (!line.empty() && line.front() >= '0' && line.front() <= '9')
+      problem += " (an atom line? a dump written with dump_modify header no has no ITEM: lines "
+                 "and cannot be read)";
     d.fail(problem);
   }
   d.require_line(line, "the timestep");
