@@ -111,6 +111,7 @@ py::dict spectrum(py::handle data, bool lorentzian, std::optional<double> dt,
     const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(data);
     if (!a || a.ndim() != 1)
       throw py::type_error("spectrum wants a series file, a Series or a 1-D array of numbers");
+    require_finite(a.data(), static_cast<std::size_t>(a.size()), "spectrum: the array");
     T = o.feed_interval;
     SpectrumRequest request{column, "array", *dt, n, T};
     request.lorentzian = lorentzian;
@@ -210,6 +211,22 @@ py::object analyze(py::handle prefix, py::handle top, py::handle energy, const p
 void bind_analysis(py::module_ &m)
 {
   m.def("analysis_options_help", &analysis_options_help);
+  // [(group title, [keywords])]: the option groups of analysis_options_help, the keywords
+  // spelled as Python takes them (_ for -)
+  m.def("analysis_option_groups", [] {
+    py::list groups;
+    for (const auto &group : analysis_option_groups()) {
+      py::list names;
+      for (const auto &option : group.options) {
+        std::string name = option.name;
+        for (char &c : name)
+          if (c == '-') c = '_';
+        names.append(name);
+      }
+      groups.append(py::make_tuple(group.title, names));
+    }
+    return groups;
+  });
   m.def("spectrum", &spectrum, py::arg("data"), py::arg("lorentzian"), py::arg("dt"),
         py::arg("options"));
   m.def("switching", &switching, py::arg("energy"), py::arg("top"), py::arg("options"));

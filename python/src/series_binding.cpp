@@ -53,6 +53,7 @@ Series series_from(const py::dict &columns, py::handle parameters)
     if (a.ndim() != 1)
       throw std::invalid_argument("column '" + name + "' has " + std::to_string(a.ndim()) +
                                   " dimensions, not 1");
+    require_finite(a.data(), static_cast<std::size_t>(a.size()), "column '" + name + "'");
     s.names.push_back(name);
     s.columns.emplace_back(a.data(), a.data() + a.size());
     if (s.columns.back().size() != s.columns.front().size())
@@ -71,6 +72,20 @@ py::dict parameters_dict(const Series &s)
   return d;
 }
 
+// What read_series would refuse in the file written (both formats): a series of no columns or
+// no rows; a column name that is empty or holds whitespace (the text header splits there) or a
+// '/' (an HDF5 group path). The values are finite already (series_from, read_series).
+void require_writable(const Series &s, const std::string &path)
+{
+  if (s.names.empty()) throw SeriesError(path + ": no columns to write");
+  if (s.rows() == 0)
+    throw SeriesError(path + ": no rows to write (read_series refuses a series without data rows)");
+  for (const auto &name : s.names)
+    if (name.empty() || name.find_first_of(" \t\r\n\v\f/") != std::string::npos)
+      throw SeriesError(path + ": column name '" + name +
+                        "' is empty or holds whitespace or '/' (it would not read back)");
+}
+
 std::string describe(const Series &s)
 {
   std::string names;
@@ -83,7 +98,15 @@ std::string describe(const Series &s)
 
 void bind_series(py::module_ &m)
 {
-  py::class_<Series>(m, "Series")
+  py::class_<Series>(m, "Series",
+                     R"(A time series: named columns of float64 of one length, and parameters.
+
+Series(columns, parameters=None) makes one from a mapping name -> 1-D array (copied once);
+read_series(path) reads one from a file. As a table of rows by columns (as pandas' DataFrame):
+len(s) is the number of rows, iter(s) gives the column names in order, "x_top" in s asks for
+a column, s["x_top"] is that column (a numpy view of the Series' own storage, no copy), and
+numpy.asarray(s) is a new rows x columns float64 array, the columns in the order of s.names.
+s.parameters is a dict of str (the '# key: value' lines or the HDF5 attributes).)")
       .def(py::init([](const py::dict &columns, py::object parameters) {
              return series_from(columns, parameters);
            }),
@@ -104,6 +127,21 @@ void bind_series(py::module_ &m)
       .def_property_readonly("rows", &Series::rows)
       .def("__len__", &Series::rows)
       .def("__contains__", &Series::has)
+      .def("__iter__", [](const Series &s) { return py::iter(py::cast(s.names)); })
+      .def(
+          "__array__",
+          [](const Series &s, py::object dtype, py::object /*copy*/) {
+            const auto rows = static_cast<py::ssize_t>(s.rows());
+            const auto cols = static_cast<py::ssize_t>(s.names.size());
+            py::array_t<double> out({rows, cols});
+            auto a = out.mutable_unchecked<2>();
+            for (py::ssize_t c = 0; c < cols; ++c)
+              for (py::ssize_t r = 0; r < rows; ++r)
+                a(r, c) = s.columns[static_cast<std::size_t>(c)][static_cast<std::size_t>(r)];
+            if (dtype.is_none()) return py::object(out);
+            return out.attr("astype")(dtype);
+          },
+          py::arg("dtype") = py::none(), py::arg("copy") = py::none())
       .def("__getitem__",
            [](py::object self, const std::string &name) {
              return array_view(self.cast<const Series &>().column(name), self);
@@ -116,14 +154,18 @@ void bind_series(py::module_ &m)
   m.def(
       "write_series",
       [](py::handle path, py::handle data, py::object parameters) {
+        const std::string file = path_string(path);
         if (py::isinstance<Series>(data)) {
-          if (parameters.is_none())
-            return write_series(path_string(path), data.cast<const Series &>());
-          Series s = data.cast<Series>();
+          const Series &given = data.cast<const Series &>();
+          require_writable(given, file);
+          if (parameters.is_none()) return write_series(file, given);
+          Series s = given;
           s.parameters = parameters_from(parameters);
-          return write_series(path_string(path), s);
+          return write_series(file, s);
         }
-        write_series(path_string(path), series_from(data.cast<py::dict>(), parameters));
+        const Series s = series_from(data.cast<py::dict>(), parameters);
+        require_writable(s, file);
+        write_series(file, s);
       },
       py::arg("path"), py::arg("data"), py::arg("parameters") = py::none());
 }
