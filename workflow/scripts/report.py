@@ -354,7 +354,16 @@ def main(argv):
 
     w("## The paper's claims beside ours")
     w("")
-    L.extend(tables.claims_table(claims.ENGINES, claims.claims(points, committed)))
+    cl = claims.claims(points, committed)
+    L.extend(tables.claims_table(claims.ENGINES, cl))
+    w("")
+    # a cell may hold several verdicts, separated by "; "
+    n_verdicts = sum(len([v for v in verdict.split("; ") if v.split(" ")[0] in (
+        "agrees", "differs", "not", "against", "for", "power", "Lorentzian-like")])
+        for _, _, cells in cl for _, verdict in cells)
+    w(f"**Multiplicity.** The table holds {n_verdicts} verdicts, each at 95 %: about "
+      f"{0.05 * n_verdicts:.0f} of them would differ by chance alone were every claim true, so "
+      "a single \"differs\" near its interval's edge is weak evidence on its own.")
     w("")
     alpha_plus_d(w, points)
     lam = [p for p in done if p["engine"] == "lammps"]
