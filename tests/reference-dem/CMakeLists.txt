@@ -42,3 +42,11 @@ add_test(NAME reference-dem.AFullDiskLeavesNoOutputAndSaysSo
                  ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
 set_tests_properties(reference-dem.AFullDiskLeavesNoOutputAndSaysSo PROPERTIES
   LABELS reference-dem TIMEOUT 120)
+
+# A disk that fills while an HDF5 file is written (the DEM's series, the analysis's
+# analysis.h5): a refusal naming the file and nothing left, or outputs that read back.
+add_test(NAME reference-dem.AFullDiskDuringAnHdf5WriteIsRefused
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_hdf5.sh $<TARGET_FILE:sandpile-dem>
+                 $<TARGET_FILE:sandpile-analyze> ${CMAKE_CURRENT_BINARY_DIR}/full_disk_hdf5)
+set_tests_properties(reference-dem.AFullDiskDuringAnHdf5WriteIsRefused PROPERTIES
+  LABELS reference-dem TIMEOUT 120)

@@ -35,7 +35,7 @@ void write_results_hdf5(const std::string &path, const RunResults &r, const nloh
 {
   AtomicOutput out(path);
   try {
-    const hdf5::Location file = hdf5::create_file(out.temporary_path());
+    hdf5::Location file = hdf5::create_file(out.temporary_path());
     // Run parameters; a key repeated in the input keeps its first value (attribute names are
     // unique in HDF5), T and H are written as numbers below, and so is the analysis' --skip.
     std::vector<std::string> seen = {"T", "H", "sandpile_analyze_version", "skip"};
@@ -133,8 +133,9 @@ void write_results_hdf5(const std::string &path, const RunResults &r, const nloh
       g.write("count", c.count);
       g.write_attribute("matched_samples", static_cast<double>(c.matched_samples));
     }
+    file.close(); // written here, checked (a full disk shows here)
   } catch (const hdf5::Hdf5Error &e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw std::runtime_error(out.named(e.what()));
   }
   out.commit();
 }

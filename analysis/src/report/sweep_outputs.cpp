@@ -31,8 +31,8 @@ void write_sweep_hdf5(const std::string &path, const std::string &by,
                       const std::vector<SweepRow> &rows)
 {
   AtomicOutput h5(path);
-  {
-    const auto f = hdf5::create_file(h5.temporary_path());
+  try {
+    auto f = hdf5::create_file(h5.temporary_path());
     f.write_attribute("by", by);
     std::vector<double> value, runs, mean, run_sd, stderr_mean, segment_sd;
     for (const auto &r : rows) {
@@ -49,6 +49,9 @@ void write_sweep_hdf5(const std::string &path, const std::string &by,
     f.write("alpha_run_sd", run_sd);
     f.write("alpha_stderr_mean", stderr_mean);
     f.write("alpha_segment_sd", segment_sd);
+    f.close(); // written here, checked (a full disk shows here)
+  } catch (const hdf5::Hdf5Error &e) {
+    throw std::runtime_error(h5.named(e.what()));
   }
   h5.commit();
 }

@@ -4,7 +4,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -41,17 +40,28 @@ void AtomicOutput::commit()
   committed_ = true;
 }
 
+std::string AtomicOutput::named(std::string message) const
+{
+  for (auto at = message.find(temporary_path_); at != std::string::npos;
+       at = message.find(temporary_path_, at + final_path_.size()))
+    message.replace(at, temporary_path_.size(), final_path_);
+  const std::string head = final_path_ + ": ";
+  while (message.compare(0, 2 * head.size(), head + head) == 0) message.erase(0, head.size());
+  return message.compare(0, head.size(), head) == 0 ? message : head + message;
+}
+
 void write_file_atomically(const std::string &path, const std::string &contents)
 {
   AtomicOutput out(path);
-  {
-    std::ofstream os(out.temporary_path(), std::ios::binary | std::ios::trunc);
-    if (!os)
-      throw std::runtime_error(path + ": cannot open for writing (" + std::strerror(errno) + ")");
-    os.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    os.flush();
-    if (!os) throw std::runtime_error(path + ": write failed (disk full?)");
-  }
+  std::FILE *f = std::fopen(out.temporary_path().c_str(), "wb");
+  if (!f)
+    throw std::runtime_error(path + ": cannot open for writing (" + std::strerror(errno) + ")");
+  bool ok = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
+  int err = ok ? 0 : errno;
+  // flushed and closed, checked: a full disk may show only here
+  if (std::fflush(f) != 0 && ok) ok = false, err = errno;
+  if (std::fclose(f) != 0 && ok) ok = false, err = errno;
+  if (!ok) throw std::runtime_error(path + ": write failed (" + std::strerror(err) + ")");
   out.commit();
 }
 

@@ -4,6 +4,9 @@
 #include <sandpile/number.hpp>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 
 namespace sandpile::hdf5 {
@@ -109,6 +112,14 @@ void Handle::close() noexcept
   const QuietErrors quiet; // a destructor has no one to report to
   H5Idec_ref(id_);
   id_ = -1;
+}
+
+herr_t Handle::release()
+{
+  if (id_ < 0) return 0;
+  const herr_t status = H5Idec_ref(id_);
+  id_ = -1;
+  return status < 0 ? status : 0;
 }
 
 std::string Location::where(const std::string &name) const
@@ -344,13 +355,49 @@ std::vector<std::string> Location::dataset_names() const
   return names;
 }
 
+void Location::close()
+{
+  if (!handle_.valid()) return;
+  const QuietErrors quiet;
+  if (H5Iget_type(id()) != H5I_FILE) {
+    check_status(handle_.release(), where("") + ": cannot close");
+    return;
+  }
+  // The file was built in memory (create_file): its image is written here by one checked
+  // write, so a full disk is a failed write of ours, not a failure inside HDF5.
+  check_status(H5Fflush(id(), H5F_SCOPE_GLOBAL), file_ + ": cannot flush the HDF5 file");
+  const ssize_t size = H5Fget_file_image(id(), nullptr, 0);
+  if (size < 0) throw Hdf5Error(with_reason(file_ + ": cannot get the HDF5 file's image"));
+  std::vector<char> image(static_cast<std::size_t>(size));
+  if (size > 0 && H5Fget_file_image(id(), image.data(), image.size()) != size)
+    throw Hdf5Error(with_reason(file_ + ": cannot get the HDF5 file's image"));
+  check_status(handle_.release(), file_ + ": cannot close the HDF5 file");
+  std::FILE *f = std::fopen(file_.c_str(), "wb");
+  if (!f) throw Hdf5Error(file_ + ": cannot create (" + std::strerror(errno) + ")");
+  bool ok = std::fwrite(image.data(), 1, image.size(), f) == image.size();
+  int err = ok ? 0 : errno;
+  if (std::fflush(f) != 0 && ok) ok = false, err = errno;
+  if (std::fclose(f) != 0 && ok) ok = false, err = errno;
+  if (!ok) {
+    std::remove(file_.c_str());
+    throw Hdf5Error(file_ + ": cannot write the HDF5 file (" + std::to_string(image.size()) +
+                    " bytes): " + std::strerror(err));
+  }
+}
+
 Location create_file(const std::string &path)
 {
   const QuietErrors quiet;
   Handle fcpl(check(H5Pcreate(H5P_FILE_CREATE), path + ": H5Pcreate failed"));
   check_status(H5Pset_attr_creation_order(fcpl.id(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
                path + ": H5Pset_attr_creation_order failed");
-  Handle f(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), H5P_DEFAULT),
+  // In memory (the core driver without a backing store): nothing reaches the disk before
+  // close() writes the whole image, checked. HDF5 itself never meets a full disk, which it
+  // does not survive: a dataset whose close failed stays in its tables, and HDF5's cleanup at
+  // exit then crashes on it.
+  Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), path + ": H5Pcreate failed"));
+  check_status(H5Pset_fapl_core(fapl.id(), 1 << 20, false), path + ": H5Pset_fapl_core failed");
+  Handle f(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id()),
                  path + ": cannot create HDF5 file"));
   return Location(std::move(f), path, "/");
 }

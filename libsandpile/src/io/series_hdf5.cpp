@@ -83,10 +83,10 @@ void write_hdf5_series_file(
       if (s.parameters[k].first == s.parameters[i].first)
         throw SeriesError(path + ": parameter '" + s.parameters[i].first +
                           "' appears twice; an HDF5 attribute name must be unique");
+  AtomicOutput out(path);
   try {
-    AtomicOutput out(path);
     {
-      const hdf5::Location file = hdf5::create_file(out.temporary_path());
+      hdf5::Location file = hdf5::create_file(out.temporary_path());
       std::string order;
       for (const auto &name : s.names) order += (order.empty() ? "" : " ") + name;
       file.write_attribute("columns", order);
@@ -94,13 +94,14 @@ void write_hdf5_series_file(
         if (key != "columns" && !is_extra(key)) file.write_attribute(key, value);
       for (const auto &[key, value] : extra) file.write_attribute(key, value);
       for (std::size_t c = 0; c < s.columns.size(); ++c) write_column(file, c);
-    } // file closed (flushed) before the rename
+      file.close(); // written here, checked (a full disk shows here)
+    }
     out.commit();
   } catch (const hdf5::Hdf5Error &e) {
-    throw SeriesError(path + ": " + e.what());
+    throw SeriesError(out.named(e.what()));
   } catch (const std::runtime_error &e) {
     if (dynamic_cast<const SeriesError *>(&e)) throw;
-    throw SeriesError(e.what());
+    throw SeriesError(out.named(e.what()));
   }
 }
 

@@ -17,6 +17,9 @@ public:
   const std::string &final_path() const { return final_path_; }
   // Renames the temporary file to the final path; throws std::runtime_error on failure.
   void commit();
+  // A message about the output with the temporary file's name replaced by the final one, and
+  // starting "<final path>: " (prepended if it does not already).
+  std::string named(std::string message) const;
 
 private:
   std::string final_path_;

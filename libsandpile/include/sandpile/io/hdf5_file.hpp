@@ -41,6 +41,9 @@ public:
   Handle &operator=(const Handle &) = delete;
   hid_t id() const { return id_; }
   bool valid() const { return id_ >= 0; }
+  // Releases the reference now and returns HDF5's status (negative: the release failed, and
+  // HDF5's reason is on its error stack); the handle is empty afterwards either way.
+  herr_t release();
 
 private:
   void close() noexcept;
@@ -81,6 +84,14 @@ public:
   std::vector<std::string> attribute_names() const;
   std::vector<std::string> dataset_names() const;
 
+  // Closes a file made by create_file and writes it, checked: the file is built in memory and
+  // its image written to its path here, in one write; a failure (a full disk) removes what was
+  // written and throws Hdf5Error naming the file. Nothing is on disk before close(); a file
+  // whose Location is destroyed without close() is never written. Every group and dataset
+  // opened in the file must be closed first (they are, at the end of each call of this class).
+  // For a group: releases it, checked.
+  void close();
+
 private:
   std::string where(const std::string &name) const;
   Handle handle_;
@@ -88,7 +99,8 @@ private:
   std::string path_;
 };
 
-Location create_file(const std::string &path); // truncates
-Location open_file(const std::string &path);   // read-only
+// A new file, in memory until close() writes it to `path` (replacing what is there).
+Location create_file(const std::string &path);
+Location open_file(const std::string &path); // read-only
 
 } // namespace sandpile::hdf5
