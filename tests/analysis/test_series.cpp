@@ -188,6 +188,25 @@ TEST(SeriesText, BadInputsNameFileLineAndProblem)
   expect_series_error([&] { read_series(dir); }, {"directory"});
 }
 
+// A row cut mid-number still reads as a number ("0.76076" of "0.7607694291"): the missing
+// newline is what shows that the file was cut short (a full disk under LAMMPS's fix print).
+// A parameter given twice leaves which value holds unknown.
+TEST(SeriesText, ACutLastLineOrAParameterGivenTwiceIsRefused)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/run.energy.txt";
+  write_text(p, "# time K_l K_r\n0 1 2\n0.1 0.76076");
+  expect_series_error([&] { read_series(p); }, {p + ":3:", "no newline", "cut short"});
+  write_text(p, "# time K_l K_r\n0 1 2\n0.1 3 4");
+  expect_series_error([&] { read_series(p); }, {p + ":3:", "no newline"});
+  write_text(p, "# T: 2\n# time K_l");
+  expect_series_error([&] { read_series(p); }, {p + ":2:", "no newline"});
+  write_text(p, "# time K_l K_r\n0 1 2\n0.1 3 4\n\n");
+  EXPECT_EQ(read_series(p).rows(), 2u); // blank lines after the last row are no cut
+  write_text(p, "# T: 2\n# H: 20\n# T: 5\n# time K_l K_r\n0 1 2\n");
+  expect_series_error([&] { read_series(p); }, {p + ":3:", "'T' given twice", "'2'", "'5'"});
+}
+
 TEST(SeriesHdf5, BadInputs)
 {
   const std::string dir = fresh_dir();
@@ -230,10 +249,10 @@ TEST(SeriesHdf5, DuplicateParameterKeysAreAClearError)
   s.parameters.emplace_back("T", "3");
   expect_series_error([&] { write_series_hdf5(dir + "/d.h5", s); }, {"d.h5", "'T' appears twice"});
   EXPECT_FALSE(std::filesystem::exists(dir + "/d.h5"));
-  // Text keeps both, in order.
-  write_series_text(dir + "/d.txt", s);
-  EXPECT_EQ(read_series(dir + "/d.txt").parameters.back(),
-            (std::pair<std::string, std::string>{"T", "3"}));
+  // Text refuses it too: a text series with a parameter twice is refused when read.
+  expect_series_error([&] { write_series_text(dir + "/d.txt", s); },
+                      {"d.txt", "'T' appears twice"});
+  EXPECT_FALSE(std::filesystem::exists(dir + "/d.txt"));
 }
 
 namespace {

@@ -82,17 +82,33 @@ Series read_series_text(const std::string &path)
   while (p < end) {
     const char *eol =
         static_cast<const char *>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    const bool cut = !eol;
     if (!eol) eol = end;
     ++line_no;
     std::string_view line(p, static_cast<std::size_t>(eol - p));
     p = eol + 1;
     const std::string_view content = trim(line);
     if (content.empty()) continue;
+    // Every writer ends each line with a newline: a last line without one was cut short (a
+    // full disk, a writer stopped mid-row), and its last number may be cut too ("0.76076" of
+    // "0.7607694291") yet still read as a number.
+    if (cut)
+      throw SeriesError(path + ":" + std::to_string(line_no) +
+                        ": the last line has no newline: the file was cut short while it was "
+                        "written (a full disk, a stopped run?)");
     if (content.front() == '#') {
       const std::string_view comment = content.substr(1);
       if (!in_data) {
         std::string key, value;
-        if (parse_parameter(comment, key, value)) s.parameters.emplace_back(key, value);
+        if (parse_parameter(comment, key, value)) {
+          for (std::size_t k = 0; k < s.parameters.size(); ++k)
+            if (s.parameters[k].first == key)
+              throw SeriesError(path + ":" + std::to_string(line_no) + ": parameter '" + key +
+                                "' given twice in the header (first: '" +
+                                quoted_input(s.parameters[k].second) + "', here: '" +
+                                quoted_input(value) + "'): which one holds is not known");
+          s.parameters.emplace_back(key, value);
+        }
         last_comment = std::string(trim(comment));
         have_comment = true;
       }
@@ -181,6 +197,11 @@ void write_series_text(const std::string &path, const Series &s)
     if (name.empty() || name.find_first_of(" \t\r\n") != std::string::npos)
       throw SeriesError(path + ": column name '" + name + "' is empty or contains whitespace");
 
+  for (std::size_t i = 0; i < s.parameters.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (s.parameters[k].first == s.parameters[i].first)
+        throw SeriesError(path + ": parameter '" + s.parameters[i].first +
+                          "' appears twice; a series gives each parameter once");
   std::string out;
   out.reserve(64 + n * s.names.size() * 16);
   for (const auto &[key, value] : s.parameters) {
