@@ -18,6 +18,7 @@ target_include_directories(sandpile_rules INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/
 # --- sandpile::series: time-series files, text and HDF5 (SPEC section 5) -------------------
 add_library(sandpile_series
   src/io/atomic_output.cpp
+  src/io/output_lock.cpp
   src/io/hdf5_file.cpp
   src/io/mapped_file.cpp
   src/io/read_file.cpp

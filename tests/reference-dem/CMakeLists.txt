@@ -50,3 +50,10 @@ add_test(NAME reference-dem.AFullDiskDuringAnHdf5WriteIsRefused
                  $<TARGET_FILE:sandpile-analyze> ${CMAKE_CURRENT_BINARY_DIR}/full_disk_hdf5)
 set_tests_properties(reference-dem.AFullDiskDuringAnHdf5WriteIsRefused PROPERTIES
   LABELS reference-dem TIMEOUT 120)
+
+# Two real processes to one -o: the second is refused at its start, the first's series whole.
+add_test(NAME reference-dem.ASecondRunToTheSamePrefixIsRefused
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_prefix.sh $<TARGET_FILE:sandpile-dem>
+                 ${CMAKE_CURRENT_BINARY_DIR}/concurrent_prefix)
+set_tests_properties(reference-dem.ASecondRunToTheSamePrefixIsRefused PROPERTIES
+  LABELS reference-dem TIMEOUT 120)

@@ -86,6 +86,65 @@ TEST(Config, ConfigFileLinesAreCheckedToo)
             std::string::npos);
 }
 
+// A key given twice in a config file is refused, naming both lines, as the command line
+// refuses an option given twice; CLI11 would keep the first value. Its spellings (dashes,
+// underscores, the alias) are one key.
+TEST(Config, AKeyGivenTwiceInAConfigFileIsRefused)
+{
+  const std::string path = sandpile::dem::test::temp_path("twice.cfg");
+  std::ofstream(path) << "dt = 0.001\nduration = 10\ndt = 0.002\n";
+  std::string e = error_of({"--config", path});
+  EXPECT_NE(e.find("twice.cfg:3: 'dt' given twice (first on line 1 as 'dt = 0.001')"),
+            std::string::npos)
+      << e;
+  std::ofstream(path) << "T = 2\nfeed-interval = 5\n";
+  e = error_of({"--config", path});
+  EXPECT_NE(e.find("twice.cfg:2: 'feed-interval' given twice (first on line 1"), std::string::npos)
+      << e;
+  std::ofstream(path) << "k_n = 2e4\nk-n = 3e4\n";
+  EXPECT_NE(error_of({"--config", path}).find("twice.cfg:2:"), std::string::npos);
+  Result r = run_exe("--config " + path + " --duration 1 -o " +
+                     sandpile::dem::test::temp_path("twice-run"));
+  EXPECT_EQ(r.status, 2) << r.output;
+}
+
+// Two outputs naming one file are refused before the run: a dump or a checkpoint written over
+// a series, a saved pile over the series it promised, a carried copy over the checkpoint.
+// Nothing is written, and a file already there keeps its bytes.
+TEST(Config, OutputsThatNameOneFileAreRefusedBeforeTheRun)
+{
+  const std::string run = sandpile::dem::test::temp_path("collide");
+  const std::string base = "--duration 5 -T 2 -H 5 --quiet -o " + run + " ";
+  struct Case {
+    std::string options, fragment;
+  };
+  const Case cases[] = {
+      {"--dump " + run + ".top.txt --dump-interval 1", "--dump " + run + ".top.txt"},
+      {"--checkpoint " + run + ".energy.h5 --checkpoint-interval 1", "--checkpoint"},
+      {"--save-state " + run + ".top.h5", "--save-state"},
+      {"--write-final " + std::string(::testing::TempDir()) + "/./collide.energy.txt",
+       "--write-final"}, // one file, spelt another way
+      {"--checkpoint " + run + ".ckpt --checkpoint-interval 1 --carry " + run, "--carry"},
+      {"--save-state " + run + ".x --write-final " + run + ".x", "--write-final"},
+  };
+  for (const Case &c : cases) {
+    for (const char *ext : {".top.txt", ".energy.txt", ".top.h5", ".energy.h5", ".ckpt"})
+      std::ofstream(run + ext) << "kept\n";
+    std::remove((run + ".x").c_str());
+    const Result r = run_exe(base + c.options);
+    EXPECT_EQ(r.status, 2) << c.options << ": " << r.output;
+    EXPECT_NE(r.output.find("would be written to this file"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(c.fragment), std::string::npos) << r.output;
+    for (const char *ext : {".top.txt", ".energy.txt", ".top.h5", ".energy.h5", ".ckpt"}) {
+      std::ifstream in(run + ext);
+      std::string line;
+      std::getline(in, line);
+      EXPECT_EQ(line, "kept") << c.options << ": " << run + ext << " was written";
+    }
+    EXPECT_FALSE(std::ifstream(run + ".x").good()) << c.options;
+  }
+}
+
 // The config file's keys are the options' (underscores or dashes, the one-letter aliases), its
 // values are taken verbatim (a comma-separated list stays one value), and an option given on
 // the command line wins over the file wherever --config stands.

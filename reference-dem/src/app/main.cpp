@@ -177,6 +177,7 @@ int main(int argc, char **argv)
                    "hold a pile together; pile runs use --coulomb truncate (the "
                    "default) or freeze-growth (docs/reference-dem.md)\n");
     check_outputs_writable(cl.params);
+    const auto lock = lock_output_prefix(cl.params.output); // held until the outputs are written
     Simulation sim(cl.params);
     const bool progress = cl.params.progress == 1 || (cl.params.progress < 0 && ::isatty(2));
     ProgressLine line;

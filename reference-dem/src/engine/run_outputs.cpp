@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 #include <unistd.h>
@@ -90,8 +91,46 @@ void write_series_files(const Simulation &sim, const std::string &prefix,
 
 } // namespace
 
+void check_outputs_distinct(const Parameters &p)
+{
+  // (path, the option that asks for it)
+  std::vector<std::pair<std::string, std::string>> outputs;
+  std::stringstream fs(p.formats);
+  std::string f;
+  while (std::getline(fs, f, ','))
+    for (const char *kind : {".top", ".energy"})
+      outputs.emplace_back(p.output + kind + (f == "txt" ? ".txt" : ".h5"),
+                           std::string("the ") + (kind + 1) + " series of -o " + p.output);
+  const std::pair<const std::string *, const char *> files[] = {
+      {&p.checkpoint, "--checkpoint"},
+      {&p.save_state, "--save-state"},
+      {&p.write_final, "--write-final"},
+      {&p.write_lammps_data, "--write-lammps-data"},
+      {&p.dump, "--dump"}};
+  for (const auto &[path, option] : files)
+    if (!path->empty()) outputs.emplace_back(*path, std::string(option) + " " + *path);
+  if (!p.carry.empty())
+    for (const char *ext : {".ckpt", ".top.h5", ".energy.h5"})
+      outputs.emplace_back(p.carry + ext, "the carried copy of --carry " + p.carry);
+  // one file whatever the spelling: ./a and a, a symbolic link and its target
+  const auto same_file = [](const std::string &path) {
+    std::error_code ec;
+    std::filesystem::path q =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec);
+    if (ec) q = std::filesystem::absolute(path, ec).lexically_normal();
+    return q;
+  };
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (same_file(outputs[i].first) == same_file(outputs[k].first))
+        throw ConfigError(outputs[i].first + ": both " + outputs[k].second + " and " +
+                          outputs[i].second +
+                          " would be written to this file: give each output its own name");
+}
+
 void check_outputs_writable(const Parameters &p)
 {
+  check_outputs_distinct(p);
   std::vector<std::string> paths;
   std::stringstream fs(p.formats);
   std::string f;
@@ -173,6 +212,17 @@ void write_run_outputs(const Simulation &sim)
   for (const char *kind : {".top", ".energy"})
     for (const char *ext : {".txt", ".h5"})
       std::remove((p.output + ".partial" + kind + ext).c_str());
+}
+
+OutputLock lock_output_prefix(const std::string &output)
+{
+  const auto slash = output.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "" : output.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? output : output.substr(slash + 1);
+  return OutputLock(dir + "." + (base.empty() ? "sandpile" : base) + ".lock",
+                    "-o " + output + ": another run",
+                    "two runs to one prefix would mix their series: wait for it, or choose "
+                    "another -o");
 }
 
 std::vector<std::string> write_partial_series(const Simulation &sim, const std::string &reason)

@@ -142,6 +142,22 @@ std::vector<ConfigLine> read_config_lines(std::istream &in, const std::string &w
       throw ConfigError(where + (where.empty() ? "" : ":") + std::to_string(lineno) +
                         ": expected 'key = value'");
     lines.push_back({lineno, trim(line.substr(0, eq)), trim(line.substr(eq + 1))});
+    // A key given twice is refused, as on the command line: which value would hold is not
+    // what the file says (CLI11 would keep the first). Spellings of one parameter (dashes or
+    // underscores, its alias) are one key.
+    const auto canonical = [](const std::string &key) {
+      const std::string k = with(key, '-', '_');
+      for (const Parameters::KeyInfo &info : Parameters::key_infos())
+        if (!info.alias.empty() && info.alias == k) return info.name;
+      return k;
+    };
+    const ConfigLine &here = lines.back();
+    for (std::size_t i = 0; i + 1 < lines.size(); ++i)
+      if (canonical(lines[i].key) == canonical(here.key))
+        throw ConfigError(where + (where.empty() ? "" : ":") + std::to_string(lineno) + ": '" +
+                          here.key + "' given twice (first on line " +
+                          std::to_string(lines[i].line) + " as '" + lines[i].key + " = " +
+                          lines[i].value + "'): give each parameter once");
   }
   return lines;
 }
