@@ -57,3 +57,10 @@ add_test(NAME reference-dem.ASecondRunToTheSamePrefixIsRefused
                  ${CMAKE_CURRENT_BINARY_DIR}/concurrent_prefix)
 set_tests_properties(reference-dem.ASecondRunToTheSamePrefixIsRefused PROPERTIES
   LABELS reference-dem TIMEOUT 120)
+
+# SIGKILL after a checkpoint, the dump cut mid-frame, --restart: dump and series as uninterrupted.
+add_test(NAME reference-dem.AKilledRunResumesItsDumpWithoutASeam
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_dump.sh $<TARGET_FILE:sandpile-dem>
+                 $<TARGET_FILE:sandpile-analyze> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume_dump)
+set_tests_properties(reference-dem.AKilledRunResumesItsDumpWithoutASeam PROPERTIES
+  LABELS reference-dem TIMEOUT 120)

@@ -34,6 +34,9 @@ constexpr std::uint64_t payload_tag_run_rounded = 0x52554e52ULL; // "RUNR"
 constexpr std::uint64_t payload_tag_run_archived = 0x52554e41ULL; // "RUNA"
 // in place of the run block: a saved pile (--save-state), the state block alone
 constexpr std::uint64_t payload_tag_pile = 0x50494c45ULL; // "PILE"
+// after the run block of a run with a dump: the dump's size in bytes when the checkpoint was
+// written
+constexpr std::uint64_t payload_tag_dump = 0x44554d50ULL; // "DUMP"
 
 void put_series(BinaryWriter &w, const sandpile::Series &s)
 {
@@ -125,6 +128,8 @@ void read_archived_series(const std::string &checkpoint_path, const std::string 
 //     "RUNA" a carried checkpoint: for the top and then the energy series, the row count and
 //            the last time (0 if empty); the series are in <prefix>.top.h5 and
 //            <prefix>.energy.h5 beside <prefix>.ckpt (series_archive.hpp's archives)
+//   dump block (a run with --dump; checkpoints written before it was added have none): tag
+//     "DUMP", the dump file's size in bytes, to which a resumed run cuts the file back
 //   A saved pile (--save-state) ends after the state block with the tag "PILE": it starts
 //   runs (--initial), it resumes none.
 void Simulation::write_state(BinaryWriter &w) const
@@ -148,11 +153,26 @@ void Simulation::write_checkpoint(BinaryWriter &w, SeriesPlace place) const
   if (place == SeriesPlace::archives) {
     put_series_extent(w, top_);
     put_series_extent(w, energy_);
-    return;
+  } else {
+    put_series(w, top_);
+    put_series(w, energy_);
+    if (rounded) w.put<double>(series_rounded_until_);
   }
-  put_series(w, top_);
-  put_series(w, energy_);
-  if (rounded) w.put<double>(series_rounded_until_);
+  if (dump_.is_open()) {
+    w.put(payload_tag_dump);
+    w.put<std::int64_t>(dump_.bytes());
+  }
+}
+
+void Simulation::read_dump_block(BinaryReader &r)
+{
+  dump_bytes_at_checkpoint_ = -1;
+  if (r.at_end()) return;
+  if (r.get<std::uint64_t>() != payload_tag_dump) r.fail("trailing data after the run block");
+  dump_bytes_at_checkpoint_ = r.get<std::int64_t>();
+  if (dump_bytes_at_checkpoint_ < 0)
+    r.fail("negative dump size " + std::to_string(dump_bytes_at_checkpoint_));
+  if (!r.at_end()) r.fail("trailing data after the dump block");
 }
 
 void Simulation::read_state_block(BinaryReader &r)
@@ -185,7 +205,7 @@ void Simulation::read_checkpoint(BinaryReader &r, const ArchivedSeriesReader &re
   if (tag == payload_tag_run_archived) {
     if (!read_archived) r.fail("a carried checkpoint, read where its archives are not known");
     const SeriesExtent top = get_series_extent(r), energy = get_series_extent(r);
-    if (!r.at_end()) r.fail("trailing data after the run block");
+    read_dump_block(r);
     read_archived(top_, energy_);
     for (const auto &[series, extent] : {std::pair{&top_, top}, std::pair{&energy_, energy}})
       if (series->rows() != extent.rows ||
@@ -203,7 +223,7 @@ void Simulation::read_checkpoint(BinaryReader &r, const ArchivedSeriesReader &re
     series_rounded_until_ = r.get<double>();
     if (!(series_rounded_until_ >= 0.0)) r.fail("negative time of the rounded series rows");
   }
-  if (!r.at_end()) r.fail("trailing data after the run block");
+  read_dump_block(r);
 }
 
 void Simulation::read_saved_pile(BinaryReader &r)

@@ -51,7 +51,14 @@ Simulation::Simulation(const Parameters &params)
     population_.build_floor(params_.floor_discs);
     if (!params_.initial.empty()) load_initial(params_.initial);
   }
-  if (dump_steps_ > 0) dump_.open(params_.dump, !params_.restart.empty());
+  if (dump_steps_ > 0) {
+    const long cut = dump_.open(params_.dump, !params_.restart.empty(), dump_bytes_at_checkpoint_);
+    if (cut > 0)
+      std::fprintf(stderr,
+                   "sandpile-dem: note: %s: cut back by %ld bytes to its size at the checkpoint "
+                   "(%ld bytes): the frames written after it are written again\n",
+                   params_.dump.c_str(), cut, dump_bytes_at_checkpoint_);
+  }
 }
 
 double Simulation::time() const

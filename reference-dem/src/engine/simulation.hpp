@@ -102,6 +102,8 @@ private:
   // nor checks its stop flag there (the state may be half a kick short at such a step)
   bool quiet_after(long s) const;
   void read_state_block(BinaryReader &r);
+  // The optional dump block after the run block (dump_bytes_at_checkpoint_).
+  void read_dump_block(BinaryReader &r);
   void load_initial(const std::string &path);
   void after_step();
   void remove_fallen();
@@ -116,6 +118,7 @@ private:
   long energy_steps_ = 0, top_steps_ = 0, feed_steps_ = 0, checkpoint_steps_ = 0;
   long dump_steps_ = 0;
   DumpFile dump_;
+  long dump_bytes_at_checkpoint_ = -1; // read from the checkpoint resumed (-1: none recorded)
   long transient_steps_ = 0;
   double inv_dt_whole_ = 0.0; // 1/dt if that is a whole number (exact sample times), else 0
   long last_n_pile_ = 0;

@@ -5,6 +5,8 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace sandpile::dem {
 
@@ -13,11 +15,34 @@ DumpFile::~DumpFile()
   if (file_) std::fclose(file_);
 }
 
-void DumpFile::open(const std::string &path, bool append)
+long DumpFile::open(const std::string &path, bool append, long keep_bytes)
 {
+  long cut = 0;
+  struct stat st {};
+  if (append && keep_bytes >= 0 && ::stat(path.c_str(), &st) == 0) {
+    if (st.st_size < keep_bytes)
+      throw std::runtime_error(path + ": the dump holds " + std::to_string(st.st_size) +
+                               " bytes, the checkpoint was written when it held " +
+                               std::to_string(keep_bytes) +
+                               ": frames before the checkpoint are lost (another file?)");
+    if (st.st_size > keep_bytes) {
+      if (::truncate(path.c_str(), keep_bytes) != 0)
+        throw std::runtime_error(path +
+                                 ": cannot cut the dump back to its size at the "
+                                 "checkpoint (" +
+                                 std::string(std::strerror(errno)) + ")");
+      cut = static_cast<long>(st.st_size) - keep_bytes;
+    }
+  }
   file_ = std::fopen(path.c_str(), append ? "a" : "w");
   if (!file_) throw std::runtime_error(path + ": cannot open dump file: " + std::strerror(errno));
   path_ = path;
+  return cut;
+}
+
+long DumpFile::bytes() const
+{
+  return file_ ? std::ftell(file_) : 0;
 }
 
 void DumpFile::write_frame(long step, const Discs &d)
