@@ -8,15 +8,19 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <random>
+#include <thread>
 
 using sandpile::read_series;
 using sandpile::Series;
@@ -240,6 +244,23 @@ TEST(SeriesWrite, FailedWriteLeavesNoFileAndKeepsTheOldOne)
   expect_series_error([&] { write_series_hdf5(dir + "/no/such/dir/a.h5", good); },
                       {"no/such/dir/a.h5"});
   EXPECT_EQ(sandpile::test::count_hidden(dir), 0);
+}
+
+// HDF5 stamps each object with its times unless told not to: the same series written twice,
+// a second apart (the stamps' resolution), must give the same bytes.
+TEST(SeriesHdf5, TheSameSeriesWrittenTwiceGivesTheSameBytes)
+{
+  const std::string dir = fresh_dir();
+  const Series s = awkward_series();
+  write_series_hdf5(dir + "/a.h5", s);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  write_series_hdf5(dir + "/b.h5", s);
+  const auto bytes = [](const std::string &path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_FALSE(bytes(dir + "/a.h5").empty());
+  EXPECT_EQ(bytes(dir + "/a.h5"), bytes(dir + "/b.h5"));
 }
 
 TEST(SeriesHdf5, DuplicateParameterKeysAreAClearError)

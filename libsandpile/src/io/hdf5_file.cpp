@@ -90,14 +90,26 @@ Handle utf8_string_type()
   return type;
 }
 
+// A creation property list of `cls` whose objects carry no times: HDF5 would otherwise stamp
+// every dataset and group with its creation and modification times, and two identical runs
+// would write files that differ in those bytes.
+Handle untimed(hid_t cls, const std::string &where)
+{
+  Handle plist(check(H5Pcreate(cls), where + ": H5Pcreate failed"));
+  check_status(H5Pset_obj_track_times(plist.id(), false),
+               where + ": H5Pset_obj_track_times failed");
+  return plist;
+}
+
 template <class T>
 void write_1d(const Location &loc, const std::string &name, const std::vector<T> &values,
               hid_t mem_type, hid_t file_type, const std::string &where)
 {
   const hsize_t dims[1] = {static_cast<hsize_t>(values.size())};
   Handle space(check(H5Screate_simple(1, dims, nullptr), where + ": H5Screate_simple failed"));
+  Handle dcpl = untimed(H5P_DATASET_CREATE, where);
   Handle dset(check(H5Dcreate2(loc.id(), name.c_str(), file_type, space.id(), H5P_DEFAULT,
-                               H5P_DEFAULT, H5P_DEFAULT),
+                               dcpl.id(), H5P_DEFAULT),
                     where + ": cannot create dataset"));
   if (!values.empty())
     check_status(H5Dwrite(dset.id(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
@@ -130,7 +142,8 @@ std::string Location::where(const std::string &name) const
 Location Location::create_group(const std::string &name) const
 {
   const QuietErrors quiet;
-  Handle g(check(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Handle gcpl = untimed(H5P_GROUP_CREATE, where(name));
+  Handle g(check(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, gcpl.id(), H5P_DEFAULT),
                  where(name) + ": cannot create group"));
   return Location(std::move(g), file_, (path_ == "/" ? "/" : path_ + "/") + name);
 }
@@ -179,7 +192,7 @@ void Location::write_compressed(const std::string &name, const std::vector<doubl
   const hsize_t dims[1] = {static_cast<hsize_t>(values.size())};
   const hsize_t chunk[1] = {std::min<hsize_t>(dims[0], 65536)};
   Handle space(check(H5Screate_simple(1, dims, nullptr), at + ": H5Screate_simple failed"));
-  Handle dcpl(check(H5Pcreate(H5P_DATASET_CREATE), at + ": H5Pcreate failed"));
+  Handle dcpl = untimed(H5P_DATASET_CREATE, at);
   check_status(H5Pset_chunk(dcpl.id(), 1, chunk), at + ": H5Pset_chunk failed");
   check_status(H5Pset_shuffle(dcpl.id()), at + ": H5Pset_shuffle failed");
   check_status(H5Pset_deflate(dcpl.id(), 9), at + ": H5Pset_deflate failed");
@@ -388,7 +401,7 @@ void Location::close()
 Location create_file(const std::string &path)
 {
   const QuietErrors quiet;
-  Handle fcpl(check(H5Pcreate(H5P_FILE_CREATE), path + ": H5Pcreate failed"));
+  Handle fcpl = untimed(H5P_FILE_CREATE, path); // the root group too
   check_status(H5Pset_attr_creation_order(fcpl.id(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
                path + ": H5Pset_attr_creation_order failed");
   // In memory (the core driver without a backing store): nothing reaches the disk before
