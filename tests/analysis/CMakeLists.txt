@@ -92,3 +92,11 @@ if(SANDPILE_SYSTEM_PYTHON)
 else()
   message(FATAL_ERROR "/usr/bin/python3 not found: scripts/install-deps.sh installs python3-h5py")
 endif()
+
+# A rerun into an existing --out: killed, without plots, beside another analysis (two real
+# processes): the outputs of one analysis appear together or not at all.
+add_test(NAME analysis.ARerunIntoAnOutputFolderReplacesItsOutputsWhole
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rerun_out.sh $<TARGET_FILE:sandpile-analyze>
+                 ${CMAKE_CURRENT_BINARY_DIR}/tmp/rerun_out)
+set_tests_properties(analysis.ARerunIntoAnOutputFolderReplacesItsOutputsWhole PROPERTIES
+  LABELS analysis TIMEOUT 120)

@@ -284,8 +284,14 @@ TEST(Cli, AllWritesJsonHdf5AndPlots)
   for (const char *png : {"spectrum_x_top.png", "spectrum_energy.png", "spectrum_K.png",
                           "timeseries.png", "waiting_times.png", "conditional.png"})
     EXPECT_TRUE(is_png(dir + "/out/" + png)) << png;
+  // no temporary left; .outputs is the set's manifest (what a rerun replaces)
   for (const auto &e : fs::directory_iterator(dir + "/out"))
-    EXPECT_NE(e.path().filename().string().front(), '.') << "temporary left: " << e.path();
+    if (e.path().filename() != ".outputs") {
+      EXPECT_NE(e.path().filename().string().front(), '.') << "temporary left: " << e.path();
+    }
+  EXPECT_NE(slurp(dir + "/out/.outputs").find("analysis.h5\n"), std::string::npos);
+  EXPECT_EQ(slurp(dir + "/out/.outputs").substr(slurp(dir + "/out/.outputs").size() - 13),
+            "summary.json\n");
 }
 
 TEST(Cli, ARunWithoutSwitchingsStillGivesItsSpectra)
@@ -445,6 +451,89 @@ TEST(Cli, RecomputeFromDumpsWritesSeries)
   EXPECT_EQ(negative.status, 2);
   expect_contains(negative.err, {"--strip-half-width must be >= 0"});
   EXPECT_FALSE(std::filesystem::exists(dir + "/rc3.top.txt"));
+}
+
+// recompute --prefix may replace the series an earlier recompute wrote, never an engine's
+// series; a frame with an atom id twice (it would count the disc twice in K_l) is refused.
+// Both before anything is written.
+TEST(Cli, RecomputeRefusesToOverwriteARunsSeriesAndAFrameWithAnAtomTwice)
+{
+  const std::string dir = fresh_dir();
+  const std::string frame =
+      "ITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS pp pp pp\n-40 40\n-5 50\n-0.5 0.5\n"
+      "ITEM: ATOMS id type x y vx vy omegaz radius mass\n"
+      "1 1 -0.5 0 0 0 0 0.5 1\n2 1 0.5 0 0 0 0 0.5 1\n";
+  std::string dump;
+  for (int step = 0; step < 3; ++step)
+    dump += "ITEM: TIMESTEP\n" + std::to_string(step * 1000) + "\n" + frame + "3 2 " +
+            std::to_string(-5.0 + step) + " 0.9 1 0 0 0.45 0.81\n";
+  write_text(dir + "/d.dump", dump);
+  const std::string engine = "# engine: sandpile-dem\n# time x_top y_top n_pile\n0 1 2 3\n";
+  write_text(dir + "/run.top.txt", engine);
+  const Result r = run(dir, "recompute '" + dir + "/d.dump' --prefix '" + dir + "/run'");
+  EXPECT_EQ(r.status, 2) << r.err;
+  expect_contains(r.err, {dir + "/run.top.txt", "not a series recompute wrote", "--prefix"});
+  EXPECT_EQ(slurp(dir + "/run.top.txt"), engine);
+  EXPECT_FALSE(fs::exists(dir + "/run.energy.txt"));
+  // a series recompute wrote is replaced
+  ASSERT_EQ(run(dir, "recompute '" + dir + "/d.dump' --prefix '" + dir + "/rc'").status, 0);
+  const Result again = run(dir, "recompute '" + dir + "/d.dump' --prefix '" + dir + "/rc'");
+  EXPECT_EQ(again.status, 0) << again.err;
+  // atom 2 twice in the second frame (lines 22 and 23)
+  std::string twice = dump;
+  const std::string second = "ITEM: TIMESTEP\n1000\n";
+  const auto at = twice.find("\n1 1 -0.5", twice.find(second));
+  twice.replace(at, 9, "\n2 1 -0.5");
+  write_text(dir + "/twice.dump", twice);
+  const Result t = run(dir, "recompute '" + dir + "/twice.dump' --prefix '" + dir + "/tw'");
+  EXPECT_EQ(t.status, 1) << t.err;
+  expect_contains(
+      t.err, {"twice.dump:23:", "atom id 2 appears twice", "timestep 1000", "first on line 22"});
+  EXPECT_FALSE(fs::exists(dir + "/tw.top.txt"));
+}
+
+// The two series of `all --top A --energy B` must be of one run (T, seed, engine ... agree
+// where both give them); `all PREFIX` with a .txt and an .h5 of different runs under the
+// prefix (a stale .txt beside a newer .h5) is refused, not resolved by preferring the .txt.
+TEST(Cli, AllRefusesSeriesOfDifferentRuns)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/a", 2.0, 1, 4000);
+  write_run(dir + "/b", 5.0, 7, 4000);
+  const std::string opts = " --no-plots --bootstrap 0 --segments 2 --out '" + dir + "/out'";
+  Result r =
+      run(dir, "all --top '" + dir + "/a.top.txt' --energy '" + dir + "/b.energy.txt'" + opts);
+  EXPECT_EQ(r.status, 1) << r.err;
+  expect_contains(r.err, {dir + "/a.top.txt and " + dir + "/b.energy.txt",
+                          "not the two series of one run", "T is '2' in the first, '5'"});
+  expect_no_output(dir + "/out");
+  // the same run in both formats is one run; a stale text series beside it is not
+  const Series top = sandpile::read_series(dir + "/a.top.txt");
+  write_series_hdf5(dir + "/a.top.h5", top);
+  r = run(dir, "all '" + dir + "/a'" + opts);
+  EXPECT_EQ(r.status, 0) << r.err;
+  fs::remove_all(dir + "/out");
+  write_series_hdf5(dir + "/a.top.h5", sandpile::read_series(dir + "/b.top.txt"));
+  r = run(dir, "all '" + dir + "/a'" + opts);
+  EXPECT_EQ(r.status, 1) << r.err;
+  expect_contains(r.err, {dir + "/a.top.txt and " + dir + "/a.top.h5", "series of different runs",
+                          "give --top and --energy"});
+  expect_no_output(dir + "/out");
+}
+
+// An end of the fit range of 0 or below is refused, not replaced by the default range.
+TEST(Cli, FitRangeEndsOfZeroOrBelowAreRefused)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 3, 4000);
+  for (const char *option : {"--fmin 0", "--fmax -0.1", "--lorentz-fmin 0", "--lorentz-fmax -1"}) {
+    SCOPED_TRACE(option);
+    const Result r = run(dir, "spectrum '" + dir + "/run.top.txt' --no-plots " + option +
+                                  " --out '" + dir + "/out'");
+    EXPECT_EQ(r.status, 2) << r.err;
+    expect_contains(r.err, {"must be > 0", "leave it out for the default"});
+    EXPECT_FALSE(fs::exists(dir + "/out"));
+  }
 }
 
 TEST(Cli, BootstrapSetsAndSeedAreOptions)

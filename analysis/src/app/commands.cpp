@@ -22,12 +22,15 @@
 
 #include <sandpile/io/atomic_output.hpp>
 #include <sandpile/io/hdf5_file.hpp>
+#include <sandpile/io/output_lock.hpp>
 #include <sandpile/number.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <optional>
 #include <unistd.h>
 
 #include <sandpile/series_schema.hpp>
@@ -71,7 +74,15 @@ std::vector<std::pair<std::string, std::string>> parameters_from(const cli::Args
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
       throw cli::UsageError("--param wants KEY=VALUE, got '" + kv + "'");
-    out.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    const std::string key = kv.substr(0, eq);
+    // a series holds each parameter once; recompute records these itself
+    for (const char *own : {"dt", "source", "dump_files", "floor_type", "strip_half_width"})
+      if (key == own)
+        throw cli::UsageError("--param " + kv + ": '" + key +
+                              "' is recorded by recompute itself (use its option, if any)");
+    for (const auto &[k, v] : out)
+      if (k == key) throw cli::UsageError("--param " + key + " given twice");
+    out.emplace_back(key, kv.substr(eq + 1));
   }
   return out;
 }
@@ -93,8 +104,22 @@ AnalysisOptions options_from(const cli::Args &a)
   return o;
 }
 
-// Output files of one invocation: on failure the ones already written are removed, so an
-// output directory never holds a mixture that looks like a finished analysis.
+// The staging folders of this process's output sets and their output folders, for messages
+// (final_names): an error names the file by the name it was to have.
+std::vector<std::pair<std::string, std::string>> &staging_folders()
+{
+  static std::vector<std::pair<std::string, std::string>> folders;
+  return folders;
+}
+
+// Output files of one invocation, which appear together or not at all. They are written into a
+// staging folder inside the output folder (<out>/.partial.<pid>), under a lock of the output
+// folder (a second analysis into it is refused while one runs); on failure the staging folder
+// is removed and the output folder is as it was. finish() then replaces the earlier set: the
+// files its manifest (<out>/.outputs) lists are removed, its marker (summary.json, the last
+// file of a set) first, and the new files renamed in, the marker last. An output folder so
+// never holds a mixture that looks finished; killed during the swap, it holds no marker. The
+// staging folder a killed analysis left is removed by the next one into the folder.
 class OutputSet {
 public:
   explicit OutputSet(std::string dir) : dir_(std::move(dir))
@@ -104,15 +129,27 @@ public:
     if (ec || !std::filesystem::is_directory(dir_))
       throw std::runtime_error(dir_ + ": cannot create the output directory (" + ec.message() +
                                ")");
+    lock_.emplace(dir_ + "/.lock", "--out " + dir_ + ": another analysis",
+                  "two analyses into one folder would mix their outputs: wait for it, or choose "
+                  "another --out");
+    // under the lock no other analysis writes here: a staging folder left is a killed one's
+    for (const auto &e : std::filesystem::directory_iterator(dir_, ec))
+      if (e.path().filename().string().rfind(".partial.", 0) == 0)
+        std::filesystem::remove_all(e.path(), ec);
+    stage_ = dir_ + "/.partial." + std::to_string(::getpid());
+    if (!std::filesystem::create_directory(stage_, ec))
+      throw std::runtime_error(stage_ + ": cannot create the staging folder (" + ec.message() +
+                               ")");
+    staging_folders().emplace_back(stage_, dir_);
   }
   ~OutputSet()
   {
-    if (!done_)
-      for (const auto &f : files_) std::remove(f.c_str());
+    std::error_code ec;
+    std::filesystem::remove_all(stage_, ec);
   }
   OutputSet(const OutputSet &) = delete;
   OutputSet &operator=(const OutputSet &) = delete;
-  std::string path(const std::string &name) const { return dir_ + "/" + name; }
+  std::string path(const std::string &name) const { return stage_ + "/" + name; }
   void add(const std::string &f) { files_.push_back(f); }
   void add(const std::vector<std::string> &fs)
   {
@@ -120,14 +157,40 @@ public:
   }
   void finish()
   {
-    done_ = true;
-    for (const auto &f : files_) std::cout << "wrote " << f << "\n";
+    namespace fs = std::filesystem;
+    const std::string manifest = dir_ + "/.outputs";
+    std::vector<std::string> names; // the new set, relative to the folder, marker last
+    for (const auto &f : files_) names.push_back(fs::path(f).lexically_relative(stage_).string());
+    std::vector<std::string> old;
+    {
+      std::ifstream in(manifest);
+      for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line.find("..") == std::string::npos) old.push_back(line);
+    }
+    std::error_code ec;
+    bool replaced = !old.empty();
+    for (const auto &n : names) replaced = replaced || fs::exists(dir_ + "/" + n, ec);
+    fs::remove(manifest, ec);
+    for (auto it = old.rbegin(); it != old.rend(); ++it) fs::remove(dir_ + "/" + *it, ec);
+    for (const auto &n : names) {
+      fs::create_directories(fs::path(dir_ + "/" + n).parent_path(), ec);
+      fs::rename(stage_ + "/" + n, dir_ + "/" + n, ec);
+      if (ec)
+        throw std::runtime_error(dir_ + "/" + n + ": cannot move the written file into place (" +
+                                 ec.message() + ")");
+    }
+    std::string list;
+    for (const auto &n : names) list += n + "\n";
+    write_file_atomically(manifest, list);
+    if (replaced) std::cout << "replaced the earlier outputs in " << dir_ << "\n";
+    for (const auto &n : names) std::cout << "wrote " << dir_ << "/" << n << "\n";
   }
 
 private:
   std::string dir_;
+  std::string stage_;
+  std::optional<OutputLock> lock_;
   std::vector<std::string> files_;
-  bool done_ = false;
 };
 
 // Which plots an analysis draws: none (--no-plots), every plot of a run (`run`), or the one
@@ -366,6 +429,37 @@ int command_archive(const std::vector<std::string> &argv)
   return 0;
 }
 
+namespace {
+
+// recompute's series may replace only a series recompute wrote before (source: lammps-dump),
+// never an engine's series nor a dump it reads: checked before any dump is read.
+void refuse_recompute_targets(const std::vector<std::string> &targets,
+                              const std::vector<std::string> &dumps)
+{
+  namespace fs = std::filesystem;
+  for (const std::string &target : targets) {
+    std::error_code ec;
+    for (const std::string &dump : dumps)
+      if (fs::equivalent(target, dump, ec))
+        throw cli::UsageError("recompute: --prefix would write " + target +
+                              ", which is the dump it reads: choose another --prefix");
+    if (!fs::exists(target, ec)) continue;
+    std::string source;
+    try {
+      source = read_series(target).parameter("source").value_or("");
+    } catch (const SeriesError &) {
+      source = "";
+    }
+    if (source != "lammps-dump")
+      throw cli::UsageError("recompute: " + target +
+                            " exists and is not a series recompute wrote (no '# source: "
+                            "lammps-dump'): --prefix would overwrite it (an engine's series?); "
+                            "choose another --prefix, or remove it first");
+  }
+}
+
+} // namespace
+
 int command_recompute(const std::vector<std::string> &argv)
 {
   cli::Spec spec;
@@ -388,14 +482,15 @@ int command_recompute(const std::vector<std::string> &argv)
   if (format != "txt" && format != "h5") throw cli::UsageError("--format must be txt or h5");
   o.parameters = parameters_from(a);
   o.parameters.emplace_back("dt", format_number(o.timestep_size));
+  const std::string prefix = *a.value("prefix");
+  const std::string top = prefix + ".top." + format, energy = prefix + ".energy." + format;
+  refuse_recompute_targets({top, energy}, a.positional());
   const RecomputedSeries rs = recompute_from_dumps(a.positional(), o);
   for (const auto &w : rs.warnings)
     std::fprintf(stderr, "sandpile-analyze: warning: %s\n", w.c_str());
   if (rs.top.rows() == 0 || rs.energy.rows() == 0)
     throw std::runtime_error("recompute: no snapshot time is a multiple of --top-interval or "
                              "--energy-interval");
-  const std::string prefix = *a.value("prefix");
-  const std::string top = prefix + ".top." + format, energy = prefix + ".energy." + format;
   write_series(top, rs.top);
   try {
     write_series(energy, rs.energy);
@@ -645,6 +740,15 @@ int command_movie(const std::vector<std::string> &argv)
               static_cast<double>(m.frames) / o.fps, out.c_str(), o.width, o.height,
               static_cast<double>(m.bytes) / 1e6);
   return 0;
+}
+
+std::string final_names(std::string message)
+{
+  for (const auto &[stage, dir] : staging_folders())
+    for (auto at = message.find(stage); at != std::string::npos;
+         at = message.find(stage, at + dir.size()))
+      message.replace(at, stage.size(), dir);
+  return message;
 }
 
 } // namespace sandpile

@@ -17,4 +17,8 @@ int command_sweep(const std::vector<std::string> &args);
 int command_snapshot(const std::vector<std::string> &args);
 int command_movie(const std::vector<std::string> &args);
 
+// A message with the staging folders of this process's outputs (<out>/.partial.<pid>) written
+// as the output folders they stand for: an error names a file by its final name.
+std::string final_names(std::string message);
+
 } // namespace sandpile

@@ -64,7 +64,7 @@ int main(int argc, char **argv)
               << command << " --help)\n";
     return 2;
   } catch (const std::exception &e) {
-    std::cerr << "sandpile-analyze " << command << ": error: " << e.what() << "\n";
+    std::cerr << "sandpile-analyze " << command << ": error: " << final_names(e.what()) << "\n";
     return 1;
   }
 }

@@ -19,6 +19,7 @@
 #include <cstring>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace sandpile {
 
@@ -375,6 +376,23 @@ bool DumpReader::read_snapshot(DumpSnapshot &snap)
       d.fail("atom " + std::to_string(s.id[i]) + " is at " + position + ", beyond +-1e300" +
              (scaled_x || scaled_y ? " (scaled coordinates times the box)" : ""));
     }
+  }
+  // Each atom once: a duplicated id (a merged or corrupted dump) would count a disc twice in
+  // the pile and in K_l / K_r.
+  if (n > 1) {
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&s](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
+    for (std::size_t k = 1; k < n; ++k)
+      if (s.id[order[k]] == s.id[order[k - 1]]) {
+        const std::size_t last_line = d.lines->line_number(); // the snapshot's last atom line
+        throw DumpError(d.path + ":" + std::to_string(last_line - (n - 1 - order[k])) +
+                        ": atom id " + std::to_string(s.id[order[k]]) +
+                        " appears twice in the snapshot at timestep " +
+                        std::to_string(snap.timestep) + " (first on line " +
+                        std::to_string(last_line - (n - 1 - order[k - 1])) + ")");
+      }
   }
   if (!d.precision_judged && snapshot_mobile >= low_precision_min_atoms) {
     d.precision_judged = true;

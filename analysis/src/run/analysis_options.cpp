@@ -20,6 +20,17 @@ double number(const char *name, const std::string &text)
   return x;
 }
 
+// An end of a fit range: a frequency > 0 (leaving the option out chooses the default range;
+// 0 or below is refused, not read as "the default").
+double frequency(const char *name, const std::string &text)
+{
+  const double f = number(name, text);
+  if (!(f > 0))
+    throw OptionError(std::string("--") + name + " must be > 0 (a frequency; leave it out for " +
+                      "the default), got " + text);
+  return f;
+}
+
 std::size_t count(const char *name, const std::string &text)
 {
   unsigned long long x = 0;
@@ -92,10 +103,10 @@ const std::vector<OptionGroup> &groups()
          [](AnalysisOptions &o, const std::string &t) { o.drop_height = number("H", t); }},
         {"fmin", "F", "low end of the alpha fit range",
          [](const AnalysisOptions &) { return std::string("5/T_s"); },
-         [](AnalysisOptions &o, const std::string &t) { o.f_min = number("fmin", t); }},
+         [](AnalysisOptions &o, const std::string &t) { o.f_min = frequency("fmin", t); }},
         {"fmax", "F", "high end of the alpha fit range",
          [](const AnalysisOptions &) { return std::string("1/(2T)"); },
-         [](AnalysisOptions &o, const std::string &t) { o.f_max = number("fmax", t); }},
+         [](AnalysisOptions &o, const std::string &t) { o.f_max = frequency("fmax", t); }},
         {"log-bins", "B", "also fit on B log bins per decade (0 = off)",
          [](const AnalysisOptions &o) { return shown(o.log_bins_per_decade); },
          [](AnalysisOptions &o, const std::string &t) {
@@ -168,12 +179,12 @@ const std::vector<OptionGroup> &groups()
         {"lorentz-fmin", "F", "low end of the Lorentzian fit range",
          [](const AnalysisOptions &) { return std::string("first f"); },
          [](AnalysisOptions &o, const std::string &t) {
-           o.lorentz_f_min = number("lorentz-fmin", t);
+           o.lorentz_f_min = frequency("lorentz-fmin", t);
          }},
         {"lorentz-fmax", "F", "high end of the Lorentzian fit range",
          [](const AnalysisOptions &) { return std::string("Nyquist"); },
          [](AnalysisOptions &o, const std::string &t) {
-           o.lorentz_f_max = number("lorentz-fmax", t);
+           o.lorentz_f_max = frequency("lorentz-fmax", t);
          }}}},
       {"Avalanche options (E = K_l + K_r; docs/analysis.md, \"Avalanches\"):",
        {{"avalanche-threshold", "E", "an avalanche starts when E rises above E",

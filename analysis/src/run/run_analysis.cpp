@@ -80,12 +80,55 @@ const SpectrumResult *RunResults::find(const std::string &name) const
 
 std::string series_path_for(const std::string &prefix, const std::string &kind)
 {
+  std::vector<std::string> found;
   for (const char *ext : {".txt", ".h5", ".hdf5"}) {
     const std::string p = prefix + "." + kind + ext;
-    if (std::ifstream(p).good()) return p;
+    if (std::ifstream(p).good()) found.push_back(p);
   }
-  throw SeriesError(prefix + "." + kind + ".txt: does not exist (nor ." + kind + ".h5 / ." + kind +
-                    ".hdf5)");
+  if (found.empty())
+    throw SeriesError(prefix + "." + kind + ".txt: does not exist (nor ." + kind + ".h5 / ." +
+                      kind + ".hdf5)");
+  // The engine writes one run's series in each format it is asked for, with the same
+  // parameters: a file of the other format whose parameters differ is of another run (a stale
+  // .txt beside a newer .h5), and which one is meant is not known.
+  if (found.size() > 1) {
+    const Series first = read_series(found.front());
+    for (std::size_t k = 1; k < found.size(); ++k) {
+      const Series other = read_series(found[k]);
+      auto a = first.parameters, b = other.parameters;
+      std::sort(a.begin(), a.end());
+      std::sort(b.begin(), b.end());
+      if (a != b) {
+        std::string differ;
+        for (const auto &[key, value] : a) {
+          const auto v = other.parameter(key);
+          if (!v || *v != value) {
+            differ = key + ": '" + value + "' against " + (v ? "'" + *v + "'" : "none");
+            break;
+          }
+        }
+        if (differ.empty()) differ = "the second has parameters the first has not";
+        throw SeriesError(found.front() + " and " + found[k] +
+                          " are the series of different runs (" + differ +
+                          "): which one to analyse is not known; give --top and --energy, or "
+                          "remove the stale one");
+      }
+    }
+  }
+  return found.front();
+}
+
+void check_same_run(const Series &top, const Series &energy)
+{
+  // the parameters that say which run a series is of; a series without one says nothing
+  for (const char *key : {"engine", "engine_commit", "T", "H", "seed", "dt", "contact_law",
+                          "variant", "mode", "start", "pile", "end_time", "source", "dump_files"}) {
+    const auto a = top.parameter(key), b = energy.parameter(key);
+    if (a && b && *a != *b)
+      throw SeriesError(top.source + " and " + energy.source +
+                        " are not the two series of one run: " + key + " is '" + *a +
+                        "' in the first, '" + *b + "' in the second");
+  }
 }
 
 namespace {
@@ -144,6 +187,7 @@ RunInput run_input_of(std::optional<CheckedSeries> top, std::optional<CheckedSer
     in.energy_dt = energy->dt;
     in.energy_skipped = energy->skipped;
   }
+  if (top && energy) check_same_run(in.top, in.energy);
   in.feed_interval = feed_interval_of(options.feed_interval, in.top, in.energy, name);
   in.drop_height = pick(options.drop_height, in.top, in.energy, "H");
   return in;

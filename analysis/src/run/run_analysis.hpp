@@ -134,8 +134,12 @@ RunInput run_input_of(std::optional<CheckedSeries> top, std::optional<CheckedSer
 RunInput load_run(const std::string &top_path, const std::string &energy_path,
                   const AnalysisOptions &options);
 // The series file for a prefix and a kind ("top" / "energy"): .txt, .h5 or .hdf5, whichever
-// exists (text first); throws SeriesError if none does.
+// exists (text first); throws SeriesError if none does, or if two exist whose parameters
+// differ (the series of two runs: which one is meant is not known).
 std::string series_path_for(const std::string &prefix, const std::string &kind);
+// Throws SeriesError naming both files if the two series' parameters that name a run (engine,
+// its commit, T, H, seed, dt, ...) differ where both give one: they are not of one run.
+void check_same_run(const Series &top, const Series &energy);
 
 // One spectrum to compute and fit (analyze_spectrum): which series it is, how it is sampled and
 // what is fitted to it besides the power law.
