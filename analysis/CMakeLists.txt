@@ -50,6 +50,7 @@ add_library(sandpile_analysis
   src/report/sweep_outputs.cpp
   src/plot/external_program.cpp
   src/plot/gnuplot.cpp
+  src/plot/image_check.cpp
   src/plot/pile_frame.cpp
   src/plot/pile_movie.cpp
   src/plot/run_plots.cpp)

@@ -100,3 +100,10 @@ add_test(NAME analysis.ARerunIntoAnOutputFolderReplacesItsOutputsWhole
                  ${CMAKE_CURRENT_BINARY_DIR}/tmp/rerun_out)
 set_tests_properties(analysis.ARerunIntoAnOutputFolderReplacesItsOutputsWhole PROPERTIES
   LABELS analysis TIMEOUT 120)
+
+# Pictures and movies cut short on a full disk are refused, not reported as written.
+add_test(NAME analysis.PicturesAndMoviesCutShortOnAFullDiskAreRefused
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_pictures.sh $<TARGET_FILE:sandpile-dem>
+                 $<TARGET_FILE:sandpile-analyze> ${CMAKE_CURRENT_BINARY_DIR}/tmp/full_disk_pictures)
+set_tests_properties(analysis.PicturesAndMoviesCutShortOnAFullDiskAreRefused PROPERTIES
+  LABELS analysis TIMEOUT 120)

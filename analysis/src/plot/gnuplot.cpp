@@ -2,6 +2,7 @@
 #include "plot/gnuplot.hpp"
 
 #include "plot/external_program.hpp"
+#include "plot/image_check.hpp"
 
 #include <sandpile/io/atomic_output.hpp>
 #include <sandpile/io/read_file.hpp>
@@ -139,10 +140,22 @@ void render_plots(const std::vector<PlotJob> &jobs)
     throw PlotError(first_png + ": cannot run '" + program +
                     "' (install gnuplot-nox, or pass --no-plots)");
   }
-  if (status != 0) throw PlotError(first_png + ": gnuplot failed: " + read_log(log_path));
-  for (std::size_t i = 0; i < jobs.size(); ++i)
+  if (status != 0) {
+    std::string reason = read_log(log_path);
+    while (!reason.empty() && (reason.back() == '\n' || reason.back() == ' ')) reason.pop_back();
+    throw PlotError(
+        first_png + ": gnuplot failed (" +
+        (status < 0 ? std::string("killed by a signal") : "exit status " + std::to_string(status)) +
+        "): " + (reason.empty() ? "it printed nothing" : reason));
+  }
+  // gnuplot may exit 0 when it could not write an image whole (a full disk)
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (access(pngs[i]->temporary_path().c_str(), F_OK) != 0)
       throw PlotError(jobs[i].output_png + ": gnuplot produced no image");
+    if (const std::string problem = png_problem(pngs[i]->temporary_path()); !problem.empty())
+      throw PlotError(jobs[i].output_png + ": gnuplot's image is not whole: " + problem +
+                      " (a full disk?)");
+  }
   for (auto &png : pngs) png->commit();
 }
 
@@ -241,6 +254,9 @@ void GnuplotSession::render(const PlotJob &job)
   }
   if (access(job.output_png.c_str(), F_OK) != 0)
     throw PlotError(job.output_png + ": gnuplot produced no image");
+  if (const std::string problem = png_problem(job.output_png); !problem.empty())
+    throw PlotError(job.output_png + ": gnuplot's image is not whole: " + problem +
+                    " (a full disk?)");
 }
 
 } // namespace sandpile

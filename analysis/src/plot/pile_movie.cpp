@@ -4,6 +4,7 @@
 #include "io/dump_sequence.hpp"
 #include "io/lammps_dump.hpp"
 #include "plot/external_program.hpp"
+#include "plot/image_check.hpp"
 #include "run/run_analysis.hpp"
 #include "run/sampling.hpp"
 #include "switching/binary_series.hpp"
@@ -334,6 +335,10 @@ MovieSummary make_pile_movie(const std::vector<std::string> &dumps, const std::s
     throw MovieError(output + ": ffmpeg failed (exit status " + std::to_string(status) +
                      "): " + text);
   }
+  // ffmpeg may exit 0 with a movie cut short (a full disk): without its moov box no player
+  // can show it
+  if (const std::string problem = mp4_problem(movie.temporary_path()); !problem.empty())
+    throw MovieError(output + ": ffmpeg's movie is not whole: " + problem + " (a full disk?)");
   movie.commit();
   MovieSummary summary;
   summary.snapshots = tl.time.size();
