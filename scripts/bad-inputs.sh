@@ -84,6 +84,18 @@ awk '/^ITEM: ATOMS/ {a = 1; print; next} a == 1 {$3 = "nan"; a = 0} {print}' goo
 head -c 3000 good.dump | gzip -c | head -c 1500 > truncated.dump.gz
 cp random.bin random.dump
 touch series-file
+# files that do not say one thing (issue of outputs checked before they take their name)
+printf 'dt = 0.001\nduration = 10\ndt = 0.002\n' > twice.cfg
+head -c -6 good.energy.txt > cut.energy.txt
+{ echo '# T: 5'; cat good.top.txt; } > twice-T.top.txt
+awk '/^ITEM: ATOMS/ {a = 1; print; next} a == 1 {id = $1; a = 2; print; next}
+     a == 2 {$1 = id; a = 0} {print}' good.dump > twice-id.dump
+# another run (T = 3, seed 7), and a text series of it left beside the good run's HDF5 series
+"$dem" --duration 20 -T 3 -H 5 --seed 7 -o other --quiet 2> /dev/null
+cp good.top.h5 stale.top.h5
+cp good.energy.h5 stale.energy.h5
+cp other.top.txt stale.top.txt
+cp other.energy.txt stale.energy.txt
 
 # ---- running the cases -------------------------------------------------------------------------
 rows=()
@@ -188,6 +200,10 @@ D "missing config file" "$dem" --config missing.cfg
 D "config line without \`=\`" "$dem" --config no-equals.cfg
 D "config with an unknown key" "$dem" --config unknown-key.cfg
 D "config value not a number" "$dem" --config bad-value.cfg
+D "config with a key given twice" "$dem" --config twice.cfg
+D "dump over the run's series (\`--dump run.top.txt\`)" "$dem" --duration 1 -o run --dump run.top.txt --dump-interval 1 --quiet
+D "checkpoint over the run's series (\`--checkpoint run.energy.h5\`)" "$dem" --duration 1 -o run --checkpoint run.energy.h5 --checkpoint-interval 1 --quiet
+D "saved pile over the run's series (\`--save-state run.top.txt\`)" "$dem" --duration 1 -o run --save-state run.top.txt --quiet
 D "missing initial state (\`--initial missing.ckpt\`)" "$dem" --initial missing.ckpt
 D "random bytes as initial state" "$dem" --initial random.bin
 D "truncated checkpoint as initial state" "$dem" --initial truncated.ckpt
@@ -225,11 +241,17 @@ A "all" "top series without \`x_top\`" "$analyze" all --top no-xtop.top.txt --en
 A "all" "energy series without \`K_r\`" "$analyze" all --top good.top.txt --energy no-kr.energy.txt --no-plots
 A "all" "series too short for the spectrum (5 rows)" "$analyze" all --top short.top.txt --energy short.energy.txt --no-plots
 A "all" "output folder where none can be made (\`--out /proc/out\`)" "$analyze" all long --no-plots --bootstrap 0 --out /proc/out
+A "all" "energy series cut mid-row (no newline at its end)" "$analyze" all --top good.top.txt --energy cut.energy.txt --no-plots
+A "all" "top series with two \`# T:\` lines" "$analyze" all --top twice-T.top.txt --energy good.energy.txt --no-plots
+A "all" "top and energy series of two runs" "$analyze" all --top good.top.txt --energy other.energy.txt --no-plots
+A "all" "a text series of another run beside the HDF5 series (\`all stale\`)" "$analyze" all stale --no-plots
 A "spectrum" "two files" "$analyze" spectrum good.top.txt good.energy.txt
 A "spectrum" "column that is not there (\`--column x_pos\`)" "$analyze" spectrum good.top.txt --column x_pos --no-plots
 A "spectrum" "random bytes as HDF5 (\`.h5\`)" "$analyze" spectrum random.h5 --no-plots
 A "spectrum" "truncated HDF5 series" "$analyze" spectrum truncated.top.h5 --no-plots
 A "spectrum" "\`--fmin\` above \`--fmax\`" "$analyze" spectrum good.top.txt --fmin 0.4 --fmax 0.1 --no-plots
+A "spectrum" "\`--fmin 0\`" "$analyze" spectrum good.top.txt --fmin 0 --no-plots
+A "spectrum" "\`--fmax -1\`" "$analyze" spectrum good.top.txt --fmax -1 --no-plots
 A "switching" "missing energy file" "$analyze" switching nosuch.energy.txt
 A "switching" "energy series without \`K_r\`" "$analyze" switching no-kr.energy.txt
 A "switching" "negative \`--median-width\`" "$analyze" switching good.energy.txt --median-width -1
@@ -246,6 +268,8 @@ A "recompute" "\`--param\` without \`=\`" "$analyze" recompute good.dump --prefi
 A "recompute" "\`--format csv\`" "$analyze" recompute good.dump --prefix out --format csv
 A "recompute" "negative \`--strip-half-width\`" "$analyze" recompute good.dump --prefix out --strip-half-width -1
 A "recompute" "\`--dt 0\`" "$analyze" recompute good.dump --prefix out --dt 0
+A "recompute" "\`--prefix\` of the engine's series (\`--prefix good\`)" "$analyze" recompute good.dump --prefix good
+A "recompute" "an atom id twice in a frame" "$analyze" recompute twice-id.dump --prefix out
 A "sweep" "no \`--by\`" "$analyze" sweep good
 A "sweep" "\`--by seed\`" "$analyze" sweep good --by seed
 A "sweep" "missing run" "$analyze" sweep nosuch --by T --no-plots

@@ -441,7 +441,7 @@ void refuse_recompute_targets(const std::vector<std::string> &targets,
     std::error_code ec;
     for (const std::string &dump : dumps)
       if (fs::equivalent(target, dump, ec))
-        throw cli::UsageError("recompute: --prefix would write " + target +
+        throw cli::UsageError("--prefix would write " + target +
                               ", which is the dump it reads: choose another --prefix");
     if (!fs::exists(target, ec)) continue;
     std::string source;
@@ -451,7 +451,7 @@ void refuse_recompute_targets(const std::vector<std::string> &targets,
       source = "";
     }
     if (source != "lammps-dump")
-      throw cli::UsageError("recompute: " + target +
+      throw cli::UsageError(target +
                             " exists and is not a series recompute wrote (no '# source: "
                             "lammps-dump'): --prefix would overwrite it (an engine's series?); "
                             "choose another --prefix, or remove it first");
