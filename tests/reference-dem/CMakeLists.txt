@@ -24,6 +24,12 @@ add_test(NAME reference-dem.SigtermThenResumeGivesTheSameSeries
                  ${CMAKE_CURRENT_BINARY_DIR}/sigterm)
 set_tests_properties(reference-dem.SigtermThenResumeGivesTheSameSeries PROPERTIES
   LABELS reference-dem TIMEOUT 300)
+# SIGHUP (the terminal or the session closed) stops a run as SIGTERM does.
+add_test(NAME reference-dem.SighupThenResumeGivesTheSameSeries
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sigterm_resume.sh $<TARGET_FILE:sandpile-dem>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sighup HUP)
+set_tests_properties(reference-dem.SighupThenResumeGivesTheSameSeries PROPERTIES
+  LABELS reference-dem TIMEOUT 300)
 
 # The same bits from another compiler: GCC (this build) against Clang (a tree of its own),
 # when Clang is there (scripts/install-deps.sh installs it).

@@ -108,6 +108,16 @@ TEST(Config, AKeyGivenTwiceInAConfigFileIsRefused)
   EXPECT_EQ(r.status, 2) << r.output;
 }
 
+// A UTF-8 byte-order mark at the start of a config file is not part of its first key.
+TEST(Config, AByteOrderMarkIsNotPartOfTheFirstKey)
+{
+  const std::string path = sandpile::dem::test::temp_path("bom.cfg");
+  std::ofstream(path) << "\xEF\xBB\xBF"
+                      << "T = 5\nduration = 10\n";
+  const CommandLine cl = parse_command_line({"--config", path});
+  EXPECT_EQ(cl.params.feed_interval, 5.0);
+}
+
 // Two outputs naming one file are refused before the run: a dump or a checkpoint written over
 // a series, a saved pile over the series it promised, a carried copy over the checkpoint.
 // Nothing is written, and a file already there keeps its bytes.

@@ -22,8 +22,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// SIGTERM (a scheduler's time limit, scancel) or SIGINT (Ctrl-C): the run stops after the step
-// in progress, writes its checkpoint and the series so far, and says how to resume.
+// SIGTERM (a scheduler's time limit, scancel), SIGINT (Ctrl-C) or SIGHUP (the terminal or the
+// session closed): the run stops after the step in progress, writes its checkpoint and the series
+// so far, and says how to resume.
 volatile std::sig_atomic_t stop_signal = 0;
 
 extern "C" void request_stop(int signo)
@@ -39,6 +40,7 @@ void catch_stop_signals()
   sa.sa_flags = 0;
   sigaction(SIGTERM, &sa, nullptr);
   sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr); // the terminal or the session closed
 }
 
 // What a stopped run leaves: the checkpoint (if one is asked for) and the series so far under
@@ -46,7 +48,10 @@ void catch_stop_signals()
 int stopped(const sandpile::dem::Simulation &sim, int signo)
 {
   using namespace sandpile::dem;
-  const char *name = signo == SIGTERM ? "SIGTERM" : signo == SIGINT ? "SIGINT" : "a signal";
+  const char *name = signo == SIGTERM  ? "SIGTERM"
+                     : signo == SIGINT ? "SIGINT"
+                     : signo == SIGHUP ? "SIGHUP"
+                                       : "a signal";
   const Parameters &p = sim.params();
   char at[160];
   std::snprintf(at, sizeof at, "stopped by %s at t = %.17g (step %ld of %ld)", name, sim.time(),

@@ -130,6 +130,9 @@ void check_outputs_distinct(const Parameters &p)
 
 void check_outputs_writable(const Parameters &p)
 {
+  if (!p.output.empty() && p.output.back() == '/')
+    throw ConfigError("output: '" + p.output + "' names a folder; give a prefix in it (" +
+                      p.output + "run): the series would be hidden files");
   check_outputs_distinct(p);
   std::vector<std::string> paths;
   std::stringstream fs(p.formats);
@@ -142,6 +145,10 @@ void check_outputs_writable(const Parameters &p)
   if (!p.carry.empty())
     for (const char *ext : {".ckpt", ".top.h5", ".energy.h5"}) paths.push_back(p.carry + ext);
   for (const auto &path : paths) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+      throw std::runtime_error(path + ": is a directory, where an output file is to be written: "
+                                      "checked before the run, nothing was computed");
     const std::string probe = path + ".probe." + std::to_string(::getpid());
     std::FILE *file = std::fopen(probe.c_str(), "wb");
     if (!file)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <type_traits>
 
@@ -77,6 +78,10 @@ std::size_t Simulation::add_disc(double x, double y, double vx, double vy, doubl
 
 void Simulation::load_initial(const std::string &path)
 {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path + ": is a directory, not a state file (--initial takes a saved "
+                                    "pile or a text state file)");
   if (is_checkpoint_file(path)) {
     // A saved pile: discs, pair list with its contact history and rates; the run itself
     // (time, series, counters, random numbers) starts afresh.

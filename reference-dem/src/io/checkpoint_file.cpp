@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -65,6 +66,9 @@ bool is_checkpoint_file(const std::string &path)
 
 std::string read_checkpoint_file(const std::string &path)
 {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw CheckpointError(path + ": is a directory, not a checkpoint");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CheckpointError(path + ": cannot open checkpoint: " + std::strerror(errno));
   std::ostringstream ss;

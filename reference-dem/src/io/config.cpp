@@ -133,6 +133,8 @@ std::vector<ConfigLine> read_config_lines(std::istream &in, const std::string &w
   int lineno = 0;
   while (std::getline(in, line)) {
     ++lineno;
+    // a UTF-8 byte-order mark (some editors write one) is an encoding mark, not part of a key
+    if (lineno == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
     line = trim(line);
