@@ -536,6 +536,26 @@ TEST(Cli, FitRangeEndsOfZeroOrBelowAreRefused)
   }
 }
 
+// The series a stopped run left (marked "# incomplete: ...") are analysed with a warning.
+TEST(Cli, ASeriesMarkedIncompleteIsAnalysedWithAWarning)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 3, 4000);
+  for (const char *kind : {"top", "energy"}) {
+    Series s = sandpile::read_series(dir + "/run." + kind + ".txt");
+    s.parameters.emplace_back("incomplete", "stopped by SIGTERM at t = 3999");
+    write_series_text(dir + "/run.partial." + kind + ".txt", s);
+  }
+  const Result r =
+      run(dir, "all '" + dir + "/run.partial' --no-plots --bootstrap 0 --out '" + dir + "/out'");
+  EXPECT_EQ(r.status, 0) << r.err;
+  expect_contains(r.err, {"warning: " + dir + "/run.partial.top.txt is marked incomplete",
+                          "(stopped by SIGTERM at t = 3999)", "run.partial.energy.txt"});
+  const Result whole =
+      run(dir, "all '" + dir + "/run' --no-plots --bootstrap 0 --out '" + dir + "/out2'");
+  EXPECT_EQ(whole.err.find("incomplete"), std::string::npos) << whole.err;
+}
+
 TEST(Cli, BootstrapSetsAndSeedAreOptions)
 {
   const std::string dir = fresh_dir();

@@ -211,6 +211,17 @@ TEST(SeriesText, ACutLastLineOrAParameterGivenTwiceIsRefused)
   expect_series_error([&] { read_series(p); }, {p + ":3:", "'T' given twice", "'2'", "'5'"});
 }
 
+// A UTF-8 byte-order mark before the header (some editors write one) is no data.
+TEST(SeriesText, AByteOrderMarkIsNotData)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/bom.top.txt";
+  write_text(p, "\xEF\xBB\xBF# T: 2\n# time x_top\n0 1\n1 2\n");
+  const Series s = read_series(p);
+  EXPECT_EQ(s.rows(), 2u);
+  EXPECT_EQ(*s.parameter("T"), "2");
+}
+
 TEST(SeriesHdf5, BadInputs)
 {
   const std::string dir = fresh_dir();

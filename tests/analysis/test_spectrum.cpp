@@ -173,3 +173,27 @@ TEST(FftPlan, IsMoveOnlyAndReusable)
   EXPECT_THROW(RealFftPlan(1), FftwError);
   static_assert(!std::is_copy_constructible_v<RealFftPlan>);
 }
+
+// Segment counts and lengths whose product is beyond a size_t (--segments 1e19) are refused
+// with the number of samples they would need, not a wrapped-around product (that could pass).
+TEST(Spectrum, SegmentsBeyondTheSamplesAreRefusedWithoutOverflow)
+{
+  const std::vector<double> x(400, 1.0);
+  const auto message = [&x](std::size_t segments, std::size_t samples) {
+    SpectrumOptions o;
+    o.segments = segments;
+    o.samples_per_segment = samples;
+    try {
+      power_spectrum(x, 1.0, o, "x");
+    } catch (const std::invalid_argument &e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message(300, 0), "x: 400 samples, but 300 segments of 2 samples need 600");
+  EXPECT_EQ(message(18446744073709551615ULL, 0),
+            "x: 400 samples, but 18446744073709551615 segments of 2 samples need 3.69e+19");
+  // 4 * 2^62 wraps to 0 in a size_t: the old check let it through
+  EXPECT_EQ(message(4, 4611686018427387904ULL),
+            "x: 400 samples, but 4 segments of 4611686018427387904 samples need 1.84e+19");
+}

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
@@ -203,6 +204,15 @@ RunInput load_run(const std::string &top_path, const std::string &energy_path,
     const auto columns = energy_columns_of(e); // K_l and K_r, or K(t) alone
     energy = check_series(std::move(e), columns, options.skip);
   }
+  // A series a stopped run left (.partial, "# incomplete: stopped by ...") is analysed as what
+  // it is, and said to be so.
+  for (const auto *c : {&top, &energy})
+    if (*c)
+      if (const auto why = (*c)->series.parameter("incomplete"))
+        std::fprintf(stderr,
+                     "sandpile-analyze: warning: %s is marked incomplete (%s): the analysis "
+                     "covers the part written\n",
+                     (*c)->series.source.c_str(), why->c_str());
   return run_input_of(std::move(top), std::move(energy), options,
                       top_path.empty() ? energy_path : top_path);
 }

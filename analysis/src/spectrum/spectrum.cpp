@@ -4,6 +4,7 @@
 #include "spectrum/fftw_plan.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace sandpile {
@@ -17,11 +18,16 @@ Spectrum power_spectrum(const std::vector<double> &x, double sample_interval,
   const std::size_t M = options.segments;
   const std::size_t N =
       options.samples_per_segment > 0 ? options.samples_per_segment : x.size() / M;
-  if (N < 2 || M * N > x.size())
+  // compared by division: M * N may be beyond what a size_t holds (--segments 1e19)
+  if (N < 2 || N > x.size() / M) {
+    const std::size_t n = N < 2 ? 2 : N;
+    const long double need = static_cast<long double>(M) * static_cast<long double>(n);
+    char text[64];
+    std::snprintf(text, sizeof text, need < 1e15L ? "%.0Lf" : "%.3Lg", need);
     throw std::invalid_argument(what + ": " + std::to_string(x.size()) + " samples, but " +
-                                std::to_string(M) + " segments of " +
-                                std::to_string(N < 2 ? 2 : N) + " samples need " +
-                                std::to_string(M * (N < 2 ? 2 : N)));
+                                std::to_string(M) + " segments of " + std::to_string(n) +
+                                " samples need " + text);
+  }
 
   Spectrum s;
   s.segments = M;

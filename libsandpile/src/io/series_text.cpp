@@ -67,7 +67,9 @@ Series read_series_text(const std::string &path)
   } catch (const std::runtime_error &e) {
     throw SeriesError(e.what());
   }
-  const std::string_view text = file->view();
+  std::string_view text = file->view();
+  // a UTF-8 byte-order mark (some editors write one) is an encoding mark, not data
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   if (trim(text).empty()) throw SeriesError(path + ": empty file (no header, no data)");
 
   Series s;
