@@ -217,6 +217,10 @@ D "resume with other parameters (\`--restart\` with \`-T 3\`)" "$dem" --duration
 D "output in a missing folder (\`-o nodir/run\`)" "$dem" --duration 1 -o nodir/run --quiet
 D "output where no file can be made (\`-o /proc/run\`)" "$dem" --duration 1 -o /proc/run --quiet
 D "output prefix that is a file's folder (\`-o series-file/run\`)" "$dem" --duration 1 -o series-file/run --quiet
+D "a folder as initial state (\`--initial .\`)" "$dem" --initial .
+D "a folder to resume (\`--restart .\`)" "$dem" --restart .
+D "a folder as output prefix (\`-o out/\`)" "$dem" --duration 1 -o out/ --quiet
+D "a folder as saved pile (\`--save-state .\`)" "$dem" --duration 1 -o run --save-state . --quiet
 
 # ---- sandpile-analyze --------------------------------------------------------------------------
 section "sandpile-analyze"
