@@ -249,6 +249,8 @@ A "all" "energy series cut mid-row (no newline at its end)" "$analyze" all --top
 A "all" "top series with two \`# T:\` lines" "$analyze" all --top twice-T.top.txt --energy good.energy.txt --no-plots
 A "all" "top and energy series of two runs" "$analyze" all --top good.top.txt --energy other.energy.txt --no-plots
 A "all" "a text series of another run beside the HDF5 series (\`all stale\`)" "$analyze" all stale --no-plots
+A "all" "more x_top bins than samples (\`--x-bins 100000000\`)" "$analyze" all long --no-plots --bootstrap 0 --x-bins 100000000
+A "all" "more waiting-time bins than values (\`--density-bins 100000000\`)" "$analyze" all long --no-plots --bootstrap 0 --density-bins 100000000
 A "spectrum" "two files" "$analyze" spectrum good.top.txt good.energy.txt
 A "spectrum" "column that is not there (\`--column x_pos\`)" "$analyze" spectrum good.top.txt --column x_pos --no-plots
 A "spectrum" "random bytes as HDF5 (\`.h5\`)" "$analyze" spectrum random.h5 --no-plots

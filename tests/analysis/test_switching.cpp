@@ -241,3 +241,35 @@ TEST(LorentzianFit, OrnsteinUhlenbeckCornerIsGammaOverTwoPi)
   EXPECT_NEAR(fit.corner_frequency, gamma / (2 * std::acos(-1.0)),
               0.05 * gamma / (2 * std::acos(-1.0)));
 }
+
+// Bins the data cannot fill are refused before they are allocated: --density-bins 1e8 and
+// --x-bins 1e8 asked for gigabytes of empty bins. The defaults are far inside the bounds.
+TEST(Switching, MoreBinsThanTheDataCanFillAreRefused)
+{
+  const std::vector<double> tau = {0.1, 0.2, 0.5, 1.0, 3.0, 10.0};
+  EXPECT_NO_THROW(waiting_time_density(tau, 5, 0.0));
+  EXPECT_NO_THROW(waiting_time_density(tau, 20, 0.0));
+  try {
+    waiting_time_density(tau, 100000000, 0.0);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument &e) {
+    EXPECT_NE(std::string(e.what()).find("more than the at most 101 values the waiting times"),
+              std::string::npos)
+        << e.what();
+  }
+  std::vector<double> time, x;
+  for (int i = 0; i < 50; ++i) {
+    time.push_back(i);
+    x.push_back(std::sin(i));
+  }
+  const K k(50, 1);
+  EXPECT_NO_THROW(probability_K_minus_given_x_top(time, x, time, k, 20));
+  try {
+    probability_K_minus_given_x_top(time, x, time, k, 100000000);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument &e) {
+    EXPECT_NE(std::string(e.what()).find("more than the 50 matched samples can fill"),
+              std::string::npos)
+        << e.what();
+  }
+}

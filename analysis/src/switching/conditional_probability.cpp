@@ -37,6 +37,11 @@ ConditionalProbability probability_K_minus_given_x_top(const std::vector<double>
   }
   if (xs.empty())
     throw std::invalid_argument("P(K=-1|x_top): the x_top and energy series share no sample times");
+  // more bins than matched samples cannot all be filled (--x-bins 1e8 asked for gigabytes)
+  if (bins > xs.size())
+    throw std::invalid_argument("P(K=-1|x_top): " + std::to_string(bins) + " bins of x_top, more " +
+                                "than the " + std::to_string(xs.size()) +
+                                " matched samples can fill (--x-bins)");
   ConditionalProbability c;
   c.matched_samples = xs.size();
   const auto [mn, mx] = std::minmax_element(xs.begin(), xs.end());

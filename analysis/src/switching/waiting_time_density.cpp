@@ -3,6 +3,8 @@
 
 #include "fit/line_fit.hpp"
 
+#include <sandpile/number.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -19,8 +21,18 @@ WaitingTimeDensity waiting_time_density(const std::vector<double> &tau, std::siz
   if (!(*mn > 0)) throw std::invalid_argument("waiting-time density: waiting times must be > 0");
   const double lo = *mn, hi = *mx;
   const double step = 1.0 / static_cast<double>(bins_per_decade);
-  const auto nbins =
-      static_cast<std::size_t>(std::floor(std::log10(hi / lo) / step * (1 + 1e-12))) + 1;
+  const double span = std::floor(std::log10(hi / lo) / step * (1 + 1e-12)) + 1;
+  // Waiting times are whole multiples of the sampling interval, which is at most lo: between lo
+  // and hi they take at most hi/lo + 1 values, and more bins than that stay empty whatever
+  // the run (--density-bins 1e8 asked for gigabytes of empty bins).
+  if (span > hi / lo + 1)
+    throw std::invalid_argument(
+        "waiting-time density: " + std::to_string(bins_per_decade) + " bins per decade give " +
+        format_number(span) + " bins from " + format_number(lo) + " to " + format_number(hi) +
+        ", more than the at most " + format_number(std::floor(hi / lo) + 1) +
+        " values the waiting times (multiples of the sampling interval) can take there "
+        "(--density-bins)");
+  const auto nbins = static_cast<std::size_t>(span);
   WaitingTimeDensity d;
   d.count.assign(nbins, 0);
   for (double t : tau) {
