@@ -901,6 +901,29 @@ TEST(Cli, AnArchiveIsWrittenWholeOrNotAtAll)
   expect_contains(no_out.err, {"--out"});
 }
 
+// An archive stages its files under names of its own process (hidden, with its id): another
+// archive of the same prefix staging at the same time keeps its file (they shared
+// "<archive>.staged.h5", and one's staging file was written over or renamed by the other).
+TEST(Cli, TwoArchivesOfOnePrefixStageApart)
+{
+  const std::string dir = fresh_dir();
+  write_run(dir + "/run", 2.0, 22, 2000);
+  fs::create_directories(dir + "/kept");
+  for (const char *kind : {"top", "energy"})
+    write_text(dir + "/kept/run." + kind + ".h5.staged.h5", "another archive's staging file\n");
+  const Result a = run(dir, "archive " + dir + "/run --out " + dir + "/kept/run");
+  ASSERT_EQ(a.status, 0) << a.err;
+  for (const char *kind : {"top", "energy"}) {
+    EXPECT_EQ(slurp(dir + "/kept/run." + kind + ".h5.staged.h5"),
+              "another archive's staging file\n")
+        << kind;
+    EXPECT_EQ(sandpile::read_series(dir + "/run." + kind + ".txt").rows(),
+              sandpile::read_series(dir + "/kept/run." + kind + ".h5").rows());
+  }
+  for (const auto &e : fs::directory_iterator(dir + "/kept")) // its own staging files gone
+    EXPECT_NE(e.path().filename().string().front(), '.') << e.path();
+}
+
 // The defaults --help shows are read from the option declarations, never typed again: each
 // must be what an analysis given no options records in its summary.json.
 TEST(Cli, HelpDefaultsAreWhatAnAnalysisWithoutOptionsUses)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <system_error>
+#include <unistd.h>
 
 namespace sandpile {
 
@@ -72,14 +73,27 @@ std::vector<ArchivedSeries> archive_run(const std::string &top, const std::strin
       a.source = source;
       a.path = path;
       a.rows = s.rows();
-      // staged beside the final name, renamed with the other once both are whole and checked
-      const std::string stage = path + ".staged.h5";
+      // staged beside the final name (hidden, this process's: two archives to one prefix do
+      // not share it), renamed with the other once both are whole and checked
+      const fs::path final_path(path);
+      const std::string stage =
+          (final_path.parent_path() /
+           ("." + final_path.filename().string() + ".staged." + std::to_string(::getpid()) + ".h5"))
+              .string();
       staged.push_back(stage);
-      a.storage = write_series_archive(stage, s, options);
-      // against what was written: K in place of K_l and K_r for a switching archive
-      const bool switching = options.energy_columns == ArchiveOptions::EnergyColumns::switching;
-      const Series converted = switching ? kept_series(s, options) : Series{};
-      check_read_back(switching ? converted : s, read_series(stage), a);
+      try {
+        a.storage = write_series_archive(stage, s, options);
+        // against what was written: K in place of K_l and K_r for a switching archive
+        const bool switching = options.energy_columns == ArchiveOptions::EnergyColumns::switching;
+        const Series converted = switching ? kept_series(s, options) : Series{};
+        check_read_back(switching ? converted : s, read_series(stage), a);
+      } catch (const SeriesError &e) {
+        std::string what = e.what(); // named by the archive's own name
+        for (auto at = what.find(stage); at != std::string::npos;
+             at = what.find(stage, at + path.size()))
+          what.replace(at, stage.size(), path);
+        throw SeriesError(what);
+      }
       a.source_bytes = fs::file_size(source);
       a.archive_bytes = fs::file_size(stage);
       done.push_back(std::move(a));
