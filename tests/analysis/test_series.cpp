@@ -8,15 +8,19 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <random>
+#include <thread>
 
 using sandpile::read_series;
 using sandpile::Series;
@@ -188,6 +192,36 @@ TEST(SeriesText, BadInputsNameFileLineAndProblem)
   expect_series_error([&] { read_series(dir); }, {"directory"});
 }
 
+// A row cut mid-number still reads as a number ("0.76076" of "0.7607694291"): the missing
+// newline is what shows that the file was cut short (a full disk under LAMMPS's fix print).
+// A parameter given twice leaves which value holds unknown.
+TEST(SeriesText, ACutLastLineOrAParameterGivenTwiceIsRefused)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/run.energy.txt";
+  write_text(p, "# time K_l K_r\n0 1 2\n0.1 0.76076");
+  expect_series_error([&] { read_series(p); }, {p + ":3:", "no newline", "cut short"});
+  write_text(p, "# time K_l K_r\n0 1 2\n0.1 3 4");
+  expect_series_error([&] { read_series(p); }, {p + ":3:", "no newline"});
+  write_text(p, "# T: 2\n# time K_l");
+  expect_series_error([&] { read_series(p); }, {p + ":2:", "no newline"});
+  write_text(p, "# time K_l K_r\n0 1 2\n0.1 3 4\n\n");
+  EXPECT_EQ(read_series(p).rows(), 2u); // blank lines after the last row are no cut
+  write_text(p, "# T: 2\n# H: 20\n# T: 5\n# time K_l K_r\n0 1 2\n");
+  expect_series_error([&] { read_series(p); }, {p + ":3:", "'T' given twice", "'2'", "'5'"});
+}
+
+// A UTF-8 byte-order mark before the header (some editors write one) is no data.
+TEST(SeriesText, AByteOrderMarkIsNotData)
+{
+  const std::string dir = fresh_dir();
+  const std::string p = dir + "/bom.top.txt";
+  write_text(p, "\xEF\xBB\xBF# T: 2\n# time x_top\n0 1\n1 2\n");
+  const Series s = read_series(p);
+  EXPECT_EQ(s.rows(), 2u);
+  EXPECT_EQ(*s.parameter("T"), "2");
+}
+
 TEST(SeriesHdf5, BadInputs)
 {
   const std::string dir = fresh_dir();
@@ -223,6 +257,23 @@ TEST(SeriesWrite, FailedWriteLeavesNoFileAndKeepsTheOldOne)
   EXPECT_EQ(sandpile::test::count_hidden(dir), 0);
 }
 
+// HDF5 stamps each object with its times unless told not to: the same series written twice,
+// a second apart (the stamps' resolution), must give the same bytes.
+TEST(SeriesHdf5, TheSameSeriesWrittenTwiceGivesTheSameBytes)
+{
+  const std::string dir = fresh_dir();
+  const Series s = awkward_series();
+  write_series_hdf5(dir + "/a.h5", s);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  write_series_hdf5(dir + "/b.h5", s);
+  const auto bytes = [](const std::string &path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_FALSE(bytes(dir + "/a.h5").empty());
+  EXPECT_EQ(bytes(dir + "/a.h5"), bytes(dir + "/b.h5"));
+}
+
 TEST(SeriesHdf5, DuplicateParameterKeysAreAClearError)
 {
   const std::string dir = fresh_dir();
@@ -230,10 +281,10 @@ TEST(SeriesHdf5, DuplicateParameterKeysAreAClearError)
   s.parameters.emplace_back("T", "3");
   expect_series_error([&] { write_series_hdf5(dir + "/d.h5", s); }, {"d.h5", "'T' appears twice"});
   EXPECT_FALSE(std::filesystem::exists(dir + "/d.h5"));
-  // Text keeps both, in order.
-  write_series_text(dir + "/d.txt", s);
-  EXPECT_EQ(read_series(dir + "/d.txt").parameters.back(),
-            (std::pair<std::string, std::string>{"T", "3"}));
+  // Text refuses it too: a text series with a parameter twice is refused when read.
+  expect_series_error([&] { write_series_text(dir + "/d.txt", s); },
+                      {"d.txt", "'T' appears twice"});
+  EXPECT_FALSE(std::filesystem::exists(dir + "/d.txt"));
 }
 
 namespace {

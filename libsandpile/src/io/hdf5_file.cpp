@@ -4,6 +4,9 @@
 #include <sandpile/number.hpp>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 
 namespace sandpile::hdf5 {
@@ -87,14 +90,26 @@ Handle utf8_string_type()
   return type;
 }
 
+// A creation property list of `cls` whose objects carry no times: HDF5 would otherwise stamp
+// every dataset and group with its creation and modification times, and two identical runs
+// would write files that differ in those bytes.
+Handle untimed(hid_t cls, const std::string &where)
+{
+  Handle plist(check(H5Pcreate(cls), where + ": H5Pcreate failed"));
+  check_status(H5Pset_obj_track_times(plist.id(), false),
+               where + ": H5Pset_obj_track_times failed");
+  return plist;
+}
+
 template <class T>
 void write_1d(const Location &loc, const std::string &name, const std::vector<T> &values,
               hid_t mem_type, hid_t file_type, const std::string &where)
 {
   const hsize_t dims[1] = {static_cast<hsize_t>(values.size())};
   Handle space(check(H5Screate_simple(1, dims, nullptr), where + ": H5Screate_simple failed"));
+  Handle dcpl = untimed(H5P_DATASET_CREATE, where);
   Handle dset(check(H5Dcreate2(loc.id(), name.c_str(), file_type, space.id(), H5P_DEFAULT,
-                               H5P_DEFAULT, H5P_DEFAULT),
+                               dcpl.id(), H5P_DEFAULT),
                     where + ": cannot create dataset"));
   if (!values.empty())
     check_status(H5Dwrite(dset.id(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
@@ -111,6 +126,14 @@ void Handle::close() noexcept
   id_ = -1;
 }
 
+herr_t Handle::release()
+{
+  if (id_ < 0) return 0;
+  const herr_t status = H5Idec_ref(id_);
+  id_ = -1;
+  return status < 0 ? status : 0;
+}
+
 std::string Location::where(const std::string &name) const
 {
   return file_ + ":" + (path_ == "/" ? "/" : path_ + "/") + name;
@@ -119,7 +142,8 @@ std::string Location::where(const std::string &name) const
 Location Location::create_group(const std::string &name) const
 {
   const QuietErrors quiet;
-  Handle g(check(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Handle gcpl = untimed(H5P_GROUP_CREATE, where(name));
+  Handle g(check(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, gcpl.id(), H5P_DEFAULT),
                  where(name) + ": cannot create group"));
   return Location(std::move(g), file_, (path_ == "/" ? "/" : path_ + "/") + name);
 }
@@ -168,7 +192,7 @@ void Location::write_compressed(const std::string &name, const std::vector<doubl
   const hsize_t dims[1] = {static_cast<hsize_t>(values.size())};
   const hsize_t chunk[1] = {std::min<hsize_t>(dims[0], 65536)};
   Handle space(check(H5Screate_simple(1, dims, nullptr), at + ": H5Screate_simple failed"));
-  Handle dcpl(check(H5Pcreate(H5P_DATASET_CREATE), at + ": H5Pcreate failed"));
+  Handle dcpl = untimed(H5P_DATASET_CREATE, at);
   check_status(H5Pset_chunk(dcpl.id(), 1, chunk), at + ": H5Pset_chunk failed");
   check_status(H5Pset_shuffle(dcpl.id()), at + ": H5Pset_shuffle failed");
   check_status(H5Pset_deflate(dcpl.id(), 9), at + ": H5Pset_deflate failed");
@@ -344,13 +368,49 @@ std::vector<std::string> Location::dataset_names() const
   return names;
 }
 
+void Location::close()
+{
+  if (!handle_.valid()) return;
+  const QuietErrors quiet;
+  if (H5Iget_type(id()) != H5I_FILE) {
+    check_status(handle_.release(), where("") + ": cannot close");
+    return;
+  }
+  // The file was built in memory (create_file): its image is written here by one checked
+  // write, so a full disk is a failed write of ours, not a failure inside HDF5.
+  check_status(H5Fflush(id(), H5F_SCOPE_GLOBAL), file_ + ": cannot flush the HDF5 file");
+  const ssize_t size = H5Fget_file_image(id(), nullptr, 0);
+  if (size < 0) throw Hdf5Error(with_reason(file_ + ": cannot get the HDF5 file's image"));
+  std::vector<char> image(static_cast<std::size_t>(size));
+  if (size > 0 && H5Fget_file_image(id(), image.data(), image.size()) != size)
+    throw Hdf5Error(with_reason(file_ + ": cannot get the HDF5 file's image"));
+  check_status(handle_.release(), file_ + ": cannot close the HDF5 file");
+  std::FILE *f = std::fopen(file_.c_str(), "wb");
+  if (!f) throw Hdf5Error(file_ + ": cannot create (" + std::strerror(errno) + ")");
+  bool ok = std::fwrite(image.data(), 1, image.size(), f) == image.size();
+  int err = ok ? 0 : errno;
+  if (std::fflush(f) != 0 && ok) ok = false, err = errno;
+  if (std::fclose(f) != 0 && ok) ok = false, err = errno;
+  if (!ok) {
+    std::remove(file_.c_str());
+    throw Hdf5Error(file_ + ": cannot write the HDF5 file (" + std::to_string(image.size()) +
+                    " bytes): " + std::strerror(err));
+  }
+}
+
 Location create_file(const std::string &path)
 {
   const QuietErrors quiet;
-  Handle fcpl(check(H5Pcreate(H5P_FILE_CREATE), path + ": H5Pcreate failed"));
+  Handle fcpl = untimed(H5P_FILE_CREATE, path); // the root group too
   check_status(H5Pset_attr_creation_order(fcpl.id(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
                path + ": H5Pset_attr_creation_order failed");
-  Handle f(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), H5P_DEFAULT),
+  // In memory (the core driver without a backing store): nothing reaches the disk before
+  // close() writes the whole image, checked. HDF5 itself never meets a full disk, which it
+  // does not survive: a dataset whose close failed stays in its tables, and HDF5's cleanup at
+  // exit then crashes on it.
+  Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), path + ": H5Pcreate failed"));
+  check_status(H5Pset_fapl_core(fapl.id(), 1 << 20, false), path + ": H5Pset_fapl_core failed");
+  Handle f(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id()),
                  path + ": cannot create HDF5 file"));
   return Location(std::move(f), path, "/");
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <type_traits>
 
@@ -51,7 +52,14 @@ Simulation::Simulation(const Parameters &params)
     population_.build_floor(params_.floor_discs);
     if (!params_.initial.empty()) load_initial(params_.initial);
   }
-  if (dump_steps_ > 0) dump_.open(params_.dump, !params_.restart.empty());
+  if (dump_steps_ > 0) {
+    const long cut = dump_.open(params_.dump, !params_.restart.empty(), dump_bytes_at_checkpoint_);
+    if (cut > 0)
+      std::fprintf(stderr,
+                   "sandpile-dem: note: %s: cut back by %ld bytes to its size at the checkpoint "
+                   "(%ld bytes): the frames written after it are written again\n",
+                   params_.dump.c_str(), cut, dump_bytes_at_checkpoint_);
+  }
 }
 
 double Simulation::time() const
@@ -70,6 +78,10 @@ std::size_t Simulation::add_disc(double x, double y, double vx, double vy, doubl
 
 void Simulation::load_initial(const std::string &path)
 {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path + ": is a directory, not a state file (--initial takes a saved "
+                                    "pile or a text state file)");
   if (is_checkpoint_file(path)) {
     // A saved pile: discs, pair list with its contact history and rates; the run itself
     // (time, series, counters, random numbers) starts afresh.
