@@ -103,10 +103,11 @@ def verdict(f):
     return "inconclusive" if f["one_t"] else "holds"
 
 
-def resultant(a):
-    """R of the starts of avalanche statistics A (0 where there are none)."""
+def is_locked(a):
+    """Whether the starts of avalanche statistics A are locked to the feed: Rayleigh's p < 1e-3
+    (the one criterion of this part)."""
     ph = (a or {}).get("start_phase")
-    return ph["resultant"] if ph and ph["resultant"] is not None else 0.0
+    return bool(ph and ph["rayleigh_p"] is not None and ph["rayleigh_p"] < 1e-3)
 
 
 def phase_cell(ph):
@@ -150,7 +151,7 @@ def fluid_solid(w, ps):
         ph = o.get("start_phase")
         if o["T_c_over_T_a"] is None or not ph or ph["rayleigh_p"] is None:
             continue
-        rows.append((o["T_c_over_T_a"], ph["rayleigh_p"] < 1e-3, ph["resultant"],
+        rows.append((o["T_c_over_T_a"], is_locked(o), ph["resultant"],
                      o["active_fraction"], p))
     if not rows:
         return
@@ -209,12 +210,12 @@ def section(w, results, img, rel):
         w("No point has an outflow series yet.")
         w("")
         return
-    locked = [p for p in with_outflow if resultant(p["summary"]["outflow_avalanches"]) > 0.3]
-    energy_locked = [p for p in with_outflow if resultant(p["summary"].get("avalanches")) > 0.3]
-    w("**Feed locking.** Outflow starts with R > 0.3: " +
-      (", ".join(f"w = {p['floor']}, T = {fnum(p['T'])}" for p in locked) or "none") +
-      "; energy-rule starts with R > 0.3: " +
-      (", ".join(f"w = {p['floor']}, T = {fnum(p['T'])}" for p in energy_locked) or "none") +
+    locked = [p for p in with_outflow if is_locked(p["summary"]["outflow_avalanches"])]
+    energy_locked = [p for p in with_outflow if is_locked(p["summary"].get("avalanches"))]
+    w("**Feed locking** (Rayleigh's p < 1e-3). Outflow starts locked at (w, T) = " +
+      (", ".join(f"({p['floor']}, {fnum(p['T'])})" for p in locked) or "none") +
+      "; energy-rule starts locked at " +
+      (", ".join(f"({p['floor']}, {fnum(p['T'])})" for p in energy_locked) or "none") +
       ". At large T the pile rests between feeds and an avalanche is set off by a landing: its "
       "outflow then follows the release by the time it takes to run down, which is the "
       "solid-like regime the follow-up describes, not the detector seeing the feed; the energy "
