@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 using namespace plugin_test;
 
 namespace {
@@ -31,7 +33,9 @@ const char *const columns = "id type x y vx vy omegaz radius";
 const std::string &dump_dir()
 {
   static const std::string dir = [] {
-    const std::string d = scratch_dir("dump_header");
+    // one directory per test process: ctest runs each test of this file as a process of its
+    // own, in parallel under -j, and each makes the dumps once
+    const std::string d = scratch_dir("dump_header_" + std::to_string(::getpid()));
     std::string in = preamble(2);
     in += "variable j loop 24\n"
           "label disc_loop\n"
