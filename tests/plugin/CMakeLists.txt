@@ -40,6 +40,13 @@ gtest_discover_tests(test_plugin
   PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;SANDPILE_VERSION=${SANDPILE_VERSION}"
              LABELS plugin TIMEOUT 300)
 
+# inputs/sandpile.in on a disk that fills: whole series and restart, or none under its name.
+add_test(NAME plugin.AFullDiskLeavesNoSeriesOrRestartUnderItsName
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_series.sh ${CMAKE_BINARY_DIR}/bin/lmp
+                 ${PROJECT_SOURCE_DIR}/inputs/sandpile.in ${CMAKE_CURRENT_BINARY_DIR}/full_disk_series)
+set_tests_properties(plugin.AFullDiskLeavesNoSeriesOrRestartUnderItsName PROPERTIES
+  LABELS plugin TIMEOUT 300 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # The lmp this build made must load its own liblammps.so.0, never Debian's
 # (package liblammps0 has the same soname).
 if(SANDPILE_LAMMPS_LIBRARY_DIR)
