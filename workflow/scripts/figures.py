@@ -170,10 +170,31 @@ plot {', '.join(plots)}"""
     return out
 
 
+def lsq_line(rows, tau_min, d_lsq):
+    """The least-squares line of a waiting-time density (ROWS of waiting_times.tsv with a
+    positive count): log10 p against log10 tau over the bins with centre >= TAU_MIN, unweighted,
+    as sandpile-analyze fits D_lsq (waiting_time_density.cpp). Returns (slope, intercept of
+    log10 p at log10 tau = 0, number of bins,
+    their centroid's tau), or None with fewer than 2 bins; the slope must
+    equal D_LSQ, the summary's (else the table and the summary disagree: ValueError)."""
+    xy = [(math.log10(r[0]), math.log10(r[4])) for r in rows if r[0] >= tau_min and r[4] > 0]
+    if d_lsq is None or len(xy) < 2:
+        return None
+    mx = sum(x for x, _ in xy) / len(xy)
+    my = sum(y for _, y in xy) / len(xy)
+    slope = (sum((x - mx) * (y - my) for x, y in xy) / sum((x - mx) ** 2 for x, _ in xy))
+    if abs(slope - d_lsq) > 1e-4 * max(1.0, abs(d_lsq)):
+        raise ValueError(f"waiting-time table's least-squares slope {slope} is not the "
+                         f"summary's D_lsq {d_lsq}")
+    return slope, my - slope * mx, len(xy), 10 ** mx
+
+
 def figure_waiting(p, out):
     """Fig. 7: the density of waiting times of the point (waiting_times.tsv) with Poisson error
-    bars, the least-squares and the maximum-likelihood power laws of its summary, and the
-    paper's D = -2, each drawn from the lower end of its fit."""
+    bars; the least-squares line with its own intercept (lsq_line); the maximum-likelihood
+    power law as the fitted density, the tail's share of the waiting times times the normalised
+    (D - 1)/tau_min (tau/tau_min)^-D; the paper's D = -2 through the least-squares line at the
+    centroid of its bins."""
     if not pts.have(p, "waiting_times.tsv"):
         return None
     s = p["summary"]["switching"]
@@ -181,14 +202,15 @@ def figure_waiting(p, out):
     rows = [r for r in pts.read_tsv(path) if r[4] > 0]
     if not rows:
         return None
-    # reference lines through the density at the fit's lower end
     t0 = s.get("D_lsq_tau_min") or rows[0][0]
-    r0 = min(rows, key=lambda r: abs(math.log(r[0] / t0)))
     plots = [f"'{path}' u 1:($5>0?$5:1/0):($5/sqrt($4)) w yerrorbars pt 7 ps 1.4 "
              "lc rgb '#1f4e9c' t 'p(tau''), error bars: Poisson, density / sqrt(count)'"]
-    if s.get("D_lsq") is not None:
-        plots.append(f"(x >= {t0} ? {r0[4]}*(x/{r0[0]})**({s['D_lsq']}) : 1/0) w l lw 1.5 lc rgb '#b5371f' "
-                     f"t 'least squares D = {s['D_lsq']:.2f} (through the bin at tau'' = {r0[0]:.0f})'")
+    line = lsq_line(rows, t0, s.get("D_lsq"))
+    if line is not None:
+        slope, c, nb, _ = line
+        plots.append(f"(x >= {t0} ? 10**({c})*x**({slope}) : 1/0) w l lw 1.5 lc rgb '#b5371f' "
+                     f"t 'least squares D = {slope:.2f}, fitted with its intercept to the {nb} "
+                     f"bins tau'' >= {t0:.0f}'")
     if s.get("D_mle") is not None and s.get("tau_min_mle") and s.get("n_tail_mle"):
         # the fitted density itself: the tail's share of the waiting times times the
         # normalised power law (a - 1)/tau_min (tau/tau_min)^-a, on the histogram's scale
@@ -198,8 +220,12 @@ def figure_waiting(p, out):
                      "w l dt 2 lw 2 lc rgb 'black' "
                      f"t 'MLE D = {s['D_mle']:.2f}, tau'' >= {tmin:.0f} ({s['n_tail_mle']} of "
                      f"{s['n_waiting_times']} waiting times)'")
-    plots.append(f"(x >= {t0} ? {r0[4]}*(x/{r0[0]})**(-2) : 1/0) w l dt 4 lw 2.5 lc rgb '#2e8b57' "
-                 "t 'paper: D = -2'")
+    if line is not None:  # the paper's slope through the least-squares line at its centroid
+        tc = line[3]
+        plots.append(f"(x >= {t0} ? 10**({line[1]})*{tc}**({line[0]})*(x/{tc})**(-2) : 1/0) "
+                     "w l dt 4 lw 2.5 lc rgb '#2e8b57' "
+                     f"t 'paper: D = -2 (through the least-squares line at its centroid, "
+                     f"tau'' = {tc:.0f})'")
     gnuplot(f"""
 set title "Fig. 7: waiting times of the median-filtered K(t), T = {fnum(p['T'])}, H = {fnum(p['H'])}"
 set logscale xy; set format y '10^{{%L}}'; set xlabel "tau'"; set ylabel "p(tau')"

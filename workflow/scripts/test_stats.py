@@ -349,6 +349,28 @@ class Figures(unittest.TestCase):
                 self.assertEqual(f.read(), "2.0 -1.0 0.1\n20.0 -1.43 0.3333333333333333\n")
 
 
+    def test_lsq_line_own_intercept(self):
+        # p = 3 tau^-2 on the bins from 10 on, a bin below the fit range far off the line, a
+        # scattered bin in it: the line is the fit's own (slope and intercept of the bins
+        # tau >= 10), not pinned to a bin
+        taus = [1.0, 10.0, 20.0, 40.0, 80.0]
+        ps = [1.0] + [3.0 * t ** -2 for t in taus[1:]]
+        ps[2] *= 2.0
+        rows = [(t, 0, 0, 1, p) for t, p in zip(taus, ps)]
+        xs = [math.log10(t) for t in taus[1:]]
+        ys = [math.log10(p) for p in ps[1:]]
+        slope, c = np.polyfit(xs, ys, 1)
+        got = figures.lsq_line(rows, 10.0, slope)
+        self.assertAlmostEqual(got[0], slope, places=12)
+        self.assertAlmostEqual(got[1], c, places=12)
+        self.assertEqual(got[2], 4)
+        self.assertAlmostEqual(math.log10(got[3]), sum(xs) / 4, places=12)
+        self.assertNotAlmostEqual(got[1], math.log10(3.0), places=2)  # the scatter moved it
+        with self.assertRaises(ValueError):  # a summary whose D_lsq is not the table's
+            figures.lsq_line(rows, 10.0, slope + 0.1)
+        self.assertIsNone(figures.lsq_line(rows, 50.0, slope))  # one bin: no line
+        self.assertIsNone(figures.lsq_line(rows, 10.0, None))
+
 class Series(unittest.TestCase):
     """series.py: the claims' numbers from archived series, on made-up series."""
 
