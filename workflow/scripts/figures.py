@@ -235,16 +235,22 @@ plot {', '.join(plots)}""", out, 900, 720)
 
 
 def figure_conditional(p, out):
-    """P(K = -1 | x_top) of the point (conditional.tsv), the bins with at least 20 samples."""
+    """P(K = -1 | x_top) of the point (conditional.tsv), the bins with at least 20 samples. The
+    error bars are those of blocks of the median-filter width W, as the claim of claims.py takes
+    them: the table's binomial error of the samples (one a time unit, K holding its value for
+    tens of them) times sqrt(W). The key sits below the plot, off the points."""
     if not pts.have(p, "conditional.tsv"):
         return None
     path = os.path.join(p["dir"], "conditional.tsv")
+    width = p["summary"]["switching"].get("median_filter_width")
+    if not width:
+        return None
     gnuplot(f"""
-set title 'P(K = -1 | x_{{top}}), T = {fnum(p['T'])}, H = {fnum(p['H'])}'
+set title 'P(K = -1 | x_{{top}}), T = {fnum(p['T'])}, H = {fnum(p['H'])}: error bars from blocks of the median width W = {width:g}'
 set xlabel 'x_{{top}}'; set ylabel 'P(K = -1 | x_{{top}})'; set grid; set yrange [0:1]
-set key top left
-plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4:1/0) w yerrorlines pt 7 lw 1.5 lc rgb '#1f4e9c' \\
-     t 'bins with >= 20 samples (binomial errors of the samples)'""", out)
+set key outside below vertical
+plot '{path}' u 1:($2>=20?$3:1/0):($2>=20?$4*sqrt({width}):1/0) w yerrorlines pt 7 lw 1.5 lc rgb '#1f4e9c' \\
+     t 'bins with >= 20 samples; error: binomial x sqrt(W = {width:g}), blocks of the median width'""", out, 900, 680)
     return out
 
 
