@@ -124,22 +124,36 @@ def figure_alpha(points, by, fixed, out, paper_lines):
             continue
         series.setdefault((p["setup"], p["M"]), {}).setdefault(p[by], []).append(p)
     tmpdir = os.path.dirname(out)
-    plots, files, ys = [], [], []
+    plots, files, ys, last = [], [], [], []
     for (setup, M), vals in sorted(series.items()):
         path = os.path.join(tmpdir, f".alpha_{by}_{setup}_{M}.dat")
-        n = 0
+        # the LAMMPS path shares points with the reference DEM: drawn last and a little to the
+        # right (x 1.07 in T on the log axis, + 2 in H) so that it is not hidden under it
+        lammps = setup.startswith("lammps")
+        shift = ("*1.07" if by == "T" else "+2") if lammps else ""
+        n, means = 0, []
         with open(path, "w") as f:
             for v, ps in sorted(vals.items()):
-                a, e = pts.combine(ps)[:2]
+                a, e, _, _, runs = pts.combine(ps)
                 if a is not None:
                     f.write(f"{v} {a} {e}\n")
                     ys += [a - e, a + e]
                     n += 1
+                    if runs > 1:
+                        means.append(f"{by} = {fnum(v)}: mean of {runs} seeds")
         files.append(path)
         col, label = SETUP_STYLES.get(setup, ("gray", setup))
         style = "yerrorlines" if n >= 3 else "yerrorbars"
-        plots.append(f"'{path}' u 1:2:3 w {style} pt {SEGMENT_SYMBOLS.get(M, 6)} ps 1.4 lw 1.5 "
-                     f"lc rgb '{col}' t '{label}, M = {M}'")
+        title = f"{label}, M = {M}"
+        if M == 2:
+            title += " (2 segments: error with 1 degree of freedom)"
+        if shift:
+            title += f" (drawn at {by}{shift.replace('*', ' x ').replace('+', ' + ')})"
+        if means:
+            title += f" ({'; '.join(means)})"
+        (last if lammps else plots).append(
+            f"'{path}' u ($1{shift}):2:3 w {style} pt {SEGMENT_SYMBOLS.get(M, 6)} ps 1.4 lw 1.5 "
+            f"lc rgb '{col}' t '{title}'")
         if setup.startswith("dem_truncate") and n >= 3:
             lpath = os.path.join(tmpdir, f".alpha_long_{by}_{setup}_{M}.dat")
             with open(lpath, "w") as f:
@@ -149,9 +163,11 @@ def figure_alpha(points, by, fixed, out, paper_lines):
                         f.write(f"{v} {parts[0][0]} {parts[0][1]}\n")
                         ys += [parts[0][0] - parts[0][1], parts[0][0] + parts[0][1]]
             files.append(lpath)
+            seed1 = ", seed 1" if means else ""
             plots.append(f"'{lpath}' u 1:2:3 w yerrorlines pt 6 ps 1.4 lw 1.2 dt 2 "
                          f"lc rgb '{col}' t '{label}, M = {M}: long times, 5/T_s..min(0.01, 1/(2T)) "
-                         "(segment error)'")
+                         f"(segment error{seed1})'")
+    plots += last
     if not plots:
         return None
     lo, hi = min(ys + [-1.0]), max(ys + [-1.0])
@@ -164,7 +180,7 @@ set yrange [{lo - pad:.3f}:{hi + pad:.3f}]
 {"set logscale x; set xrange [1.5:120]" if by == "T" else "set xrange [0:130]"}
 {paper_lines}
 plot {', '.join(plots)}"""
-    gnuplot(script, out, 900, 720)
+    gnuplot(script, out, 980, 760)
     for f in files:
         os.remove(f)
     return out
