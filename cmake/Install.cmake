@@ -7,8 +7,11 @@
 #   P/lib/sandpile/lammps/{lmp,liblammps.so*}           the LAMMPS bin/sandpile-lmp runs (run path
 #                                                       $ORIGIN)
 #   P/share/sandpile/inputs/*.in                        the LAMMPS inputs
-#   P/<SANDPILE_PYTHON_INSTALL_DIR>/sandpile            the Python module (python/CMakeLists.txt;
-#                                                       lib/python3/dist-packages when P is /usr)
+#   P/<SANDPILE_PYTHON_INSTALL_DIR>/sandpile            the Python module, where the interpreter's
+#                                                       sysconfig says for the prefix
+#                                                       (python/CMakeLists.txt: on Debian
+#                                                       lib/python3.X/dist-packages for /usr/local,
+#                                                       lib/python3/dist-packages for /usr)
 #   P/include/sandpile/, P/lib/libsandpile_*.a          libsandpile
 #   P/lib/cmake/sandpile/                               find_package(sandpile) -> sandpile::sandpile
 #   P/share/doc/sandpile-top/copyright                  the copyright of what is installed
@@ -78,14 +81,14 @@ install(FILES ${CMAKE_BINARY_DIR}/install/sandpileConfig.cmake
         DESTINATION ${SANDPILE_INSTALL_CMAKEDIR} COMPONENT library)
 
 # --- the Python module under /usr -----------------------------------------------------------
-# python/CMakeLists.txt installs it into lib/python3.X/site-packages, which a Python installed
-# in the prefix reads; Debian's own Python reads /usr/lib/python3/dist-packages instead, so an
-# install into /usr (the .deb's) moves it there.
+# python/CMakeLists.txt installs it where the interpreter's sysconfig says for the prefix of the
+# configure step (CMAKE_INSTALL_PREFIX); an install into /usr with another prefix configured (the
+# .deb's: cpack installs into /usr) moves it to Debian's own /usr/lib/python3/dist-packages.
 if(TARGET sandpile_python)
   install(CODE "
     set(_site \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${SANDPILE_PYTHON_INSTALL_DIR}\")
     set(_debian \"\$ENV{DESTDIR}/usr/lib/python3/dist-packages\")
-    if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr\" AND \"${SANDPILE_PYTHON_INSTALL_DIR}\" MATCHES \"site-packages\$\"
+    if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr\" AND NOT \"${SANDPILE_PYTHON_INSTALL_DIR}\" STREQUAL \"lib/python3/dist-packages\"
        AND EXISTS \"\${_site}/sandpile\")
       file(MAKE_DIRECTORY \"\${_debian}\")
       file(REMOVE_RECURSE \"\${_debian}/sandpile\")

@@ -59,19 +59,41 @@ configure_file(sandpile/py.typed ${SANDPILE_PYTHON_PACKAGE_DIR}/py.typed COPYONL
 set(SANDPILE_PYTHON_PATH ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
 set(SANDPILE_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)
 
-# cmake --install: the package where a Python installed in the prefix looks for it,
-# <prefix>/lib/python3.X/site-packages (the interpreter's posix_prefix scheme); elsewhere (Debian's
-# own Python reads /usr/local/lib/python3.X/dist-packages and /usr/lib/python3/dist-packages)
-# set SANDPILE_PYTHON_INSTALL_DIR, or put the directory on PYTHONPATH.
+# cmake --install: the package where the interpreter looks for it in the install prefix, by
+# its sysconfig at configure time, relative to CMAKE_INSTALL_PREFIX: the scheme pip uses for a
+# prefix install (Debian's posix_local: /usr/local/lib/python3.X/dist-packages for /usr/local),
+# Debian's deb_system for /usr (lib/python3/dist-packages, the .deb's), else posix_prefix
+# (lib/python3.X/site-packages, where a Python installed in that prefix looks).
+# SANDPILE_PYTHON_INSTALL_DIR overrides it; any other Python imports the package with that
+# directory on PYTHONPATH.
+set(_sandpile_site_code [=[
+import os, sys, sysconfig
+prefix = os.path.normpath(os.path.abspath(sys.argv[1]))
+names = sysconfig.get_scheme_names()
+own = {"base": prefix, "platbase": prefix}
+if "deb_system" in names and prefix == sys.base_prefix:
+    path = sysconfig.get_path("platlib", "deb_system", vars=own)
+elif "posix_local" in names and prefix == os.path.join(sys.base_prefix, "local"):
+    path = sysconfig.get_path("platlib", "posix_local")
+else:
+    path = sysconfig.get_path("platlib", "posix_prefix", vars=own)
+print(os.path.relpath(path, prefix))
+]=])
 execute_process(
-  COMMAND ${Python3_EXECUTABLE} -c
-          "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '.', 'base': '.'}))"
-  OUTPUT_VARIABLE _sandpile_site OUTPUT_STRIP_TRAILING_WHITESPACE)
-if(NOT _sandpile_site)
+  COMMAND ${Python3_EXECUTABLE} -c "${_sandpile_site_code}" "${CMAKE_INSTALL_PREFIX}"
+  OUTPUT_VARIABLE _sandpile_site OUTPUT_STRIP_TRAILING_WHITESPACE
+  RESULT_VARIABLE _sandpile_site_status ERROR_VARIABLE _sandpile_site_error)
+if(NOT _sandpile_site_status EQUAL 0 OR NOT _sandpile_site)
+  message(WARNING "${Python3_EXECUTABLE}: its sysconfig gave no install directory for the prefix "
+                  "${CMAKE_INSTALL_PREFIX} (${_sandpile_site_error}); the module goes to "
+                  "lib/python3.X/site-packages")
   set(_sandpile_site lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
 endif()
 set(SANDPILE_PYTHON_INSTALL_DIR ${_sandpile_site} CACHE STRING
-    "Where cmake --install puts the Python package sandpile, relative to the prefix")
+    "Where cmake --install puts the Python package sandpile, relative to the prefix (default: \
+the interpreter's sysconfig for CMAKE_INSTALL_PREFIX)")
+message(STATUS "Python module sandpile: cmake --install puts it in "
+               "<prefix>/${SANDPILE_PYTHON_INSTALL_DIR}")
 install(TARGETS sandpile_python LIBRARY DESTINATION ${SANDPILE_PYTHON_INSTALL_DIR}/sandpile
         COMPONENT python)
 install(FILES sandpile/__init__.py sandpile/__init__.pyi sandpile/py.typed
