@@ -1,6 +1,6 @@
 # The Python module's tests (pytest, Debian python3-pytest), one ctest per test file, labelled
 # python: the module against sandpile-analyze on the same files, series round trips through
-# numpy, dumps and the pile rule, bad input, the module installed by cmake --install. Run with `ctest -L python` (or -R python).
+# numpy, dumps and the pile rule, bad input, the module installed by cmake --install and by pip (pyproject.toml). Run with `ctest -L python` (or -R python).
 execute_process(COMMAND ${SANDPILE_PYTHON_EXECUTABLE} -c "import h5py, numpy, pytest, scipy.signal"
                 RESULT_VARIABLE _sandpile_pytest_missing OUTPUT_QUIET ERROR_QUIET)
 if(_sandpile_pytest_missing)
@@ -19,7 +19,7 @@ endif()
 
 # pytest makes each file's --basetemp afresh (its parent must exist).
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
-foreach(name Series Dump Analysis Errors Install Stubs)
+foreach(name Series Dump Analysis Errors Install Stubs Pip)
   string(TOLOWER ${name} part)
   add_test(NAME python.${name}
            COMMAND ${SANDPILE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
