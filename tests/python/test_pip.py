@@ -5,11 +5,11 @@ build tree on its paths, imports sandpile from the environment, reads a series f
 the peak of a sinusoid's spectrum, and pip knows the distribution sandpile-top (its version the
 CMake project's, its files those pip uninstalls).
 
-The wheel is built by setup.py's CMake-driven build_ext, run for real by pip: it builds the
-target sandpile_python in the test's own build tree (SANDPILE_CMAKE_BUILD_DIR), which is up
-to date, instead of compiling the libraries and the module afresh (minutes on two cores:
-`pip install --no-build-isolation .` without the variable does that, in build-python/)."""
+The wheel is built as a user's is, by setup.py's CMake-driven build_ext run by pip: a CMake
+tree of its own (configured for the module alone: no LAMMPS, no tests) compiles the libraries
+the module links and the module, two jobs (about two minutes on two busy cores)."""
 
+import glob
 import json
 import os
 import re
@@ -36,18 +36,27 @@ def project_version():
 def test_pip_install_offline_gives_an_importable_module_with_metadata(tmp_path):
     env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON")}
     env.update(PIP_NO_INDEX="1", PIP_DISABLE_PIP_VERSION_CHECK="1", PIP_NO_CACHE_DIR="1",
-               SANDPILE_CMAKE_BUILD_DIR=os.environ["SANDPILE_BUILD_DIR"],
-               SANDPILE_BUILD_BASE=str(tmp_path / "setuptools"))
+               SANDPILE_BUILD_BASE=str(tmp_path / "setuptools"), CMAKE_BUILD_PARALLEL_LEVEL="2")
+    env.pop("SANDPILE_CMAKE_BUILD_DIR", None)
     venv = tmp_path / "venv"
     run([sys.executable, "-m", "venv", "--system-site-packages", venv], env=env)
     python = venv / "bin" / "python"
     run([python, "-m", "pip", "install", "--no-build-isolation", "--no-index", SOURCE],
         env=env, cwd=tmp_path)
 
+    # the module came from a CMake tree of the build's own, configured for the module alone
+    caches = glob.glob(str(tmp_path / "setuptools" / "temp*" / "cmake" / "CMakeCache.txt"))
+    assert len(caches) == 1, caches
+    with open(caches[0], encoding="utf-8") as f:
+        cache = f.read()
+    assert re.search(r"^SANDPILE_WITH_LAMMPS:BOOL=OFF$", cache, re.M)
+    assert re.search(r"^SANDPILE_BUILD_TESTS:BOOL=OFF$", cache, re.M)
+
     show = run([python, "-m", "pip", "show", "--files", "sandpile-top"], env=env, cwd=tmp_path)
     assert re.search(r"^Name: sandpile-top$", show, re.M), show
     assert re.search(rf"^Version: {re.escape(project_version())}$", show, re.M), show
     assert re.search(r"^Requires: numpy$", show, re.M), show
+    assert re.search(r"^License: none granted", show, re.M), show
     assert re.search(r"^\s+sandpile/_core\.\S+\.so$", show, re.M), show
     assert re.search(r"^\s+sandpile/__init__\.pyi$", show, re.M), show
 
