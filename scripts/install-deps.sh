@@ -13,7 +13,7 @@ packages=(
   snakemake
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest # the Python module
   python3-scipy # its tests: spectrum's normalisation against scipy.signal.welch
-  python3-setuptools python3-pip python3-venv # pip install . (pyproject.toml) and its test
+  python3-setuptools python3-wheel python3-pip python3-venv # pip install . (pyproject.toml) and its test
   jupyter-nbconvert jupyter-client python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib # the example notebook
   clang-format
   clang libclang-rt-dev llvm # the fuzz targets (libFuzzer, sanitizers, llvm-symbolizer)
