@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 using namespace sandpile;
@@ -16,20 +17,20 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 
 // M segments of N samples (dt = 1), each a sum of cosines on the segment's own frequency grid
-// k / N with amplitude sqrt(S(f)) and random phases: each segment's periodogram is S(f) up to a
-// constant factor, at every bin. `tilt` multiplies segment m's amplitudes by f^(tilt_m / 2).
-std::vector<double> synthesised(std::size_t M, std::size_t N, double corner,
-                                const std::vector<double> &tilt)
+// k / N with amplitude sqrt(S(f) f^tilt_m) and random phases: segment m's periodogram is
+// S(f) f^tilt_m up to a constant factor, at every bin.
+std::vector<double> synthesised(std::size_t M, std::size_t N,
+                                const std::function<double(double)> &S,
+                                const std::vector<double> &tilt, unsigned seed = 7)
 {
-  std::mt19937_64 rng(7);
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> phase(0, 2 * pi);
   std::vector<double> x;
   for (std::size_t m = 0; m < M; ++m) {
     std::vector<double> seg(N, 0);
     for (std::size_t k = 1; k < N / 2; ++k) {
       const double f = static_cast<double>(k) / static_cast<double>(N);
-      const double S = f < corner ? 1 / f : corner / (f * f); // continuous at the corner
-      const double a = std::sqrt(S * std::pow(f, tilt[m]));
+      const double a = std::sqrt(S(f) * std::pow(f, tilt[m]));
       const double p = phase(rng);
       for (std::size_t i = 0; i < N; ++i)
         seg[i] += a * std::cos(2 * pi * f * static_cast<double>(i) + p);
@@ -37,6 +38,14 @@ std::vector<double> synthesised(std::size_t M, std::size_t N, double corner,
     x.insert(x.end(), seg.begin(), seg.end());
   }
   return x;
+}
+
+// f^-1 below the corner and f^-2 above, continuous at the corner
+std::vector<double> synthesised(std::size_t M, std::size_t N, double corner,
+                                const std::vector<double> &tilt)
+{
+  return synthesised(
+      M, N, [corner](double f) { return f < corner ? 1 / f : corner / (f * f); }, tilt);
 }
 
 } // namespace
@@ -113,20 +122,9 @@ TEST(FitParts, PartsOutsideTheFitRangeAreAbsent)
 TEST(FitParts, AboveTheCornerAndUpToTheFeedFrequency)
 {
   const std::size_t M = 4, N = 4096;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> phase(0, 2 * pi);
-  std::vector<double> x;
-  for (std::size_t m = 0; m < M; ++m) {
-    std::vector<double> seg(N, 0);
-    for (std::size_t k = 1; k < N / 2; ++k) {
-      const double f = static_cast<double>(k) / static_cast<double>(N);
-      const double a = std::sqrt(1 / (1 + (f / 0.005) * (f / 0.005)));
-      const double p = phase(rng);
-      for (std::size_t i = 0; i < N; ++i)
-        seg[i] += a * std::cos(2 * pi * f * static_cast<double>(i) + p);
-    }
-    x.insert(x.end(), seg.begin(), seg.end());
-  }
+  const auto x = synthesised(
+      M, N, [](double f) { return 1 / (1 + (f / 0.005) * (f / 0.005)); },
+      std::vector<double>(M, 0.0), 11);
   AnalysisOptions o;
   o.spectrum.segments = M;
   SpectrumRequest q{"x_top", "synthetic", 1.0, N, 2.0};
