@@ -151,6 +151,10 @@ def claims(points, archives=None):
         ps = [p for p in pts.find(points, setup=setup, T=T, H=H) if p["summary"]]
         return sorted(ps, key=lambda p: str(p["seed"]))
 
+    def seeds_note(n):
+        """Rows that combine the runs of several seeds (points.combine_part) say how many."""
+        return f" (mean of {n} seeds)" if n > 1 else ""
+
     def seed_note(ps):
         """Rows that read one run of a point with several seeds say which."""
         return f" (seed {ps[0]['seed']}, 1 of {len(ps)} seeds)" if len(ps) > 1 else ""
@@ -286,18 +290,17 @@ def claims(points, archives=None):
         if not ps:
             cells.append(absent(setup, (2, 20)))
             continue
-        a_k, e_k, dof_k = pts.alpha(ps[0], "K")
-        cells.append((pm(a_k, e_k) + seed_note(ps), stats.verdict(a_k, e_k, dof_k, -1.0)))
+        a_k, e_k, dof_k, _, n_k = pts.combine_part(ps, "whole", "K")
+        cells.append((pm(a_k, e_k) + seeds_note(n_k), stats.verdict(a_k, e_k, dof_k, -1.0)))
     claim("alpha_K of K(t), T = 2, H = 20, over 5/T_s..1/(2T) (close to -1)", "≈ -1", cells)
     cells = []
     for setup, _ in ENGINES:
         ps = analysed(setup, 2, 20)
-        long_k = pts.slope_over(ps[0], "long", "K") if ps else None
-        if not long_k:
+        b_, e_, d_, _, n_ = pts.combine_part(ps, "long", "K") if ps else (None,) * 5
+        if b_ is None:
             cells.append(absent(setup, (2, 20)))
             continue
-        b_, e_, d_ = long_k
-        cells.append((pm(b_, e_) + seed_note(ps), stats.verdict(b_, e_, d_, -1.0)))
+        cells.append((pm(b_, e_) + seeds_note(n_), stats.verdict(b_, e_, d_, -1.0)))
     claim("alpha_K of K(t) at long times, T = 2, H = 20: 5/T_s..0.01 (the error rule of "
           "alpha; \"-1 in the long time scale\")", "≈ -1", cells)
     # P(K=-1|x_top) increasing
@@ -407,20 +410,18 @@ def claims(points, archives=None):
     cells = []
     for setup, _ in ENGINES:
         ps = analysed(setup, 2, 20)
-        long_k = pts.slope_over(ps[0], "long", "K") if ps else None
-        if not long_k:
+        ak, ake, akd, _, nk = pts.combine_part(ps, "long", "K") if ps else (None,) * 5
+        if ak is None:
             cells.append(absent(setup, (2, 20)))
             continue
-        ak, ake, akd = long_k
-        parts = pts.parts_of(ps[0])
-        ax, axe, axd = parts[0] if parts else (None, None, 0)
-        if ak is None or ax is None:
+        ax, axe, axd, _, _ = pts.combine_part(ps, "long")
+        if ax is None:
             cells.append(("n/a", "—"))
             continue
         d, de = ak - ax, math.hypot(ake, axe)
         dv = stats.difference_verdict(d, de, min(akd, axd))
         cells.append((f"long times: alpha_K {pm(ak, ake)}, alpha of x_top {pm(ax, axe)}"
-                      + seed_note(ps), "agrees" if dv.startswith("not resolved") else
+                      + seeds_note(nk), "agrees" if dv.startswith("not resolved") else
                       f"differs ({d:+.2f} ± {de:.2f})"))
     claim("alpha_K about the same as alpha of x_top (T = 2, H = 20, long times)", "≈", cells)
     # switchings ill-defined as T grows: the filtered K switches about as often as discs are

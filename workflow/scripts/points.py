@@ -207,3 +207,18 @@ def parts_of(p):
     if lo is None and hi is None:
         return None
     return lo or (None, None, 0), hi or (None, None, 0)
+
+
+def combine_part(ps, part, name="x_top"):
+    """alpha of series NAME over a part of the fit range (slope_over's parts, or "whole") for the
+    runs of one point (several seeds) combined by stats.combine_runs: (mean, error, degrees of
+    freedom, SD over runs, number of runs)."""
+    runs = []
+    for p in ps:
+        x = spectrum(p, name) if p.get("summary") else None
+        if not x:
+            continue
+        f = x if part == "whole" else x.get(PART_KEYS[part])
+        if f and f["alpha"] is not None:
+            runs.append((f["alpha"], f["alpha_segment_sd"], x["segments"]))
+    return stats.combine_runs(runs)
