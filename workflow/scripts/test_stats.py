@@ -289,6 +289,21 @@ class Points(unittest.TestCase):
         self.assertIsNone(points.parts_of(dict(p, summary=None)))
 
 
+class CombinePart(unittest.TestCase):
+    def test_combine_part_is_combine_runs_over_each_runs_part_fit(self):
+        ps = []
+        for a, sd in ((-1.0, 0.2), (-0.8, 0.3)):
+            s = summary(-1.2, 0.1, 10, "K")
+            s["spectrum"]["K"]["long_times"] = {"alpha": a, "alpha_segment_sd": sd}
+            ps.append({"summary": s})
+        ps.append({"summary": None})
+        self.assertEqual(points.combine_part(ps, "long", "K"),
+                         stats.combine_runs([(-1.0, 0.2, 10), (-0.8, 0.3, 10)]))
+        self.assertEqual(points.combine_part(ps, "whole", "K"),
+                         stats.combine_runs([(-1.2, 0.1, 10), (-1.2, 0.1, 10)]))
+        self.assertEqual(points.combine_part(ps, "short", "K")[0], None)
+
+
 class Tables(unittest.TestCase):
     def test_number_formats(self):
         self.assertEqual(tables.fmt_num(-1.23456), "-1.235")
