@@ -25,6 +25,7 @@ import yaml
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import analyze_point  # noqa: E402  (the workflow's analysis of a point)
 import figures  # noqa: E402  (the figures)
+import finite_size  # noqa: E402  (part D: does alpha converge as the floor widens?)
 import followup  # noqa: E402  (part B1: the follow-up on avalanches of the outflow)
 import points as pts  # noqa: E402  (the points and their numbers)
 import stats  # noqa: E402  (the error rule and the verdicts)
@@ -533,6 +534,7 @@ def main(argv):
     fluid_limit(w, fluid)
 
     lammps_at_paper_length(w, a.results)
+    finite_size.section(w, L, points, a.results, img, rel)
     with open(a.out + ".tmp", "w") as f:
         f.write("\n".join(L))
     os.replace(a.out + ".tmp", a.out)

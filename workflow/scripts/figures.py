@@ -442,3 +442,44 @@ set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 3 lc rgb 'gray'
 plot {', '.join(series)}, 2*(pi*x/tan(pi*x) - 1) w l dt 2 lw 2 lc rgb 'black' t 'the hold'""",
             out, width=1000, height=620)
     return out
+
+
+# one colour per feed interval in the finite-size figure
+T_COLOURS = {2.0: "#1f4e9c", 5.0: "#2ca02c", 20.0: "#b5371f"}
+
+
+def figure_alpha_w(panels, out, data_dir):
+    """alpha against the floor width w (log axis), one panel per part of the fit range; PANELS:
+    {part: {T: (rows (w, alpha, error, dof), fit_forms dict or None)}} (finite_size.py). Each T
+    in its colour (T_COLOURS), with the logarithm a + b ln w (solid) and the limit
+    alpha_inf + c / w (dashed) fitted to it; the data files go to DATA_DIR."""
+    titles = {"whole": "the paper''s fit range 5/T_s..1/(2T)",
+              "long": f"long times, f < {pts.LONG_TIMES_FMAX:g}"}
+    plots = []
+    for part, by_t in panels.items():
+        series = []
+        for T, (rows, fit) in sorted(by_t.items()):
+            if not rows:
+                continue
+            colour = T_COLOURS.get(T, "black")
+            path = os.path.join(data_dir, f"alpha_w_{part}_T{fnum(T)}.dat")
+            write_data(path, [r[:3] for r in rows])
+            series.append(f"'{path}' u 1:2:3 w yerrorbars pt 7 ps 1.2 lc rgb '{colour}' "
+                          f"t 'T = {fnum(T)}'")
+            if fit and "log" in fit:
+                a, b = fit["log"][:2]
+                ai, c = fit["inverse"][:2]
+                series.append(f"{a!r} + {b!r} * log(x) w l lw 1.5 lc rgb '{colour}' notitle")
+                series.append(f"{ai!r} + {c!r} / x w l lw 1.5 dt 2 lc rgb '{colour}' notitle")
+        if series:
+            plots.append(f"set title '{titles.get(part, part)}'\nplot " + ", ".join(series))
+    if not plots:
+        return None
+    gnuplot(f"""
+set multiplot layout 1,{len(plots)} title 'alpha of x_{{top}} against the floor width (reference DEM, H = 20, M = 4); solid: a + b ln w, dashed: alpha_{{inf}} + c / w'
+set logscale x; set xrange [30:420]; set yrange [-1.9:-0.6]; set grid
+set xlabel 'floor width w (discs)'; set ylabel 'alpha'; set key bottom left
+set xtics (40, 80, 160, 240, 320)
+{chr(10).join(plots)}
+unset multiplot""", out, width=1300, height=560)
+    return out

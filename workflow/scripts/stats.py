@@ -237,6 +237,53 @@ def weighted_fit_xy(xs, ys, xerrs, yerrs, degree, iterations=50):
     return coef, chi2, dof, eff
 
 
+def weighted_line(xs, ys, errs):
+    """The weighted least-squares line y = a + b x (weights 1/err^2) with the errors of a and b
+    from the errors as they are (not rescaled by chi2): (a, b, error of a, error of b, chi2,
+    degrees of freedom n - 2)."""
+    wts = [1 / e ** 2 for e in errs]
+    s, sx, sy = sum(wts), sum(w * x for w, x in zip(wts, xs)), sum(w * y for w, y in zip(wts, ys))
+    sxx = sum(w * x * x for w, x in zip(wts, xs))
+    sxy = sum(w * x * y for w, x, y in zip(wts, xs, ys))
+    det = s * sxx - sx * sx
+    if det <= 0:
+        raise ValueError("weighted_line: singular system (fewer than 2 distinct x)")
+    a, b = (sxx * sy - sx * sxy) / det, (s * sxy - sx * sy) / det
+    chi2 = sum(((y - a - b * x) / e) ** 2 for x, y, e in zip(xs, ys, errs))
+    return a, b, math.sqrt(sxx / det), math.sqrt(s / det), chi2, len(xs) - 2
+
+
+def limit_fit(ws, ys, errs, thetas=None):
+    """y = y_inf + c w^-theta with theta free, by profiling: for each theta of the grid THETAS
+    (default 0.02..4 in steps of 0.01) the line in x = w^-theta (weighted_line) gives y_inf, c
+    and chi2; the best theta is the grid's least chi2. The interval of y_inf is the profile's:
+    every y_inf whose least chi2 over (theta, c) is within 1 of the minimum, found on each
+    theta's own parabola chi2(y_inf) = chi2_min(theta) + ((y_inf - y_inf(theta)) / err)^2.
+    Needs at least 4 widths for a degree of freedom. Returns a dict: y_inf, its interval
+    (lo, hi) (None where it reaches the grid's end, i.e. unbounded), theta, c, chi2, dof."""
+    if len({float(w) for w in ws}) < 3:
+        raise ValueError("limit_fit: needs 3 or more distinct widths")
+    thetas = thetas or [0.02 + 0.01 * k for k in range(399)]
+    fits = []
+    for th in thetas:
+        xs = [w ** -th for w in ws]
+        a, b, ea, _, chi2, dof = weighted_line(xs, ys, errs)
+        fits.append((chi2, th, a, b, ea))
+    best = min(fits)
+    chi2, th, a, b, _ = best
+    lo, hi = a, a
+    for c2, _, ai, _, ea in fits:
+        room = chi2 + 1 - c2
+        if room >= 0:
+            half = ea * math.sqrt(room)
+            lo, hi = min(lo, ai - half), max(hi, ai + half)
+    edge = {fits[0][1], fits[-1][1]}
+    # an interval that still grows at the grid's ends is open: the data do not bound y_inf
+    open_end = any(c2 <= chi2 + 1 for c2, t, *_ in fits if t in edge)
+    return dict(y_inf=a, interval=None if open_end else (lo, hi), theta=th, c=b, chi2=chi2,
+                dof=len(ws) - 3)
+
+
 def consistent(chi2, dof):
     """chi2 within dof + 2 sqrt(2 dof) (about the 95 % point for a few to tens of dof)."""
     return dof >= 1 and chi2 <= dof + 2 * math.sqrt(2 * dof)

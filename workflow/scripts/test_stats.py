@@ -473,5 +473,68 @@ class Series(unittest.TestCase):
             self.assertIsNone(series.point_series(d, {"pid": "dem_x/none", "M": 2}, 10.0))
 
 
+class FiniteSize(unittest.TestCase):
+    """The fits of alpha(w) (stats.weighted_line, stats.limit_fit) and the rule of part D
+    (finite_size.fit_forms) on points made from known forms."""
+
+    def test_weighted_line_matches_numpy_and_its_covariance(self):
+        xs, ys, es = [1.0, 2.0, 3.0, 5.0], [1.1, 2.9, 5.2, 8.8], [0.1, 0.2, 0.1, 0.3]
+        a, b, ea, eb, chi2, dof = stats.weighted_line(xs, ys, es)
+        coef, cov = np.polyfit(xs, ys, 1, w=[1 / e for e in es], cov="unscaled")
+        self.assertAlmostEqual(b, coef[0], places=12)
+        self.assertAlmostEqual(a, coef[1], places=12)
+        self.assertAlmostEqual(eb, math.sqrt(cov[0][0]), places=12)
+        self.assertAlmostEqual(ea, math.sqrt(cov[1][1]), places=12)
+        res = sum(((y - a - b * x) / e) ** 2 for x, y, e in zip(xs, ys, es))
+        self.assertAlmostEqual(chi2, res, places=12)
+        self.assertEqual(dof, 2)
+        with self.assertRaises(ValueError):
+            stats.weighted_line([2.0, 2.0], [1.0, 3.0], [0.1, 0.1])
+
+    def test_limit_fit_recovers_a_known_limit_and_its_profile_interval(self):
+        ws = [40, 80, 160, 240, 320]
+        ys = [-1.5 + 2.0 * w ** -0.7 for w in ws]
+        f = stats.limit_fit(ws, ys, [0.01] * 5)
+        self.assertAlmostEqual(f["theta"], 0.70, places=6)
+        self.assertAlmostEqual(f["y_inf"], -1.5, places=9)
+        self.assertAlmostEqual(f["c"], 2.0, places=6)
+        self.assertEqual(f["dof"], 2)
+        lo, hi = f["interval"]
+        self.assertLess(lo, -1.5)
+        self.assertGreater(hi, -1.5)
+        # at the interval's ends the profile's chi2 is 1 above the minimum (0 here): check one
+        # end by minimising over theta and c with y_inf held there
+        best = min(sum(((y - lo - c * w ** -th) / 0.01) ** 2 for w, y in zip(ws, ys))
+                   for th in [0.02 + 0.01 * k for k in range(399)]
+                   for c in [sum((y - lo) * w ** -th for w, y in zip(ws, ys))
+                             / sum(w ** (-2 * th) for w in ws)])
+        self.assertAlmostEqual(best, 1.0, delta=0.02)
+
+    def test_limit_fit_leaves_a_logarithm_unbounded(self):
+        ws = [40, 80, 160, 240, 320]
+        ys = [-0.84 - 0.14 * math.log(w / 40) for w in ws]
+        f = stats.limit_fit(ws, ys, [0.01] * 5)
+        self.assertIsNone(f["interval"])
+        self.assertLess(f["theta"], 0.05)
+
+    def test_the_rule_tells_a_limit_from_a_logarithm(self):
+        import finite_size
+        ws = [40, 80, 160, 240, 320]
+        log_rows = [(w, -0.84 - 0.14 * math.log(w / 40), 0.005, 3) for w in ws]
+        f = finite_size.fit_forms(log_rows)
+        self.assertEqual(f["verdict"], "steepens without a limit over these widths")
+        self.assertTrue(f["last_step"][3].startswith("resolved: negative"))
+        lim_rows = [(w, -1.2 + 12.0 / w, 0.01, 3) for w in ws]
+        f = finite_size.fit_forms(lim_rows)
+        self.assertEqual(f["verdict"], "converges")
+        self.assertAlmostEqual(f["inverse"][0], -1.2, places=9)
+        # three widths with errors large enough for both forms: inconclusive, and why
+        f = finite_size.fit_forms([(w, -0.84 - 0.14 * math.log(w / 40), 0.2, 3)
+                                   for w in ws[:3]])
+        self.assertEqual(f["verdict"], "inconclusive")
+        self.assertIn("both", f["why"])
+        self.assertEqual(finite_size.fit_forms(log_rows[:2])["verdict"], "inconclusive")
+
+
 if __name__ == "__main__":
     unittest.main()
