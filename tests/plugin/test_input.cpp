@@ -52,6 +52,11 @@ const Case words[] = {
     {"Floor", "-var floor wide", "ERROR: -var floor wide: not a number"},
     {"OddFloor", "-var floor 41",
      "ERROR: -var floor 41: the floor must be an even number >= 2 of discs"},
+    {"Rebalance", "-var rebalance often", "ERROR: -var rebalance often: not a number"},
+    {"NegativeRebalance", "-var rebalance -1",
+     "ERROR: -var rebalance -1: the interval must be >= 0 time units, 0 for never"},
+    {"Layout", "-var layout y",
+     "ERROR: -var layout y: use auto, the grid LAMMPS chooses, or x, slabs across the floor"},
 };
 
 class InputWord : public ::testing::TestWithParam<Case> {};

@@ -123,6 +123,24 @@ TEST(SandpileInput, SameDiscsAndSeriesOnOneAndTwoRanks)
   EXPECT_GE(top1.column("n_pile").back(), 2.0);
 }
 
+// -var layout x (slabs across the floor) and -var rebalance (fix balance moving the slabs'
+// boundaries) change which rank holds a disc, not the physics: the discs and series of one
+// rank, to the tolerance of the rank-count comparison above.
+TEST(SandpileInput, SlabLayoutAndRebalanceKeepTheDiscsAndSeries)
+{
+  auto one = run_sandpile("layout_np1", "-var run 16");
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  auto two = run_sandpile("layout_np2", "-var run 16 -var layout x -var rebalance 2", 2);
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  EXPECT_NE(two.output.find("2 by 1 by 1 MPI processor grid"), std::string::npos) << two.output;
+  expect_same_series(read_series(one.dir + "/out.top.txt"), read_series(two.dir + "/out.top.txt"),
+                     17);
+  expect_same_series(read_series(one.dir + "/out.energy.txt"),
+                     read_series(two.dir + "/out.energy.txt"), 161);
+  expect_same_discs(read_last_snapshot(one.dir + "/out.dump"),
+                    read_last_snapshot(two.dir + "/out.dump"));
+}
+
 TEST(SandpileInput, RestartSplitRunMatchesTheUnsplitRun)
 {
   auto whole = run_sandpile("unsplit", "-var run 16");
