@@ -5,8 +5,8 @@
 #   bash bench/plugin/openmp.sh OMP_LMP [BUILD_DIR] [REPEATS] [RUN_TIME] [THREADS]
 #
 # OMP_LMP: an lmp executable with the OPENMP and PLUGIN packages (Debian's lammps package and this
-# project's build have no OPENMP; one way to get it is in docs/performance.md, "LAMMPS run
-# settings"). The sandpile plugin of BUILD_DIR is loaded into it. pair_style granular has no
+# project's build have no OPENMP; one way to get it is in docs/performance-log.md, "OPENMP").
+# The sandpile plugin of BUILD_DIR is loaded into it. pair_style granular has no
 # /omp variant in LAMMPS: with -sf omp it stays as it is, and only the neighbor list builds
 # (npair .../omp), fix nve/sphere/omp and fix gravity/omp change. So the script also times
 # pair_style gran/hooke/history, which has one (gran/hooke/history/omp): a copy of

@@ -399,7 +399,7 @@ TEST(StaggeredArray, StartsAtItsLaneAndKeepsItThroughGrowthSwapAndCopy)
 
 // The list's per-pair arrays and the pair differences stay on distinct lanes through builds,
 // the touching-first permutation and a checkpoint round trip: a run's speed depends on it
-// (docs/performance.md), its results do not.
+// (docs/performance-log.md), its results do not.
 TEST(StaggeredArray, TheListsAndTheDifferencesArraysKeepDistinctLanes)
 {
   Discs d = random_discs(400, 5);

@@ -130,7 +130,7 @@ void ForceLoop::prepare(const Discs &d, VerletList &list)
 // faster on AMD EPYC Zen 5, where GCC spills the nested form's registers. (A branch-free form,
 // storing fx[i] + the run's sum so far at every pair, adds the same in the same order but was
 // measured 30% slower on AMD EPYC Zen 4: the runs' pattern repeats every step between list
-// builds, and the branch predictor learns it; docs/performance.md.)
+// builds, and the branch predictor learns it; docs/performance-log.md.)
 void ForceLoop::accumulate(Discs &d, const VerletList &list)
 {
   const PhaseTimer timer(Phase::accumulate);
@@ -140,7 +140,7 @@ void ForceLoop::accumulate(Discs &d, const VerletList &list)
   // torque_j), and into its run's sums with one 256-bit addition of (f_x, f_y, torque_i). Lane by
   // lane these are the scalar form's operations (a - b is a + (-b) in IEEE arithmetic, and the
   // sign flip is exact), in the same order: the same bits. 20 % faster than three scalar
-  // read-modify-writes per pair on AMD EPYC Zen 5 (docs/performance.md).
+  // read-modify-writes per pair on AMD EPYC Zen 5 (docs/performance-log.md).
   const std::size_t n = d.size();
   disc_forces_.assign(4 * n, 0.0);
   const std::uint32_t *first = list.first().data(), *second = list.second().data();

@@ -27,7 +27,7 @@ template <class D, class F> void for_each_array(D &d, F &&f)
 // vector load of one array in the integrator's loop overlaps, modulo 4 KiB, the stores of the
 // iteration before to the neighbouring arrays, and the CPU holds the load back as if it read
 // them (4K aliasing): paper mode's AB2 step took 20 % of a step on AMD Zen 4 instead of 5 %
-// (docs/performance.md). Only the addresses change, not one result.
+// (docs/performance-log.md). Only the addresses change, not one result.
 void Discs::reserve(std::size_t n)
 {
   constexpr std::size_t stagger = 16;

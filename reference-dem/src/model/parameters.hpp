@@ -80,7 +80,7 @@ struct Parameters {
   double skin = 0.3; // Verlet-list skin
   // The order of the discs in memory. It decides the order in which a disc's contact forces are
   // summed, so the two orders' trajectories part in the last bits and then as any chaotic
-  // system's do; their statistics are the same (docs/performance.md).
+  // system's do; their statistics are the same (docs/performance-log.md).
   DiscOrder disc_order = DiscOrder::insertion;
   // When the pair list is rebuilt (neighbor/verlet_list.hpp); like the order, it decides the
   // order of the sums from the rebuild on, not the physics.

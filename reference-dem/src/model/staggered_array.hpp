@@ -2,7 +2,7 @@
 // 4 KiB. A load whose address matches an earlier, still pending store in its low 12 bits waits
 // for that store on x86 CPUs (4K aliasing), although the two touch different arrays; the pair
 // loops read and write up to 17 per-pair arrays at the same index, so where malloc happens to put
-// them decides how often they wait (docs/performance.md). StaggeredArray<T> is a std::vector
+// them decides how often they wait (docs/performance-log.md). StaggeredArray<T> is a std::vector
 // whose storage starts `lane * stagger_bytes` bytes past a 4 KiB boundary: arrays given different
 // lanes never alias at the same index. The lane travels with the storage (swap, move), so arrays
 // that exchange buffers keep distinct offsets.
