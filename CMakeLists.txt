@@ -74,6 +74,6 @@ if(SANDPILE_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.
   add_subdirectory(bench)
 endif()
 
-# cmake --install and cpack -G DEB (README.md, "Install"), with their tests (tests/install).
+# cmake --install and cpack -G DEB (docs/install.md, "Install"), with their tests (tests/install).
 include(Install)
 include(Package)

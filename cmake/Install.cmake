@@ -1,4 +1,4 @@
-# cmake --install <build> --prefix P (README.md, "Install"):
+# cmake --install <build> --prefix P (docs/install.md, "Install"):
 #   P/bin/sandpile-dem, P/bin/sandpile-analyze          the two programs (no run path)
 #   P/bin/sandpile-lmp                                  with LAMMPS: the lmp with the plugin (a
 #                                                       name of its own: Debian's lammps package
