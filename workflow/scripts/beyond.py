@@ -305,55 +305,9 @@ def lammps_at_paper_length(w, results):
         w("")
 
 
-def main(argv):
-    """The script: writes the page and its figures (see the module's docstring)."""
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--config", required=True)
-    ap.add_argument("--results", default="results")
-    ap.add_argument("--out", default="docs/beyond.md")
-    ap.add_argument("--from-archives", action="store_true",
-                    help="analyse every point that keeps an archive again from it (with "
-                    "BUILD's sandpile-analyze, as the workflow does) and build the page from "
-                    "those results alone")
-    ap.add_argument("--build", default="build")
-    a = ap.parse_args(argv[1:])
-    if a.from_archives:
-        work = tempfile.mkdtemp(prefix="from-archives-")
-        a.results = analyze_point.rederive_results(
-            a.results, os.path.join(a.build, "bin", "sandpile-analyze"), work)[0]
-    cfg = yaml.safe_load(open(a.config))
-    img = os.path.join(os.path.dirname(a.out) or ".", "img", "beyond")
-    os.makedirs(img, exist_ok=True)
-    rel = lambda path: os.path.relpath(path, os.path.dirname(a.out) or ".")
-    points = pts.load(pts.expand(cfg), a.results)
-    done = [p for p in points if p["summary"]]
-    missing = [p for p in points if not p["summary"]]
-    L = []
-    w = L.append
-    cfg_rel = os.path.relpath(os.path.abspath(a.config), REPO)
-    w("# Beyond the paper: alpha at large T, and what sets alpha")
-    w("")
-    w("Generated from `results/` by `workflow/scripts/beyond.py`; do not edit by hand. "
-      "Regenerate with")
-    w("")
-    w("```sh")
-    w(f"snakemake --cores 2 --configfile {cfg_rel} --notemp   # runs what is missing")
-    w(f"python3 workflow/scripts/beyond.py --config {cfg_rel}   # this page from results/")
-    w("```")
-    w("")
-    w(f"{len(done)} of {len(points)} points are analysed"
-      + (f"; not yet: {', '.join('`' + p['pid'] + '`' for p in missing)}." if missing else "."))
-    w("")
-    w("**Error rule and verdicts** (`workflow/scripts/stats.py`, tested by "
-      "`ctest -R ReportStatisticsRules`): the error of alpha is the SD of the M single-segment "
-      "alphas / sqrt(M), with M - 1 degrees of freedom; a verdict compares at 95 % coverage "
-      "with Student's t (t = 3.18 for M = 4, 2.26 for M = 10). Every point is one run of the "
-      "reference DEM in paper mode (truncated Coulomb rule, continuous diameters), from a pile "
-      "grown on its own floor, after a transient of "
-      f"{fnum(cfg['transient'])} time units.")
-    w("")
-
-    # ---- A: alpha at large T
+def large_t(w, L, points, results, img, rel):
+    """Part A: the paper's conjecture alpha -> -2 at large T (group large_T), beside the paper
+    campaign's alpha(T) at H = 20, the figure, the verdict and the local exponents."""
     w("## A. The paper's conjecture: alpha -> -2 as T grows")
     w("")
     w("The paper (Discussion): \"As T becomes sufficiently large, we believe that alpha "
@@ -379,7 +333,7 @@ def main(argv):
                       stats.conjecture_verdict(al, err, dof, -2.0, PLATEAU)]))
     w("")
     context = []
-    for path in sorted(glob.glob(os.path.join(a.results, "dem_truncate_continuous",
+    for path in sorted(glob.glob(os.path.join(results, "dem_truncate_continuous",
                                               "T*_H20_s1_M10", "summary.json"))):
         with open(path) as f:
             s = json.load(f)
@@ -404,9 +358,12 @@ def main(argv):
         w(f"![alpha against T]({rel(fig)})")
         w("")
     conjecture_verdict(w, large, context, longest_per_T(large))
-    local_exponents(w, a.results, img, rel)
+    local_exponents(w, results, img, rel)
 
-    # ---- B: the floor width and the avalanche time scales
+
+
+def what_sets_alpha(w, L, points, results, img, rel):
+    """Part B: the follow-up's claims; B1 on the outflow (followup.py), B2 on the energy rule."""
     w("## B. What sets alpha: the floor width and the avalanche time scales")
     w("")
     w("The follow-up (C. Urabe, arXiv:0706.3432): alpha depends on T and on the floor width w; "
@@ -416,7 +373,13 @@ def main(argv):
       "point the campaign has; B2 keeps the energy rule's numbers at the width points and says "
       "why they are not the test.")
     w("")
-    followup.section(w, a.results, img, rel)
+    followup.section(w, results, img, rel)
+    energy_rule(w, L, points, img, rel)
+
+
+def energy_rule(w, L, points, img, rel):
+    """Part B2: the width points' avalanches of K_l + K_r by the energy rule, its collapse at
+    every threshold and its fluid-like limit (not the test of the claim: B1 is)."""
     w("### B2. The energy rule")
     w("")
     w("Avalanches found in K_l + K_r by the rule of [analysis.md](analysis.md) (start above "
@@ -533,6 +496,58 @@ def main(argv):
         w("")
     fluid_limit(w, fluid)
 
+
+
+def main(argv):
+    """The script: writes the page and its figures (see the module's docstring)."""
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--config", required=True)
+    ap.add_argument("--results", default="results")
+    ap.add_argument("--out", default="docs/beyond.md")
+    ap.add_argument("--from-archives", action="store_true",
+                    help="analyse every point that keeps an archive again from it (with "
+                    "BUILD's sandpile-analyze, as the workflow does) and build the page from "
+                    "those results alone")
+    ap.add_argument("--build", default="build")
+    a = ap.parse_args(argv[1:])
+    if a.from_archives:
+        work = tempfile.mkdtemp(prefix="from-archives-")
+        a.results = analyze_point.rederive_results(
+            a.results, os.path.join(a.build, "bin", "sandpile-analyze"), work)[0]
+    cfg = yaml.safe_load(open(a.config))
+    img = os.path.join(os.path.dirname(a.out) or ".", "img", "beyond")
+    os.makedirs(img, exist_ok=True)
+    rel = lambda path: os.path.relpath(path, os.path.dirname(a.out) or ".")
+    points = pts.load(pts.expand(cfg), a.results)
+    done = [p for p in points if p["summary"]]
+    missing = [p for p in points if not p["summary"]]
+    L = []
+    w = L.append
+    cfg_rel = os.path.relpath(os.path.abspath(a.config), REPO)
+    w("# Beyond the paper: alpha at large T, and what sets alpha")
+    w("")
+    w("Generated from `results/` by `workflow/scripts/beyond.py`; do not edit by hand. "
+      "Regenerate with")
+    w("")
+    w("```sh")
+    w(f"snakemake --cores 2 --configfile {cfg_rel} --notemp   # runs what is missing")
+    w(f"python3 workflow/scripts/beyond.py --config {cfg_rel}   # this page from results/")
+    w("```")
+    w("")
+    w(f"{len(done)} of {len(points)} points are analysed"
+      + (f"; not yet: {', '.join('`' + p['pid'] + '`' for p in missing)}." if missing else "."))
+    w("")
+    w("**Error rule and verdicts** (`workflow/scripts/stats.py`, tested by "
+      "`ctest -R ReportStatisticsRules`): the error of alpha is the SD of the M single-segment "
+      "alphas / sqrt(M), with M - 1 degrees of freedom; a verdict compares at 95 % coverage "
+      "with Student's t (t = 3.18 for M = 4, 2.26 for M = 10). Every point is one run of the "
+      "reference DEM in paper mode (truncated Coulomb rule, continuous diameters), from a pile "
+      "grown on its own floor, after a transient of "
+      f"{fnum(cfg['transient'])} time units.")
+    w("")
+
+    large_t(w, L, points, a.results, img, rel)
+    what_sets_alpha(w, L, points, a.results, img, rel)
     lammps_at_paper_length(w, a.results)
     finite_size.section(w, L, points, a.results, img, rel)
     with open(a.out + ".tmp", "w") as f:
