@@ -2,12 +2,15 @@
 
 claims(points) gives the rows of the claims table of docs/reproduction.md (tables.claims_table
 lays them out): the claim, the paper's value, and per engine of ENGINES a cell (ours, verdict).
-The numbers are the points' (points.py) and every verdict is one of stats.py's rules: the
-95 % interval of Student's t against the paper's value (stats.verdict), a difference resolved
-or not (stats.difference_verdict), a sign (stats.sign_verdict), one constant (stats.constancy);
-the few claims that rest on a criterion of their own state it in the claim's text.
+Each claim is one function of (campaign, setup) that gives its cell for one engine; claims()
+lists them with their text and the paper's value. The numbers are the points' (points.py) and
+every verdict is one of stats.py's rules: the 95 % interval of Student's t against the paper's
+value (stats.verdict), a difference resolved or not (stats.difference_verdict), a sign
+(stats.sign_verdict), one constant (stats.constancy); the few claims that rest on a criterion
+of their own state it in the claim's text.
 """
 
+import functools
 import math
 import os
 import sys
@@ -32,6 +35,49 @@ RARER_THAN_CHANCE = 0.95
 # ... counted where a slope's kinetic energy E is that of a flow, more than one disc falling a
 # diameter (series.BOTH_SLOPES_THRESHOLDS); the lowest threshold, any disc moving, is shown too
 FLOW_ENERGY = 0.5
+# The values of T at H = 20 along which the switchings are counted
+SWITCHING_TS = (2, 3, 5, 10, 20, 40, 60, 80)
+
+
+class Campaign:
+    """The points a claim reads, where their archives are, and the lookups every claim shares.
+    ARCHIVES: the results directory whose points keep their archives (series.py reads them for
+    the claims no summary holds); None: the points' own directories."""
+
+    def __init__(self, points, archives=None):
+        self.points = points
+        self.archives = archives
+
+    def archived(self, p):
+        """The point's archived series (series.point_series); None without one."""
+        root = self.archives if self.archives else os.path.dirname(os.path.dirname(p["dir"]))
+        return series.point_series(root, p, p["Ts"])
+
+    def absent(self, setup, *points_needed):
+        """The cell of a claim an engine has no result for: its points are in the campaign
+        but not analysed yet, or the campaign does not run them for this engine."""
+        planned = any(pts.find(self.points, setup=setup, T=T, H=H) for T, H in points_needed)
+        return ("not run yet" if planned else "not in the campaign", "—")
+
+    def analysed(self, setup, T, H):
+        """The analysed runs of a point, seed 1 first."""
+        ps = [p for p in pts.find(self.points, setup=setup, T=T, H=H) if p["summary"]]
+        return sorted(ps, key=lambda p: str(p["seed"]))
+
+    def seed_one(self, setup, T, H):
+        """The analysed run of seed 1 of a point, None without one."""
+        ps = [p for p in self.analysed(setup, T, H) if str(p["seed"]) == "1"]
+        return ps[0] if ps else None
+
+
+def seeds_note(n):
+    """Rows that combine the runs of several seeds (points.combine_part) say how many."""
+    return f" (mean of {n} seeds)" if n > 1 else ""
+
+
+def seed_note(ps):
+    """Rows that read one run of a point with several seeds say which."""
+    return f" (seed {ps[0]['seed']}, 1 of {len(ps)} seeds)" if len(ps) > 1 else ""
 
 
 def alpha_plus_d_rows(p):
@@ -59,436 +105,415 @@ def alpha_plus_d_rows(p):
     return rows
 
 
+# --- alpha of x_top against T and H (Figs. 3, 4) ---------------------------------------------
+
+
+def alpha_cell(c, setup, T, H, paper, paper_err=0.0):
+    """alpha of x_top at (T, H), the seeds combined, against the paper's value."""
+    m, e, dof, sd, n = pts.combine(pts.find(c.points, setup=setup, T=T, H=H))
+    if m is None:
+        return c.absent(setup, (T, H))
+    ps = c.analysed(setup, T, H)
+    M = ps[0]["M"] if ps else 0
+    seg_sd = pts.spectrum(ps[0])["alpha_segment_sd"] if ps else None
+    runs = f", {n} seeds, SD over seeds {sd:.3f}" if n > 1 else ""
+    return (pm(m, e) + f" (M = {M}, segment SD {fmt_num(seg_sd)}{runs})",
+            stats.verdict(m, e, dof, paper, paper_err))
+
+
+def below_minus_one_cell(c, setup):
+    """Fig. 3: at T = 80 (H = 110) the exponent is below -1."""
+    m, e, dof, _, _ = pts.combine(pts.find(c.points, setup=setup, T=80, H=110))
+    if m is None:
+        return c.absent(setup, (80, 110))
+    n = (m + 1) / e
+    return (pm(m, e), {
+        "agrees": f"agrees ({n:+.1f} σ from -1)",
+        "not resolved": f"not resolved ({n:+.1f} σ from -1, inside t = {stats.t975(dof):.2f})",
+        "differs": f"differs ({n:+.1f} σ from -1)"}[stats.sign_verdict(-(m + 1), e, dof)])
+
+
+def decrease_beyond_60_cell(c, setup):
+    """alpha(80) - alpha(60) at H = 20: a decrease resolved or not."""
+    m60, e60, dof60, _, _ = pts.combine(pts.find(c.points, setup=setup, T=60, H=20))
+    m80, e80, dof80, _, _ = pts.combine(pts.find(c.points, setup=setup, T=80, H=20))
+    if m60 is None or m80 is None:
+        return c.absent(setup, (60, 20), (80, 20))
+    d, s = m80 - m60, math.hypot(e60, e80)
+    dv = stats.difference_verdict(d, s, min(dof60, dof80))
+    return (f"alpha(80) - alpha(60) = {pm(d, s)}",
+            "agrees (a decrease resolved)" if dv.startswith("resolved: negative") else
+            dv if dv.startswith("not resolved") else "differs (an increase)")
+
+
+def insensitive_to_h_cell(c, setup):
+    """alpha at T = 2 over the paper's H values: one constant or not (chi2)."""
+    vals = []
+    for H in H_VALUES:
+        m, e = pts.combine(pts.find(c.points, setup=setup, T=2, H=H))[:2]
+        if m is not None:
+            vals.append((H, m, e))
+    if len(vals) < 2:
+        return c.absent(setup, *[(2, H) for H in H_VALUES[1:]])
+    chi2, dof, constant = stats.constancy([v[1] for v in vals], [v[2] for v in vals])
+    lo, hi = min(vals, key=lambda v: v[1]), max(vals, key=lambda v: v[1])
+    return (f"{len(vals)} H values: alpha from {lo[1]:.3f} (H = {lo[0]}) to "
+            f"{hi[1]:.3f} (H = {hi[0]}); chi2/dof = {chi2:.1f}/{dof}",
+            "agrees" if constant else "differs (alpha depends on H)")
+
+
+def insensitive_to_h_long_cell(c, setup):
+    """alpha at T = 2 over the long times (seed 1) across H: one constant or not (chi2)."""
+    vals = []
+    for H in H_VALUES:
+        p = c.seed_one(setup, 2, H)
+        parts = pts.parts_of(p) if p else None
+        if parts and parts[0][0] is not None:
+            vals.append((H, parts[0][0], parts[0][1]))
+    if len(vals) < 2:
+        return c.absent(setup, *[(2, H) for H in H_VALUES[1:]])
+    chi2, dof, constant = stats.constancy([v[1] for v in vals], [v[2] for v in vals])
+    return (", ".join(f"H = {H}: {pm(m, e)}" for H, m, e in vals)
+            + f"; chi2/dof = {chi2:.1f}/{dof}",
+            "agrees" if constant else "differs (depends on H)")
+
+
+# --- the slopes' energies and the binary series K(t) (Figs. 5-7) -----------------------------
+
+
+def lorentzian_cell(c, setup):
+    """K_l, K_r at T = 2, H = 20: the slopes of S(f) below and above the fitted f_c."""
+    ps = c.analysed(setup, 2, 20)
+    if not ps:
+        return c.absent(setup, (2, 20))
+    s = ps[0]["summary"]["spectrum"]
+    parts, ok = [], True
+    for k in ("K_l", "K_r"):
+        z = s[k].get("lorentzian")
+        path = os.path.join(ps[0]["dir"], f"spectrum_{k}.tsv")
+        if not z or not os.path.exists(path):
+            parts.append(f"{k}: no fit")
+            ok = False
+            continue
+        rows_k = pts.read_tsv(path)
+        fc = z["f_c"]
+        lo, _ = stats.power_law_slope(rows_k, pts.fit_ranges(ps[0])["whole"][0], fc / 3)
+        hi, _ = stats.power_law_slope(rows_k, 3 * fc, 1.0)
+        parts.append(f"{k}: f_c = {fc:.4f}; slope {fmt_num(lo, 2)} below f_c/3, "
+                     f"{fmt_num(hi, 2)} over 3 f_c..1")
+        ok = ok and lo is not None and hi is not None and lo > -0.5 and -2.5 < hi < -1.5
+    return ("; ".join(parts), "Lorentzian-like" if ok else "differs")
+
+
+def alpha_k_cell(c, setup, part):
+    """alpha_K of K(t) at T = 2, H = 20 over a part of the fit range, the seeds combined,
+    against -1."""
+    ps = c.analysed(setup, 2, 20)
+    a_k, e_k, dof_k, _, n_k = pts.combine_part(ps, part, "K") if ps else (None,) * 5
+    if a_k is None:
+        return c.absent(setup, (2, 20))
+    return (pm(a_k, e_k) + seeds_note(n_k), stats.verdict(a_k, e_k, dof_k, -1.0))
+
+
+def conditional_cell(c, setup):
+    """The slope of P(K = -1 | x_top) against x_top at T = 2, H = 20: positive or not."""
+    ps = c.analysed(setup, 2, 20)
+    if not ps or not ps[0]["summary"].get("conditional"):
+        return c.absent(setup, (2, 20))
+    bins = [b for b in ps[0]["summary"]["conditional"]["bins"]
+            if b["count"] >= 20 and b["stderr"] and b["stderr"] > 0]
+    if len(bins) < 3:
+        return ("too few bins", "—")
+    slope, se = stats.weighted_slope([b["x_top"] for b in bins], [b["P"] for b in bins],
+                                     [b["stderr"] for b in bins])
+    # The bins' binomial errors treat the ~100,000 matched samples (one per time unit) as
+    # independent; K(t) holds its value for tens of time units, so the error is taken from
+    # blocks of the median-filter width W instead: counts / W, errors x sqrt(W).
+    width = ps[0]["summary"]["switching"]["median_filter_width"]
+    se *= math.sqrt(width)
+    return (f"slope dP/dx_top = {pm(slope, se, 3)} over {len(bins)} bins (error from "
+            f"blocks of the median width, {width:g} time units){seed_note(ps)}",
+            stats.sign_verdict(slope, se, len(bins) - 2))
+
+
+def waiting_exponent_cell(c, setup, key, paper):
+    """D of the waiting times at T = 2, H = 40 (KEY: D_lsq or D_mle) against the paper's."""
+    ps = c.analysed(setup, 2, 40)
+    if not ps or ps[0]["summary"].get("switching") is None:
+        return c.absent(setup, (2, 40))
+    sw = ps[0]["summary"]["switching"]
+    v, e = sw.get(key), sw.get(key + "_stderr")
+    # a least-squares D: Student's t for its fit's bins - 2 degrees of freedom
+    dof = max(1, (sw.get("D_lsq_bins") or 3) - 2) if key == "D_lsq" else stats.MANY
+    return (pm(v, e) + seed_note(ps), stats.verdict(v, e, dof, paper) if v is not None else "n/a")
+
+
+def power_law_fit_cell(c, setup):
+    """Goodness of fit of p(tau') at T = 2, H = 40: the KS bootstrap p-value and the
+    likelihood ratios against other laws (Clauset, Shalizi and Newman 2009)."""
+    ps = c.analysed(setup, 2, 40)
+    sw = ps[0]["summary"].get("switching") if ps else None
+    if not sw or sw.get("D_mle_ks_p_value") is None:
+        return c.absent(setup, (2, 40)) if not ps else ("n/a", "—")
+    sets = sw["D_mle_bootstrap_sets"]
+    k_ = round(sw["D_mle_ks_p_value"] * sets)
+    digits = max(2, math.ceil(math.log10(sets))) if sets > 1 else 2
+    txt = (f"KS p = {sw['D_mle_ks_p_value']:.{digits}f} ({k_} of {sets} "
+           f"bootstrap sets at least as far; tail {sw.get('n_tail_mle')} of "
+           f"{sw.get('n_waiting_times')}, tau' >= {fmt_num(sw.get('tau_min_mle'), 0)})")
+    lr = []
+    for alt in ("exponential", "lognormal"):
+        R, pv = sw.get(f"lr_{alt}_R"), sw.get(f"lr_{alt}_p")
+        if R is not None:
+            lr.append(f"vs {alt.replace('lognormal', 'log-normal')}: R = {R:+.2f}, p = {pv:.3f}")
+    txt += "; LR " + "; ".join(lr) if lr else ""
+    ok = sw["D_mle_ks_p_value"] > 0.1
+    return (txt, "power law not rejected (p > 0.1)" if ok else "power law rejected (p <= 0.1)")
+
+
+def alpha_plus_d_cell(c, setup):
+    """alpha + D at T = 2, H = 40, every pairing of alpha_plus_d_rows, against -3."""
+    ps = c.analysed(setup, 2, 40)
+    if not ps or ps[0]["summary"].get("switching") is None:
+        return c.absent(setup, (2, 40))
+    parts, verdicts = [], []
+    for row in alpha_plus_d_rows(ps[0]):
+        parts.append(f"{row['alpha_label']} {row['alpha']:.3f} + {row['D_label']} "
+                     f"{row['D']:.3f} = {pm(row['sum'], row['err'])}")
+        verdicts.append(stats.verdict(row["sum"], row["err"], row["dof"], -3.0))
+    return ("; ".join(parts) + seed_note(ps) or "n/a", "; ".join(verdicts) or "—")
+
+
+# --- claims the paper makes in passing -------------------------------------------------------
+
+
+def above_feed_frequency_cell(c, setup):
+    """Fig. 3: above f = 1/T (T = 80, H = 110) the exponent is not the fitted one."""
+    ps = c.analysed(setup, 80, 110)
+    path = os.path.join(ps[0]["dir"], "spectrum_x_top.tsv") if ps else None
+    if not path or not os.path.exists(path):
+        return c.absent(setup, (80, 110))
+    a_, e_, _ = pts.alpha(ps[0])
+    hi, hi_e = stats.power_law_slope(pts.read_tsv(path), 1.0 / ps[0]["T"], 0.5)
+    d, de = hi - a_, math.hypot(hi_e or 0, e_ or 0)
+    dv = stats.difference_verdict(d, de, ps[0]["M"] - 1)
+    return (f"above 1/T (1/80..0.5): {pm(hi, hi_e)}; fitted 5/T_s..1/(2T): {pm(a_, e_)}",
+            "agrees (the exponent changes)" if dv.startswith("resolved") else dv)
+
+
+def one_over_f_h110_cell(c, setup):
+    """Fig. 3 at T = 2, H = 110: S ~ 1/f over the whole fit range and over the long times."""
+    ps = c.analysed(setup, 2, 110)
+    if not ps:
+        return c.absent(setup, (2, 110))
+    a_, e_, dof = pts.alpha(ps[0])
+    parts = pts.parts_of(ps[0])
+    lo = parts[0] if parts else (None, None, 0)
+    long_verdict = stats.verdict(*lo, -1.0) if lo[0] is not None else "n/a"
+    return (f"whole range {pm(a_, e_)}; long times 5/T_s..0.01 {pm(*lo[:2])}",
+            f"whole range: {stats.verdict(a_, e_, dof, -1.0)}; long times: {long_verdict}")
+
+
+def alpha_k_like_x_top_cell(c, setup):
+    """alpha_K against alpha of x_top at T = 2, H = 20, both at long times, the seeds
+    combined: a difference resolved or not."""
+    ps = c.analysed(setup, 2, 20)
+    ak, ake, akd, _, nk = pts.combine_part(ps, "long", "K") if ps else (None,) * 5
+    if ak is None:
+        return c.absent(setup, (2, 20))
+    ax, axe, axd, _, _ = pts.combine_part(ps, "long")
+    if ax is None:
+        return ("n/a", "—")
+    d, de = ak - ax, math.hypot(ake, axe)
+    dv = stats.difference_verdict(d, de, min(akd, axd))
+    return (f"long times: alpha_K {pm(ak, ake)}, alpha of x_top {pm(ax, axe)}" + seeds_note(nk),
+            "agrees" if dv.startswith("not resolved") else f"differs ({d:+.2f} ± {de:.2f})")
+
+
+def switchings_cell(c, setup):
+    """Switchings ill-defined as T grows: the filtered K switches about as often as discs are
+    fed, i.e. a switching is one avalanche, no longer a collective mode (seed 1)."""
+    rows_sw = []
+    for T in SWITCHING_TS:
+        p = c.seed_one(setup, T, 20)
+        if p and p["summary"].get("switching"):
+            rec = p["summary"]["spectrum"]["x_top"]["samples_used"]
+            rows_sw.append((T, p["summary"]["switching"]["n_waiting_times"] / (rec / T)))
+    if len(rows_sw) < 3:
+        return (f"{len(rows_sw)} values of T in the campaign: too few", "—")
+    txt = "; ".join(f"T = {fnum(T)}: {n:.3f}" for T, n in rows_sw)
+    first, last = rows_sw[0][1], rows_sw[-1][1]
+    ok = last > 10 * first and last > 0.5
+    return ("switchings of the filtered K per fed disc: " + txt,
+            f"agrees: from one switching per {1 / first:.0f} fed discs at T = "
+            f"{fnum(rows_sw[0][0])} to one per {1 / last:.1f} at T = "
+            f"{fnum(rows_sw[-1][0])}, where a switching is a single avalanche" if ok else "differs")
+
+
+def pile_size_cell(c, setup):
+    """The size of the pile at every point: its largest SD within a run."""
+    vals = []
+    for p in c.points:
+        if p["setup"] != setup or not p["summary"]:
+            continue
+        obs = pts.observables(p) or {}
+        if "n_pile" in obs:
+            vals.append((p["pid"].split("/")[1], obs["n_pile"]["mean"], obs["n_pile"]["sd"]))
+    if not vals:
+        return ("no observables", "—")
+    worst = max(vals, key=lambda v: v[2] / v[1])
+    return (f"{len(vals)} points: n_pile {min(v[1] for v in vals):.0f}..."
+            f"{max(v[1] for v in vals):.0f}, SD within a run at most "
+            f"{100 * worst[2] / worst[1]:.1f} % ({worst[0]})",
+            "agrees" if worst[2] / worst[1] < 0.1 else "differs")
+
+
+def restitution_cell(c, setup):
+    """The restitution of a head-on collision: measured by the reference DEM's test alone."""
+    return {"dem_truncate_continuous": (
+        "0.298 analytic with the paper's Theta cut (no attractive force), 0.163 without it; "
+        "measured 0.3106 (AB2, dt = 1e-3) and 0.2986 (dt = 1e-5) "
+        "(`Collision.AnalyticRestitutionOfTheseParameters`)",
+        "differs: the paper's parameters give 0.30 with its own Theta; its 0.2 lies between "
+        "the cut and the uncut law")}.get(setup, (
+            "not measured (the same contact law, granular hooke with limit_damping; velocity "
+            "Verlet)", "—"))
+
+
+def both_slopes_verdict(state, several):
+    """The verdict of both_slopes_cell from each threshold's state (rare, not rare, not
+    resolved): rare at every flow threshold agrees, not rare at one of them differs."""
+    flows = [E for E in state if E >= FLOW_ENERGY]
+    if flows and all(state[E] == "rare" for E in flows):
+        word = "agrees"
+    elif any(state[E] == "not rare" for E in flows):
+        word = "differs"
+    else:
+        word = "not resolved"
+    by_state = {}
+    for E in sorted(state):
+        by_state.setdefault(state[E], []).append(f"{E:g}")
+    said = {"rare": "rarer than independent slopes", "not rare": "as often as independent "
+            "slopes or more", "not resolved": "not resolved"}
+    return word + ": " + "; ".join(f"{said[k]} at E = {', '.join(v)}"
+                                   for k, v in by_state.items()) + \
+        (" (in every run)" if several else "")
+
+
+def both_slopes_cell(c, setup):
+    """Both slopes at once at T = 2, H = 20: every seed's run that keeps K_l and K_r."""
+    runs = [(p, c.archived(p)) for p in c.analysed(setup, 2, 20)]
+    runs = [(p, s) for p, s in runs if s and s["K_l"] is not None]
+    if not runs:
+        return (c.absent(setup, (2, 20))[0] if not c.analysed(setup, 2, 20) else
+                "not measured: no run at T = 2, H = 20 keeps K_l and K_r", "—")
+    parts, state = [], {}
+    for p, s in runs:
+        b = series.both_slopes(s["K_l"], s["K_r"], s["energy_segment"], s["M"])
+        cells = []
+        for E, v in b.items():
+            q, qe, dof = v["ratio"]
+            cells.append(f"E = {E:g}: {100 * v['both'][0]:.1f} %, ratio {pm(q, qe)}")
+            # rare: the ratio's 95 % interval below RARER_THAN_CHANCE; not rare: above it
+            run_state = {"below": "rare", "not below": "not rare"}.get(
+                stats.side_of(q, qe, dof, RARER_THAN_CHANCE), "not resolved")
+            # a threshold's state: the runs' where they agree, else not resolved
+            state[E] = run_state if state.get(E, run_state) == run_state else "not resolved"
+        parts.append(f"seed {p['seed']}: " + "; ".join(cells))
+    return ("; ".join(parts) + f" (M = {runs[0][1]['M']}; the ratio ± its error over the "
+            "segments)", both_slopes_verdict(state, len(runs) > 1))
+
+
+def k_xtop_cell(c, setup):
+    """The correlation of K(t) and x_top(t) at H = 20 for each T with an archive (seed 1)."""
+    rows_r = []
+    for p in sorted((q for q in c.points if q["setup"] == setup and q["H"] == 20 and
+                     q["summary"] and str(q["seed"]) == "1"), key=lambda q: q["T"]):
+        s = c.archived(p)
+        if s is None:
+            continue
+        r, e, dof = series.k_xtop_correlation(s["x_top"], s["K"], s["top_segment"], s["M"])
+        if r is not None and e is not None:
+            rows_r.append((p["T"], r, e, dof))
+    if not rows_r:
+        return (c.absent(setup, (2, 20))[0] if not c.analysed(setup, 2, 20) else
+                "not measured: no archive at H = 20", "—")
+    txt = "; ".join(f"T = {fnum(T)}: {pm(r, e)}" for T, r, e, _ in rows_r)
+    T0, r0, e0, d0 = rows_r[0]
+    # at the smallest T: a negative correlation resolved from 0 agrees, one resolved at or
+    # above 0 differs
+    if not (r0 < 0 and stats.resolved(r0, e0, d0)):
+        return (txt + " (seed 1; ± the error over the segments)",
+                "differs" if r0 >= 0 and stats.resolved(r0, e0, d0) else "not resolved")
+    verdict = f"agrees: K(t) follows -x_top(t) at T = {fnum(T0)} (r = {r0:.2f})"
+    if len(rows_r) > 1:
+        T1, r1, e1, d1 = rows_r[-1]
+        fades = stats.resolved(r1 - r0, math.hypot(e0, e1), min(d0, d1)) and r1 > r0
+        verdict += (f", and less as T grows (T = {fnum(T1)}: r = {r1:.2f})" if fades else
+                    f"; its fall with T is not resolved (T = {fnum(T1)}: r = {r1:.2f})")
+    return (txt + " (seed 1; ± the error over the segments)", verdict)
+
+
+def conjecture_cell(c, setup):
+    """alpha -> -2 as T grows: tested on beyond.md's page."""
+    return {"dem_truncate_continuous": (
+        "tested beyond the paper, T = 160 and 320 with T_s = 40,000: [beyond.md](beyond.md)",
+        "see there")}.get(setup, ("not in the campaign", "—"))
+
+
 def claims(points, archives=None):
     """The rows of the claims table: (claim, paper, [(ours, verdict) per engine]). ARCHIVES:
     the results directory whose points keep their archives (series.py reads them for the claims
     no summary holds); None: the points' own directories."""
-    rows = []
-    def archived(p):
-        """The point's archived series (series.point_series); None without one."""
-        root = archives if archives else os.path.dirname(os.path.dirname(p["dir"]))
-        return series.point_series(root, p, p["Ts"])
-
-    def both_slopes_cell(setup):
-        """Both slopes at once at T = 2, H = 20: every seed's run that keeps K_l and K_r."""
-        runs = [(p, archived(p)) for p in analysed(setup, 2, 20)]
-        runs = [(p, s) for p, s in runs if s and s["K_l"] is not None]
-        if not runs:
-            return (absent(setup, (2, 20))[0] if not analysed(setup, 2, 20) else
-                    "not measured: no run at T = 2, H = 20 keeps K_l and K_r", "—")
-        parts, state = [], {}
-        for p, s in runs:
-            b = series.both_slopes(s["K_l"], s["K_r"], s["energy_segment"], s["M"])
-            cells = []
-            for E, v in b.items():
-                q, qe, dof = v["ratio"]
-                cells.append(f"E = {E:g}: {100 * v['both'][0]:.1f} %, ratio {pm(q, qe)}")
-                # rare: the ratio's 95 % interval below RARER_THAN_CHANCE; not rare: above it
-                run_state = {"below": "rare", "not below": "not rare"}.get(
-                    stats.side_of(q, qe, dof, RARER_THAN_CHANCE), "not resolved")
-                # a threshold's state: the runs' where they agree, else not resolved
-                state[E] = run_state if state.get(E, run_state) == run_state else "not resolved"
-            parts.append(f"seed {p['seed']}: " + "; ".join(cells))
-        flows = [E for E in state if E >= FLOW_ENERGY]
-        if flows and all(state[E] == "rare" for E in flows):
-            word = "agrees"
-        elif any(state[E] == "not rare" for E in flows):
-            word = "differs"
-        else:
-            word = "not resolved"
-        by_state = {}
-        for E in sorted(state):
-            by_state.setdefault(state[E], []).append(f"{E:g}")
-        said = {"rare": "rarer than independent slopes", "not rare": "as often as independent "
-                "slopes or more", "not resolved": "not resolved"}
-        verdict = word + ": " + "; ".join(f"{said[k]} at E = {', '.join(v)}"
-                                          for k, v in by_state.items()) + \
-            (" (in every run)" if len(runs) > 1 else "")
-        return ("; ".join(parts) + f" (M = {runs[0][1]['M']}; the ratio ± its error over the "
-                "segments)", verdict)
-
-    def k_xtop_cell(setup):
-        """The correlation of K(t) and x_top(t) at H = 20 for each T with an archive (seed 1)."""
-        rows_r = []
-        for p in sorted((q for q in points if q["setup"] == setup and q["H"] == 20 and
-                         q["summary"] and str(q["seed"]) == "1"), key=lambda q: q["T"]):
-            s = archived(p)
-            if s is None:
-                continue
-            r, e, dof = series.k_xtop_correlation(s["x_top"], s["K"], s["top_segment"], s["M"])
-            if r is not None and e is not None:
-                rows_r.append((p["T"], r, e, dof))
-        if not rows_r:
-            return (absent(setup, (2, 20))[0] if not analysed(setup, 2, 20) else
-                    "not measured: no archive at H = 20", "—")
-        txt = "; ".join(f"T = {fnum(T)}: {pm(r, e)}" for T, r, e, _ in rows_r)
-        T0, r0, e0, d0 = rows_r[0]
-        # at the smallest T: a negative correlation resolved from 0 agrees, one resolved at or
-        # above 0 differs
-        strong = r0 < 0 and stats.resolved(r0, e0, d0)
-        if not strong:
-            return (txt + " (seed 1; ± the error over the segments)",
-                    "differs" if r0 >= 0 and stats.resolved(r0, e0, d0) else "not resolved")
-        verdict = f"agrees: K(t) follows -x_top(t) at T = {fnum(T0)} (r = {r0:.2f})"
-        if len(rows_r) > 1:
-            T1, r1, e1, d1 = rows_r[-1]
-            fades = stats.resolved(r1 - r0, math.hypot(e0, e1), min(d0, d1)) and r1 > r0
-            verdict += (f", and less as T grows (T = {fnum(T1)}: r = {r1:.2f})" if fades else
-                        f"; its fall with T is not resolved (T = {fnum(T1)}: r = {r1:.2f})")
-        return (txt + " (seed 1; ± the error over the segments)", verdict)
-
-    def claim(text, paper, cells):
-        rows.append((text, paper, cells))
-
-    def absent(setup, *points_needed):
-        """The cell of a claim an engine has no result for: its points are in the campaign
-        but not analysed yet, or the campaign does not run them for this engine."""
-        planned = any(pts.find(points, setup=setup, T=T, H=H) for T, H in points_needed)
-        return ("not run yet" if planned else "not in the campaign", "—")
-
-    def analysed(setup, T, H):
-        """The analysed runs of a point, seed 1 first."""
-        ps = [p for p in pts.find(points, setup=setup, T=T, H=H) if p["summary"]]
-        return sorted(ps, key=lambda p: str(p["seed"]))
-
-    def seeds_note(n):
-        """Rows that combine the runs of several seeds (points.combine_part) say how many."""
-        return f" (mean of {n} seeds)" if n > 1 else ""
-
-    def seed_note(ps):
-        """Rows that read one run of a point with several seeds say which."""
-        return f" (seed {ps[0]['seed']}, 1 of {len(ps)} seeds)" if len(ps) > 1 else ""
-
-    def alpha_claim(T, H, paper, paper_err=0.0):
-        cells = []
-        for setup, _ in ENGINES:
-            m, e, dof, sd, n = pts.combine(pts.find(points, setup=setup, T=T, H=H))
-            if m is None:
-                cells.append(absent(setup, (T, H)))
-                continue
-            ps = [p for p in pts.find(points, setup=setup, T=T, H=H) if p["summary"]]
-            M = ps[0]["M"] if ps else 0
-            seg_sd = pts.spectrum(ps[0])["alpha_segment_sd"] if ps else None
-            runs = f", {n} seeds, SD over seeds {sd:.3f}" if n > 1 else ""
-            cells.append((pm(m, e) + f" (M = {M}, segment SD {fmt_num(seg_sd)}{runs})",
-                          stats.verdict(m, e, dof, paper, paper_err)))
-        return cells
-
-    claim("alpha at T = 2, H = 20 (close to -1)", "≈ -1", alpha_claim(2, 20, -1.0))
-    for T in (20, 40):
-        claim(f"alpha at T = {T}, H = 20 (plateau, 10 < T < 60)", "-1.43 ± 0.03",
-              alpha_claim(T, 20, *PAPER_PLATEAU))
-    # Fig. 3: at T = 80 (H = 110) the exponent is below -1
-    cells = []
-    for setup, _ in ENGINES:
-        m, e, dof, _, _ = pts.combine(pts.find(points, setup=setup, T=80, H=110))
-        if m is None:
-            cells.append(absent(setup, (80, 110)))
-            continue
-        n = (m + 1) / e
-        cells.append((pm(m, e), {
-            "agrees": f"agrees ({n:+.1f} σ from -1)",
-            "not resolved": f"not resolved ({n:+.1f} σ from -1, inside t = {stats.t975(dof):.2f})",
-            "differs": f"differs ({n:+.1f} σ from -1)"}[stats.sign_verdict(-(m + 1), e, dof)]))
-    claim("alpha at T = 80, H = 110 below -1 (Fig. 3)", "< -1", cells)
-    # decrease beyond 60
-    cells = []
-    for setup, _ in ENGINES:
-        m60, e60, dof60, _, _ = pts.combine(pts.find(points, setup=setup, T=60, H=20))
-        m80, e80, dof80, _, _ = pts.combine(pts.find(points, setup=setup, T=80, H=20))
-        if m60 is None or m80 is None:
-            cells.append(absent(setup, (60, 20), (80, 20)))
-            continue
-        d, s = m80 - m60, math.hypot(e60, e80)
-        dv = stats.difference_verdict(d, s, min(dof60, dof80))
-        cells.append((f"alpha(80) - alpha(60) = {pm(d, s)}",
-                      "agrees (a decrease resolved)" if dv.startswith("resolved: negative") else
-                      dv if dv.startswith("not resolved") else "differs (an increase)"))
-    claim("alpha decreases beyond T = 60 (H = 20)", "decreases", cells)
-    # insensitive to H
-    others = [(2, H) for H in H_VALUES[1:]]
-    cells = []
-    for setup, _ in ENGINES:
-        vals = []
-        for H in H_VALUES:
-            m, e = pts.combine(pts.find(points, setup=setup, T=2, H=H))[:2]
-            if m is not None:
-                vals.append((H, m, e))
-        if len(vals) < 2:
-            cells.append(absent(setup, *others))
-            continue
-        chi2, dof, constant = stats.constancy([v[1] for v in vals], [v[2] for v in vals])
-        lo, hi = min(vals, key=lambda v: v[1]), max(vals, key=lambda v: v[1])
-        cells.append((f"{len(vals)} H values: alpha from {lo[1]:.3f} (H = {lo[0]}) to "
-                      f"{hi[1]:.3f} (H = {hi[0]}); chi2/dof = {chi2:.1f}/{dof}",
-                      "agrees" if constant else "differs (alpha depends on H)"))
-    claim("alpha insensitive to H, 20 <= H <= 110 (T = 2)", "insensitive", cells)
-    cells = []
-    for setup, _ in ENGINES:
-        vals = []
-        for H in H_VALUES:
-            ps = [p for p in analysed(setup, 2, H) if str(p["seed"]) == "1"]
-            parts = pts.parts_of(ps[0]) if ps else None
-            if parts and parts[0][0] is not None:
-                vals.append((H, parts[0][0], parts[0][1]))
-        if len(vals) < 2:
-            cells.append(absent(setup, *others))
-            continue
-        chi2, dof, constant = stats.constancy([v[1] for v in vals], [v[2] for v in vals])
-        cells.append((", ".join(f"H = {H}: {pm(m, e)}" for H, m, e in vals)
-                      + f"; chi2/dof = {chi2:.1f}/{dof}",
-                      "agrees" if constant else "differs (depends on H)"))
-    claim("... at long times: alpha over 5/T_s..0.01 insensitive to H (T = 2)", "insensitive",
-          cells)
-
-    # Lorentzian K_l, K_r: flat below f_c, f^-2 above
-    cells = []
-    for setup, _ in ENGINES:
-        ps = analysed(setup, 2, 20)
-        if not ps:
-            cells.append(absent(setup, (2, 20)))
-            continue
-        s = ps[0]["summary"]["spectrum"]
-        parts, ok = [], True
-        for k in ("K_l", "K_r"):
-            z = s[k].get("lorentzian")
-            path = os.path.join(ps[0]["dir"], f"spectrum_{k}.tsv")
-            if not z or not os.path.exists(path):
-                parts.append(f"{k}: no fit")
-                ok = False
-                continue
-            rows_k = pts.read_tsv(path)
-            fc = z["f_c"]
-            lo, _ = stats.power_law_slope(rows_k, pts.fit_ranges(ps[0])["whole"][0], fc / 3)
-            hi, _ = stats.power_law_slope(rows_k, 3 * fc, 1.0)
-            parts.append(f"{k}: f_c = {fc:.4f}; slope {fmt_num(lo, 2)} below f_c/3, "
-                         f"{fmt_num(hi, 2)} over 3 f_c..1")
-            ok = ok and lo is not None and hi is not None and lo > -0.5 and -2.5 < hi < -1.5
-        cells.append(("; ".join(parts), "Lorentzian-like" if ok else "differs"))
-    claim("S(f) of K_l, K_r Lorentzian-like (T = 2, H = 20): slopes below and above the "
-          "fitted f_c (a Lorentzian: 0 and -2; criterion: > -0.5 and -2.5..-1.5, "
-          "log-binned spectra)", "Lorentzian-like", cells)
-
-    def switching_claim(H, key, err_key, paper):
-        cells = []
-        for setup, _ in ENGINES:
-            ps = analysed(setup, 2, H)
-            if not ps or ps[0]["summary"].get("switching") is None:
-                cells.append(absent(setup, (2, H)))
-                continue
-            sw = ps[0]["summary"]["switching"]
-            v, e = sw.get(key), sw.get(err_key)
-            # a least-squares D: Student's t for its fit's bins - 2 degrees of freedom
-            dof = max(1, (sw.get("D_lsq_bins") or 3) - 2) if key == "D_lsq" else stats.MANY
-            cells.append((pm(v, e) + seed_note(ps),
-                          stats.verdict(v, e, dof, paper) if v is not None else "n/a"))
-        return cells
-
-    cells = []
-    for setup, _ in ENGINES:
-        ps = analysed(setup, 2, 20)
-        if not ps:
-            cells.append(absent(setup, (2, 20)))
-            continue
-        a_k, e_k, dof_k, _, n_k = pts.combine_part(ps, "whole", "K")
-        cells.append((pm(a_k, e_k) + seeds_note(n_k), stats.verdict(a_k, e_k, dof_k, -1.0)))
-    claim("alpha_K of K(t), T = 2, H = 20, over 5/T_s..1/(2T) (close to -1)", "≈ -1", cells)
-    cells = []
-    for setup, _ in ENGINES:
-        ps = analysed(setup, 2, 20)
-        b_, e_, d_, _, n_ = pts.combine_part(ps, "long", "K") if ps else (None,) * 5
-        if b_ is None:
-            cells.append(absent(setup, (2, 20)))
-            continue
-        cells.append((pm(b_, e_) + seeds_note(n_), stats.verdict(b_, e_, d_, -1.0)))
-    claim("alpha_K of K(t) at long times, T = 2, H = 20: 5/T_s..0.01 (the error rule of "
-          "alpha; \"-1 in the long time scale\")", "≈ -1", cells)
-    # P(K=-1|x_top) increasing
-    cells = []
-    for setup, _ in ENGINES:
-        ps = analysed(setup, 2, 20)
-        if not ps or not ps[0]["summary"].get("conditional"):
-            cells.append(absent(setup, (2, 20)))
-            continue
-        bins = [b for b in ps[0]["summary"]["conditional"]["bins"]
-                if b["count"] >= 20 and b["stderr"] and b["stderr"] > 0]
-        if len(bins) < 3:
-            cells.append(("too few bins", "—"))
-            continue
-        slope, se = stats.weighted_slope([b["x_top"] for b in bins], [b["P"] for b in bins],
-                                         [b["stderr"] for b in bins])
-        # The bins' binomial errors treat the ~100,000 matched samples (one per time unit) as
-        # independent; K(t) holds its value for tens of time units, so the error is taken from
-        # blocks of the median-filter width W instead: counts / W, errors x sqrt(W).
-        width = ps[0]["summary"]["switching"]["median_filter_width"]
-        se *= math.sqrt(width)
-        cells.append((f"slope dP/dx_top = {pm(slope, se, 3)} over {len(bins)} bins (error from "
-                      f"blocks of the median width, {width:g} time units){seed_note(ps)}",
-                      stats.sign_verdict(slope, se, len(bins) - 2)))
-    claim("P(K = -1 given x_top) increases with x_top (T = 2, H = 20)", "increases", cells)
-    claim("D of p(tau'), median filter 60, T = 2, H = 40, least squares", "≈ -2",
-          switching_claim(40, "D_lsq", "D_lsq_stderr", -2.0))
-    claim("D of p(tau'), T = 2, H = 40, maximum likelihood (KS x_min)", "≈ -2",
-          switching_claim(40, "D_mle", "D_mle_stderr", -2.0))
-    # goodness of fit of the power law (Clauset, Shalizi and Newman 2009)
-    cells = []
-    for setup, _ in ENGINES:
-        ps = analysed(setup, 2, 40)
-        sw = ps[0]["summary"].get("switching") if ps else None
-        if not sw or sw.get("D_mle_ks_p_value") is None:
-            cells.append(absent(setup, (2, 40)) if not ps else ("n/a", "—"))
-            continue
-        sets = sw["D_mle_bootstrap_sets"]
-        k_ = round(sw["D_mle_ks_p_value"] * sets)
-        digits = max(2, math.ceil(math.log10(sets))) if sets > 1 else 2
-        txt = (f"KS p = {sw['D_mle_ks_p_value']:.{digits}f} ({k_} of {sets} "
-               f"bootstrap sets at least as far; tail {sw.get('n_tail_mle')} of "
-               f"{sw.get('n_waiting_times')}, "
-               f"tau' >= {fmt_num(sw.get('tau_min_mle'), 0)})")
-        lr = []
-        for alt in ("exponential", "lognormal"):
-            R, pv = sw.get(f"lr_{alt}_R"), sw.get(f"lr_{alt}_p")
-            if R is not None:
-                lr.append(f"vs {alt.replace('lognormal', 'log-normal')}: R = {R:+.2f}, "
-                          f"p = {pv:.3f}")
-        txt += "; LR " + "; ".join(lr) if lr else ""
-        ok = sw["D_mle_ks_p_value"] > 0.1
-        cells.append((txt, "power law not rejected (p > 0.1)" if ok else
-                      "power law rejected (p <= 0.1)"))
-    claim("p(tau') is a power law (T = 2, H = 40): KS bootstrap p-value, likelihood ratios "
-          "(R > 0 favours the power law)", "power law", cells)
-    # alpha + D: every pairing of a spectrum of the binary series (K(t), the filtered K(t)) over
-    # the whole fit range and over the long times, each with the error rule of alpha, with
-    # D_lsq (Student's t for the fit's bins - 2 degrees of freedom) and D_mle (asymptotic)
-    cells = []
-    for setup, _ in ENGINES:
-        ps = analysed(setup, 2, 40)
-        if not ps or ps[0]["summary"].get("switching") is None:
-            cells.append(absent(setup, (2, 40)))
-            continue
-        parts, verdicts = [], []
-        for row in alpha_plus_d_rows(ps[0]):
-            parts.append(f"{row['alpha_label']} {row['alpha']:.3f} + {row['D_label']} "
-                         f"{row['D']:.3f} = {pm(row['sum'], row['err'])}")
-            verdicts.append(stats.verdict(row["sum"], row["err"], row["dof"], -3.0))
-        cells.append(("; ".join(parts) + seed_note(ps) or "n/a", "; ".join(verdicts) or "—"))
-    claim("alpha + D = -3 (T = 2, H = 40; alpha of K(t) and of the filtered K(t))", "-3", cells)
-
-    # ---- claims the paper makes in passing
-    # Fig. 3: above f = 1/T the spectrum is not the fitted power law (T = 80, H = 110)
-    cells = []
-    for setup, _ in ENGINES:
-        ps = analysed(setup, 80, 110)
-        path = os.path.join(ps[0]["dir"], "spectrum_x_top.tsv") if ps else None
-        if not path or not os.path.exists(path):
-            cells.append(absent(setup, (80, 110)))
-            continue
-        a_, e_, _ = pts.alpha(ps[0])
-        hi, hi_e = stats.power_law_slope(pts.read_tsv(path), 1.0 / ps[0]["T"], 0.5)
-        d, de = hi - a_, math.hypot(hi_e or 0, e_ or 0)
-        dv = stats.difference_verdict(d, de, ps[0]["M"] - 1)
-        cells.append((f"above 1/T (1/80..0.5): {pm(hi, hi_e)}; fitted 5/T_s..1/(2T): {pm(a_, e_)}",
-                      "agrees (the exponent changes)" if dv.startswith("resolved") else dv))
-    claim("above f = 1/T the fitted power law does not hold (T = 80, H = 110, Fig. 3)",
-          "another exponent", cells)
-    # Fig. 3 at T = 2, H = 110: S ~ 1/f
-    cells = []
-    for setup, _ in ENGINES:
-        ps = analysed(setup, 2, 110)
-        if not ps:
-            cells.append(absent(setup, (2, 110)))
-            continue
-        a_, e_, dof = pts.alpha(ps[0])
-        parts = pts.parts_of(ps[0])
-        lo = parts[0] if parts else (None, None, 0)
-        long_verdict = stats.verdict(*lo, -1.0) if lo[0] is not None else "n/a"
-        cells.append((f"whole range {pm(a_, e_)}; long times 5/T_s..0.01 {pm(*lo[:2])}",
-                      f"whole range: {stats.verdict(a_, e_, dof, -1.0)}; long times: "
-                      f"{long_verdict}"))
-    claim("S(f) of x_top ~ 1/f at T = 2, H = 110 (Fig. 3)", "≈ -1", cells)
-    # alpha_K ~ alpha of x_top (T = 2, H = 20), both at long times, from the same run
-    cells = []
-    for setup, _ in ENGINES:
-        ps = analysed(setup, 2, 20)
-        ak, ake, akd, _, nk = pts.combine_part(ps, "long", "K") if ps else (None,) * 5
-        if ak is None:
-            cells.append(absent(setup, (2, 20)))
-            continue
-        ax, axe, axd, _, _ = pts.combine_part(ps, "long")
-        if ax is None:
-            cells.append(("n/a", "—"))
-            continue
-        d, de = ak - ax, math.hypot(ake, axe)
-        dv = stats.difference_verdict(d, de, min(akd, axd))
-        cells.append((f"long times: alpha_K {pm(ak, ake)}, alpha of x_top {pm(ax, axe)}"
-                      + seeds_note(nk), "agrees" if dv.startswith("not resolved") else
-                      f"differs ({d:+.2f} ± {de:.2f})"))
-    claim("alpha_K about the same as alpha of x_top (T = 2, H = 20, long times)", "≈", cells)
-    # switchings ill-defined as T grows: the filtered K switches about as often as discs are
-    # fed, i.e. a switching is one avalanche, no longer a collective mode
-    cells = []
-    for setup, _ in ENGINES:
-        rows_sw = []
-        for T in (2, 3, 5, 10, 20, 40, 60, 80):
-            ps = [p for p in analysed(setup, T, 20) if p["summary"].get("switching")
-                  and str(p["seed"]) == "1"]
-            if ps:
-                sw = ps[0]["summary"]["switching"]
-                rec = ps[0]["summary"]["spectrum"]["x_top"]["samples_used"]
-                rows_sw.append((T, sw["n_waiting_times"] / (rec / T)))
-        if len(rows_sw) < 3:
-            cells.append((f"{len(rows_sw)} values of T in the campaign: too few", "—"))
-            continue
-        txt = "; ".join(f"T = {fnum(T)}: {n:.3f}" for T, n in rows_sw)
-        first, last = rows_sw[0][1], rows_sw[-1][1]
-        ok = last > 10 * first and last > 0.5
-        cells.append(("switchings of the filtered K per fed disc: " + txt,
-                      f"agrees: from one switching per {1 / first:.0f} fed discs at T = "
-                      f"{fnum(rows_sw[0][0])} to one per {1 / last:.1f} at T = "
-                      f"{fnum(rows_sw[-1][0])}, where a switching is a single avalanche"
-                      if ok else "differs"))
-    claim("switchings become ill-defined as T grows (H = 20): avalanches come at intervals "
-          "comparable to the switchings'", "ill-defined", cells)
-    # the size of the pile stays about constant
-    cells = []
-    for setup, _ in ENGINES:
-        vals = []
-        for p in points:
-            if p["setup"] != setup or not p["summary"]:
-                continue
-            obs = pts.observables(p) or {}
-            if "n_pile" in obs:
-                vals.append((p["pid"].split("/")[1], obs["n_pile"]["mean"], obs["n_pile"]["sd"]))
-        if not vals:
-            cells.append(("no observables", "—"))
-            continue
-        worst = max(vals, key=lambda v: v[2] / v[1])
-        cells.append((f"{len(vals)} points: n_pile {min(v[1] for v in vals):.0f}..."
-                      f"{max(v[1] for v in vals):.0f}, SD within a run at most "
-                      f"{100 * worst[2] / worst[1]:.1f} % ({worst[0]})",
-                      "agrees" if worst[2] / worst[1] < 0.1 else "differs"))
-    claim("the size of the pile stays about constant", "constant", cells)
-    # restitution
-    claim("coefficient of restitution of a head-on collision about 0.2",
-          "≈ 0.2", [("0.298 analytic with the paper's Theta cut (no attractive force), 0.163 "
-                     "without it; measured 0.3106 (AB2, dt = 1e-3) and 0.2986 (dt = 1e-5) "
-                     "(`Collision.AnalyticRestitutionOfTheseParameters`)",
-                     "differs: the paper's parameters give 0.30 with its own Theta; its 0.2 "
-                     "lies between the cut and the uncut law"),
-                    ("not measured (the same contact law, granular hooke with limit_damping; "
-                     "velocity Verlet)", "—")])
-    claim("avalanches rarely occur on both slopes at once (T = 2, H = 20): the share of time "
-          "with K_l > E and K_r > E, and its ratio to the product of the two slopes' shares "
-          f"(1: slopes active independently; rare: the ratio's 95 % interval below "
-          f"{RARER_THAN_CHANCE:g} at every E >= {FLOW_ENERGY:g}, a flow; "
-          f"E = {min(series.BOTH_SLOPES_THRESHOLDS):g}: any disc moving)", "rare",
-          [both_slopes_cell(setup) for setup, _ in ENGINES])
-    claim("K(t) looks like x_top(t) (small T; H = 20): Pearson's correlation of K(t) and "
-          "x_top(t) per segment (K = -1 means K_l >= K_r, and the paper finds x_top mostly on "
-          "the side opposite the avalanches, so the correlation it implies is negative; the "
-          "figure of x_top(t) and K(t) below)", "similar",
-          [k_xtop_cell(setup) for setup, _ in ENGINES])
-    claim("alpha -> -2 as T grows (Discussion)", "-> -2",
-          [("tested beyond the paper, T = 160 and 320 with T_s = 40,000: "
-            "[beyond.md](beyond.md)", "see there"), ("not in the campaign", "—")])
-    return rows
+    c = Campaign(points, archives)
+    at = functools.partial
+    table = [
+        ("alpha at T = 2, H = 20 (close to -1)", "≈ -1", at(alpha_cell, T=2, H=20, paper=-1.0)),
+        *((f"alpha at T = {T}, H = 20 (plateau, 10 < T < 60)", "-1.43 ± 0.03",
+           at(alpha_cell, T=T, H=20, paper=PAPER_PLATEAU[0], paper_err=PAPER_PLATEAU[1]))
+          for T in (20, 40)),
+        ("alpha at T = 80, H = 110 below -1 (Fig. 3)", "< -1", below_minus_one_cell),
+        ("alpha decreases beyond T = 60 (H = 20)", "decreases", decrease_beyond_60_cell),
+        ("alpha insensitive to H, 20 <= H <= 110 (T = 2)", "insensitive", insensitive_to_h_cell),
+        ("... at long times: alpha over 5/T_s..0.01 insensitive to H (T = 2)", "insensitive",
+         insensitive_to_h_long_cell),
+        ("S(f) of K_l, K_r Lorentzian-like (T = 2, H = 20): slopes below and above the fitted "
+         "f_c (a Lorentzian: 0 and -2; criterion: > -0.5 and -2.5..-1.5, log-binned spectra)",
+         "Lorentzian-like", lorentzian_cell),
+        ("alpha_K of K(t), T = 2, H = 20, over 5/T_s..1/(2T) (close to -1)", "≈ -1",
+         at(alpha_k_cell, part="whole")),
+        ("alpha_K of K(t) at long times, T = 2, H = 20: 5/T_s..0.01 (the error rule of "
+         "alpha; \"-1 in the long time scale\")", "≈ -1", at(alpha_k_cell, part="long")),
+        ("P(K = -1 given x_top) increases with x_top (T = 2, H = 20)", "increases",
+         conditional_cell),
+        ("D of p(tau'), median filter 60, T = 2, H = 40, least squares", "≈ -2",
+         at(waiting_exponent_cell, key="D_lsq", paper=-2.0)),
+        ("D of p(tau'), T = 2, H = 40, maximum likelihood (KS x_min)", "≈ -2",
+         at(waiting_exponent_cell, key="D_mle", paper=-2.0)),
+        ("p(tau') is a power law (T = 2, H = 40): KS bootstrap p-value, likelihood ratios "
+         "(R > 0 favours the power law)", "power law", power_law_fit_cell),
+        ("alpha + D = -3 (T = 2, H = 40; alpha of K(t) and of the filtered K(t))", "-3",
+         alpha_plus_d_cell),
+        ("above f = 1/T the fitted power law does not hold (T = 80, H = 110, Fig. 3)",
+         "another exponent", above_feed_frequency_cell),
+        ("S(f) of x_top ~ 1/f at T = 2, H = 110 (Fig. 3)", "≈ -1", one_over_f_h110_cell),
+        ("alpha_K about the same as alpha of x_top (T = 2, H = 20, long times)", "≈",
+         alpha_k_like_x_top_cell),
+        ("switchings become ill-defined as T grows (H = 20): avalanches come at intervals "
+         "comparable to the switchings'", "ill-defined", switchings_cell),
+        ("the size of the pile stays about constant", "constant", pile_size_cell),
+        ("coefficient of restitution of a head-on collision about 0.2", "≈ 0.2",
+         restitution_cell),
+        ("avalanches rarely occur on both slopes at once (T = 2, H = 20): the share of time "
+         "with K_l > E and K_r > E, and its ratio to the product of the two slopes' shares "
+         f"(1: slopes active independently; rare: the ratio's 95 % interval below "
+         f"{RARER_THAN_CHANCE:g} at every E >= {FLOW_ENERGY:g}, a flow; "
+         f"E = {min(series.BOTH_SLOPES_THRESHOLDS):g}: any disc moving)", "rare",
+         both_slopes_cell),
+        ("K(t) looks like x_top(t) (small T; H = 20): Pearson's correlation of K(t) and "
+         "x_top(t) per segment (K = -1 means K_l >= K_r, and the paper finds x_top mostly on "
+         "the side opposite the avalanches, so the correlation it implies is negative; the "
+         "figure of x_top(t) and K(t) below)", "similar", k_xtop_cell),
+        ("alpha -> -2 as T grows (Discussion)", "-> -2", conjecture_cell),
+    ]
+    return [(text, paper, [cell(c, setup) for setup, _ in ENGINES]) for text, paper, cell in table]

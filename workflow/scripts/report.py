@@ -272,8 +272,8 @@ def alpha_plus_d(w, points):
         w("")
 
 
-def main(argv):
-    """The script: writes the page and its figures (see the module's docstring)."""
+def parse_args(argv):
+    """The command line (see the module's docstring)."""
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--config", required=True)
     ap.add_argument("--results", default="results")
@@ -284,22 +284,12 @@ def main(argv):
                     "BUILD's sandpile-analyze, as the workflow does) and build the page from "
                     "those results alone")
     ap.add_argument("--build", default="build")
-    a = ap.parse_args(argv[1:])
-    committed = a.results  # where the archives are (--from-archives analyses a copy)
-    if a.from_archives:
-        work = tempfile.mkdtemp(prefix="from-archives-")
-        a.results = analyze_point.rederive_results(
-            a.results, os.path.join(a.build, "bin", "sandpile-analyze"), work)[0]
-    with open(a.config) as f:
-        cfg = yaml.safe_load(f)
-    img = a.img or os.path.join(os.path.dirname(a.out) or ".", "img", "reproduction")
-    os.makedirs(img, exist_ok=True)
-    rel = lambda path: os.path.relpath(path, os.path.dirname(a.out) or ".")
-    points = pts.load(pts.expand(cfg), a.results)
-    by_pid = {p["pid"]: p for p in points}
-    figs = {k: by_pid.get(v) for k, v in cfg.get("figures", {}).items()}
-    L = []
-    w = L.append
+    return ap.parse_args(argv[1:])
+
+
+def preamble(w, config, points, committed):
+    """The page's title, how to regenerate it, and which points it holds: analysed, archived,
+    the simulation time and the engine commits."""
     done = [p for p in points if p["summary"]]
     missing = [p for p in points if not p["summary"]]
     w("# Reproduction of Urabe 2005, figure by figure")
@@ -308,7 +298,7 @@ def main(argv):
       "Regenerate with")
     w("")
     w("```sh")
-    cfg_rel = os.path.relpath(os.path.abspath(a.config), REPO)
+    cfg_rel = os.path.relpath(os.path.abspath(config), REPO)
     w(f"snakemake --cores 2 --configfile {cfg_rel}   # runs what is missing, then this page")
     w(f"python3 workflow/scripts/report.py --config {cfg_rel}"
       "   # this page from the committed results only")
@@ -333,6 +323,10 @@ def main(argv):
            "only)." if resumed else ")."))
     w("")
     engine_commits(w, done)
+
+
+def protocol(w, cfg):
+    """The paper's protocol as the runs follow it, and the error rule and the verdicts."""
     w("Protocol (SPEC section 3, the paper's): every run starts from a pile grown on the empty "
       f"floor (one pile per engine and Coulomb rule, grown at T = {cfg['pile']['dem']['T']}, "
       f"H = {cfg['pile']['dem']['H']}), discards a transient of {fnum(cfg['transient'])} time "
@@ -352,41 +346,47 @@ def main(argv):
       "when a difference the claim is about lies inside its 95 % interval.")
     w("")
 
+
+def count_verdicts(cl):
+    """The verdicts of the claims table (a cell may hold several, separated by "; ")."""
+    return sum(len([v for v in verdict.split("; ") if v.split(" ")[0] in (
+        "agrees", "differs", "not", "against", "for", "power", "Lorentzian-like")])
+        for _, _, cells in cl for _, verdict in cells)
+
+
+def claims_section(w, points, committed):
+    """The claims table (claims.py) and how many of its verdicts chance alone would turn."""
     w("## The paper's claims beside ours")
     w("")
     cl = claims.claims(points, committed)
-    L.extend(tables.claims_table(claims.ENGINES, cl))
+    for line in tables.claims_table(claims.ENGINES, cl):
+        w(line)
     w("")
-    # a cell may hold several verdicts, separated by "; "
-    n_verdicts = sum(len([v for v in verdict.split("; ") if v.split(" ")[0] in (
-        "agrees", "differs", "not", "against", "for", "power", "Lorentzian-like")])
-        for _, _, cells in cl for _, verdict in cells)
+    n_verdicts = count_verdicts(cl)
     w(f"**Multiplicity.** The table holds {n_verdicts} verdicts, each at 95 %: about "
       f"{0.05 * n_verdicts:.0f} of them would differ by chance alone were every claim true, so "
       "a single \"differs\" near its interval's edge is weak evidence on its own.")
     w("")
-    alpha_plus_d(w, points)
+
+
+def lammps_note(w, done):
+    """What the LAMMPS path runs, and whether its points are as long as the reference DEM's."""
     lam = [p for p in done if p["engine"] == "lammps"]
-    if lam:
-        segs = ", ".join(f"M = {p['M']} at T = {float(p['T']):g}" for p in lam)
-        dem_m = max(int(p["M"]) for p in done if p["engine"] == "dem")
-        shorter = [p for p in lam if int(p["M"]) < dem_m]
-        length = (f"some of its points have fewer segments than the reference DEM's M = {dem_m} "
-                  f"({segs}), so their errors are larger" if shorter else
-                  f"its points have the reference DEM's length ({segs})")
-        w("The LAMMPS path runs the paper's contact law with LAMMPS's velocity Verlet and "
-          f"K = 10 diameter classes (docs/lammps.md); {length}.")
-        w("")
-
-    # ---- all points
-    w("## Every point")
-    w("")
-    L.extend(tables.point_table(points))
+    if not lam:
+        return
+    segs = ", ".join(f"M = {p['M']} at T = {float(p['T']):g}" for p in lam)
+    dem_m = max(int(p["M"]) for p in done if p["engine"] == "dem")
+    shorter = [p for p in lam if int(p["M"]) < dem_m]
+    length = (f"some of its points have fewer segments than the reference DEM's M = {dem_m} "
+              f"({segs}), so their errors are larger" if shorter else
+              f"its points have the reference DEM's length ({segs})")
+    w("The LAMMPS path runs the paper's contact law with LAMMPS's velocity Verlet and "
+      f"K = 10 diameter classes (docs/lammps.md); {length}.")
     w("")
 
-    # ---- figures
-    w("## Figures")
-    w("")
+
+def figures_of_the_top(w, figs, img, rel, points):
+    """Figs. 2, 3 and 4: x_top(t) at H = 110, its spectra, and alpha against H and T."""
     f2 = figures.figure_xtop(figs.get("fig2_T2"), figs.get("fig2_T80"),
                              os.path.join(img, "fig2.png"))
     if f2:
@@ -424,6 +424,11 @@ def main(argv):
         "set label 'paper: -1' at 1.62, first -1.12")
     w(f"![Fig. 4(b)]({rel(f4b)})" if f4b else "Fig. 4(b): not run yet.")
     w("")
+
+
+def figures_of_the_switching(w, figs, img, rel, committed):
+    """Figs. 5 to 7: the spectra of K_l and K(t) beside x_top's, P(K = -1 | x_top), x_top(t)
+    with K(t), and the waiting times."""
     p5 = figs.get("fig5")
     if pts.have(p5, "spectrum_x_top.tsv"):
         x_top = (os.path.join(p5["dir"], "spectrum_x_top.tsv"), "x_{top}", "#1f4e9c")
@@ -456,7 +461,9 @@ def main(argv):
     w(f"![Fig. 7]({rel(f7)})" if f7 else "Fig. 7 (p(tau') at T = 2, H = 40): not run yet.")
     w("")
 
-    # ---- alpha of x_top in parts of the fit range (the H dependence)
+
+def parts_section(w, points):
+    """alpha of x_top in parts of the fit range (the H dependence)."""
     w("## The shape of S(f) over the fit range")
     w("")
     w("alpha fitted on the parts of the fit range separately by sandpile-analyze (least "
@@ -466,8 +473,44 @@ def main(argv):
       "the height of the top, the spread of x_top and the fraction of consecutive samples "
       "(1 time unit apart) whose x_top differ by more than 2 diameters:")
     w("")
-    L.extend(tables.parts_table(points))
+    for line in tables.parts_table(points):
+        w(line)
     w("")
+
+
+def main(argv):
+    """The script: writes the page and its figures (see the module's docstring)."""
+    a = parse_args(argv)
+    committed = a.results  # where the archives are (--from-archives analyses a copy)
+    if a.from_archives:
+        work = tempfile.mkdtemp(prefix="from-archives-")
+        a.results = analyze_point.rederive_results(
+            a.results, os.path.join(a.build, "bin", "sandpile-analyze"), work)[0]
+    with open(a.config) as f:
+        cfg = yaml.safe_load(f)
+    img = a.img or os.path.join(os.path.dirname(a.out) or ".", "img", "reproduction")
+    os.makedirs(img, exist_ok=True)
+    rel = lambda path: os.path.relpath(path, os.path.dirname(a.out) or ".")
+    points = pts.load(pts.expand(cfg), a.results)
+    by_pid = {p["pid"]: p for p in points}
+    figs = {k: by_pid.get(v) for k, v in cfg.get("figures", {}).items()}
+    done = [p for p in points if p["summary"]]
+    L = []
+    w = L.append
+    preamble(w, a.config, points, committed)
+    protocol(w, cfg)
+    claims_section(w, points, committed)
+    alpha_plus_d(w, points)
+    lammps_note(w, done)
+    w("## Every point")
+    w("")
+    L.extend(tables.point_table(points))
+    w("")
+    w("## Figures")
+    w("")
+    figures_of_the_top(w, figs, img, rel, points)
+    figures_of_the_switching(w, figs, img, rel, committed)
+    parts_section(w, points)
     discussion(w, cfg, points)
     text = "\n".join(L) + "\n"
     tmp = a.out + ".tmp"
