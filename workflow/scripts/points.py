@@ -222,3 +222,27 @@ def combine_part(ps, part, name="x_top"):
         if f and f["alpha"] is not None:
             runs.append((f["alpha"], f["alpha_segment_sd"], x["segments"]))
     return stats.combine_runs(runs)
+
+
+def width_points(results, setup, segments):
+    """The runs of SETUP at every floor width that RESULTS holds: SETUP itself (the paper's
+    floor) and SETUP_w<floor>, each analysed point of H = 20, seed 1, SEGMENTS segments and the
+    default T_s (named as expand names them): dicts of floor, T, pid, dir, M and summary, by T
+    and floor. Also whether another width is planned, i.e. has a directory under RESULTS (its
+    grown pile's) with or without points."""
+    runs, planned = [], False
+    for d in sorted(glob.glob(os.path.join(results, setup + "*"))):
+        name = os.path.basename(d)
+        floor = FLOOR if name == setup else None
+        if name.startswith(setup + "_w") and name[len(setup) + 2:].isdigit():
+            floor = int(name[len(setup) + 2:])
+            planned = True
+        if floor is None:
+            continue
+        for path in sorted(glob.glob(os.path.join(d, f"T*_H20_s1_M{segments}", "summary.json"))):
+            point = os.path.basename(os.path.dirname(path))
+            with open(path) as f:
+                summary = json.load(f)
+            runs.append(dict(floor=floor, T=float(point[1:point.index("_")]), M=segments,
+                             pid=f"{name}/{point}", dir=os.path.dirname(path), summary=summary))
+    return sorted(runs, key=lambda p: (p["T"], p["floor"])), planned

@@ -106,14 +106,15 @@ def discussion(w, cfg, points):
     dem = "dem_truncate_continuous"
     w("## Where ours differs, and what we checked")
     w("")
-    base = [p for p in pts.find(points, setup=dem, T=2, H=20) if p["summary"] and p["M"] == 10]
+    base = sorted((p for p in pts.find(points, setup=dem, T=2, H=20)
+                   if p["summary"] and p["M"] == 10), key=lambda p: str(p["seed"]))
     if base:
-        p = base[0]
-        a, e, _ = pts.alpha(p)
-        parts = pts.parts_of(p)
-        if parts:
-            (lo, lo_e, _), (hi, hi_e, _) = parts
-            w(f"**alpha at T = 2, H = 20.** Over the paper's fit range alpha = {pm(a, e)}, "
+        a, e, _, _, n = pts.combine(base)
+        seeds = f" (the mean of {n} seeds)" if n > 1 else ""
+        lo, lo_e, _, _, _ = pts.combine_part(base, "long")
+        hi, hi_e, _, _, _ = pts.combine_part(base, "short")
+        if lo is not None and hi is not None:
+            w(f"**alpha at T = 2, H = 20{seeds}.** Over the paper's fit range alpha = {pm(a, e)}, "
               f"{abs(a + 1):.2f} from the paper's 1/f. The least squares run over every "
               "frequency of that range, so most of the weight sits at its upper end. Fitted "
               f"apart, the long times (5/T_s <= f <= 0.01) give {pm(lo, lo_e)} and the short "
@@ -124,18 +125,19 @@ def discussion(w, cfg, points):
               "f = 1/T is the feed itself. The paper's own wording, S(f) \"approximately\" "
               "1/f at T = 2, gives no error to compare with.")
             w("")
-        k = p["summary"]["spectrum"].get("K")
-        long_k = pts.slope_over(p, "long", "K")
-        if k and long_k:
-            lo_k, lo_ke, _ = long_k
-            w(f"**The spectrum of K(t).** Over the whole fit range alpha_K = {k['alpha']:.2f}, "
+        k = pts.combine_part(base, "whole", "K")[0]
+        lo_k, lo_ke, _, _, _ = pts.combine_part(base, "long", "K")
+        if k is not None and lo_k is not None:
+            counts = "; ".join(
+                (f"seed {p['seed']}: " if n > 1 else "") +
+                f"{p['summary']['switching'].get('n_waiting_times_unfiltered')} switchings "
+                f"unfiltered, {p['summary']['switching'].get('n_waiting_times')} median-filtered"
+                for p in base)
+            w(f"**The spectrum of K(t){seeds}.** Over the whole fit range alpha_K = {k:.2f}, "
               f"steeper than -1; at long times (5/T_s..0.01) {pm(lo_k, lo_ke)}. The paper says "
               "\"-1 in the long time scale\" without a range; ours comes near -1 only there. "
               "Between 0.01 and 0.25 the binarised series falls faster: single avalanches "
-              "switch K(t) back and forth within a few time units (the unfiltered series has "
-              f"{p['summary']['switching'].get('n_waiting_times_unfiltered')} switchings, the "
-              "median-filtered one "
-              f"{p['summary']['switching'].get('n_waiting_times')}).")
+              f"switch K(t) back and forth within a few time units ({counts}).")
             w("")
     hs = sorted((p for p in points if p["setup"] == dem and float(p["T"]) == 2 and p["M"] == 10
                  and p["summary"] and str(p["seed"]) == "1"), key=lambda p: float(p["H"]))
@@ -143,7 +145,8 @@ def discussion(w, cfg, points):
         w("**alpha against H.** The paper finds alpha insensitive to H over 20..110. Ours, at "
           "T = 2 (alpha over the paper's range, over the long times alone, the top's height, "
           "its spread, the fraction of 1-time-unit steps in which it jumps by more than two "
-          "diameters):")
+          "diameters; seed 1 at every H, the one seed of the other H, so that the rows compare "
+          "runs alike; seed 2 of H = 20 is in the table of the fit's parts above):")
         w("")
         for line in tables.header(["H", "alpha", "alpha, 5/T_s..0.01", "alpha, 0.05..1/(2T)",
                                    "y_top", "x_top sd", "jumps"]):
@@ -207,7 +210,7 @@ def discussion(w, cfg, points):
         w("**The friction rule.** The paper's literal rule holds no pile together (SPEC "
           "section 2); `freeze-growth`, the literal Theta applied to the growth of |u_t| only, "
           "is the closest rule that does. alpha of x_top under it, beside the truncation "
-          "(error: segment SD / sqrt(M)):")
+          "(seed 1 of each rule; error: segment SD / sqrt(M)):")
         w("")
         for line in tables.header(["T, H", "freeze-growth", "M", "truncate", "M"]):
             w(line)
@@ -325,6 +328,39 @@ def preamble(w, config, points, committed):
     engine_commits(w, done)
 
 
+def segment_fit_means(points, archives):
+    """alpha of x_top as the mean of the single-segment fits of every analysed point with an
+    archive (series.segment_fit_mean): pid -> (mean, error, dof)."""
+    out = {}
+    for p in points:
+        s = series.point_series(archives, p, p["Ts"]) if p["summary"] else None
+        if s is not None and pts.spectrum(p)["alpha"] is not None:
+            out[p["pid"]] = series.segment_fit_mean(s, pts.spectrum(p))
+    return out
+
+
+def two_estimators(w, points, segment_means):
+    """Which estimator of alpha the verdicts use, and how far the other lies from it."""
+    apart = []
+    for p in points:
+        if p["pid"] in segment_means and segment_means[p["pid"]][1]:
+            m, e, _ = segment_means[p["pid"]]
+            apart.append((abs(pts.alpha(p)[0] - m) / e, p["pid"]))
+    if not apart:
+        return
+    n, pid = max(apart)
+    w("**Two estimators of alpha.** alpha on this page is the fit to the spectrum averaged over "
+      "the M segments, the paper's S(f); its error above is that of the mean of the M "
+      "single-segment fits, which is another estimator of alpha. Every verdict uses the fit "
+      "to the averaged spectrum with that error. The table of every point gives the mean of "
+      "the single-segment fits beside it, with its own error (the same SD / sqrt(M)): over "
+      f"the {len(apart)} points with an archive the two lie at most {n:.1f} of those errors "
+      f"apart (`{pid}`), less than the half-width of a verdict's 95 % interval (t(0.975, "
+      "dof) of them, 2.26 for M = 10), so only a verdict near its interval's edge could turn "
+      "on the choice.")
+    w("")
+
+
 def protocol(w, cfg):
     """The paper's protocol as the runs follow it, and the error rule and the verdicts."""
     w("Protocol (SPEC section 3, the paper's): every run starts from a pile grown on the empty "
@@ -347,13 +383,6 @@ def protocol(w, cfg):
     w("")
 
 
-def count_verdicts(cl):
-    """The verdicts of the claims table (a cell may hold several, separated by "; ")."""
-    return sum(len([v for v in verdict.split("; ") if v.split(" ")[0] in (
-        "agrees", "differs", "not", "against", "for", "power", "Lorentzian-like")])
-        for _, _, cells in cl for _, verdict in cells)
-
-
 def claims_section(w, points, committed):
     """The claims table (claims.py) and how many of its verdicts chance alone would turn."""
     w("## The paper's claims beside ours")
@@ -362,10 +391,12 @@ def claims_section(w, points, committed):
     for line in tables.claims_table(claims.ENGINES, cl):
         w(line)
     w("")
-    n_verdicts = count_verdicts(cl)
-    w(f"**Multiplicity.** The table holds {n_verdicts} verdicts, each at 95 %: about "
-      f"{0.05 * n_verdicts:.0f} of them would differ by chance alone were every claim true, so "
-      "a single \"differs\" near its interval's edge is weak evidence on its own.")
+    n_verdicts, n95 = claims.verdict_count(cl)
+    w(f"**Multiplicity.** The table holds {n_verdicts} verdicts, {n95} of them at 95 % (the "
+      "others rest on a criterion their claim states): about "
+      f"{0.05 * n95:.0f} of those would differ by chance alone were every claim true, so "
+      "a single \"differs\" near its interval's edge is weak evidence on its own. The table "
+      "of alpha + D below repeats the verdicts of its row.")
     w("")
 
 
@@ -497,14 +528,16 @@ def main(argv):
     done = [p for p in points if p["summary"]]
     L = []
     w = L.append
+    segment_means = segment_fit_means(points, committed)
     preamble(w, a.config, points, committed)
     protocol(w, cfg)
+    two_estimators(w, points, segment_means)
     claims_section(w, points, committed)
     alpha_plus_d(w, points)
     lammps_note(w, done)
     w("## Every point")
     w("")
-    L.extend(tables.point_table(points))
+    L.extend(tables.point_table(points, segment_means))
     w("")
     w("## Figures")
     w("")

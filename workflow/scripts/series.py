@@ -1,11 +1,14 @@
 """Numbers read from a point's archived series (results/<point>/archive, docs/archive.md), for the
-claims that no summary holds: whether avalanches run on both slopes at once, and how closely K(t)
-follows x_top(t).
+claims that no summary holds: whether avalanches run on both slopes at once, how closely K(t)
+and its median filter follow x_top(t), the single-segment fits of alpha, the long intervals of
+K(t) and how long the top stays on one side.
 
 Each number is measured in every one of the run's M segments (T_s time units each, after the
 transient) and given as the mean over the segments with the error of that mean, SD / sqrt(M),
 with M - 1 degrees of freedom: the error rule of stats.py, applied to the segments as the
-spectra's alpha is.
+spectra's alpha is. K(t)'s median filter and its waiting times are sandpile-analyze's
+(analysis/src/switching/binary_series.cpp), written again here on the archived K(t) and
+checked against the summaries' counts.
 """
 
 import functools
@@ -104,11 +107,90 @@ def k_xtop_correlation(x_top, K, seg, segments):
     return mean_over_segments(r)
 
 
+def median_filter(k, width_samples):
+    """The median filter of a binary series of +1 and -1 as sandpile-analyze applies it: sample
+    i is the sign of the sum over the window i - W/2 .. i + (W-1)/2 (cut to the series), and a
+    tie keeps sample i - 1's filtered value (sample 0: its own)."""
+    k = np.asarray(k, dtype=float)
+    n = len(k)
+    csum = np.concatenate([[0.0], np.cumsum(k)])
+    i = np.arange(n)
+    lo = np.maximum(i - width_samples // 2, 0)
+    hi = np.minimum(n, i + (width_samples - 1) // 2 + 1)
+    sign = np.sign(csum[hi] - csum[lo])
+    # a tie: the last filtered value before it that is no tie (or k[0] at the start)
+    last = np.maximum.accumulate(np.where(sign != 0, i, -1))
+    return np.where(last >= 0, sign[np.maximum(last, 0)], k[0] if n else 0.0)
+
+
+def waiting_times(k, dt):
+    """The intervals between successive switchings of a binary series (the time from one change
+    of sign to the next; the parts before the first and after the last are no interval)."""
+    k = np.asarray(k)
+    switches = np.nonzero(k[1:] != k[:-1])[0] + 1
+    return np.diff(switches) * dt
+
+
+def k_filtered_at_top(s, width_samples):
+    """K(t) median-filtered over WIDTH_SAMPLES energy samples (median_filter), at the times of
+    the top series, of point_series' S."""
+    return at_top_times(s["t_top"], s["t_energy"], median_filter(s["K_energy"], width_samples))
+
+
+def segment_alphas(x, segments, samples_per_segment, sample_interval, fmin, fmax):
+    """alpha of each segment's spectrum and of their average, the paper's S(f) (eqs. Sm and S;
+    sandpile-analyze's spectrum and fit: the least-squares slope of log S against log f over
+    the frequencies fmin <= f <= fmax, relative slack 1e-9, no window, the mean kept):
+    (alpha of the average, [alpha of each segment])."""
+    N = int(samples_per_segment)
+    seg = np.asarray(x[:segments * N], dtype=float).reshape(segments, N)
+    power = np.abs(np.fft.rfft(seg, axis=1)) ** 2 / N
+    f = np.arange(N // 2 + 1) / (N * sample_interval)
+    use = (f >= fmin * (1 - 1e-9)) & (f <= fmax * (1 + 1e-9))
+    use[0] = False
+
+    def slope(p):
+        ok = p > 0
+        if ok.sum() < 3:
+            return math.nan
+        return float(np.polyfit(np.log10(f[use][ok]), np.log10(p[ok]), 1)[0])
+
+    return slope(power.mean(axis=0)[use]), [slope(p[use]) for p in power]
+
+
+def segment_fit_mean(s, x):
+    """alpha of x_top as the mean of the single-segment fits, the estimator the error rule's
+    error belongs to: (mean, SD / sqrt(M), M - 1) over the segments of point_series' S, fitted
+    as the summary's spectrum entry X was (its range, segments and sampling). The fit to the
+    averaged spectrum recomputed here must be X's alpha (a ValueError otherwise)."""
+    avg, each = segment_alphas(s["x_top"], int(x["segments"]), int(x["samples_per_segment"]),
+                               float(x["sample_interval"]), x["fit_fmin"], x["fit_fmax"])
+    if not abs(avg - x["alpha"]) <= 1e-9 * max(1.0, abs(x["alpha"])):
+        raise ValueError(f"alpha of the averaged spectrum from the archive, {avg!r}, is not the "
+                         f"summary's {x['alpha']!r}")
+    return mean_over_segments(each)
+
+
+def side_stays(x, t, seg, segments):
+    """How long x stays on one side of 0 (x > 0 against x <= 0): per segment the stays between
+    its changes of side, within the segment (the parts before the first change and after the
+    last are no stay), as (durations, start times), of the series X sampled at times T."""
+    side = np.where(np.asarray(x) > 0, 1, -1)
+    out = []
+    for k in range(segments):
+        m = seg == k
+        s_k, t_k = side[m], np.asarray(t)[m]
+        switches = np.nonzero(s_k[1:] != s_k[:-1])[0] + 1
+        out.append((np.diff(t_k[switches]), t_k[switches[:-1]]))
+    return out
+
+
 def point_series(archives, p, segment_length):
     """What the claims and figures read of point P's archives under ARCHIVES: x_top, K(t) at
     x_top's times, the segment of each top sample, and K_l, K_r with the segment of each energy
-    sample (those None where the archive keeps K(t) alone). Each series' segments count from its
-    own first sample, as the analysis cuts them. None when the point has no archive. Read once
+    sample (those None where the archive keeps K(t) alone), K(t) at the energy series' own times
+    (K_energy, t_energy) and the top's times (t_top). Each series' segments count from its own
+    first sample, as the analysis cuts them. None when the point has no archive. Read once
     per point and process (the claims and a figure may ask for the same point)."""
     return _read_point(archives, p["pid"], int(p["M"]), float(segment_length))
 
@@ -121,13 +203,14 @@ def _read_point(archives, pid, M, segment_length):
         return None
     t_top, x_top = read_columns(top_path, ["time", "x_top"])
     out = {"M": M, "x_top": x_top, "top_segment": segment_of(t_top, t_top[0], segment_length, M),
-           "K_l": None, "K_r": None, "energy_segment": None}
+           "t_top": t_top, "K_l": None, "K_r": None, "energy_segment": None}
     energies = read_columns(energy_path, ["time", "K_l", "K_r"])
     if energies:
         t_e, K_l, K_r = energies
-        out.update(K_l=K_l, K_r=K_r, energy_segment=segment_of(t_e, t_e[0], segment_length, M),
-                   K=k_at(t_top, t_e, K_l, K_r))
+        K = np.where(K_l < K_r, 1.0, -1.0)
+        out.update(K_l=K_l, K_r=K_r, energy_segment=segment_of(t_e, t_e[0], segment_length, M))
     else:
         t_e, K = read_columns(energy_path, ["time", "K"])
-        out["K"] = at_top_times(t_top, t_e, K)
+        K = np.where(K > 0, 1.0, -1.0)
+    out.update(K=at_top_times(t_top, t_e, K), K_energy=K, t_energy=t_e)
     return out

@@ -44,17 +44,26 @@ def combine_runs(runs):
     error, the error's degrees of freedom, the SD over runs (None for one run) and the number
     of runs. The error is that of the mean over all the runs' segments, sqrt(sum e_i^2) / n
     with e_i = segment_sd_i / sqrt(M_i) (sum of M_i - 1 degrees of freedom); with several runs,
-    the SD over runs / sqrt(n) (n - 1 degrees of freedom) when that is larger."""
+    the SD over runs / sqrt(n) (n - 1 degrees of freedom) when that is larger
+    (combine_estimates)."""
+    return combine_estimates([(a, *segment_error(sd, M)) for a, sd, M in runs])
+
+
+def combine_estimates(runs):
+    """Several independent runs' estimates of one number, each (value, error, dof): the mean,
+    its error, the error's degrees of freedom, the SD over runs (None for one run) and the
+    number of runs. The error is sqrt(sum e_i^2) / n with the sum of the runs' degrees of
+    freedom; with several runs, the SD over runs / sqrt(n) (n - 1 degrees of freedom) when that
+    is larger. A run without an error gives the mean alone (error None, 0 dof)."""
     runs = [r for r in runs if r[0] is not None]
     n = len(runs)
     if n == 0:
         return None, None, 0, None, 0
     mean = sum(r[0] for r in runs) / n
-    errs = [segment_error(sd, M)[0] for _, sd, M in runs]
-    if any(e is None for e in errs):
+    if any(e is None or dof < 1 for _, e, dof in runs):
         return mean, None, 0, None, n
-    err = math.sqrt(sum(e * e for e in errs)) / n
-    dof = sum(M - 1 for _, _, M in runs)
+    err = math.sqrt(sum(e * e for _, e, _ in runs)) / n
+    dof = sum(d for _, _, d in runs)
     run_sd = None
     if n > 1:
         run_sd = math.sqrt(sum((r[0] - mean) ** 2 for r in runs) / (n - 1))

@@ -78,15 +78,19 @@ def row(cells):
 # --- the tables of docs/reproduction.md ----------------------------------------------------------
 
 
-def point_table(points):
-    """Every point: alpha of x_top with its error, the switching numbers, the observables, the
-    engine commit and the simulation's wall time."""
-    lines = header(["point", "alpha of x_top (± segment SD/sqrt(M))", "fit stderr", "alpha_K",
+def point_table(points, segment_means=None):
+    """Every point: alpha of x_top with its error, the mean of its single-segment fits with
+    that mean's error (SEGMENT_MEANS: pid -> (mean, error, dof), as series.segment_fit_mean
+    gives them), the switching numbers, the observables, the engine commit and the
+    simulation's wall time."""
+    segment_means = segment_means or {}
+    lines = header(["point", "alpha of x_top (± segment SD/sqrt(M))",
+                    "mean of the segment fits (± SD/sqrt(M))", "fit stderr", "alpha_K",
                     "alpha_K filtered", "D lsq", "D MLE", "waiting times", "x_top sd",
                     "y_top (tenths: min..max)", "n_pile", "engine commit", "wall"])
     for p in points:
         if not p["summary"]:
-            lines.append(row([f"`{p['pid']}`", "not run yet"] + [""] * 11))
+            lines.append(row([f"`{p['pid']}`", "not run yet"] + [""] * 12))
             continue
         s = p["summary"]
         a_, e_, _ = pts.alpha(p)
@@ -107,7 +111,8 @@ def point_table(points):
         if "y_top" in obs and "tenths" in obs["y_top"]:
             tenths = f" ({min(obs['y_top']['tenths']):.2f}..{max(obs['y_top']['tenths']):.2f})"
         lines.append(row([
-            f"`{p['pid']}`", pm(a_, e_), fmt_num(x["alpha_stderr"]), fmt_num(sw.get("alpha_K")),
+            f"`{p['pid']}`", pm(a_, e_), pm(*segment_means.get(p["pid"], (None, None))[:2]),
+            fmt_num(x["alpha_stderr"]), fmt_num(sw.get("alpha_K")),
             fmt_num(sw.get("alpha_K_filtered")), pm(sw.get("D_lsq"), sw.get("D_lsq_stderr"), 2),
             pm(sw.get("D_mle"), sw.get("D_mle_stderr"), 2), sw.get("n_waiting_times", ""),
             fmt_num(obs["x_top"]["sd"], 2) if "x_top" in obs else "", mean("y_top", 2) + tenths,

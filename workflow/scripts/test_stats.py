@@ -15,6 +15,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import claims  # noqa: E402
 import figures  # noqa: E402
 import points  # noqa: E402
 import series  # noqa: E402
@@ -70,6 +71,25 @@ class Stats(unittest.TestCase):
         self.assertAlmostEqual(e, sd / math.sqrt(2))
         self.assertEqual(dof, 1)
         self.assertEqual(stats.combine_runs([]), (None, None, 0, None, 0))
+
+    def test_combine_estimates(self):
+        # two runs that agree: sqrt(e1^2 + e2^2) / 2, their dof summed
+        m, e, dof, sd, n = stats.combine_estimates([(0.07, 0.003, 17), (0.071, 0.004, 17)])
+        self.assertAlmostEqual(m, 0.0705)
+        self.assertAlmostEqual(e, 0.005 / 2)
+        self.assertEqual((dof, n), (34, 2))
+        # far apart: the SD over runs / sqrt(2), 1 dof
+        m, e, dof, sd, n = stats.combine_estimates([(0.074, 0.001, 17), (0.082, 0.001, 17)])
+        self.assertAlmostEqual(e, 0.004)
+        self.assertEqual(dof, 1)
+        # a run without an error: the mean alone
+        self.assertEqual(stats.combine_estimates([(1.0, None, 0), (2.0, 0.1, 3)])[:3],
+                         (1.5, None, 0))
+        self.assertEqual(stats.combine_estimates([]), (None, None, 0, None, 0))
+        # combine_runs is combine_estimates on each run's segment error
+        runs = [(-1.0, 0.05, 10), (-1.3, 0.07, 4)]
+        self.assertEqual(stats.combine_runs(runs), stats.combine_estimates(
+            [(a, sd / math.sqrt(M), M - 1) for a, sd, M in runs]))
 
     def test_verdict_uses_students_t(self):
         # 3 sigma off: differs with 10 segments (t = 2.26), agrees with 2 (t = 12.7)
@@ -442,6 +462,70 @@ class Series(unittest.TestCase):
                                             seg, 4)
         self.assertLess(abs(r), 0.1)  # an independent K
 
+    def test_median_filter_is_the_analysis_filter(self):
+        # the analysis's loop (binary_series.cpp), written out: window i - W/2 .. i + (W-1)/2
+        # cut to the series, a tie keeps the previous filtered value
+        def loop(k, width):
+            out, n = [], len(k)
+            for i in range(n):
+                v = sum(k[max(0, i - width // 2):min(n, i + (width - 1) // 2 + 1)])
+                out.append(1.0 if v > 0 else -1.0 if v < 0 else (k[0] if i == 0 else out[-1]))
+            return out
+        rng = np.random.default_rng(5)
+        for width in (1, 2, 4, 5, 60):
+            k = np.where(rng.random(500) < 0.5, 1.0, -1.0)
+            self.assertEqual(series.median_filter(k, width).tolist(), loop(list(k), width))
+        # a tie at the start keeps k[0]
+        self.assertEqual(series.median_filter(np.array([-1.0, 1.0, 1.0]), 2).tolist(),
+                         [-1.0, -1.0, 1.0])
+
+    def test_waiting_times_between_switchings(self):
+        k = np.array([1, 1, -1, -1, -1, 1, 1, 1, 1, -1, -1])
+        # switchings at samples 2, 5, 9: intervals 3 and 4 (the edges are no interval)
+        self.assertEqual(series.waiting_times(k, 0.1).tolist(), [0.30000000000000004, 0.4])
+        self.assertEqual(len(series.waiting_times(np.ones(5), 1.0)), 0)
+
+    def test_segment_alphas_recover_each_segments_exponent(self):
+        # segments built from sines at every bin frequency with amplitude f^(alpha/2): each
+        # segment's periodogram is f^alpha exactly, so its fit is alpha
+        N, rng = 1000, np.random.default_rng(7)
+        j = np.arange(1, N // 2)
+        n = np.arange(N)
+
+        def segment(alpha):
+            amp = (j / N) ** (alpha / 2)
+            phase = rng.uniform(0, 2 * math.pi, len(j))
+            return (amp[:, None] * np.cos(2 * math.pi * np.outer(j, n) / N + phase[:, None])
+                    ).sum(axis=0)
+        x = np.concatenate([segment(-1.0), segment(-2.0), segment(-1.5)])
+        avg, each = series.segment_alphas(x, 3, N, 1.0, 0.005, 0.25)
+        for got, want in zip(each, (-1.0, -2.0, -1.5)):
+            self.assertAlmostEqual(got, want, places=6)
+        self.assertNotAlmostEqual(avg, -1.5, places=2)  # the average's fit is another number
+        self.assertTrue(-2.0 < avg < -1.0)
+        m, e, dof = series.segment_fit_mean(
+            {"x_top": x}, {"segments": 3, "samples_per_segment": N, "sample_interval": 1.0,
+                           "fit_fmin": 0.005, "fit_fmax": 0.25, "alpha": avg})
+        self.assertAlmostEqual(m, -1.5, places=6)
+        self.assertAlmostEqual(e, 0.5 / math.sqrt(3), places=6)  # SD 0.5 of -1, -2, -1.5
+        self.assertEqual(dof, 2)
+        with self.assertRaises(ValueError):  # a summary that is not this archive's
+            series.segment_fit_mean({"x_top": x}, {"segments": 3, "samples_per_segment": N,
+                                                   "sample_interval": 1.0, "fit_fmin": 0.005,
+                                                   "fit_fmax": 0.25, "alpha": avg + 0.01})
+
+    def test_side_stays(self):
+        x = np.array([1.0, 2.0, -1.0, -1.0, -1.0, 3.0, 0.0, 0.0, 1.0, 1.0])
+        t = np.arange(10.0) + 100.0
+        seg = np.array([0] * 10)
+        (d, start), = series.side_stays(x, t, seg, 1)
+        # changes of side at 102 (to <= 0), 105 (> 0), 106 (0 counts as <= 0), 108: stays 3, 1, 2
+        self.assertEqual(d.tolist(), [3.0, 1.0, 2.0])
+        self.assertEqual(start.tolist(), [102.0, 105.0, 106.0])
+        # each segment on its own: no stay across the boundary
+        (d0, _), (d1, _) = series.side_stays(x, t, np.array([0] * 5 + [1] * 5), 2)
+        self.assertEqual((d0.tolist(), d1.tolist()), ([], [2.0]))  # 106..108 only
+
     def test_point_series_reads_both_kinds_of_archive(self):
         with tempfile.TemporaryDirectory() as d:
             pid = "dem_x/T2_H20_s1_M2"
@@ -460,6 +544,9 @@ class Series(unittest.TestCase):
             self.assertEqual(s["top_segment"].tolist(), [0] * 10 + [1] * 10)
             self.assertEqual(s["K"].tolist(), [1.0] * 10 + [-1.0] * 10)
             self.assertEqual(len(s["K_l"]), 200)
+            self.assertEqual(len(s["K_energy"]), 200)  # K(t) at the energies' own times
+            self.assertEqual(s["K_energy"][0], 1.0)
+            self.assertEqual(s["K_energy"][-1], -1.0)
             k_pid = "dem_x/T2_H20_s2_M2"  # a point whose archive keeps K(t) alone
             k_dir = os.path.join(d, k_pid, "archive")
             os.makedirs(k_dir)
@@ -471,6 +558,37 @@ class Series(unittest.TestCase):
             self.assertIsNone(s["K_l"])
             self.assertEqual(s["K"].tolist(), [1.0] * 10 + [-1.0] * 10)
             self.assertIsNone(series.point_series(d, {"pid": "dem_x/none", "M": 2}, 10.0))
+
+
+class Claims(unittest.TestCase):
+    """claims.py: the counting of the verdicts, and the width points it reads."""
+
+    def test_verdicts_of_a_cell(self):
+        self.assertEqual(len(claims.verdicts_of("agrees (0.3 σ, 95 % interval ±0.34)")), 1)
+        self.assertEqual(len(claims.verdicts_of("agrees: K(t) follows -x_top(t); its fall "
+                                                "with T is not resolved (T = 80: r = 0.11)")), 1)
+        self.assertEqual(len(claims.verdicts_of("whole range: differs (+0.17); long times: "
+                                                "agrees (0.5 σ)")), 2)
+        self.assertEqual(len(claims.verdicts_of("agrees at T = 2 (...); not resolved at "
+                                                "T = 20")), 2)
+        self.assertEqual(claims.verdicts_of("see there"), [])
+        self.assertEqual(claims.verdicts_of("—"), [])
+
+    def test_width_points(self):
+        with tempfile.TemporaryDirectory() as d:
+            for setup, point in (("dem_a", "T2_H20_s1_M4"), ("dem_a_w40", "T2_H20_s1_M4"),
+                                 ("dem_a_w40", "T2_H20_s1_M10"), ("dem_a_w40", "T5_H20_s2_M4"),
+                                 ("dem_ab", "T2_H20_s1_M4")):
+                os.makedirs(os.path.join(d, setup, point))
+                with open(os.path.join(d, setup, point, "summary.json"), "w") as f:
+                    f.write("{}")
+            os.makedirs(os.path.join(d, "dem_a_w160"))  # planned: a pile, no point yet
+            runs, planned = points.width_points(d, "dem_a", 4)
+            self.assertEqual([(p["floor"], p["T"], p["pid"]) for p in runs],
+                             [(40, 2.0, "dem_a_w40/T2_H20_s1_M4"),
+                              (80, 2.0, "dem_a/T2_H20_s1_M4")])
+            self.assertTrue(planned)
+            self.assertEqual(points.width_points(d, "dem_ab", 4)[1], False)
 
 
 if __name__ == "__main__":
