@@ -332,7 +332,7 @@ def long_intervals(p, s, filtered):
         raise ValueError(f"{p['pid']}: {len(tau)} intervals of K(t) in the archive, the "
                          f"summary has {want}")
     long_ = tau[tau > LONG_WAIT]
-    return len(tau), len(long_), float(long_.sum() / tau.sum())
+    return len(tau), len(long_), float(long_.sum() / tau.sum()) if len(tau) else math.nan
 
 
 def few_long_intervals_cell(c, setup):
@@ -348,6 +348,8 @@ def few_long_intervals_cell(c, setup):
     for p, s in runs:
         n, k, share = long_intervals(p, s, False)
         nf, kf, share_f = long_intervals(p, s, True)
+        if not n or not nf:
+            return ("too few switchings", "—")
         few = few and k < FEW_INTERVALS * n
         parts.append((f"seed {p['seed']}: " if len(runs) > 1 else "") +
                      f"{k} of {n} ({100 * k / n:.2f} %), {100 * share:.0f} % of the time; "

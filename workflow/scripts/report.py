@@ -344,20 +344,21 @@ def two_estimators(w, points, segment_means):
     apart = []
     for p in points:
         if p["pid"] in segment_means and segment_means[p["pid"]][1]:
-            m, e, _ = segment_means[p["pid"]]
-            apart.append((abs(pts.alpha(p)[0] - m) / e, p["pid"]))
+            m, e, dof = segment_means[p["pid"]]
+            apart.append((abs(pts.alpha(p)[0] - m) / e, p["pid"], dof))
     if not apart:
         return
-    n, pid = max(apart)
+    n, pid, dof = max(apart)
+    t = stats.t975(dof)
     w("**Two estimators of alpha.** alpha on this page is the fit to the spectrum averaged over "
       "the M segments, the paper's S(f); its error above is that of the mean of the M "
       "single-segment fits, which is another estimator of alpha. Every verdict uses the fit "
       "to the averaged spectrum with that error. The table of every point gives the mean of "
       "the single-segment fits beside it, with its own error (the same SD / sqrt(M)): over "
       f"the {len(apart)} points with an archive the two lie at most {n:.1f} of those errors "
-      f"apart (`{pid}`), less than the half-width of a verdict's 95 % interval (t(0.975, "
-      "dof) of them, 2.26 for M = 10), so only a verdict near its interval's edge could turn "
-      "on the choice.")
+      f"apart (`{pid}`, where a verdict's 95 % interval is ±{t:.2f} of them), "
+      + ("so only a verdict near its interval's edge could turn on the choice." if n < t else
+         "enough to turn a verdict there."))
     w("")
 
 
