@@ -24,6 +24,8 @@ add_library(sandpile_dem
   src/contact/force_loop.cpp
   src/contact/pair_differences.cpp
   src/neighbor/verlet_list.cpp
+  src/neighbor/rebuild_rule.cpp
+  src/neighbor/list_state.cpp
   src/integrate/paper_step.cpp
   src/integrate/lammps_step.cpp
   src/feed/feeder.cpp
