@@ -22,6 +22,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import figure_data  # noqa: E402
+import naming  # noqa: E402
 
 
 def analyze_point(analyze, top, energy, segments, work, results, thresholds=(0.02, 0.1)):
@@ -69,10 +70,10 @@ def rederive_results(results, analyze, work):
         for f in os.listdir(res):
             if f != "run.log":
                 os.remove(os.path.join(res, f))
-        m = re.search(r"_M(\d+)", pid)
+        segments = naming.parse_point(os.path.basename(pid), naming.SEGMENT_LENGTH)["M"]
         thresholds = sorted(re.match(r"avalanches_E(.+)\.json$", f).group(1)
                             for f in os.listdir(point) if re.match(r"avalanches_E.+\.json$", f))
-        analyze_point(analyze, archive + ".top.h5", archive + ".energy.h5", int(m.group(1)),
+        analyze_point(analyze, archive + ".top.h5", archive + ".energy.h5", segments,
                       os.path.join(work, "runs", pid), res, thresholds)
         rederived.append(pid)
     tables = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tables.py")

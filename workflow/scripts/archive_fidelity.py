@@ -20,13 +20,15 @@ of each variant) and the budget of all of results/. Takes about 10 s a point and
 import argparse
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
 import tempfile
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import naming  # noqa: E402  (the names of setups and points)
+import series as series_files  # noqa: E402  (series files read as text)
 THRESHOLDS = ("0.02", "0.1")
 
 
@@ -81,13 +83,8 @@ def carried_until(series):
     parameter series_archive_precision_until), or None."""
     if not series.endswith(".txt"):
         return None
-    with open(series) as f:
-        for line in f:
-            if not line.startswith("#"):
-                return None
-            if line.startswith("# series_archive_precision_until:"):
-                return float(line.split(":", 1)[1])
-    return None
+    until = series_files.text_parameters(series).get("series_archive_precision_until")
+    return float(until) if until is not None else None
 
 
 def rows_of(series):
@@ -143,7 +140,7 @@ def main():
                            for k in ("top", "energy"))
             if not (os.path.isdir(arch) and top and energy):
                 continue
-            segments = re.search(r"_M(\d+)", point).group(1)
+            segments = naming.parse_point(point, naming.SEGMENT_LENGTH)["M"]
             with tempfile.TemporaryDirectory() as tmp:
                 full = analyse(analyze, top, energy, segments, os.path.join(tmp, "raw"))
                 keep(os.path.join(tmp, "raw"), os.path.join(trees["raw"], setup, point))
@@ -206,28 +203,13 @@ def beyond_page(results, out_dir):
 
 def energies_kept(config_path):
     """point id -> whether its archive keeps K_l and K_r, by the groups of a workflow config
-    (the Snakefile's expand_groups and point_id: a point keeps them if any group does)."""
-    import itertools
+    (naming.expand_groups, as the Snakefile reads them: a point keeps them if any group does)."""
     import yaml
     with open(config_path) as f:
         config = yaml.safe_load(f)
-
-    def fmt(v):
-        f = float(v)
-        return str(int(f)) if f.is_integer() else repr(f)
-    segment = float(config.get("segment_length", 10000))
-    out = {}
-    for g in config["groups"]:
-        for T, H, seed, floor in itertools.product(g["T"], g["H"], g["seeds"],
-                                                   g.get("floor", [80])):
-            setup = f"{g['engine']}_{g['coulomb']}_{g['diameters']}"
-            setup += "" if int(floor) == 80 else f"_w{int(floor)}"
-            q = f"T{fmt(T)}_H{fmt(H)}_s{seed}_M{int(g['segments'])}"
-            if float(g.get("segment_length", segment)) != segment:
-                q += f"_Ts{fmt(g['segment_length'])}"
-            pid = f"{setup}/{q}"
-            out[pid] = out.get(pid, False) or bool(g.get("archive_energies", True))
-    return out
+    segment = naming.segment_length(config)
+    return {naming.point_id(p, segment): p["energies"]
+            for p in naming.expand_groups(config["groups"], segment)}
 
 
 def points_without_archive(results):

@@ -16,19 +16,17 @@ import glob
 import json
 import math
 import os
-import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import figures  # noqa: E402
+import naming  # noqa: E402
 import points as pts  # noqa: E402
 import stats  # noqa: E402
 import tables  # noqa: E402
 from points import fnum  # noqa: E402
 from tables import pm  # noqa: E402
 
-SETUP = re.compile(r"dem_truncate_continuous(_w(\d+))?$")
-POINT = re.compile(r"T([0-9.]+)_H20_s(\d+)_M(\d+)(_Ts([0-9.]+))?$")
 # the model of the collapse, the same at every merge gap and for both variables: alpha as a
 # quadratic in the logarithm of the variable
 DEGREE = 2
@@ -41,13 +39,17 @@ def load(results):
                                               "summary.json"))):
         point_dir = os.path.dirname(path)
         setup, name = os.path.basename(os.path.dirname(point_dir)), os.path.basename(point_dir)
-        ms, mp = SETUP.match(setup), POINT.match(name)
-        if not ms or not mp:
+        try:
+            ms, mp = naming.parse_setup(setup), naming.parse_point(name, naming.SEGMENT_LENGTH)
+        except ValueError:
+            continue
+        if (ms["engine"], ms["coulomb"], ms["diameters"]) != ("dem", "truncate", "continuous") \
+                or mp["H"] != "20":
             continue
         with open(path) as f:
             s = json.load(f)
-        p = dict(floor=int(ms.group(2) or pts.FLOOR), T=float(mp.group(1)), seed=int(mp.group(2)),
-                 M=int(mp.group(3)), pid=f"{setup}/{name}", summary=s)
+        p = dict(floor=ms["floor"], T=float(mp["T"]), seed=int(mp["seed"]), M=mp["M"],
+                 pid=f"{setup}/{name}", summary=s)
         key = (p["floor"], p["T"], p["seed"])
         if key not in best or p["M"] > best[key]["M"]:
             best[key] = p

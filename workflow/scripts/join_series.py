@@ -10,7 +10,8 @@ are dropped. The parameter lines are the first chunk's; `chunks` records how man
 joined. The columns of all chunks must agree. Written to OUT.tmp, then renamed.
 
 A chunk may also be an archive (.h5, `sandpile-analyze archive`: a chunk carried from another
-machine, Snakefile rule lammps_chunk): its rows are written with every value exact (the time as
+machine, Snakefile rule lammps_chunk). series.py reads both (read_series_text): a text chunk's
+lines are copied as written; an archive's rows are written with every value exact (the time as
 LAMMPS prints it, %.3f; the integer columns as integers; the others as the shortest text that
 reads back to the stored value), and its root attributes, the `archive` statement of its
 rounding among them, become parameter lines. Carried chunks come first in a run, so the joined
@@ -20,55 +21,8 @@ series states the rounding, and an archive made from it adds its own to that sta
 import os
 import sys
 
-INTEGER_COLUMNS = {"n_pile", "top_id", "n_removed", "K"}
-
-
-def read_archive(path):
-    import h5py  # only for carried chunks
-    with h5py.File(path, "r") as f:
-        def text(v):
-            return v.decode() if isinstance(v, bytes) else str(v)
-        names = text(f.attrs["columns"]).split()
-        params = [f"# {k}: {text(v)}\n" for k, v in f.attrs.items() if k != "columns"]
-        data = [f[c][:] for c in names]
-    if not data or len(data[0]) == 0:
-        return params, "# " + " ".join(names) + "\n", []
-
-    def fmt(c, v):
-        if c == "time":
-            return "%.3f" % v
-        if c in INTEGER_COLUMNS:
-            return "%d" % int(v)
-        return repr(float(v))
-    it = names.index("time")
-    rows = [(float(row[it]), " ".join(fmt(c, v) for c, v in zip(names, row)) + "\n")
-            for row in zip(*data)]
-    return params, "# " + " ".join(names) + "\n", rows
-
-
-def read(path):
-    if path.endswith(".h5"):
-        return read_archive(path)
-    params, names, rows = [], None, []
-    with open(path) as f:
-        for n, line in enumerate(f, 1):
-            if line.startswith("#"):
-                body = line[1:].strip()
-                if ": " in body:
-                    params.append(line)
-                else:
-                    names = line
-                continue
-            if not line.strip():
-                continue
-            try:
-                t = float(line.split(None, 1)[0])
-            except ValueError:
-                raise SystemExit(f"{path}:{n}: not a number in the time column: {line.strip()!r}")
-            rows.append((t, line))
-    if names is None:
-        raise SystemExit(f"{path}: no column-name line")
-    return params, names, rows
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from series import read_series_text as read  # noqa: E402  (a text series or an archive)
 
 
 def main(argv):

@@ -1,9 +1,8 @@
 """The points of a campaign and what results/ holds of each, read the same way by every page.
 
 A point is one run: a setup (engine, Coulomb rule, diameters, floor width) and T, H, seed, M
-and T_s, named as workflow/Snakefile names it (`point_id`). This module holds that naming,
-the reading of RESULTS/<setup>/<point>/ (summary.json, observables.json, the figure tables,
-run.log), and the quantities of a point that the pages, the tables and the figures share:
+and T_s, named as workflow/Snakefile names it (naming.py). This module holds the reading of
+RESULTS/<setup>/<point>/ (summary.json, observables.json, the figure tables, run.log), and the quantities of a point that the pages, the tables and the figures share:
 alpha with the error rule of stats.py, the runs of a point combined, and alpha fitted over a
 part of the fit range.
 """
@@ -14,46 +13,26 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import naming  # noqa: E402  (the names of setups and points)
 import stats  # noqa: E402  (the error rule)
 
-FLOOR = 80  # the paper's floor, 80 discs; another width adds _w<floor> to the setup's name
+FLOOR = naming.FLOOR  # the paper's floor; another width adds _w<floor> to the setup's name
+fnum = naming.fnum  # a number as point names (and the pages) write it: 2 not 2.0, 0.5 stays 0.5
 # The parts of the fit range 5/T_s..1/(2T) fitted apart: long times (longer than 100 time
 # units) below LONG_TIMES_FMAX, short times (shorter than 20) above SHORT_TIMES_FMIN.
 LONG_TIMES_FMAX = 0.01
 SHORT_TIMES_FMIN = 0.05
 
 
-def fnum(v):
-    """A number as point names (and the pages) write it: 2 not 2.0, 0.5 stays 0.5."""
-    f = float(v)
-    return str(int(f)) if f.is_integer() else repr(f)
-
-
 def expand(cfg):
     """The points of a config, in the config's order, duplicates merged, named as
-    workflow/Snakefile names them."""
-    seg = float(cfg.get("segment_length", 10000))
-    points, seen = [], set()
-    for g in cfg["groups"]:
-        Ts = float(g.get("segment_length", seg))
-        for T in g["T"]:
-            for H in g["H"]:
-                for seed in g["seeds"]:
-                    for floor in g.get("floor", [FLOOR]):
-                        setup = f"{g['engine']}_{g['coulomb']}_{g['diameters']}"
-                        if int(floor) != FLOOR:
-                            setup += f"_w{int(floor)}"
-                        pid = f"{setup}/T{fnum(T)}_H{fnum(H)}_s{seed}_M{g['segments']}"
-                        if Ts != seg:
-                            pid += f"_Ts{fnum(Ts)}"
-                        if pid in seen:
-                            continue
-                        seen.add(pid)
-                        points.append(dict(pid=pid, setup=setup, group=g["name"],
-                                           engine=g["engine"], coulomb=g["coulomb"],
-                                           T=float(T), H=float(H), seed=seed,
-                                           M=int(g["segments"]), floor=int(floor), Ts=Ts))
-    return points
+    workflow/Snakefile names them (naming.expand_groups)."""
+    seg = naming.segment_length(cfg)
+    return [dict(pid=naming.point_id(p, seg),
+                 setup=naming.setup_id(p["engine"], p["coulomb"], p["diameters"], p["floor"]),
+                 group=p["group"], engine=p["engine"], coulomb=p["coulomb"], T=float(p["T"]),
+                 H=float(p["H"]), seed=p["seed"], M=p["segments"], floor=p["floor"], Ts=p["Ts"])
+            for p in naming.expand_groups(cfg["groups"], seg)]
 
 
 def load(points, results):

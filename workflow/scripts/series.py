@@ -6,6 +6,11 @@ Each number is measured in every one of the run's M segments (T_s time units eac
 transient) and given as the mean over the segments with the error of that mean, SD / sqrt(M),
 with M - 1 degrees of freedom: the error rule of stats.py, applied to the segments as the
 spectra's alpha is.
+
+It also reads series files as their text, for the scripts that join or inspect them
+(join_series.py, archive_fidelity.py): a text series (SPEC's format, as libsandpile reads it:
+'# key: value' parameter lines, one '# name ...' column line, rows of numbers) line by line as
+written, and an archive as the text series it keeps (read_series_text).
 """
 
 import functools
@@ -21,6 +26,83 @@ import numpy as np
 # avalanche (any disc moving), and 0.5, 1 and 2, about the median of K_l at T = 2, H = 20 and
 # the energy of one or more discs falling a diameter or more: a flow, not a single rolling disc.
 BOTH_SLOPES_THRESHOLDS = (0.05, 0.5, 1.0, 2.0)
+
+
+# The columns an archive keeps as integers (written as integers in its text, read_archive_text)
+INTEGER_COLUMNS = {"n_pile", "top_id", "n_removed", "K"}
+
+
+def read_text_series(path):
+    """A text series file as written: its parameter lines ('# key: value'), its column-name line
+    and its rows as (time, line), every line as the file has it (blank lines left out)."""
+    params, names, rows = [], None, []
+    with open(path) as f:
+        for n, line in enumerate(f, 1):
+            if line.startswith("#"):
+                body = line[1:].strip()
+                if ": " in body:
+                    params.append(line)
+                else:
+                    names = line
+                continue
+            if not line.strip():
+                continue
+            try:
+                t = float(line.split(None, 1)[0])
+            except ValueError:
+                raise SystemExit(f"{path}:{n}: not a number in the time column: {line.strip()!r}")
+            rows.append((t, line))
+    if names is None:
+        raise SystemExit(f"{path}: no column-name line")
+    return params, names, rows
+
+
+def read_archive_text(path):
+    """An archive (.h5, `sandpile-analyze archive`) as read_text_series reads a text series: its
+    root attributes but `columns` as parameter lines (the `archive` statement of its rounding
+    among them), its columns as the name line, and its rows with every value exact: the time as
+    LAMMPS prints it (%.3f), the integer columns as integers, the others as the shortest text
+    that reads back to the stored value."""
+    with h5py.File(path, "r") as f:
+        def text(v):
+            return v.decode() if isinstance(v, bytes) else str(v)
+        names = text(f.attrs["columns"]).split()
+        params = [f"# {k}: {text(v)}\n" for k, v in f.attrs.items() if k != "columns"]
+        data = [f[c][:] for c in names]
+    if not data or len(data[0]) == 0:
+        return params, "# " + " ".join(names) + "\n", []
+
+    def fmt(c, v):
+        if c == "time":
+            return "%.3f" % v
+        if c in INTEGER_COLUMNS:
+            return "%d" % int(v)
+        return repr(float(v))
+    it = names.index("time")
+    rows = [(float(row[it]), " ".join(fmt(c, v) for c, v in zip(names, row)) + "\n")
+            for row in zip(*data)]
+    return params, "# " + " ".join(names) + "\n", rows
+
+
+def read_series_text(path):
+    """(parameter lines, column-name line, rows as (time, line)) of a series file: an archive
+    (.h5, read_archive_text) or a text series (read_text_series)."""
+    return read_archive_text(path) if path.endswith(".h5") else read_text_series(path)
+
+
+def text_parameters(path):
+    """The parameters of a text series file (its '# key: value' lines before the first row) as
+    a dict of str."""
+    out = {}
+    with open(path) as f:
+        for line in f:
+            if not line.startswith("#"):
+                break
+            body = line[1:].strip()
+            if ": " in body:
+                key, value = body.split(": ", 1)
+                out[key] = value
+    return out
 
 
 def archive_path(archives, pid, kind):

@@ -1,8 +1,8 @@
 """Tests of the reports' rules on made-up inputs with known answers: the error rule, the
-verdicts and the fits (stats.py), the points' names and numbers (points.py), the number
-formats and the tables (tables.py), the figures' data files (figures.py) and the numbers read
-from archived series (series.py). Run by ctest (workflow.ReportStatisticsRules) as
-python3 test_stats.py."""
+verdicts and the fits (stats.py), the points' names (naming.py) and numbers (points.py), the
+number formats and the tables (tables.py), the figures' data files (figures.py), the numbers
+read from archived series and series files read as text (series.py). Run by ctest
+(workflow.ReportStatisticsRules) as python3 test_stats.py."""
 
 import math
 import os
@@ -16,6 +16,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import figures  # noqa: E402
+import naming  # noqa: E402
 import points  # noqa: E402
 import series  # noqa: E402
 import stats  # noqa: E402
@@ -210,6 +211,43 @@ def summary(alpha, segment_sd, segments, name="x_top"):
     """A made-up summary.json of a point with one spectrum."""
     return {"spectrum": {name: {"alpha": alpha, "alpha_segment_sd": segment_sd,
                                 "segments": segments}}}
+
+
+class Naming(unittest.TestCase):
+    """naming.py: the names the Snakefile gives setups and points, and reads back."""
+
+    def test_a_point_id_reads_back(self):
+        p = dict(engine="dem", coulomb="freeze-growth", diameters="classes", T=0.5, H=20.0,
+                 seed=3, segments=4, floor=160, Ts=40000.0)
+        pid = naming.point_id(p, 10000.0)
+        self.assertEqual(pid, "dem_freeze-growth_classes_w160/T0.5_H20_s3_M4_Ts40000")
+        setup, point = pid.split("/")
+        self.assertEqual(naming.parse_setup(setup), dict(engine="dem", coulomb="freeze-growth",
+                                                         diameters="classes", floor=160))
+        self.assertEqual(naming.parse_point(point, 10000.0),
+                         dict(T="0.5", H="20", seed="3", M=4, Ts=40000.0))
+        # the paper's floor and the config's segment length add nothing to the name
+        p.update(floor=naming.FLOOR, Ts=40000.0)
+        self.assertEqual(naming.point_id(p, 40000.0), "dem_freeze-growth_classes/T0.5_H20_s3_M4")
+        self.assertEqual(naming.parse_setup("lammps_truncate_continuous")["floor"], naming.FLOOR)
+        self.assertEqual(naming.parse_point("T2_H20_s1_M10", 2500.0)["Ts"], 2500.0)
+        for bad in ("dem_truncate", "mpm_truncate_classes", "dem_truncate_classes_w"):
+            self.assertRaises(ValueError, naming.parse_setup, bad)
+        self.assertRaises(ValueError, naming.parse_point, "T2_H20_s1", 10000.0)
+
+    def test_expand_groups_merges_a_point_and_keeps_its_energies(self):
+        g = dict(engine="dem", coulomb="truncate", diameters="continuous", T=[2], H=[20],
+                 seeds=[1], segments=4)
+        ps = naming.expand_groups([dict(g, name="a", archive_energies=False),
+                                   dict(g, name="b", floor=[80, 40]),
+                                   dict(g, name="c", archive_energies=False, floor=[40])], 10000.0)
+        self.assertEqual([(naming.point_id(p, 10000.0), p["group"], p["energies"]) for p in ps],
+                         [("dem_truncate_continuous/T2_H20_s1_M4", "a", True),
+                          ("dem_truncate_continuous_w40/T2_H20_s1_M4", "b", True)])
+        self.assertRaises(ValueError, naming.expand_groups, [dict(g, name="x", engine="lammps",
+                                                                  coulomb="freeze")], 10000.0)
+        self.assertRaises(ValueError, naming.expand_groups, [dict(g, name="x", floor=[1])],
+                          10000.0)
 
 
 class Points(unittest.TestCase):
@@ -471,6 +509,36 @@ class Series(unittest.TestCase):
             self.assertIsNone(s["K_l"])
             self.assertEqual(s["K"].tolist(), [1.0] * 10 + [-1.0] * 10)
             self.assertIsNone(series.point_series(d, {"pid": "dem_x/none", "M": 2}, 10.0))
+
+    def test_a_series_reads_as_its_text_from_a_text_file_and_from_an_archive(self):
+        with tempfile.TemporaryDirectory() as d:
+            txt = os.path.join(d, "run.energy.txt")
+            with open(txt, "w") as f:
+                f.write("# series: energy\n# series_archive_precision_until: 12.5\n"
+                        "# time K_l K_r\n0.100 0 1.5e-07\n\n0.200 0.25 3\n")
+            params, names, rows = series.read_series_text(txt)
+            self.assertEqual(params, ["# series: energy\n",
+                                      "# series_archive_precision_until: 12.5\n"])
+            self.assertEqual(names, "# time K_l K_r\n")
+            self.assertEqual(rows, [(0.1, "0.100 0 1.5e-07\n"), (0.2, "0.200 0.25 3\n")])
+            self.assertEqual(series.text_parameters(txt),
+                             {"series": "energy", "series_archive_precision_until": "12.5"})
+            h5 = os.path.join(d, "run.top.h5")
+            with h5py.File(h5, "w") as f:
+                f.attrs["columns"] = "time x_top n_pile"
+                f.attrs["series"] = "top"
+                f["time"] = np.array([1.0, 2.25])
+                f["x_top"] = np.array([0.1, -3.0], dtype=np.float32)
+                f["n_pile"] = np.array([7, 8], dtype=np.int32)
+            params, names, rows = series.read_series_text(h5)
+            self.assertEqual((params, names), (["# series: top\n"], "# time x_top n_pile\n"))
+            # the time as LAMMPS prints it, integers as integers, the float32 0.1 exact
+            self.assertEqual(rows, [(1.0, "1.000 0.10000000149011612 7\n"),
+                                    (2.25, "2.250 -3.0 8\n")])
+            bad = os.path.join(d, "bad.txt")
+            with open(bad, "w") as f:
+                f.write("0.1 2\n")
+            self.assertRaises(SystemExit, series.read_series_text, bad)
 
 
 if __name__ == "__main__":
