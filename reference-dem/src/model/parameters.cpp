@@ -103,6 +103,9 @@ template <class E, std::size_t N> const char *name_of(E value, const Name<E> (&n
 
 const std::vector<Key> &keys()
 {
+  static const std::string floor_help =
+      "number of fixed floor discs, diameter 1, centred on x = 0 (" +
+      std::to_string(paper_floor_discs) + ")";
   static const std::vector<Key> table = {
       {"mode", "", true, "paper | lammps: contact law and integrator (default paper)", "MODE",
        SPD_CHOICE(mode, mode_names)},
@@ -118,8 +121,7 @@ const std::vector<Key> &keys()
       {"gravity_angle", "", true, "direction of g in radians from -y towards +x (0)",
        SPD_DOUBLE(gravity_angle)},
       {"dt", "", true, "time step (1e-3)", SPD_DOUBLE(dt)},
-      {"floor_discs", "", true, "number of fixed floor discs, diameter 1, centred on x = 0 (80)",
-       "N",
+      {"floor_discs", "", true, floor_help.c_str(), "N",
        [](Parameters &p, const std::string &k, const std::string &v) {
          long long n = parse_integer(k, v);
          if (n < 0 || n > 1000000) throw ConfigError(k + ": " + v + " is out of range");

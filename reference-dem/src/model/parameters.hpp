@@ -13,6 +13,11 @@
 
 namespace sandpile::dem {
 
+// The paper's floor: 80 fixed discs, the default of Parameters::floor_discs. LAMMPS's input
+// (inputs/sandpile.in, variable floor) and the workflow (workflow/scripts/naming.py, FLOOR:
+// a setup on this floor has no _w<floor> in its name) keep the same default.
+inline constexpr int paper_floor_discs = 80;
+
 // Any invalid configuration value: the message names the key and the problem.
 class ConfigError : public std::runtime_error {
 public:
@@ -59,7 +64,8 @@ struct Parameters {
   double dt = 1.0e-3;
 
   // --- experiment ----------------------------------------------------------------------
-  int floor_discs = 80;         // diameter 1, mass 1, centres y = 0, x = -39.5 ... 39.5
+  // diameter 1, mass 1, centres y = 0, x = -39.5 ... 39.5 for the paper's 80
+  int floor_discs = paper_floor_discs;
   double feed_interval = 2.0;   // T; 0 switches feeding off
   double drop_height = 20.0;    // H: release at y_top + H
   double release_x = 0.0;       // x0
