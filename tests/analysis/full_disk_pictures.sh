@@ -4,22 +4,17 @@
 # `movie` and `all` printed "wrote ..." for it (all: exit 0 with six PNGs cut short). Each
 # must exit 1 naming the file, and leave nothing under the final names; with room, each
 # writes whole files. The small file system is a tmpfs where mounting is allowed, else a
-# file-size limit (ulimit -f, SIGXFSZ ignored).
+# file-size limit (tests/lib/full_disk.sh).
 #   full_disk_pictures.sh SANDPILE_DEM SANDPILE_ANALYZE WORKDIR
 set -euo pipefail
 dem=$1
 analyze=$2
 work=$3
 fail() { echo "full_disk_pictures: $*" >&2; exit 1; }
-mounted=""
-cleanup() { [ -z "$mounted" ] || umount "$mounted" 2> /dev/null || true; }
-trap cleanup EXIT
+# shellcheck source=tests/lib/full_disk.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/full_disk.sh"
 rm -rf "$work" && mkdir -p "$work/small" && cd "$work"
-can_mount=0
-if mount -t tmpfs -o size=64k tmpfs small 2> /dev/null; then
-  umount small
-  can_mount=1
-fi
+small_disk_probe "$work/small"
 "$dem" --duration 50 -T 2 -H 5 --seed 4 --quiet --dump p.dump --dump-interval 5 -o p 2> /dev/null
 "$dem" --duration 400 -T 2 -H 5 --seed 4 --quiet -o s 2> /dev/null
 # refused KB WHAT COMMAND...: COMMAND on a KB kB file system at small/ must exit 1 naming
@@ -27,19 +22,13 @@ fi
 refused() {
   local kb=$1 what=$2 status=0 left
   shift 2
-  if [ "$can_mount" -eq 1 ]; then
-    mount -t tmpfs -o "size=${kb}k" tmpfs small
-    mounted=$work/small
-    "$@" > out.txt 2>&1 || status=$?
-  else
-    (trap '' XFSZ; ulimit -f "$kb"; exec "$@") > out.txt 2>&1 || status=$?
-  fi
+  small_disk_run "$kb" "$work/small" "$@" > out.txt 2>&1 || status=$?
   [ "$status" -eq 1 ] || fail "$what, $kb kB: exit $status, expected 1: $(cat out.txt)"
   grep -q "small/[^ ]*\.\(png\|mp4\|h5\|json\)" out.txt || fail "$what, $kb kB: no output named: $(cat out.txt)"
   ! grep -q '^wrote' out.txt || fail "$what, $kb kB: says it wrote: $(cat out.txt)"
   left=$(find small -name '*.png' -o -name '*.mp4' -o -name 'summary.json' | grep -v '/\.' || true)
   [ -z "$left" ] || fail "$what, $kb kB: left under final names: $left"
-  if [ -n "$mounted" ]; then umount "$mounted"; mounted=""; fi
+  small_disk_release
   rm -rf small && mkdir small
 }
 refused 32 "snapshot" "$analyze" snapshot p.dump --out small/snap.png

@@ -6,37 +6,26 @@
 # together or not at all; a run that exits 0 has them and its restart; one that fails has no
 # restart under its name. Before the input
 # checked its series, sizes that cut the energy series gave exit 0 with rows missing and the
-# last row cut mid-number. The small file system is a tmpfs where mounting is allowed (root,
-# no seccomp), else a file-size limit (ulimit -f, SIGXFSZ ignored).
+# last row cut mid-number. The small file system is a tmpfs where mounting is allowed, else a
+# file-size limit (tests/lib/full_disk.sh).
 #   full_disk_series.sh LMP INPUT WORKDIR
 set -euo pipefail
 lmp=$1
 input=$2
 work=$3
 fail() { echo "full_disk_series: $*" >&2; exit 1; }
-mounted=""
-cleanup() { [ -z "$mounted" ] || umount "$mounted" 2> /dev/null || true; }
-trap cleanup EXIT
+# shellcheck source=tests/lib/full_disk.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/full_disk.sh"
 rm -rf "$work" && mkdir -p "$work/small"
-can_mount=0
-if mount -t tmpfs -o size=64k tmpfs "$work/small" 2> /dev/null; then
-  umount "$work/small"
-  can_mount=1
-fi
+small_disk_probe "$work/small"
 whole=0
 refused=0
 for kb in 4 8 12 16 24 32 64; do
   status=0
-  if [ "$can_mount" -eq 1 ]; then
-    mount -t tmpfs -o "size=${kb}k" tmpfs "$work/small"
-    mounted=$work/small
-    (cd "$work" && "$lmp" -in "$input" -var start empty -var run 20 -var T 2 -var H 20 \
-      -var prefix "$work/small/r" -var save 1 -log none -screen none) > "$work/out.txt" 2>&1 || status=$?
-  else
-    (cd "$work" && trap '' XFSZ && ulimit -f "$kb" && exec "$lmp" -in "$input" -var start empty \
-      -var run 20 -var T 2 -var H 20 -var prefix "$work/small/r" -var save 1 -log none \
-      -screen none) > "$work/out.txt" 2>&1 || status=$?
-  fi
+  # LAMMPS runs in $work (env -C), where it writes what it writes to its working directory
+  small_disk_run "$kb" "$work/small" env -C "$work" "$lmp" -in "$input" -var start empty \
+    -var run 20 -var T 2 -var H 20 -var prefix "$work/small/r" -var save 1 -log none \
+    -screen none > "$work/out.txt" 2>&1 || status=$?
   s=$work/small/r
   # the series under their names: both or neither, and each whole
   if [ -e "$s.top.txt" ] || [ -e "$s.energy.txt" ]; then
@@ -59,10 +48,7 @@ for kb in 4 8 12 16 24 32 64; do
     [ ! -e "$s.end.restart" ] || fail "$kb kB: exit $status, but $s.end.restart is there"
     refused=$((refused + 1))
   fi
-  if [ -n "$mounted" ]; then
-    umount "$mounted"
-    mounted=""
-  fi
+  small_disk_release
   rm -rf "$work/small"/* 2> /dev/null || true
 done
 # the range must hold both outcomes, or it tested nothing

@@ -2,29 +2,26 @@
 # A full disk: sandpile-dem's outputs on a file system too small for them. The run must exit 1
 # with a message naming the file that could not be written and saying that none of the run's
 # outputs was written, and leave no output (and no staging file) behind: a run's outputs are
-# all or nothing. The small file system is a 64 kB tmpfs where mounting is allowed (root, no
-# seccomp), else a file-size limit (ulimit -f, SIGXFSZ ignored), which fails a write the same
-# way, with EFBIG instead of ENOSPC.
+# all or nothing. The small file system is a 64 kB tmpfs where mounting is allowed, else a 60 kB
+# file-size limit (tests/lib/full_disk.sh).
 #   full_disk.sh SANDPILE_DEM WORKDIR
 set -euo pipefail
 dem=$1
 work=$2
 fail() { echo "full_disk: $*" >&2; exit 1; }
-mounted=""
-cleanup() { [ -z "$mounted" ] || umount "$mounted" 2> /dev/null || true; }
-trap cleanup EXIT
+# shellcheck source=tests/lib/full_disk.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/full_disk.sh"
 rm -rf "$work" && mkdir -p "$work/small"
 args=(--duration 200 -T 2 -H 5 --seed 4 --quiet --checkpoint "$work/run.ckpt" --checkpoint-interval 100)
-how=""
-if mount -t tmpfs -o size=64k tmpfs "$work/small" 2> /dev/null; then
-  mounted=$work/small
+small_disk_probe "$work/small"
+status=0
+if [ "$can_mount" -eq 1 ]; then
   how="a 64 kB tmpfs"
-  status=0
+  small_disk_mount 64 "$work/small"
   "$dem" "${args[@]}" -o "$work/small/run" 2> "$work/err.txt" || status=$?
 else
   how="a 60 kB file-size limit"
-  status=0
-  (trap '' XFSZ; ulimit -f 60; exec "$dem" "${args[@]}" -o "$work/small/run") 2> "$work/err.txt" || status=$?
+  small_disk_limited 60 "$dem" "${args[@]}" -o "$work/small/run" 2> "$work/err.txt" || status=$?
 fi
 msg=$(cat "$work/err.txt")
 [ "$status" -eq 1 ] || fail "exit status $status with $how, expected 1: $msg"

@@ -6,34 +6,22 @@
 # file) behind. Before HDF5's close was checked, sizes between about a third of the file and
 # the whole of it gave exit 0 with a file cut short, or a crash at exit (signal 11: HDF5's
 # cleanup of a dataset whose close had failed). The small file system is a tmpfs where
-# mounting is allowed (root, no seccomp), else a file-size limit (ulimit -f, SIGXFSZ ignored).
+# mounting is allowed, else a file-size limit (tests/lib/full_disk.sh).
 #   full_disk_hdf5.sh SANDPILE_DEM SANDPILE_ANALYZE WORKDIR
 set -euo pipefail
 dem=$1
 analyze=$2
 work=$3
 fail() { echo "full_disk_hdf5: $*" >&2; exit 1; }
-mounted=""
-cleanup() { [ -z "$mounted" ] || umount "$mounted" 2> /dev/null || true; }
-trap cleanup EXIT
+# shellcheck source=tests/lib/full_disk.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/full_disk.sh"
 rm -rf "$work" && mkdir -p "$work/small"
-can_mount=0
-if mount -t tmpfs -o size=64k tmpfs "$work/small" 2> /dev/null; then
-  umount "$work/small"
-  can_mount=1
-fi
+small_disk_probe "$work/small"
 # run_small KB COMMAND...: COMMAND with a file system of KB kB at $work/small
 run_small() {
-  local kb=$1 status=0
+  local kb=$1
   shift
-  if [ "$can_mount" -eq 1 ]; then
-    mount -t tmpfs -o "size=${kb}k" tmpfs "$work/small"
-    mounted=$work/small
-    "$@" > "$work/out.txt" 2>&1 || status=$?
-  else
-    (trap '' XFSZ; ulimit -f "$kb"; exec "$@") > "$work/out.txt" 2>&1 || status=$?
-  fi
-  return "$status"
+  small_disk_run "$kb" "$work/small" "$@" > "$work/out.txt" 2>&1
 }
 # after_small KB STATUS WHAT CHECK...: the outcome of one run; CHECK reads the outputs back
 after_small() {
@@ -54,10 +42,7 @@ after_small() {
     left=$(ls -A "$work/small" | grep -v '^lost+found$' || true)
     [ -z "$left" ] || fail "$what, $kb kB: files left behind: $left"
   fi
-  if [ -n "$mounted" ]; then
-    umount "$mounted"
-    mounted=""
-  fi
+  small_disk_release
   rm -rf "$work/small" && mkdir -p "$work/small"
   [ "$status" -eq 0 ] && n_ok=$((n_ok + 1)) || n_refused=$((n_refused + 1))
 }
