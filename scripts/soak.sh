@@ -27,8 +27,9 @@
 # Prints one line per check and a summary (also in SOAK_DIR/summary-<parts>.txt); exits 1 if any
 # check fails.
 set -euo pipefail
-repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=$(cd "${1:-$repo/build}" && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../bench/lib/common.sh"
+bench_build "${1:-}"
 out=${SOAK_DIR:-$repo/out/soak}
 parts=${PARTS:-dem lammps}
 dem_steps=${DEM_STEPS:-10000000}
@@ -48,7 +49,7 @@ seed=7
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 cd "$out"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+bench_mpi_as_root
 
 failures=0
 summary_file=summary-$(echo $parts | tr ' ' '-').txt

@@ -10,7 +10,8 @@
 # memory (from /usr/bin/time -v) are printed.
 #   usage: bash bench/analysis/run_bench.sh [BUILD_DIR]   (default: build-analysis)
 set -euo pipefail
-repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/common.sh"
 build=${1:-$repo/build-analysis}
 repeat=${REPEAT:-5}
 analyze=$build/bin/sandpile-analyze
@@ -23,8 +24,6 @@ done
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-
-median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 
 # Runs "$@" REPEAT times; prints "median_wall_s median_cpu_s median_maxrss_MB" (cpu = user +
 # system time of the command and the children it waited for, e.g. gnuplot; on a shared

@@ -26,15 +26,15 @@
 # run's log).
 # Work directory: BUILD_DIR/bench/plugin/openmp.
 set -euo pipefail
-repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/common.sh"
 [ $# -ge 1 ] || { sed -n '2,10p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 2; }
 omp_lmp=$(readlink -f "$1")
-build=$(cd "${2:-$repo/build}" && pwd)
+bench_build "${2:-}"
 repeats=${3:-5}
 run_time=${4:-40}
 threads=${5:-1}
-lmp=$build/bin/lmp
-[ -x "$lmp" ] || { echo "openmp: $lmp not found: build first (cmake --build $build)" >&2; exit 1; }
+bench_lmp openmp
 [ -x "$omp_lmp" ] || { echo "openmp: $omp_lmp is not an executable" >&2; exit 1; }
 "$omp_lmp" -h | sed -n '/^Installed packages:/,/^List of individual/p' | grep -qw OPENMP ||
   { echo "openmp: $omp_lmp has no OPENMP package (lmp -h: Installed packages)" >&2; exit 1; }
@@ -56,14 +56,6 @@ sed -e 's|^pair_style      granular$|pair_style      gran/hooke/history 4050 810
   -e 's|^    pair_coeff  ${I} ${J} hooke .*$|    pair_coeff  * *|' "$repo/inputs/sandpile.in" >hh.in
 [ "$(grep -c 'gran/hooke/history\|pair_coeff  \* \*' hh.in)" = 2 ] ||
   { echo "openmp: inputs/sandpile.in no longer has the pair_style/pair_coeff lines this script edits" >&2; exit 1; }
-
-steps_per_second() {  # wall clock: "Loop time of X on P procs for N steps"
-  awk '/^Loop time of/ {t=$4; n=$9} END {if (t > 0) printf "%.1f\n", n / t}' "$1"
-}
-steps_per_cpu_second() {  # loop time x "P% CPU use"
-  awk '/^Loop time of/ {t=$4; n=$9} /% CPU use/ {c=$1; sub("%", "", c)} END {if (t > 0 && c > 0) printf "%.1f\n", n / (t * c / 100)}' "$1"
-}
-median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
 
 # name | executable | input | extra arguments
 configs=("project|$lmp|granular.in|" "plain|$omp_lmp|granular.in|")

@@ -11,25 +11,20 @@
 # steps/s (wall clock: what a campaign waits for) of each and the ratio 2 ranks / 1 rank.
 # Run it on an otherwise idle machine: the 2-rank run needs both cores.
 set -euo pipefail
-repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-build=$(cd "${1:-$repo/build}" && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/common.sh"
+bench_build "${1:-}"
 repeats=${2:-5}
 run_time=${3:-50}
 T=${4:-2}
-lmp=$build/bin/lmp
-[ -x "$lmp" ] || { echo "ranks: $lmp not found: build first (cmake --build $build)" >&2; exit 1; }
+bench_lmp ranks
 work=$build/bench/plugin
 mkdir -p "$work"
 cd "$work"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+bench_mpi_as_root
 
 # shellcheck source=bench/plugin/bench-pile.sh
 source "$repo/bench/plugin/bench-pile.sh"
-
-steps_per_second() {  # "Loop time of X on P procs for N steps"
-  awk '/^Loop time of/ {t=$4; n=$9} END {if (t > 0) printf "%.1f\n", n / t}' "$1"
-}
-median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
 
 : >ranks1.rates
 : >ranks2.rates

@@ -14,26 +14,18 @@
 # ratio plugin/stock. The pile is grown once with inputs/sandpile.in (-var start grow,
 # T = 3) and cached in BUILD_DIR/bench/plugin/bench-pile.restart.
 set -euo pipefail
-repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-build=$(cd "${1:-$repo/build}" && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/common.sh"
+bench_build "${1:-}"
 repeats=${2:-5}
 run_time=${3:-50}
-lmp=$build/bin/lmp
-[ -x "$lmp" ] || { echo "run-bench: $lmp not found: build first (cmake --build $build)" >&2; exit 1; }
+bench_lmp run-bench
 work=$build/bench/plugin
 mkdir -p "$work"
 cd "$work"
 
 # shellcheck source=bench/plugin/bench-pile.sh
 source "$repo/bench/plugin/bench-pile.sh"
-
-steps_per_second() {  # wall clock: "Loop time of X on 1 procs for N steps"
-  awk '/^Loop time of/ {t=$4; n=$9} END {if (t > 0) printf "%.1f\n", n / t}' "$1"
-}
-steps_per_cpu_second() {  # CPU time of the loop: wall time x "P% CPU use" (robust to a shared machine)
-  awk '/^Loop time of/ {t=$4; n=$9} /% CPU use/ {c=$1; sub("%", "", c)} END {if (t > 0 && c > 0) printf "%.1f\n", n / (t * c / 100)}' "$1"
-}
-median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
 
 : >plugin.rates
 : >stock.rates
@@ -52,7 +44,6 @@ for i in $(seq 1 "$repeats"); do
   steps_per_second "stock.$i.log" >>stock.rates
   steps_per_cpu_second "stock.$i.log" >>stock.cpu.rates
 done
-
 
 plugin=$(median <plugin.rates)
 stock=$(median <stock.rates)

@@ -22,15 +22,15 @@
 #   seeds can be added later: SEEDS "3 4" first, then "1 2 3 4" with STATS_ONLY=1)
 # Work directory: BUILD_DIR/bench/plugin/settings-stats.
 set -euo pipefail
-repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-build=$(cd "${1:-$repo/build}" && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/common.sh"
+bench_build "${1:-}"
 variant=${2:?usage: settings-stats.sh [BUILD_DIR] VARIANT [RUN_TIME] [SEEDS]}
 run_time=${3:-3000}
 seeds=${4:-1 2}
 transient=${TRANSIENT:-500}
 blocks=${BLOCKS:-10}
-lmp=$build/bin/lmp
-[ -x "$lmp" ] || { echo "settings-stats: $lmp not found: build first (cmake --build $build)" >&2; exit 1; }
+bench_lmp settings-stats
 # shellcheck source=bench/plugin/settings-variants.sh
 source "$repo/bench/plugin/settings-variants.sh"
 expr=

@@ -20,17 +20,17 @@
 # LAMMPS refuses is reported with LAMMPS's message.
 #   env VARIANTS="skin-0.3 every-5 ..." runs only those (names as printed; default: all)
 set -euo pipefail
-repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-build=$(cd "${1:-$repo/build}" && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/../lib/common.sh"
+bench_build "${1:-}"
 repeats=${2:-5}
 run_time=${3:-100}
 ranks=${4:-1}
 T=2
-lmp=$build/bin/lmp
-[ -x "$lmp" ] || { echo "settings: $lmp not found: build first (cmake --build $build)" >&2; exit 1; }
+bench_lmp settings
 mkdir -p "$build/bench/plugin/settings"
 cd "$build/bench/plugin"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+bench_mpi_as_root
 
 # shellcheck source=bench/plugin/bench-pile.sh
 source "$repo/bench/plugin/bench-pile.sh"
@@ -55,14 +55,6 @@ for v in "${variants[@]}"; do
     exit 1
   fi
 done
-
-steps_per_second() {  # wall clock: "Loop time of X on P procs for N steps"
-  awk '/^Loop time of/ {t=$4; n=$9} END {if (t > 0) printf "%.1f\n", n / t}' "$1"
-}
-steps_per_cpu_second() {  # loop time x "P% CPU use"
-  awk '/^Loop time of/ {t=$4; n=$9} /% CPU use/ {c=$1; sub("%", "", c)} END {if (t > 0 && c > 0) printf "%.1f\n", n / (t * c / 100)}' "$1"
-}
-median() { sort -g | awk '{a[NR]=$1} END {if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
 
 # run NAME NP TAG: one run of NAME.in on NP ranks; appends its rates to NAME.NP.{rates,cpu}
 # (nothing if LAMMPS stopped: its error is kept in NAME.NP.refused)

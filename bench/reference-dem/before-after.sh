@@ -16,14 +16,15 @@ set -euo pipefail
 [ $# -eq 2 ] || { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 before=$(realpath "$1") after=$(realpath "$2")
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$here/../lib/common.sh"
 for exe in "$before" "$after"; do
   [ -x "$exe" ] || { echo "before-after: $exe is not an executable" >&2; exit 1; }
 done
 runs=${RUNS:-7}
 steps=${STEPS:-20000}
 modes=${MODES:-paper lammps}
-work=$(mktemp -d "${TMPDIR:-/tmp}/sandpile-before-after.XXXXXX")
-trap 'rm -rf "$work"' EXIT
+bench_workdir before-after
 cd "$work"
 # shellcheck source=pile.sh
 source "$here/pile.sh"
@@ -36,7 +37,6 @@ cpu_rate() { # exe mode seed [options]
     --formats txt -o run --quiet "$@" 2>&1) || { echo "before-after: $exe failed: $out" >&2; exit 1; }
   sed -n 's/.*; CPU [0-9.]* s, \([0-9.]*\) steps\/s).*/\1/p' <<<"$out"
 }
-median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; load average $(cut -d' ' -f1-3 /proc/loadavg)"
 for mode in $modes; do
   b=() a=() q=()
@@ -49,7 +49,7 @@ for mode in $modes; do
     printf '%s mode, run %d: before %7.0f  after %7.0f steps per CPU second, ratio %s\n' "$mode" "$r" \
       "${b[-1]}" "${a[-1]}" "${q[-1]}"
   done
-  bm=$(median "${b[@]}") am=$(median "${a[@]}") qm=$(median "${q[@]}")
+  bm=$(median_of "${b[@]}") am=$(median_of "${a[@]}") qm=$(median_of "${q[@]}")
   qlo=$(printf '%s\n' "${q[@]}" | sort -g | head -1) qhi=$(printf '%s\n' "${q[@]}" | sort -g | tail -1)
   printf '%s mode: median before %.0f, after %.0f steps per CPU second, after/before %s; paired ratios: median %.3f, range %.3f-%.3f (%d runs each, %d steps)\n' \
     "$mode" "$bm" "$am" "$(awk -v a="$am" -v b="$bm" 'BEGIN {printf "%.3f", a / b}')" "$qm" "$qlo" "$qhi" "$runs" "$steps"

@@ -23,8 +23,9 @@
 # hot loops at this pile's disc and pair counts.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-repo=$(cd "$here/../.." && pwd)
-build=$(cd "${1:-$repo/build}" && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$here/../lib/common.sh"
+bench_build "${1:-}"
 dem=${SANDPILE_DEM:-$build/bin/sandpile-dem}
 lmp=${SANDPILE_LMP_WRAPPER:-$build/bin/lmp}
 runs=${RUNS:-5}
@@ -42,8 +43,7 @@ for exe in "$dem" "$lmp"; do
   [ -x "$exe" ] || { echo "bench: $exe is not an executable (build first)" >&2; exit 1; }
 done
 dem=$(realpath "$dem") lmp=$(realpath "$lmp") # the runs happen in a directory of their own
-work=$(mktemp -d "${TMPDIR:-/tmp}/sandpile-bench.XXXXXX")
-trap 'rm -rf "$work"' EXIT
+bench_workdir bench
 cd "$work"
 
 # shellcheck source=pile.sh
@@ -85,19 +85,18 @@ for r in $(seq 1 "$runs"); do
   lmp_cpus+=("$lmp_cpu")
   hh_cpus+=("$hh_cpu")
 done
-median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
-dem_med=$(median "${dem_rates[@]}")
-lmp_med=$(median "${lmp_rates[@]}")
+dem_med=$(median_of "${dem_rates[@]}")
+lmp_med=$(median_of "${lmp_rates[@]}")
 echo "pile: $discs discs on 80 floor discs; $steps steps per run, $runs runs each, alternating; feed: $feed"
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; load average $(cut -d' ' -f1-3 /proc/loadavg)"
-dem_cmed=$(median "${dem_cpus[@]}")
-lmp_cmed=$(median "${lmp_cpus[@]}")
+dem_cmed=$(median_of "${dem_cpus[@]}")
+lmp_cmed=$(median_of "${lmp_cpus[@]}")
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
 printf 'median wall: sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS %.0f steps/s, ratio %s\n' \
   "$mode" "$dem_med" "$lmp_med" "$(ratio "$dem_med" "$lmp_med")"
 printf 'median CPU:  sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS %.0f steps/s, ratio %s\n' \
   "$mode" "$dem_cmed" "$lmp_cmed" "$(ratio "$dem_cmed" "$lmp_cmed")"
-hh_cmed=$(median "${hh_cpus[@]}")
+hh_cmed=$(median_of "${hh_cpus[@]}")
 printf 'median CPU:  sandpile-dem (%s mode) %.0f steps/s, stock LAMMPS gran/hooke/history (skin %s) %.0f steps/s, ratio %s\n' \
   "$mode" "$dem_cmed" "$hh_skin" "$hh_cmed" "$(ratio "$dem_cmed" "$hh_cmed")"
 printf 'paper-length point (1.02e8 steps) at the median CPU rate: sandpile-dem %.0f min, LAMMPS %.0f min, gran/hooke/history %.0f min\n' \

@@ -12,10 +12,11 @@ set -euo pipefail
 [ $# -eq 2 ] || { sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 before=$(realpath "$1") after=$(realpath "$2")
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$here/../lib/common.sh"
 duration=${DURATION:-200}
 modes=${MODES:-paper lammps}
-work=$(mktemp -d "${TMPDIR:-/tmp}/sandpile-same-series.XXXXXX")
-trap 'rm -rf "$work"' EXIT
+bench_workdir same-series
 cd "$work"
 # shellcheck source=pile.sh
 source "$here/pile.sh"

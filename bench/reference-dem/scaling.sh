@@ -22,8 +22,9 @@
 # is busy it says little.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-repo=$(cd "$here/../.." && pwd)
-build=$(cd "${1:-$repo/build}" && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$here/../lib/common.sh"
+bench_build "${1:-}"
 dem=${SANDPILE_DEM:-$build/bin/sandpile-dem}
 lmp=${SANDPILE_LMP_WRAPPER-$build/bin/lmp}
 widths=${WIDTHS:-40 80 160 320}
@@ -37,10 +38,9 @@ if [ -n "$lmp" ] && ! [ -x "$lmp" ]; then
   echo "scaling: $lmp is not an executable; LAMMPS left out" >&2
   lmp=
 fi
-work=$(mktemp -d "${TMPDIR:-/tmp}/sandpile-scaling.XXXXXX")
-trap 'rm -rf "$work"' EXIT
+bench_workdir scaling
 cd "$work"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+bench_mpi_as_root
 
 pile_of() { # width -> checkpoint (from PILES, or grown here)
   local w=$1 entry
@@ -59,7 +59,6 @@ pile_of() { # width -> checkpoint (from PILES, or grown here)
     --quiet 2>"grow$w.log"
   echo "$PWD/pile$w.ckpt"
 }
-median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 duration=$(awk -v s="$steps" 'BEGIN {printf "%g", s * 1e-3}')
 dem_rate() { # mode-rule pile width seed -> "cpu_rate discs pairs"
   local out
@@ -122,7 +121,7 @@ for w in $widths; do
   all=$((${discs_w[$w]:-0} + w))
   for e in "${engines[@]}"; do
     # shellcheck disable=SC2086
-    m=$(median ${rates[$w.$e]})
+    m=$(median_of ${rates[$w.$e]})
     label=$e
     case $e in
       dem-*) e_=${e#dem-}; label="sandpile-dem ${e_%-*} (${e_#*-})" ;;

@@ -17,8 +17,9 @@
 #        (the same vector path as an AVX2 host's native build; its series are the same bits).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-repo=$(cd "$here/../.." && pwd)
-build=$(cd "${1:-$repo/build}" && pwd)
+# shellcheck source=bench/lib/common.sh
+source "$here/../lib/common.sh"
+bench_build "${1:-}"
 dem=${SANDPILE_DEM:-$build/bin/sandpile-dem}
 dem_cg=${SANDPILE_DEM_CACHEGRIND:-$dem}
 d1=${D1:-1}
@@ -37,8 +38,7 @@ if [ -z "${PILES:-}" ]; then
   done
 fi
 PILES=$(tr ' ' '\n' <<< "$PILES" | grep . | sort -t: -k1,1n | tr '\n' ' ')
-work=$(mktemp -d "${TMPDIR:-/tmp}/sandpile-settled.XXXXXX")
-trap 'rm -rf "$work"' EXIT
+bench_workdir settled
 
 # run W FILE DURATION [valgrind args...]: prints "discs steps cpu_seconds" (the DEM is $exe)
 exe=$dem
@@ -68,8 +68,6 @@ cachegrind() {
   # summary line: Ir I1mr ILmr Dr D1mr DLmr Dw D1mw DLmw
   awk '/^summary:/ { print $2, $6 + $9, $7 + $10 }' "$work/cg.out"
 }
-
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 echo "# settled piles, paper mode, --rebuild-rule $rule, T = 2, H = 20; per disc-step, from runs of $d2 minus $d1 time units"
 echo "# cpu: median of $runs native runs ($(nproc) cores, load $(cut -d' ' -f1 /proc/loadavg) at the start)"
