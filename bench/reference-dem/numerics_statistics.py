@@ -38,6 +38,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 repo = os.path.abspath(os.path.join(here, "..", ".."))
 sys.path.insert(0, os.path.join(repo, "workflow", "scripts"))
 import analyze_point  # noqa: E402
+import naming  # noqa: E402
 import stats  # noqa: E402
 
 DEFAULT_POINTS = ["dem_truncate_continuous_w40/T2_H20_s1_M4",
@@ -48,13 +49,16 @@ DEFAULT_POINTS = ["dem_truncate_continuous_w40/T2_H20_s1_M4",
 
 
 def parse(point):
-    m = re.fullmatch(r"dem_(\w+?)_(continuous|classes)(?:_w(\d+))?/T([\d.]+)_H([\d.]+)_s(\d+)_M(\d+)"
-                     r"(?:_Ts(\d+))?", point)
-    if not m:
+    """A reference-DEM point of results/ by its name (workflow/scripts/naming.py)."""
+    try:
+        setup, name = point.split("/")
+        s, q = naming.parse_setup(setup), naming.parse_point(name, naming.SEGMENT_LENGTH)
+    except ValueError:
+        s = None
+    if s is None or s["engine"] != "dem":
         raise SystemExit(f"numerics_statistics: '{point}' is not a reference-DEM point of results/")
-    coulomb, diameters, floor, T, H, seed, M, Ts = m.groups()
-    return dict(coulomb=coulomb, diameters=diameters, floor=int(floor or 80), T=T, H=H, seed=seed,
-                M=int(M), Ts=int(Ts or 10000))
+    return dict(coulomb=s["coulomb"], diameters=s["diameters"], floor=s["floor"], T=q["T"],
+                H=q["H"], seed=q["seed"], M=q["M"], Ts=int(q["Ts"]))
 
 
 def numbers(summary):
