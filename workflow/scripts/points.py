@@ -2,9 +2,10 @@
 
 A point is one run: a setup (engine, Coulomb rule, diameters, floor width) and T, H, seed, M
 and T_s, named as workflow/Snakefile names it (naming.py). This module holds the reading of
-RESULTS/<setup>/<point>/ (summary.json, observables.json, the figure tables, run.log), and the quantities of a point that the pages, the tables and the figures share:
-alpha with the error rule of stats.py, the runs of a point combined, and alpha fitted over a
-part of the fit range.
+RESULTS/<setup>/<point>/ (summary.json, observables.json, the figure tables, run.log), and
+the quantities of a point that the pages, the tables and the figures share: alpha with the
+error rule of stats.py, the runs of a point combined, and alpha fitted over a part of the
+fit range.
 """
 
 import glob
