@@ -424,6 +424,39 @@ TEST(TinyCampaign, AGroupWithoutEnergiesArchivesKAloneAndAnalysesIt)
   fs::remove_all(work);
 }
 
+// lammps_layout / lammps_rebalance reach every LAMMPS command (the pile's growth and each chunk)
+// as inputs/sandpile.in's -var layout / -var rebalance; by default nothing is added, and a
+// layout the input does not know is refused before anything runs.
+TEST(TinyCampaign, LammpsLayoutReachesEveryLammpsCommand)
+{
+  const fs::path empty = dir.parent_path() / "layout-dry-run";
+  fs::remove_all(empty);
+  fs::create_directories(empty);
+  const std::string base = std::string("cd ") + SANDPILE_TEST_REPO + " && " +
+                           SANDPILE_TEST_SNAKEMAKE + " -n -p --configfile workflow/tiny.yaml" +
+                           " --directory " + empty.string() +
+                           " --config build=" + SANDPILE_TEST_BUILD;
+  const auto count = [](const std::string &text, const std::string &what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  auto [status, out] = run(base + " lammps_layout=x lammps_rebalance=0.5");
+  ASSERT_EQ(status, 0) << out;
+  const std::size_t commands = count(out, "/bin/lmp -in ");
+  EXPECT_GE(commands, 2u) << out; // the pile and at least one chunk
+  EXPECT_EQ(count(out, " -var layout x -var rebalance 0.5"), commands) << out;
+  auto [status0, out0] = run(base);
+  ASSERT_EQ(status0, 0) << out0;
+  EXPECT_EQ(count(out0, "/bin/lmp -in "), commands);
+  EXPECT_EQ(out0.find("-var layout"), std::string::npos) << out0;
+  EXPECT_EQ(out0.find("-var rebalance"), std::string::npos) << out0;
+  auto [status1, out1] = run(base + " lammps_layout=y");
+  EXPECT_NE(status1, 0) << out1;
+  EXPECT_NE(out1.find("config lammps_layout: 'y': use auto or x"), std::string::npos) << out1;
+  fs::remove_all(empty);
+}
+
 TEST(PaperCampaign, DryRunListsEveryPointOfTheIssue)
 {
   const fs::path empty = dir.parent_path() / "paper-dry-run";
