@@ -235,6 +235,12 @@ def fluid_limit(w, fluid):
 PAPER_LENGTH_LAMMPS_T = (2.0, 20.0)
 
 
+def long_times(summary):
+    """alpha of x_top over the long times (the analysis's part fit, the error rule's error) of a
+    summary, or (None, None, 0)."""
+    return (pts.slope_over({"summary": summary}, "long") if summary else None) or (None, None, 0)
+
+
 def lammps_at_paper_length(w, results):
     """Part C: the LAMMPS points of workflow/paper.yaml at M = 10 (H = 20), each beside the
     reference DEM's point of the same T (seed 1, M = 10): alpha of x_top and of K(t), and D of
@@ -279,6 +285,8 @@ def lammps_at_paper_length(w, results):
     for T, lam, dem in sorted(found, key=lambda r: r[0]):
         rows = [("alpha of x_top", pts.alpha_of(lam["spectrum"].get("x_top")),
                  pts.alpha_of(dem["spectrum"].get("x_top")) if dem else (None, None, 0)),
+                ("alpha of x_top at long times (5/T_s..0.01)", long_times(lam),
+                 long_times(dem)),
                 ("alpha of K(t)", pts.alpha_of(lam["spectrum"].get("K")),
                  pts.alpha_of(dem["spectrum"].get("K")) if dem else (None, None, 0))]
         sw_l, sw_d = lam.get("switching") or {}, (dem or {}).get("switching") or {}
@@ -303,6 +311,17 @@ def lammps_at_paper_length(w, results):
           ("the LAMMPS path gives the reference DEM's statistics at paper length." if n == 0 else
            "where a difference is resolved, the two approximations of the model part."))
         w("")
+        for T, lam, _ in sorted(found, key=lambda r: r[0]):
+            al, el, dl = long_times(lam)
+            if T == 2.0 and al is not None and el:
+                w(f"At T = 2 the LAMMPS path's long-time alpha, {pm(al, el)}, against the "
+                  f"paper's 1/f: {stats.verdict(al, el, dl, -1.0)}; the reference DEM's "
+                  "two seeds give the paper's 1/f there ([reproduction.md](reproduction.md"
+                  "#where-ours-differs-and-what-we-checked)), so \"1/f at long times\" is "
+                  "the reference DEM's finding: the LAMMPS path's long times are flatter, "
+                  "though their difference from the reference DEM's is not resolved (the "
+                  "table).")
+                w("")
 
 
 def large_t(w, L, points, results, img, rel):
