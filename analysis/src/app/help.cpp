@@ -85,6 +85,9 @@ bytes, read through zlib as they are parsed.
 )";
 }
 
+// One help text per command, in the order of main_help's list. The function is long because it
+// holds the texts themselves, each a raw literal a reader compares with the command's options at
+// a glance; the shared options come from common_options() and frame_options, declared once.
 std::string command_help(const std::string &command)
 {
   if (command == "all")
