@@ -15,6 +15,7 @@
 #        not decode AVX-512: on a CPU that has it, give a DEM built for AVX2 at most, e.g.
 #          cmake -S . -B build-avx2 -DSANDPILE_DEM_NATIVE=OFF -DCMAKE_CXX_FLAGS=-march=x86-64-v3
 #        (the same vector path as an AVX2 host's native build; its series are the same bits).
+#        COUNTS=no: the native CPU times alone, no cachegrind (its columns print 0).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 # shellcheck source=bench/lib/common.sh
@@ -78,9 +79,13 @@ for pair in $PILES; do
   file=${pair#*:}
   read -r discs s1 _ <<< "$(run "$w" "$file" "$d1")"
   read -r _ s2 _ <<< "$(run "$w" "$file" "$d2")"
-  read -r i1 m1 l1 <<< "$(cachegrind "$w" "$file" "$d1")"
-  read -r i2 m2 l2 <<< "$(cachegrind "$w" "$file" "$d2")"
-  [ -n "${i1:-}" ] && [ -n "${i2:-}" ] || exit 1
+  if [ "${COUNTS:-yes}" = no ]; then
+    i1=0 i2=0 m1=0 m2=0 l1=0 l2=0 # the native times alone (an idle window is short)
+  else
+    read -r i1 m1 l1 <<< "$(cachegrind "$w" "$file" "$d1")"
+    read -r i2 m2 l2 <<< "$(cachegrind "$w" "$file" "$d2")"
+    [ -n "${i1:-}" ] && [ -n "${i2:-}" ] || exit 1
+  fi
   ds=$(( (s2 - s1) * discs ))
   per=()
   for k in $(seq "$runs"); do
