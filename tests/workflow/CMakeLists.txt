@@ -22,6 +22,14 @@ set_tests_properties(workflow.TinyCampaignRuns PROPERTIES
   FIXTURES_SETUP workflow_tiny LABELS workflow TIMEOUT 900 ENVIRONMENT "${_env}"
   RESOURCE_LOCK workflow_tiny)
 
+# The LAMMPS rules on broken inputs (a truncated pile, a series or restart file that cannot be
+# opened; 1 and 2 ranks): the job's log holds LAMMPS's ERROR line. Its own directory, no fixture.
+add_test(NAME workflow.LammpsErrorsReachTheJobLog
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps_error_in_log.sh ${SANDPILE_SNAKEMAKE}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/lammps-error-in-log)
+set_tests_properties(workflow.LammpsErrorsReachTheJobLog PROPERTIES
+  LABELS "workflow;plugin" TIMEOUT 300 ENVIRONMENT "${_env}")
+
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(test_workflow test_workflow.cpp)
 target_link_libraries(test_workflow PRIVATE sandpile::series GTest::gtest_main nlohmann_json::nlohmann_json)
