@@ -6,6 +6,7 @@ include(Lammps)
 add_library(sandpileplugin MODULE
   src/sandpile_plugin.cpp
   src/fix_sandpile_feed.cpp
+  src/fix_sandpile_continue.cpp
   src/compute_sandpile_top.cpp
   src/sandpile_number.cpp
   src/sandpile_utils.cpp)

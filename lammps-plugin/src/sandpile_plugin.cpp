@@ -10,6 +10,7 @@
 #include "version.h"
 
 #include "compute_sandpile_top.h"
+#include "fix_sandpile_continue.h"
 #include "fix_sandpile_feed.h"
 #include "sandpile_number.h"
 
@@ -24,6 +25,13 @@ using namespace LAMMPS_NS;
 static Fix *feed_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixSandpileFeed(lmp, argc, argv);
+}
+
+/* ---------------------------------------------------------------------- */
+
+static Fix *continue_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixSandpileContinue(lmp, argc, argv);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -55,6 +63,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.author = "sandpile-top project";
   plugin.creator.v2 = (lammpsplugin_factory2 *)&feed_creator;
   plugin.handle = handle;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "sandpile/continue";
+  plugin.info = "fix sandpile/continue " SANDPILE_VERSION
+                ": a run continued from a restart goes on as the run that wrote it";
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&continue_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";

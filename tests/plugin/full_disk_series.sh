@@ -10,9 +10,9 @@
 # checked its series, sizes that cut the energy series gave exit 0 with rows missing and the
 # last row cut mid-number; before it checked its restarts, a disk that filled in fclose's flush
 # of the restart's last buffer, which LAMMPS 29 Sep 2021's write_restart does not check (28 kB
-# here), gave exit 0 with the restart cut to 20480 of its 23591 bytes under its name, and a
-# pile cut short stayed under its name. The small file system is a tmpfs where mounting is
-# allowed (root, no seccomp), else a file-size limit (ulimit -f, SIGXFSZ ignored).
+# here, for a restart of 23591 bytes), gave exit 0 with the restart cut to 20480 bytes under its
+# name, and a pile cut short stayed under its name. The small file system is a tmpfs where
+# mounting is allowed (root, no seccomp), else a file-size limit (ulimit -f, SIGXFSZ ignored).
 #   full_disk_series.sh LMP INPUT WORKDIR
 set -euo pipefail
 lmp=$1
@@ -60,10 +60,16 @@ mkdir -p "$work/room"
   -log none -screen none) > "$work/out.txt" 2>&1 || fail "the runs with room failed: $(cat "$work/out.txt")"
 [ -s "$work/room/r.end.restart" ] && [ -s "$work/room/pile.restart" ] ||
   fail "the runs with room wrote no restart: $(ls "$work/room")"
+# sizes in 4 kB steps from 4 kB to room for everything (the restart, the series, 8 kB to spare):
+# one of them fills the disk in the restart's last buffer (LAMMPS writes 4 kB buffers)
+restart_kb=$((($(wc -c < "$work/room/r.end.restart") + 1023) / 1024))
+series_kb=$((($(cat "$work/room/r.top.txt" "$work/room/r.energy.txt" | wc -c) + 1023) / 1024))
+run_sizes=$(seq 4 4 $((restart_kb + series_kb + 12)))
+pile_sizes=$(seq 4 4 $((restart_kb + 8)))
 cut=0
 whole=0
 refused=0
-for kb in 4 8 12 16 20 24 28 32 64; do
+for kb in $run_sizes; do
   limited "$kb" "${run_vars[@]}" -var prefix "$work/small/r"
   s=$work/small/r
   # the series under their names: both or neither, and each whole
@@ -108,7 +114,7 @@ echo "full_disk_series: $refused sizes refused (no restart, no series cut short 
 pile_whole=0
 pile_refused=0
 pile_cut=0
-for kb in 4 8 12 16 20 24 32; do
+for kb in $pile_sizes; do
   limited "$kb" "${grow_vars[@]}" -var pile "$work/small/pile.restart"
   p=$work/small/pile.restart
   if [ -e "$p" ]; then

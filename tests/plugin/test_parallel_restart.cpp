@@ -10,7 +10,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <sstream>
+#include <string>
 #include <utility>
+#include <vector>
 
 using namespace plugin_test;
 using sandpile::DiscState;
@@ -151,6 +154,71 @@ TEST(SandpileInput, RestartSplitRunMatchesTheUnsplitRun)
   auto res_whole = whole.output.substr(whole.output.find("sandpile: inserted"));
   auto res_second = second.output.substr(second.output.find("sandpile: inserted"));
   EXPECT_EQ(res_whole.substr(0, res_whole.find(';')), res_second.substr(0, res_second.find(';')));
+}
+
+namespace {
+
+// The rows of a series file as printed (comment lines dropped), from row `from` on.
+std::vector<std::string> printed_rows(const std::string &path, std::size_t from = 0)
+{
+  std::vector<std::string> rows;
+  std::istringstream in(read_text(path));
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') rows.push_back(line);
+  if (from >= rows.size()) return {};
+  return {rows.begin() + static_cast<std::ptrdiff_t>(from), rows.end()};
+}
+
+} // namespace
+
+// On a grown pile (contacts that slide and are damped), a run split by write_restart /
+// read_restart is the unsplit run bit for bit: every row of both series as printed (10
+// significant digits), on 1 and on 2 ranks. LAMMPS alone computes the forces again at the setup
+// of the second part from the full-step velocities (velocity Verlet's step used the half-step
+// ones) and truncates the sliding contacts' histories again: without fix sandpile/continue
+// (inputs/sandpile.in) the energy series parted at the first sample after the split (t = 160.1,
+// 4th digit of K_l within 10 time units) and x_top by 3 within 20 time units.
+TEST(SandpileInput, ASplitRunOnAGrownPileIsTheUnsplitRunBitForBit)
+{
+  for (int np : {1, 2}) {
+    SCOPED_TRACE(std::to_string(np) + " rank(s)");
+    const std::string dir = scratch_dir("bitwise_np" + std::to_string(np));
+    const std::string input = read_text(input_file);
+    const std::string common = " -var T 2 -var H 10";
+    auto grow = run_lmp(dir, input, np,
+                        "-var start grow -var floor 20 -var seed 7 -var chunk 50 -var grow_max 150 "
+                        "-var pile pile.restart -var prefix grow" +
+                            common);
+    ASSERT_EQ(grow.exit_code, 0) << grow.output;
+    const std::string from = " -var seed 2024 -var start pile -var pile ";
+    auto whole =
+        run_lmp(dir, input, np, "-var run 30 -var prefix whole" + from + "pile.restart" + common);
+    ASSERT_EQ(whole.exit_code, 0) << whole.output;
+    auto first =
+        run_lmp(dir, input, np,
+                "-var run 10 -var save 1 -var prefix first" + from + "pile.restart" + common);
+    ASSERT_EQ(first.exit_code, 0) << first.output;
+    auto second = run_lmp(dir, input, np,
+                          "-var run 20 -var prefix second" + from + "first.end.restart" + common);
+    ASSERT_EQ(second.exit_code, 0) << second.output;
+    EXPECT_NE(second.output.find("fix sandpile/continue: the run goes on with the forces"),
+              std::string::npos)
+        << second.output;
+    for (const char *kind : {"top", "energy"}) {
+      SCOPED_TRACE(kind);
+      const auto unsplit = printed_rows(dir + "/whole." + kind + ".txt");
+      auto split = printed_rows(dir + "/first." + kind + ".txt");
+      // the second part's first row is the first part's last (the split time)
+      const auto rest = printed_rows(dir + "/second." + kind + ".txt", 1);
+      split.insert(split.end(), rest.begin(), rest.end());
+      ASSERT_EQ(unsplit.size(), std::string(kind) == "top" ? 31u : 301u);
+      ASSERT_EQ(split.size(), unsplit.size());
+      for (std::size_t k = 0; k < unsplit.size(); k++)
+        ASSERT_EQ(split[k], unsplit[k]) << "row " << k << " (of " << unsplit.size() << ")";
+    }
+    // the pile has contacts: the test compares a pile, not discs in free fall
+    EXPECT_GE(read_series(dir + "/whole.top.txt").column("n_pile").back(), 20.0);
+  }
 }
 
 // A restart file does not depend on the rank count that wrote it (LAMMPS restarts hold the atoms,
