@@ -20,6 +20,7 @@
 #include "neigh_list.h"
 #include "pair.h"
 #include "update.h"
+#include "utils.h"
 
 #include <cstring>
 
@@ -41,9 +42,16 @@ enum { KEPT = 0, X = 1, V = 4, OMEGA = 7, F = 10, TORQUE = 13 };
 /* ---------------------------------------------------------------------- */
 
 FixSandpileContinue::FixSandpileContinue(LAMMPS *_lmp, int narg, char **arg)
-    : Fix(_lmp, narg, arg), state(nullptr), restoring(0)
+    : Fix(_lmp, narg, arg), state(nullptr), rebuild_every(0), restoring(0)
 {
-  if (narg != 3) error->all(FLERR, "fix sandpile/continue: no arguments after the group");
+  if (narg == 5 && strcmp(arg[3], "rebuild") == 0) {
+    rebuild_every = utils::inumeric(FLERR, arg[4], false, lmp);
+    if (rebuild_every <= 0)
+      error->all(FLERR, "fix sandpile/continue: rebuild {}: must be a number of steps > 0", arg[4]);
+    force_reneighbor = 1;
+    next_reneighbor = -1;
+  } else if (narg != 3)
+    error->all(FLERR, "fix sandpile/continue: use fix ID group sandpile/continue [rebuild N]");
   restart_peratom = 1;
   create_attribute = 1;
   grow_arrays(atom->nmax);
@@ -66,7 +74,17 @@ FixSandpileContinue::~FixSandpileContinue()
 int FixSandpileContinue::setmask()
 {
   // PRE_FORCE for setup_pre_force(), which LAMMPS calls only for such fixes
-  return PRE_FORCE;
+  return rebuild_every > 0 ? (PRE_FORCE | PRE_EXCHANGE) : PRE_FORCE;
+}
+
+/* ----------------------------------------------------------------------
+   rebuild N: the next forced rebuild, at the next multiple of N steps
+------------------------------------------------------------------------- */
+
+void FixSandpileContinue::pre_exchange()
+{
+  if (rebuild_every <= 0 || next_reneighbor != update->ntimestep) return;
+  next_reneighbor += rebuild_every;
 }
 
 /* ----------------------------------------------------------------------
@@ -76,6 +94,8 @@ int FixSandpileContinue::setmask()
 
 void FixSandpileContinue::init()
 {
+  if (rebuild_every > 0)
+    next_reneighbor = (update->ntimestep / rebuild_every) * rebuild_every + rebuild_every;
   int me = modify->find_fix(id);
   for (int i = me + 1; i < modify->nfix; i++)
     if (modify->fmask[i] & POST_FORCE)

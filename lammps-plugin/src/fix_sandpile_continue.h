@@ -14,7 +14,10 @@
    end of each run (in restart files too); at the next setup, when every
    disc is where and as fast as it was, it puts back the forces and
    torques of that step and the contact histories as they were before the
-   setup's force computation.
+   setup's force computation. With "rebuild N" the neighbor lists are also
+   rebuilt at every multiple of N steps, so that a run split at such a
+   step builds them where the unsplit run does (the setup always builds
+   them): the order of the force sums is then the same.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_SANDPILE_CONTINUE_H
@@ -35,6 +38,7 @@ public:
   void setup_pre_force(int) override;
   void setup(int) override;
   void pre_force(int) override {}
+  void pre_exchange() override;
   void post_run() override;
 
   double memory_usage() override;
@@ -52,6 +56,7 @@ private:
   // per disc: [0] 1 if the state is kept, then x, v, omega, f, torque (3 each)
   static constexpr int NVALUES = 16;
   double **state;
+  int rebuild_every;           // > 0: neighbor lists also rebuilt at every multiple of this step
   int restoring;               // 1 from setup_pre_force() to setup() when the state is put back
   std::vector<double> history; // the contact histories before the setup's force computation
 

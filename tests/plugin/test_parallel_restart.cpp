@@ -171,53 +171,62 @@ std::vector<std::string> printed_rows(const std::string &path, std::size_t from 
 
 } // namespace
 
-// On a grown pile (contacts that slide and are damped), a run split by write_restart /
-// read_restart is the unsplit run bit for bit: every row of both series as printed (10
-// significant digits), on 1 and on 2 ranks. LAMMPS alone computes the forces again at the setup
-// of the second part from the full-step velocities (velocity Verlet's step used the half-step
-// ones) and truncates the sliding contacts' histories again: without fix sandpile/continue
-// (inputs/sandpile.in) the energy series parted at the first sample after the split (t = 160.1,
-// 4th digit of K_l within 10 time units) and x_top by 3 within 20 time units.
-TEST(SandpileInput, ASplitRunOnAGrownPileIsTheUnsplitRunBitForBit)
+// On a real pile (the committed LAMMPS pile of the 40-disc floor, 330 discs whose contacts slide
+// and are damped), a run split by write_restart / read_restart is the unsplit run bit for bit:
+// every row of both series as printed (10 significant digits), on 1 and on 2 ranks, split at a
+// whole time unit (after 10 of 20) and at a step that is not one (after 5.3, as a time limit's
+// stop may be). At the setup of the second part LAMMPS alone computes the forces again from the
+// full-step velocities (velocity Verlet's step used the half-step ones) and truncates the
+// sliding contacts' histories again: without fix sandpile/continue the series parted at the
+// first sample after the split. The setup also rebuilds the neighbour lists and sorts the
+// atoms: without the fix's rebuild every 100 steps and the input's sort every 100 steps, the
+// split after 5.3 parted 3 time units later (1 rank; 1 time unit on 2).
+TEST(SandpileInput, ASplitRunOnARealPileIsTheUnsplitRunBitForBit)
 {
+  const std::string pile =
+      std::string(SANDPILE_TEST_RESULTS) + "/lammps_truncate_classes_w40/pile.restart";
+  ASSERT_FALSE(read_text(pile).empty()) << pile;
+  const std::string input = read_text(input_file);
+  const std::string common = " -var T 2 -var H 10 -var seed 2024";
   for (int np : {1, 2}) {
     SCOPED_TRACE(std::to_string(np) + " rank(s)");
     const std::string dir = scratch_dir("bitwise_np" + std::to_string(np));
-    const std::string input = read_text(input_file);
-    const std::string common = " -var T 2 -var H 10";
-    auto grow = run_lmp(dir, input, np,
-                        "-var start grow -var floor 20 -var seed 7 -var chunk 50 -var grow_max 150 "
-                        "-var pile pile.restart -var prefix grow" +
-                            common);
-    ASSERT_EQ(grow.exit_code, 0) << grow.output;
-    const std::string from = " -var seed 2024 -var start pile -var pile ";
-    auto whole =
-        run_lmp(dir, input, np, "-var run 30 -var prefix whole" + from + "pile.restart" + common);
+    auto whole = run_lmp(
+        dir, input, np, "-var run 20 -var prefix whole -var start pile -var pile " + pile + common);
     ASSERT_EQ(whole.exit_code, 0) << whole.output;
-    auto first =
-        run_lmp(dir, input, np,
-                "-var run 10 -var save 1 -var prefix first" + from + "pile.restart" + common);
-    ASSERT_EQ(first.exit_code, 0) << first.output;
-    auto second = run_lmp(dir, input, np,
-                          "-var run 20 -var prefix second" + from + "first.end.restart" + common);
-    ASSERT_EQ(second.exit_code, 0) << second.output;
-    EXPECT_NE(second.output.find("fix sandpile/continue: the run goes on with the forces"),
-              std::string::npos)
-        << second.output;
-    for (const char *kind : {"top", "energy"}) {
-      SCOPED_TRACE(kind);
-      const auto unsplit = printed_rows(dir + "/whole." + kind + ".txt");
-      auto split = printed_rows(dir + "/first." + kind + ".txt");
-      // the second part's first row is the first part's last (the split time)
-      const auto rest = printed_rows(dir + "/second." + kind + ".txt", 1);
-      split.insert(split.end(), rest.begin(), rest.end());
-      ASSERT_EQ(unsplit.size(), std::string(kind) == "top" ? 31u : 301u);
-      ASSERT_EQ(split.size(), unsplit.size());
-      for (std::size_t k = 0; k < unsplit.size(); k++)
-        ASSERT_EQ(split[k], unsplit[k]) << "row " << k << " (of " << unsplit.size() << ")";
+    // the pile is there: the test compares a pile, not discs in free fall
+    EXPECT_GE(read_series(dir + "/whole.top.txt").column("n_pile").back(), 300.0);
+    for (const auto &[split_at, rest] : {std::pair{"10", "10"}, std::pair{"5.3", "14.7"}}) {
+      SCOPED_TRACE(std::string("split after ") + split_at + " time units");
+      auto first =
+          run_lmp(dir, input, np,
+                  std::string("-var run ") + split_at +
+                      " -var save 1 -var prefix first -var start pile -var pile " + pile + common);
+      ASSERT_EQ(first.exit_code, 0) << first.output;
+      auto second =
+          run_lmp(dir, input, np,
+                  std::string("-var run ") + rest +
+                      " -var prefix second -var start pile -var pile first.end.restart" + common);
+      ASSERT_EQ(second.exit_code, 0) << second.output;
+      EXPECT_NE(second.output.find("fix sandpile/continue: the run goes on with the forces"),
+                std::string::npos)
+          << second.output;
+      for (const char *kind : {"top", "energy"}) {
+        SCOPED_TRACE(kind);
+        const auto unsplit = printed_rows(dir + "/whole." + kind + ".txt");
+        auto split = printed_rows(dir + "/first." + kind + ".txt");
+        ASSERT_FALSE(split.empty());
+        // the second part's rows after the first part's last (a split at a sample time
+        // prints that sample again)
+        const double last = std::stod(split.back());
+        for (const auto &row : printed_rows(dir + "/second." + kind + ".txt"))
+          if (std::stod(row) > last + 1e-9) split.push_back(row);
+        ASSERT_EQ(unsplit.size(), std::string(kind) == "top" ? 21u : 201u);
+        ASSERT_EQ(split.size(), unsplit.size());
+        for (std::size_t k = 0; k < unsplit.size(); k++)
+          ASSERT_EQ(split[k], unsplit[k]) << "row " << k << " (of " << unsplit.size() << ")";
+      }
     }
-    // the pile has contacts: the test compares a pile, not discs in free fall
-    EXPECT_GE(read_series(dir + "/whole.top.txt").column("n_pile").back(), 20.0);
   }
 }
 
