@@ -10,7 +10,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <sstream>
+#include <string>
 #include <utility>
+#include <vector>
 
 using namespace plugin_test;
 using sandpile::DiscState;
@@ -169,6 +172,80 @@ TEST(SandpileInput, RestartSplitRunMatchesTheUnsplitRun)
   auto res_whole = whole.output.substr(whole.output.find("sandpile: inserted"));
   auto res_second = second.output.substr(second.output.find("sandpile: inserted"));
   EXPECT_EQ(res_whole.substr(0, res_whole.find(';')), res_second.substr(0, res_second.find(';')));
+}
+
+namespace {
+
+// The rows of a series file as printed (comment lines dropped), from row `from` on.
+std::vector<std::string> printed_rows(const std::string &path, std::size_t from = 0)
+{
+  std::vector<std::string> rows;
+  std::istringstream in(read_text(path));
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') rows.push_back(line);
+  if (from >= rows.size()) return {};
+  return {rows.begin() + static_cast<std::ptrdiff_t>(from), rows.end()};
+}
+
+} // namespace
+
+// On a real pile (the committed LAMMPS pile of the 40-disc floor, 330 discs whose contacts slide
+// and are damped), a run split by write_restart / read_restart is the unsplit run bit for bit:
+// every row of both series as printed (10 significant digits), on 1 and on 2 ranks, split at a
+// whole time unit (after 10 of 20) and at a step that is not one (after 5.3, as a time limit's
+// stop may be). At the setup of the second part LAMMPS alone computes the forces again from the
+// full-step velocities (velocity Verlet's step used the half-step ones) and truncates the
+// sliding contacts' histories again: without fix sandpile/continue the series parted at the
+// first sample after the split. The setup also rebuilds the neighbour lists and sorts the
+// atoms: without the fix's rebuild every 100 steps and the input's sort every 100 steps, the
+// split after 5.3 parted 3 time units later (1 rank; 1 time unit on 2).
+TEST(SandpileInput, ASplitRunOnARealPileIsTheUnsplitRunBitForBit)
+{
+  const std::string pile =
+      std::string(SANDPILE_TEST_RESULTS) + "/lammps_truncate_classes_w40/pile.restart";
+  ASSERT_FALSE(read_text(pile).empty()) << pile;
+  const std::string input = read_text(input_file);
+  const std::string common = " -var T 2 -var H 10 -var seed 2024";
+  for (int np : {1, 2}) {
+    SCOPED_TRACE(std::to_string(np) + " rank(s)");
+    const std::string dir = scratch_dir("bitwise_np" + std::to_string(np));
+    auto whole = run_lmp(
+        dir, input, np, "-var run 20 -var prefix whole -var start pile -var pile " + pile + common);
+    ASSERT_EQ(whole.exit_code, 0) << whole.output;
+    // the pile is there: the test compares a pile, not discs in free fall
+    EXPECT_GE(read_series(dir + "/whole.top.txt").column("n_pile").back(), 300.0);
+    for (const auto &[split_at, rest] : {std::pair{"10", "10"}, std::pair{"5.3", "14.7"}}) {
+      SCOPED_TRACE(std::string("split after ") + split_at + " time units");
+      auto first =
+          run_lmp(dir, input, np,
+                  std::string("-var run ") + split_at +
+                      " -var save 1 -var prefix first -var start pile -var pile " + pile + common);
+      ASSERT_EQ(first.exit_code, 0) << first.output;
+      auto second =
+          run_lmp(dir, input, np,
+                  std::string("-var run ") + rest +
+                      " -var prefix second -var start pile -var pile first.end.restart" + common);
+      ASSERT_EQ(second.exit_code, 0) << second.output;
+      EXPECT_NE(second.output.find("fix sandpile/continue: the run goes on with the forces"),
+                std::string::npos)
+          << second.output;
+      for (const char *kind : {"top", "energy"}) {
+        SCOPED_TRACE(kind);
+        const auto unsplit = printed_rows(dir + "/whole." + kind + ".txt");
+        auto split = printed_rows(dir + "/first." + kind + ".txt");
+        ASSERT_FALSE(split.empty());
+        // the second part's rows after the first part's last (a split at a sample time
+        // prints that sample again)
+        const double last = std::stod(split.back());
+        for (const auto &row : printed_rows(dir + "/second." + kind + ".txt"))
+          if (std::stod(row) > last + 1e-9) split.push_back(row);
+        ASSERT_EQ(unsplit.size(), std::string(kind) == "top" ? 21u : 201u);
+        ASSERT_EQ(split.size(), unsplit.size());
+        for (std::size_t k = 0; k < unsplit.size(); k++)
+          ASSERT_EQ(split[k], unsplit[k]) << "row " << k << " (of " << unsplit.size() << ")";
+      }
+    }
+  }
 }
 
 // A restart file does not depend on the rank count that wrote it (LAMMPS restarts hold the atoms,
