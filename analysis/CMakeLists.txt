@@ -45,6 +45,7 @@ add_library(sandpile_analysis
   src/run/run_analysis.cpp
   src/run/analysis_options.cpp
   src/sweep/sweep.cpp
+  src/report/result_fields.cpp
   src/report/summary_json.cpp
   src/report/results_hdf5.cpp
   src/report/sweep_outputs.cpp

@@ -202,8 +202,9 @@ def spectrum(data, column=None, *, lorentzian=False, dt=None, **options):
 
     Returns a dict: the keys of summary.json's "spectrum" entry (alpha, alpha_stderr,
     alpha_segment_sd, fit_fmin, fit_fmax, n_fit_points, log_binned, lorentzian, ...;
-    docs/analysis.md), and the arrays f, S (S(f_j), j = 0 .. N/2), S_segments (M x (N/2+1)),
-    segment_alpha, fit_f and fit_S (the points fitted; also in log_binned), with name and T
+    docs/analysis.md), and the arrays frequency, power (S(f_j), j = 0 .. N/2), segment_power (M x (N/2+1)),
+    segment_alpha, fit_frequency and fit_power (the points fitted; also in log_binned and the
+    parts), with name and T
     (the feed interval used, or None).
     """
     _refuse_unused("spectrum", options)

@@ -6,6 +6,7 @@
 #include "bindings.hpp"
 #include "to_python.hpp"
 
+#include "report/result_fields.hpp"
 #include "report/summary_json.hpp"
 #include "run/analysis_options.hpp"
 #include "run/run_analysis.hpp"
@@ -16,6 +17,9 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+
+#include <type_traits>
+#include <variant>
 
 namespace py = pybind11;
 
@@ -76,23 +80,52 @@ py::array_t<double> matrix_copy(const std::vector<std::vector<double>> &rows)
   return out;
 }
 
-// spectrum_json's entries with the spectrum and the fitted points (raw and log-binned) as
-// arrays, named as in analysis.h5's spectrum groups.
+py::object array_of(const FieldArray &a)
+{
+  return std::visit(
+      [](const auto &v) -> py::object {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::vector<std::vector<double>>>)
+          return matrix_copy(v);
+        else
+          return array_copy(v);
+      },
+      a);
+}
+
+// A result's fields (report/result_fields.hpp) as a dict: the summary's numbers, the arrays as
+// numpy arrays, parts as dicts (None where null), rows as lists of dicts.
+py::dict fields_dict(const std::vector<FieldValue> &values)
+{
+  py::dict d;
+  for (const auto &v : values) {
+    if (v.omitted) continue;
+    const py::str key(std::string(v.info->key));
+    switch (v.info->kind) {
+    case FieldKind::scalar:
+      d[key] = to_python(v.scalar);
+      break;
+    case FieldKind::array:
+      d[key] = array_of(v.array);
+      break;
+    case FieldKind::part:
+      d[key] = v.part ? py::object(fields_dict(*v.part)) : py::object(py::none());
+      break;
+    case FieldKind::rows: {
+      py::list rows;
+      for (const auto &row : v.rows) rows.append(fields_dict(row));
+      d[key] = rows;
+      break;
+    }
+    }
+  }
+  return d;
+}
+
+// The spectrum's fields, with its name.
 py::dict spectrum_dict(const SpectrumResult &r, const AnalysisOptions &o)
 {
-  py::dict d = to_python(spectrum_json(r, o));
+  py::dict d = fields_dict(field_values(spectrum_fields(), r, FieldContext{o}));
   d["name"] = r.name;
-  d["f"] = array_copy(r.spectrum.frequency);
-  d["S"] = array_copy(r.spectrum.power);
-  d["S_segments"] = matrix_copy(r.spectrum.segment_power);
-  d["segment_alpha"] = array_copy(r.fit.segment_alpha);
-  d["fit_f"] = array_copy(r.fit.fit_frequency);
-  d["fit_S"] = array_copy(r.fit.fit_power);
-  if (r.log_binned_fit) {
-    py::dict binned = d["log_binned"];
-    binned["fit_f"] = array_copy(r.log_binned_fit->fit_frequency);
-    binned["fit_S"] = array_copy(r.log_binned_fit->fit_power);
-  }
   return d;
 }
 

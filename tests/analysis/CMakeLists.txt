@@ -23,6 +23,12 @@ add_test(NAME docs.AnalysisOptionsAreCurrent
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_options.sh $<TARGET_FILE:sandpile-analyze>
                  ${PROJECT_SOURCE_DIR}/docs/analysis.md)
 set_tests_properties(docs.AnalysisOptionsAreCurrent PROPERTIES LABELS "analysis;docs" TIMEOUT 60)
+# The result fields, declared once: docs/analysis.md's key tables are the declarations', and
+# summary.json, analysis.h5 and the printed summary hold the declared keys.
+sandpile_analysis_test(test_analysis_result_fields SOURCES test_result_fields.cpp
+                       LIBS sandpile::analysis)
+target_compile_definitions(test_analysis_result_fields PRIVATE
+                           SANDPILE_TEST_REPO="${PROJECT_SOURCE_DIR}")
 
 # docs/beyond.md is what its archives give: every archived point analysed again by the
 # workflow's own step, the page built from that alone, compared with the committed page.

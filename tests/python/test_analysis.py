@@ -84,10 +84,22 @@ def test_spectrum_equals_the_spectrum_command(run_prefix, analyze_cli, tmp_path,
     # the arrays are analysis.h5's
     with h5py.File(tmp_path / "analysis.h5", "r") as h5:
         g = h5["spectrum"][column]
-        for key, dataset in (("f", "frequency"), ("S", "power"), ("fit_f", "fit_frequency"),
-                             ("fit_S", "fit_power"), ("segment_alpha", "segment_alpha")):
-            np.testing.assert_array_equal(module[key], g[dataset][()], err_msg=key)
-        np.testing.assert_array_equal(module["log_binned"]["fit_S"],
+        # every array of the dict is analysis.h5's dataset of the same name, parts too
+        arrays = [key for key, value in module.items() if isinstance(value, np.ndarray)]
+        assert {"frequency", "power", "segment_power", "segment_alpha", "fit_frequency",
+                "fit_power"} <= set(arrays)
+        for key in arrays:
+            np.testing.assert_array_equal(module[key], g[key][()], err_msg=key)
+        parts = [p for p in ("log_binned", "long_times", "short_times", "lorentzian")
+                 if module[p] is not None]
+        assert "log_binned" in parts and "lorentzian" in parts and len(parts) >= 3
+        for part in parts:
+            assert set(g[part].attrs) == {k for k, v in module[part].items()
+                                          if not isinstance(v, np.ndarray)}, part
+            for key, value in module[part].items():
+                if isinstance(value, np.ndarray):
+                    np.testing.assert_array_equal(value, g[part][key][()], err_msg=key)
+        np.testing.assert_array_equal(module["log_binned"]["fit_power"],
                                       g["log_binned"]["fit_power"][()])
 
 
@@ -100,21 +112,21 @@ def test_spectrum_of_a_series_and_of_an_array_is_that_of_the_file(run_prefix):
     for other in (from_series, from_array):
         for key in ("alpha", "alpha_stderr", "alpha_segment_sd", "fit_fmin", "fit_fmax"):
             assert other[key] == from_file[key], key
-        np.testing.assert_array_equal(other["S"], from_file["S"])
+        np.testing.assert_array_equal(other["power"], from_file["power"])
     # S(f_j) = (1/M) sum_m (1/N) |FFT of segment m|^2 (eqs. Sm and S), by numpy
     M, N = 5, len(series) // 5
     segments = np.asarray(series["x_top"][:M * N]).reshape(M, N)
     reference = np.mean(np.abs(np.fft.rfft(segments, axis=1)) ** 2, axis=0) / N
-    np.testing.assert_allclose(from_file["S"], reference, rtol=1e-9,
+    np.testing.assert_allclose(from_file["power"], reference, rtol=1e-9,
                                atol=1e-12 * reference.max())
-    np.testing.assert_allclose(from_file["f"], np.arange(N // 2 + 1) / N, rtol=1e-15)
+    np.testing.assert_allclose(from_file["frequency"], np.arange(N // 2 + 1) / N, rtol=1e-15)
     # what help(spectrum) states: S = scipy.signal.welch (boxcar, no overlap) / (2 dt), / dt at
     # f = 0 and at the Nyquist frequency; also with hann=True and remove_mean=True
     dt = 0.25
     x = np.asarray(series["x_top"])
     for options, window, detrend in (({}, "boxcar", False), ({"hann": True}, "hann", False),
                                      ({"remove_mean": True}, "boxcar", "constant")):
-        ours = sandpile.spectrum(x, dt=dt, segments=M, **options)["S"]
+        ours = sandpile.spectrum(x, dt=dt, segments=M, **options)["power"]
         f, welch = scipy.signal.welch(x[:M * N], fs=1 / dt, window=window, nperseg=N,
                                       noverlap=0, detrend=detrend)
         factor = np.full(welch.size, 2 * dt)
@@ -124,7 +136,7 @@ def test_spectrum_of_a_series_and_of_an_array_is_that_of_the_file(run_prefix):
         np.testing.assert_allclose(ours, welch / factor, rtol=1e-9, atol=1e-12 * ours.max(),
                                    err_msg=str(options))
     assert "scipy.signal.welch" in sandpile.spectrum.__doc__
-    assert from_file["S_segments"].shape == (M, N // 2 + 1)
+    assert from_file["segment_power"].shape == (M, N // 2 + 1)
 
 
 def test_switching_equals_the_switching_command(run_prefix, analyze_cli, tmp_path):

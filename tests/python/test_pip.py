@@ -76,7 +76,7 @@ r = sandpile.spectrum(s["x_top"], dt={dt}, segments=4)
 print(json.dumps({{"file": sandpile.__file__, "path": sys.path,
                    "version": importlib.metadata.version("sandpile-top"),
                    "module_version": sandpile.__version__, "rows": len(s),
-                   "x": s["x_top"].tolist(), "f_peak": float(r["f"][np.argmax(r["S"])])}}))
+                   "x": s["x_top"].tolist(), "f_peak": float(r["frequency"][np.argmax(r["power"])])}}))
 """
     result = json.loads(run([python, "-s", "-c", code], env=env, cwd=tmp_path))
     site = run([python, "-c", "import sysconfig; print(sysconfig.get_path('platlib'))"],

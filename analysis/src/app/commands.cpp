@@ -12,6 +12,7 @@
 #include "plot/pile_frame.hpp"
 #include "plot/pile_movie.hpp"
 #include "plot/run_plots.hpp"
+#include "report/result_fields.hpp"
 #include "report/results_hdf5.hpp"
 #include "report/summary_json.hpp"
 #include "report/sweep_outputs.hpp"
@@ -201,7 +202,7 @@ void write_run_outputs(OutputSet &out, const RunInput &in, const RunResults &r,
                        const AnalysisOptions &o, const nlohmann::json &inputs, Plots plots)
 {
   const nlohmann::json summary = run_summary_json(r, o, inputs);
-  write_results_hdf5(out.path("analysis.h5"), r, summary);
+  write_results_hdf5(out.path("analysis.h5"), r, o, summary);
   out.add(out.path("analysis.h5"));
   if (plots == Plots::spectrum) {
     const std::string p = out.path("spectrum_" + r.spectra.front().name + ".png");
@@ -242,14 +243,12 @@ void print_outflow(const OutflowAvalancheStatistics &o)
   std::printf("\n");
 }
 
-void print_run_summary(const RunResults &r)
+void print_run_summary(const RunResults &r, const AnalysisOptions &o)
 {
   for (const auto &s : r.spectra) {
-    std::printf("%-11s alpha = %+.4f +- %.4f (segment SD %.4f, %zu points in [%g, %g])",
-                s.name.c_str(), s.fit.alpha, s.fit.alpha_stderr, s.fit.alpha_segment_sd,
-                s.fit.points, s.fit.f_min, s.fit.f_max);
-    if (s.lorentzian) std::printf("  f_c = %.4g", s.lorentzian->corner_frequency);
-    std::printf("\n");
+    nlohmann::json j = spectrum_json(s, o);
+    j["name"] = s.name;
+    std::fputs(printed_line(spectrum_printed(), j).c_str(), stdout);
   }
   if (r.switching) {
     const auto &w = *r.switching;
@@ -293,7 +292,7 @@ int command_all(const std::vector<std::string> &argv)
       out, in, r, o,
       inputs_json({{"top", top}, {"energy", energy}}, {in.top_skipped, in.energy_skipped}, o),
       a.flag("no-plots") ? Plots::none : Plots::run);
-  print_run_summary(r);
+  print_run_summary(r, o);
   out.finish();
   return 0;
 }
@@ -322,7 +321,7 @@ int command_spectrum(const std::vector<std::string> &argv)
   OutputSet out(a.value("out").value_or(file + ".analysis"));
   write_run_outputs(out, in, r, o, inputs_json({{"series", file}}, {in.top_skipped}, o),
                     a.flag("no-plots") ? Plots::none : Plots::spectrum);
-  print_run_summary(r);
+  print_run_summary(r, o);
   out.finish();
   return 0;
 }
@@ -345,7 +344,7 @@ int command_switching(const std::vector<std::string> &argv)
   }
   write_run_outputs(out, in, r, o, inputs_json(files, skipped, o),
                     a.flag("no-plots") ? Plots::none : Plots::run);
-  print_run_summary(r);
+  print_run_summary(r, o);
   out.finish();
   return 0;
 }

@@ -1,12 +1,14 @@
 // analysis.h5: every array of an analysis, the summary's numbers as attributes.
 #include "report/results_hdf5.hpp"
 
+#include "report/result_fields.hpp"
 #include "switching/binary_series.hpp"
 
 #include <sandpile/io/atomic_output.hpp>
 #include <sandpile/io/hdf5_file.hpp>
 
 #include <algorithm>
+#include <variant>
 
 namespace sandpile {
 
@@ -29,10 +31,51 @@ void attributes_from_json(const hdf5::Location &loc, const nlohmann::json &j)
   }
 }
 
+void write_attribute(const hdf5::Location &loc, const std::string &key, const nlohmann::json &v)
+{
+  if (v.is_number())
+    loc.write_attribute(key, v.get<double>());
+  else if (v.is_string())
+    loc.write_attribute(key, v.get<std::string>());
+  else if (v.is_boolean())
+    loc.write_attribute(key, std::string(v.get<bool>() ? "true" : "false"));
+  else if (v.is_null())
+    loc.write_attribute(key, std::string("null"));
+}
+
+// A result's fields (report/result_fields.hpp) into its group: scalars as attributes (numbers as
+// float64, flags as "true"/"false", null as "null"), arrays as datasets, parts as subgroups (a
+// part that is null as the attribute "null").
+void write_fields(const hdf5::Location &loc, const std::vector<FieldValue> &values)
+{
+  for (const auto &v : values) {
+    const std::string key(v.info->key);
+    switch (v.info->kind) {
+    case FieldKind::scalar:
+      write_attribute(loc, key, v.scalar);
+      break;
+    case FieldKind::array:
+      std::visit([&](const auto &a) { loc.write(key, a); }, v.array);
+      break;
+    case FieldKind::part:
+      if (v.omitted) break;
+      if (v.part)
+        write_fields(loc.create_group(key), *v.part);
+      else
+        write_attribute(loc, key, nullptr);
+      break;
+    case FieldKind::rows:
+      break;
+    }
+  }
+}
+
 } // namespace
 
-void write_results_hdf5(const std::string &path, const RunResults &r, const nlohmann::json &summary)
+void write_results_hdf5(const std::string &path, const RunResults &r,
+                        const AnalysisOptions &options, const nlohmann::json &summary)
 {
+  const FieldContext context{options, &r};
   AtomicOutput out(path);
   try {
     hdf5::Location file = hdf5::create_file(out.temporary_path());
@@ -52,25 +95,8 @@ void write_results_hdf5(const std::string &path, const RunResults &r, const nloh
       file.write_attribute("skip", summary["inputs"]["skip"].get<double>());
     if (!r.spectra.empty()) {
       const auto group = file.create_group("spectrum");
-      for (const auto &s : r.spectra) {
-        const auto g = group.create_group(s.name);
-        g.write("frequency", s.spectrum.frequency);
-        g.write("power", s.spectrum.power);
-        g.write("segment_alpha", s.fit.segment_alpha);
-        g.write("fit_frequency", s.fit.fit_frequency);
-        g.write("fit_power", s.fit.fit_power);
-        attributes_from_json(g, summary["spectrum"][s.name]);
-        if (s.lorentzian) {
-          const auto lg = g.create_group("lorentzian");
-          attributes_from_json(lg, summary["spectrum"][s.name]["lorentzian"]);
-        }
-        if (s.log_binned_fit) {
-          const auto lb = g.create_group("log_binned");
-          lb.write("fit_frequency", s.log_binned_fit->fit_frequency);
-          lb.write("fit_power", s.log_binned_fit->fit_power);
-          attributes_from_json(lb, summary["spectrum"][s.name]["log_binned"]);
-        }
-      }
+      for (const auto &s : r.spectra)
+        write_fields(group.create_group(s.name), field_values(spectrum_fields(), s, context));
     }
     if (r.switching) {
       const auto &w = *r.switching;

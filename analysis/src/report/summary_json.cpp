@@ -1,6 +1,8 @@
 // summary.json: the numbers of an analysis under stable keys (docs/analysis.md).
 #include "report/summary_json.hpp"
 
+#include "report/result_fields.hpp"
+
 #include "sandpile_git_commit.hpp"
 
 #include <sandpile/io/atomic_output.hpp>
@@ -29,57 +31,7 @@ nlohmann::json optional_number(const std::optional<double> &v)
 
 nlohmann::json spectrum_json(const SpectrumResult &r, const AnalysisOptions &options)
 {
-  const auto &s = r.spectrum;
-  nlohmann::json j;
-  j["alpha"] = number_or_null(r.fit.alpha);
-  j["alpha_stderr"] = number_or_null(r.fit.alpha_stderr);
-  j["alpha_segment_sd"] = number_or_null(r.fit.alpha_segment_sd);
-  j["segments_fitted"] = r.fit.segments_fitted;
-  j["fit_fmin"] = r.fit.f_min;
-  j["fit_fmax"] = r.fit.f_max;
-  j["n_fit_points"] = r.fit.points;
-  j["segments"] = s.segments;
-  j["samples_per_segment"] = s.samples_per_segment;
-  j["segment_length"] = s.segment_length;
-  j["sample_interval"] = s.sample_interval;
-  j["samples_used"] = s.samples_used;
-  j["hann_window"] = options.spectrum.hann_window;
-  j["remove_mean"] = options.spectrum.remove_mean;
-  const auto part = [](const std::optional<SpectrumFit> &f) {
-    if (!f) return nlohmann::json(nullptr);
-    return nlohmann::json{{"alpha", number_or_null(f->alpha)},
-                          {"alpha_stderr", number_or_null(f->alpha_stderr)},
-                          {"alpha_segment_sd", number_or_null(f->alpha_segment_sd)},
-                          {"segments_fitted", f->segments_fitted},
-                          {"fit_fmin", f->f_min},
-                          {"fit_fmax", f->f_max},
-                          {"n_fit_points", f->points}};
-  };
-  j["long_times"] = part(r.long_times_fit);
-  j["middle_times"] = part(r.middle_times_fit);
-  j["short_times"] = part(r.short_times_fit);
-  j["above_corner"] = part(r.above_corner_fit);
-  j["to_feed_frequency"] = part(r.to_feed_frequency_fit);
-  if (r.log_binned_fit) {
-    j["log_binned"] = {{"alpha", number_or_null(r.log_binned_fit->alpha)},
-                       {"alpha_stderr", number_or_null(r.log_binned_fit->alpha_stderr)},
-                       {"alpha_segment_sd", number_or_null(r.log_binned_fit->alpha_segment_sd)},
-                       {"n_fit_points", r.log_binned_fit->points},
-                       {"bins_per_decade", options.log_bins_per_decade}};
-  } else {
-    j["log_binned"] = nullptr;
-  }
-  if (r.lorentzian) {
-    const auto &l = *r.lorentzian;
-    j["lorentzian"] = {{"A", l.amplitude},
-                       {"f_c", l.corner_frequency},
-                       {"log_residual_rms", l.log_residual_rms},
-                       {"fit_fmin", l.f_min},
-                       {"fit_fmax", l.f_max},
-                       {"n_fit_points", l.points},
-                       {"f_c_at_search_edge", l.corner_at_range_edge}};
-  }
-  return j;
+  return fields_json(field_values(spectrum_fields(), r, FieldContext{options}));
 }
 
 nlohmann::json switching_json(const RunResults &r, const AnalysisOptions &options)

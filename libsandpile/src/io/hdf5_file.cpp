@@ -173,6 +173,29 @@ void Location::write(const std::string &name, const std::vector<std::int8_t> &va
   write_1d(*this, name, values, H5T_NATIVE_INT8, H5T_STD_I8LE, where(name));
 }
 
+void Location::write(const std::string &name, const std::vector<std::vector<double>> &rows) const
+{
+  const QuietErrors quiet;
+  const std::string at = where(name);
+  const std::size_t columns = rows.empty() ? 0 : rows.front().size();
+  std::vector<double> values;
+  values.reserve(rows.size() * columns);
+  for (const auto &row : rows) {
+    if (row.size() != columns) throw Hdf5Error(at + ": the rows of a 2-D dataset differ in length");
+    values.insert(values.end(), row.begin(), row.end());
+  }
+  const hsize_t dims[2] = {static_cast<hsize_t>(rows.size()), static_cast<hsize_t>(columns)};
+  Handle space(check(H5Screate_simple(2, dims, nullptr), at + ": H5Screate_simple failed"));
+  Handle dcpl = untimed(H5P_DATASET_CREATE, at);
+  Handle dset(check(H5Dcreate2(id(), name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT,
+                               dcpl.id(), H5P_DEFAULT),
+                    at + ": cannot create dataset"));
+  if (!values.empty())
+    check_status(
+        H5Dwrite(dset.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+        at + ": cannot write dataset");
+}
+
 void Location::write_compressed(const std::string &name, const std::vector<double> &values,
                                 StoredType type) const
 {

@@ -69,6 +69,8 @@ public:
   void write(const std::string &name, const std::vector<double> &values) const;
   void write(const std::string &name, const std::vector<long> &values) const;
   void write(const std::string &name, const std::vector<std::int8_t> &values) const;
+  // A 2-D dataset of doubles, one row per element (all of one length; throws Hdf5Error else).
+  void write(const std::string &name, const std::vector<std::vector<double>> &rows) const;
   // A chunked dataset with HDF5's shuffle and deflate (level 9) filters, stored as `type`.
   // The values must already be exact in that type (the caller rounds, and checks integers):
   // HDF5's own conversion would clamp an out-of-range integer without a word.
