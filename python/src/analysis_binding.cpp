@@ -163,7 +163,7 @@ py::dict spectrum(py::handle data, bool lorentzian, std::optional<double> dt,
   return d;
 }
 
-// switching_json's entries (and "conditional" with a top series) with the series behind them.
+// The switching statistics' fields (and "conditional" with a top series).
 py::dict switching(py::handle energy, py::handle top, const py::dict &options)
 {
   const AnalysisOptions o = analysis_options_from(options);
@@ -176,21 +176,8 @@ py::dict switching(py::handle energy, py::handle top, const py::dict &options)
     skipped.push_back(in.top_skipped);
   }
   const nlohmann::json summary = run_summary_json(r, o, inputs_json(files, skipped, o));
-  py::dict d = to_python(summary.at("switching"));
+  py::dict d = fields_dict(field_values(switching_fields(), *r.switching, FieldContext{o, &r}));
   d["conditional"] = to_python(summary.at("conditional"));
-  SwitchingResult &w = *r.switching;
-  d["time"] = array_from(std::move(w.time));
-  d["K"] = array_from(std::move(w.K));
-  d["K_filtered"] = array_from(std::move(w.K_filtered));
-  d["waiting_times"] = array_from(std::move(w.waiting_times));
-  d["waiting_times_unfiltered"] = array_from(std::move(w.waiting_times_raw));
-  py::dict density;
-  density["bin_lower"] = array_from(std::move(w.density.bin_lower));
-  density["bin_upper"] = array_from(std::move(w.density.bin_upper));
-  density["bin_centre"] = array_from(std::move(w.density.bin_centre));
-  density["density"] = array_from(std::move(w.density.density));
-  density["count"] = array_from(std::move(w.density.count));
-  d["density"] = density;
   return d;
 }
 

@@ -54,8 +54,9 @@ TEST(Docs, ResultFieldTablesAreTheDeclarations)
   }
   // a key that is declared is in the page (the comparison above, and so this, fails if the
   // page lacks a field or names one the declarations lack)
-  for (const auto &f : spectrum_fields())
-    EXPECT_NE(documented.find("| `" + std::string(f.info.key) + "` |"), std::string::npos);
+  for (const auto &r : result_field_tables())
+    for (const auto &f : r.fields)
+      EXPECT_NE(documented.find("| `" + std::string(f.key) + "` |"), std::string::npos) << f.key;
 }
 
 // The keys of a table, a part's as part.key.
@@ -76,9 +77,11 @@ TEST(ResultFields, ThePrintedSummaryNamesDeclaredKeysOnly)
   const auto printed = printed_keys(spectrum_printed());
   EXPECT_GE(printed.size(), 7u);
   for (const auto &k : printed) EXPECT_TRUE(keys.count(k)) << k;
+  keys.clear();
+  declared_keys(infos_of(switching_fields()), "", keys);
+  for (const auto &k : printed_keys(switching_printed())) EXPECT_TRUE(keys.count(k)) << k;
   // and a key that is not declared is refused, not printed as a blank
-  EXPECT_THROW(printed_line({{"", "{no_such_key:g}"}}, nlohmann::json::object()),
-               std::logic_error);
+  EXPECT_THROW(printed_line({{"", "{no_such_key:g}"}}, nlohmann::json::object()), std::logic_error);
 }
 
 TEST(ResultFields, KeysAreUniqueAndDescribed)
@@ -112,6 +115,34 @@ SpectrumResult walk_spectrum(const AnalysisOptions &o)
   SpectrumRequest request{"x_top", "walk", 1.0, 0, 2.0};
   request.lorentzian = true;
   return analyze_spectrum(x, request, o);
+}
+
+// The keys a result's summary object and its analysis.h5 group must hold, from its values:
+// summary.json the scalars and parts (not arrays, nor parts of arrays only), the group the
+// scalars and null parts as attributes, the arrays as datasets, the other parts as subgroups
+// (each checked the same way).
+void expect_rendered(const std::vector<FieldValue> &values, const nlohmann::json &j,
+                     const hdf5::Location &g, const std::string &where)
+{
+  std::set<std::string> json_keys, summary_keys, attributes, datasets;
+  for (const auto &[k, v] : j.items()) json_keys.insert(k);
+  for (const auto &v : values) {
+    if (v.omitted) continue;
+    const std::string key(v.info->key);
+    if (in_summary(*v.info)) summary_keys.insert(key);
+    if (v.info->kind == FieldKind::array)
+      datasets.insert(key);
+    else if (v.info->kind == FieldKind::scalar || (v.info->kind == FieldKind::part && !v.part))
+      attributes.insert(key);
+    else if (v.info->kind == FieldKind::part)
+      expect_rendered(*v.part, in_summary(*v.info) ? j.at(key) : nlohmann::json::object(),
+                      g.open_group(key), where + "." + key);
+  }
+  EXPECT_EQ(json_keys, summary_keys) << where;
+  const auto a = g.attribute_names();
+  const auto d = g.dataset_names();
+  EXPECT_EQ(std::set<std::string>(a.begin(), a.end()), attributes) << where;
+  EXPECT_EQ(std::set<std::string>(d.begin(), d.end()), datasets) << where;
 }
 
 // Every renderer holds every declared field of a real spectrum: summary.json the numbers and
@@ -163,9 +194,41 @@ TEST(ResultFields, SummaryAndHdf5HoldEveryDeclaredFieldOfASpectrum)
     for (const auto &[k, v] : j.at(key).items()) expected.insert(k);
     EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), expected) << key;
   }
+  expect_rendered(field_values(spectrum_fields(), s, FieldContext{o, &r}), j, g, "x_top");
   EXPECT_EQ(g.read_doubles("power"), s.spectrum.power);
   EXPECT_EQ(g.open_group("log_binned").read_doubles("fit_power"), s.log_binned_fit->fit_power);
   EXPECT_DOUBLE_EQ(std::stod(g.read_attribute("alpha")), s.fit.alpha);
+}
+
+// The same for every result of a committed archive's analysis (the workflow's options).
+TEST(ResultFields, SummaryAndHdf5HoldEveryDeclaredFieldOfAnArchivedRun)
+{
+  const std::string archive =
+      std::string(SANDPILE_TEST_REPO) + "/results/dem_truncate_continuous/T20_H20_s1_M4/archive";
+  AnalysisOptions o;
+  o.spectrum.segments = 4;
+  const RunInput in = load_run(archive + "/run.top.h5", archive + "/run.energy.h5", o);
+  const RunResults r = analyze_run(in, o);
+  ASSERT_TRUE(r.switching && r.switching->mle && r.switching->mle_bootstrap);
+  const nlohmann::json summary = run_summary_json(r, o, nlohmann::json::object());
+  const std::string dir = std::string(SANDPILE_TEST_TMPDIR) + "/result_fields";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/archived.h5";
+  write_results_hdf5(path, r, o, summary);
+  const hdf5::Location file = hdf5::open_file(path);
+  const FieldContext c{o, &r};
+  for (const auto &s : r.spectra)
+    expect_rendered(field_values(spectrum_fields(), s, c), summary.at("spectrum").at(s.name),
+                    file.open_group("spectrum").open_group(s.name), s.name);
+  expect_rendered(field_values(switching_fields(), *r.switching, c), summary.at("switching"),
+                  file.open_group("switching"), "switching");
+  EXPECT_EQ(summary.at("switching").at("D_mle").get<double>(), -r.switching->mle->exponent);
+  EXPECT_EQ(summary.at("switching").at("alpha_K").get<double>(), r.find("K")->fit.alpha);
+  // the printed lines are the summary's numbers
+  const std::string line = printed_line(switching_printed(), summary.at("switching"));
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "D_mle = %.3f", -r.switching->mle->exponent);
+  EXPECT_NE(line.find(expected), std::string::npos) << line;
 }
 
 } // namespace

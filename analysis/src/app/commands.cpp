@@ -250,23 +250,8 @@ void print_run_summary(const RunResults &r, const AnalysisOptions &o)
     j["name"] = s.name;
     std::fputs(printed_line(spectrum_printed(), j).c_str(), stdout);
   }
-  if (r.switching) {
-    const auto &w = *r.switching;
-    std::printf("switching   %zu waiting times, D_lsq = %.3f", w.waiting_times.size(),
-                w.density.D_lsq);
-    if (w.mle)
-      std::printf(", D_mle = %.3f +- %.3f (tau_min = %g, %zu in tail)", -w.mle->exponent,
-                  w.mle->exponent_stderr, w.mle->x_min, w.mle->n_tail);
-    if (w.mle_bootstrap)
-      std::printf(", KS p = %.3f (%zu sets)", w.mle_bootstrap->p_value, w.mle_bootstrap->sets);
-    if (w.likelihood_ratios)
-      std::printf("\n            LR power law vs exponential R = %+.2f (p = %.3g), vs log-normal "
-                  "R = %+.2f (p = %.3g)",
-                  w.likelihood_ratios->vs_exponential.R,
-                  w.likelihood_ratios->vs_exponential.p_value, w.likelihood_ratios->vs_lognormal.R,
-                  w.likelihood_ratios->vs_lognormal.p_value);
-    std::printf("\n");
-  }
+  if (r.switching)
+    std::fputs(printed_line(switching_printed(), switching_json(r, o)).c_str(), stdout);
   if (r.avalanches) print_avalanches(*r.avalanches);
   if (r.outflow) print_outflow(*r.outflow);
   std::fflush(stdout);

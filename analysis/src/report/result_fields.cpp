@@ -72,11 +72,9 @@ const FieldTable<SpectrumFit> &fit_part_fields()
        [](const SpectrumFit &f, const FieldContext &) { return finite(f.alpha); }},
       {{"alpha_stderr", FieldKind::scalar, none, "least-squares standard error of alpha"},
        [](const SpectrumFit &f, const FieldContext &) { return finite(f.alpha_stderr); }},
-      {{"alpha_segment_sd", FieldKind::scalar, none,
-        "SD of alpha over the single-segment spectra"},
+      {{"alpha_segment_sd", FieldKind::scalar, none, "SD of alpha over the single-segment spectra"},
        [](const SpectrumFit &f, const FieldContext &) { return finite(f.alpha_segment_sd); }},
-      {{"segments_fitted", FieldKind::scalar, none,
-        "segments with a finite single-segment alpha"},
+      {{"segments_fitted", FieldKind::scalar, none, "segments with a finite single-segment alpha"},
        [](const SpectrumFit &f, const FieldContext &) { return value(f.segments_fitted); }},
       {{"fit_fmin", FieldKind::scalar, frequency_unit, "low end of the fit range"},
        [](const SpectrumFit &f, const FieldContext &) { return value(f.f_min); }},
@@ -84,8 +82,9 @@ const FieldTable<SpectrumFit> &fit_part_fields()
        [](const SpectrumFit &f, const FieldContext &) { return value(f.f_max); }},
       {{"n_fit_points", FieldKind::scalar, none, "frequencies in the fit"},
        [](const SpectrumFit &f, const FieldContext &) { return value(f.points); }},
-      {{"segment_alpha", FieldKind::array, none, "alpha of each single-segment spectrum (NaN: "
-                                                 "no fit)"},
+      {{"segment_alpha", FieldKind::array, none,
+        "alpha of each single-segment spectrum (NaN: "
+        "no fit)"},
        [](const SpectrumFit &f, const FieldContext &) { return array(f.segment_alpha); }},
       {{"fit_frequency", FieldKind::array, frequency_unit, "the frequencies fitted"},
        [](const SpectrumFit &f, const FieldContext &) { return array(f.fit_frequency); }},
@@ -102,8 +101,7 @@ const FieldTable<SpectrumFit> &log_binned_fields()
        [](const SpectrumFit &f, const FieldContext &) { return finite(f.alpha); }},
       {{"alpha_stderr", FieldKind::scalar, none, "least-squares standard error of alpha"},
        [](const SpectrumFit &f, const FieldContext &) { return finite(f.alpha_stderr); }},
-      {{"alpha_segment_sd", FieldKind::scalar, none,
-        "SD of alpha over the single-segment spectra"},
+      {{"alpha_segment_sd", FieldKind::scalar, none, "SD of alpha over the single-segment spectra"},
        [](const SpectrumFit &f, const FieldContext &) { return finite(f.alpha_segment_sd); }},
       {{"n_fit_points", FieldKind::scalar, none, "bins in the fit"},
        [](const SpectrumFit &f, const FieldContext &) { return value(f.points); }},
@@ -136,9 +134,7 @@ const FieldTable<LorentzianFit> &lorentzian_fields()
        [](const LorentzianFit &l, const FieldContext &) { return value(l.points); }},
       {{"f_c_at_search_edge", FieldKind::scalar, none,
         "true if f_c ended at the edge of its search (no corner in range)"},
-       [](const LorentzianFit &l, const FieldContext &) {
-         return value(l.corner_at_range_edge);
-       }},
+       [](const LorentzianFit &l, const FieldContext &) { return value(l.corner_at_range_edge); }},
   };
   return t;
 }
@@ -172,13 +168,11 @@ const FieldTable<SpectrumResult> &spectrum_fields()
        [](const SpectrumResult &r, const FieldContext &) { return finite(r.fit.alpha); }},
       {{"alpha_stderr", FieldKind::scalar, none, "least-squares standard error of alpha"},
        [](const SpectrumResult &r, const FieldContext &) { return finite(r.fit.alpha_stderr); }},
-      {{"alpha_segment_sd", FieldKind::scalar, none,
-        "SD of alpha over the single-segment spectra"},
+      {{"alpha_segment_sd", FieldKind::scalar, none, "SD of alpha over the single-segment spectra"},
        [](const SpectrumResult &r, const FieldContext &) {
          return finite(r.fit.alpha_segment_sd);
        }},
-      {{"segments_fitted", FieldKind::scalar, none,
-        "segments with a finite single-segment alpha"},
+      {{"segments_fitted", FieldKind::scalar, none, "segments with a finite single-segment alpha"},
        [](const SpectrumResult &r, const FieldContext &) { return value(r.fit.segments_fitted); }},
       {{"fit_fmin", FieldKind::scalar, frequency_unit, "low end of the fit range (f_min)"},
        [](const SpectrumResult &r, const FieldContext &) { return value(r.fit.f_min); }},
@@ -220,8 +214,9 @@ const FieldTable<SpectrumResult> &spectrum_fields()
        [](const SpectrumResult &r, const FieldContext &) {
          return array(r.spectrum.segment_power);
        }},
-      {{"segment_alpha", FieldKind::array, none, "alpha of each single-segment spectrum (NaN: "
-                                                 "no fit)"},
+      {{"segment_alpha", FieldKind::array, none,
+        "alpha of each single-segment spectrum (NaN: "
+        "no fit)"},
        [](const SpectrumResult &r, const FieldContext &) { return array(r.fit.segment_alpha); }},
       {{"fit_frequency", FieldKind::array, frequency_unit, "the frequencies fitted"},
        [](const SpectrumResult &r, const FieldContext &) { return array(r.fit.fit_frequency); }},
@@ -229,9 +224,11 @@ const FieldTable<SpectrumResult> &spectrum_fields()
        [](const SpectrumResult &r, const FieldContext &) { return array(r.fit.fit_power); }},
       {{"long_times", FieldKind::part, none,
         "alpha over f_min..--long-times-fmax (null: fewer than 3 frequencies)", fit_part_infos},
-       [](const SpectrumResult &r, const FieldContext &c) { return fit_part(r.long_times_fit, c); }},
-      {{"middle_times", FieldKind::part, none,
-        "alpha over --long-times-fmax..--short-times-fmin", fit_part_infos},
+       [](const SpectrumResult &r, const FieldContext &c) {
+         return fit_part(r.long_times_fit, c);
+       }},
+      {{"middle_times", FieldKind::part, none, "alpha over --long-times-fmax..--short-times-fmin",
+        fit_part_infos},
        [](const SpectrumResult &r, const FieldContext &c) {
          return fit_part(r.middle_times_fit, c);
        }},
@@ -280,7 +277,226 @@ const PrintedLine &spectrum_printed()
   return line;
 }
 
+// --- switching -------------------------------------------------------------------------------
+
+namespace {
+
+const FieldTable<WaitingTimeDensity> &density_fields()
+{
+  static const FieldTable<WaitingTimeDensity> t = {
+      {{"bin_lower", FieldKind::array, time_unit, "lower edge of each bin of tau'"},
+       [](const WaitingTimeDensity &d, const FieldContext &) { return array(d.bin_lower); }},
+      {{"bin_upper", FieldKind::array, time_unit, "upper edge"},
+       [](const WaitingTimeDensity &d, const FieldContext &) { return array(d.bin_upper); }},
+      {{"bin_centre", FieldKind::array, time_unit, "geometric mean of the edges"},
+       [](const WaitingTimeDensity &d, const FieldContext &) { return array(d.bin_centre); }},
+      {{"density", FieldKind::array, "1/t.u.", "p(tau') = count / (n width)"},
+       [](const WaitingTimeDensity &d, const FieldContext &) { return array(d.density); }},
+      {{"count", FieldKind::array, none, "waiting times in the bin"},
+       [](const WaitingTimeDensity &d, const FieldContext &) { return array(d.count); }},
+  };
+  return t;
+}
+
+const std::vector<FieldInfo> &density_infos()
+{
+  static const std::vector<FieldInfo> v = infos_of(density_fields());
+  return v;
+}
+
+// A number of the MLE power law, null without one.
+template <class Get> FieldValue of_mle(const SwitchingResult &w, Get get)
+{
+  return w.mle ? value(get(*w.mle)) : value(nullptr);
+}
+
+// A number of the likelihood ratios, null without them (and where not finite).
+template <class Get> FieldValue of_ratios(const SwitchingResult &w, Get get)
+{
+  return w.likelihood_ratios ? finite(get(*w.likelihood_ratios)) : value(nullptr);
+}
+
+// alpha (or its error) of one of the run's spectra, NaN-null where the run has no such spectrum.
+double spectrum_alpha(const FieldContext &c, const char *name)
+{
+  const SpectrumResult *s = c.run ? c.run->find(name) : nullptr;
+  return s ? s->fit.alpha : std::nan("");
+}
+
+FieldValue spectrum_alpha_stderr(const FieldContext &c, const char *name)
+{
+  const SpectrumResult *s = c.run ? c.run->find(name) : nullptr;
+  return s ? finite(s->fit.alpha_stderr) : value(nullptr);
+}
+
+double D_mle(const SwitchingResult &w)
+{
+  return w.mle ? -w.mle->exponent : std::nan("");
+}
+
+} // namespace
+
+const FieldTable<SwitchingResult> &switching_fields()
+{
+  using W = SwitchingResult;
+  using C = FieldContext;
+  static const FieldTable<W> t = {
+      {{"median_filter_width", FieldKind::scalar, time_unit, "W, the median filter's width"},
+       [](const W &w, const C &) { return value(w.median_width); }},
+      {{"median_filter_samples", FieldKind::scalar, none, "w = round(W/dt), in samples"},
+       [](const W &w, const C &) { return value(w.median_width_samples); }},
+      {{"n_waiting_times", FieldKind::scalar, none, "complete waiting times of the filtered K"},
+       [](const W &w, const C &) { return value(w.waiting_times.size()); }},
+      {{"n_waiting_times_unfiltered", FieldKind::scalar, none, "complete waiting times of K"},
+       [](const W &w, const C &) { return value(w.waiting_times_raw.size()); }},
+      {{"fraction_K_minus", FieldKind::scalar, none, "fraction of samples with K = -1"},
+       [](const W &w, const C &) { return value(w.fraction_K_minus); }},
+      {{"D_lsq", FieldKind::scalar, none, "least-squares slope of log p(tau') on the log bins"},
+       [](const W &w, const C &) { return finite(w.density.D_lsq); }},
+      {{"D_lsq_stderr", FieldKind::scalar, none, "its standard error"},
+       [](const W &w, const C &) { return finite(w.density.D_lsq_stderr); }},
+      {{"D_lsq_bins", FieldKind::scalar, none, "bins fitted"},
+       [](const W &w, const C &) { return value(w.density.fit_bins); }},
+      {{"D_lsq_tau_min", FieldKind::scalar, time_unit, "bins with centre >= this are fitted"},
+       [](const W &w, const C &) { return value(w.d_lsq_tau_min); }},
+      {{"density_bins_per_decade", FieldKind::scalar, none, "B of p(tau')"},
+       [](const W &, const C &c) { return value(c.options.density_bins_per_decade); }},
+      {{"D_mle", FieldKind::scalar, none,
+        "maximum-likelihood D = -a of p ~ tau^-a (null if < 10 waiting times)"},
+       [](const W &w, const C &) {
+         return of_mle(w, [](const PowerLawMle &m) { return -m.exponent; });
+       }},
+      {{"D_mle_stderr", FieldKind::scalar, none, "its error (a - 1)/sqrt(n_tail)"},
+       [](const W &w, const C &) {
+         return of_mle(w, [](const PowerLawMle &m) { return m.exponent_stderr; });
+       }},
+      {{"tau_min_mle", FieldKind::scalar, time_unit, "x_min chosen by the KS scan"},
+       [](const W &w, const C &) {
+         return of_mle(w, [](const PowerLawMle &m) { return m.x_min; });
+       }},
+      {{"ks_distance", FieldKind::scalar, none, "its Kolmogorov-Smirnov distance"},
+       [](const W &w, const C &) {
+         return of_mle(w, [](const PowerLawMle &m) { return m.ks_distance; });
+       }},
+      {{"n_tail_mle", FieldKind::scalar, none, "waiting times >= tau_min_mle"},
+       [](const W &w, const C &) {
+         return of_mle(w, [](const PowerLawMle &m) { return m.n_tail; });
+       }},
+      {{"D_mle_ks_p_value", FieldKind::scalar, none,
+        "bootstrap p-value of ks_distance (null without an MLE or with --bootstrap 0)"},
+       [](const W &w, const C &) {
+         return w.mle_bootstrap ? finite(w.mle_bootstrap->p_value) : value(nullptr);
+       }},
+      {{"D_mle_bootstrap_sets", FieldKind::scalar, none, "synthetic sets fitted (0: no bootstrap)"},
+       [](const W &w, const C &) {
+         return value(w.mle_bootstrap ? w.mle_bootstrap->sets : std::size_t{0});
+       }},
+      {{"D_mle_bootstrap_seed", FieldKind::scalar, none, "--bootstrap-seed"},
+       [](const W &, const C &c) { return value(c.options.mle_bootstrap.seed); }},
+      {{"lr_exponential_R", FieldKind::scalar, none,
+        "Vuong's normalised log-likelihood ratio, power law against an exponential tail (R > 0: "
+        "power law better)"},
+       [](const W &w, const C &) {
+         return of_ratios(w, [](const TailLikelihoodRatios &l) { return l.vs_exponential.R; });
+       }},
+      {{"lr_exponential_p", FieldKind::scalar, none, "its two-sided p"},
+       [](const W &w, const C &) {
+         return of_ratios(w,
+                          [](const TailLikelihoodRatios &l) { return l.vs_exponential.p_value; });
+       }},
+      {{"lr_exponential_rate", FieldKind::scalar, "1/t.u.",
+        "lambda of the fitted exponential tail"},
+       [](const W &w, const C &) {
+         return of_ratios(w, [](const TailLikelihoodRatios &l) { return l.exponential.rate; });
+       }},
+      {{"lr_lognormal_R", FieldKind::scalar, none,
+        "the same against a log-normal tail (R <= 0 always)"},
+       [](const W &w, const C &) {
+         return of_ratios(w, [](const TailLikelihoodRatios &l) { return l.vs_lognormal.R; });
+       }},
+      {{"lr_lognormal_p", FieldKind::scalar, none, "its two-sided p"},
+       [](const W &w, const C &) {
+         return of_ratios(w, [](const TailLikelihoodRatios &l) { return l.vs_lognormal.p_value; });
+       }},
+      {{"lr_lognormal_mu", FieldKind::scalar, none,
+        "mu of the fitted log-normal of ln tau' (null in the power-law limit)"},
+       [](const W &w, const C &) {
+         return of_ratios(w, [](const TailLikelihoodRatios &l) { return l.lognormal.mu; });
+       }},
+      {{"lr_lognormal_sigma", FieldKind::scalar, none, "its sigma"},
+       [](const W &w, const C &) {
+         return of_ratios(w, [](const TailLikelihoodRatios &l) { return l.lognormal.sigma; });
+       }},
+      {{"lr_lognormal_power_law_limit", FieldKind::scalar, none,
+        "true if the log-normal likelihood has no finite maximum (R = 0, p = 1)"},
+       [](const W &w, const C &) {
+         return w.likelihood_ratios ? value(w.likelihood_ratios->lognormal.power_law_limit)
+                                    : value(nullptr);
+       }},
+      {{"alpha_K", FieldKind::scalar, none, "alpha of K(t) (spectrum.K.alpha)"},
+       [](const W &, const C &c) { return finite(spectrum_alpha(c, "K")); }},
+      {{"alpha_K_stderr", FieldKind::scalar, none, "its standard error"},
+       [](const W &, const C &c) { return spectrum_alpha_stderr(c, "K"); }},
+      {{"alpha_K_filtered", FieldKind::scalar, none, "alpha of the filtered K(t)"},
+       [](const W &, const C &c) { return finite(spectrum_alpha(c, "K_filtered")); }},
+      {{"alpha_K_filtered_stderr", FieldKind::scalar, none, "its standard error"},
+       [](const W &, const C &c) { return spectrum_alpha_stderr(c, "K_filtered"); }},
+      {{"alpha_plus_D", FieldKind::scalar, none, "alpha_K + D_mle (the paper's check: -3)"},
+       [](const W &w, const C &c) { return finite(spectrum_alpha(c, "K") + D_mle(w)); }},
+      {{"alpha_K_filtered_plus_D", FieldKind::scalar, none, "alpha_K_filtered + D_mle"},
+       [](const W &w, const C &c) { return finite(spectrum_alpha(c, "K_filtered") + D_mle(w)); }},
+      {{"alpha_plus_D_lsq", FieldKind::scalar, none, "alpha_K + D_lsq"},
+       [](const W &w, const C &c) { return finite(spectrum_alpha(c, "K") + w.density.D_lsq); }},
+      {{"time", FieldKind::array, time_unit, "the energy series' time"},
+       [](const W &w, const C &) { return array(w.time); }},
+      {{"K", FieldKind::array, none, "K(t) = +1 if K_l < K_r, else -1 (int8)"},
+       [](const W &w, const C &) { return array(w.K); }},
+      {{"K_filtered", FieldKind::array, none, "K(t) median-filtered (int8)"},
+       [](const W &w, const C &) { return array(w.K_filtered); }},
+      {{"waiting_times", FieldKind::array, time_unit, "the complete waiting times of K_filtered"},
+       [](const W &w, const C &) { return array(w.waiting_times); }},
+      {{"waiting_times_unfiltered", FieldKind::array, time_unit, "those of K"},
+       [](const W &w, const C &) { return array(w.waiting_times_raw); }},
+      {{"bootstrap_ks_distance", FieldKind::array, none,
+        "the KS distances of the bootstrap's synthetic sets (left out without a bootstrap)"},
+       [](const W &w, const C &) {
+         FieldValue v =
+             array(w.mle_bootstrap ? w.mle_bootstrap->ks_distances : std::vector<double>());
+         v.omitted = !w.mle_bootstrap;
+         return v;
+       }},
+      {{"density", FieldKind::part, none,
+        "p(tau') on log bins, of the filtered waiting times (arrays only: not in summary.json)",
+        density_infos},
+       [](const W &w, const C &c) { return part(density_fields(), &w.density, c); }},
+  };
+  return t;
+}
+
+const PrintedLine &switching_printed()
+{
+  static const PrintedLine line = {
+      {"", "switching   {n_waiting_times:zu} waiting times, D_lsq = {D_lsq:.3f}"},
+      {"D_mle", ", D_mle = {D_mle:.3f} +- {D_mle_stderr:.3f} (tau_min = {tau_min_mle:g}, "
+                "{n_tail_mle:zu} in tail)"},
+      {"D_mle_ks_p_value", ", KS p = {D_mle_ks_p_value:.3f} ({D_mle_bootstrap_sets:zu} sets)"},
+      {"lr_exponential_R", "\n            LR power law vs exponential R = {lr_exponential_R:+.2f} "
+                           "(p = {lr_exponential_p:.3g}), vs log-normal R = "
+                           "{lr_lognormal_R:+.2f} (p = {lr_lognormal_p:.3g})"},
+  };
+  return line;
+}
+
 // --- rendering -------------------------------------------------------------------------------
+
+bool in_summary(const FieldInfo &f)
+{
+  if (f.kind == FieldKind::array) return false;
+  if (!f.fields) return true;
+  for (const auto &sub : f.fields())
+    if (in_summary(sub)) return true;
+  return false; // a part of arrays only
+}
 
 nlohmann::json field_json(const FieldValue &v)
 {
@@ -304,7 +520,7 @@ nlohmann::json fields_json(const std::vector<FieldValue> &values)
 {
   nlohmann::json j = nlohmann::json::object();
   for (const auto &v : values)
-    if (v.info->kind != FieldKind::array && !v.omitted) j[std::string(v.info->key)] = field_json(v);
+    if (in_summary(*v.info) && !v.omitted) j[std::string(v.info->key)] = field_json(v);
   return j;
 }
 
@@ -404,8 +620,10 @@ std::vector<std::string> printed_keys(const PrintedLine &line)
 std::vector<ResultFields> result_field_tables()
 {
   static const std::vector<FieldInfo> spectrum = infos_of(spectrum_fields());
-  return {{"spectrum.<name>", "a spectrum (x_top or the --column, K_l, K_r, K, K_filtered)",
-           spectrum}};
+  static const std::vector<FieldInfo> switching = infos_of(switching_fields());
+  return {
+      {"spectrum.<name>", "a spectrum (x_top or the --column, K_l, K_r, K, K_filtered)", spectrum},
+      {"switching", "the switching statistics of K(t)", switching}};
 }
 
 namespace {
@@ -431,8 +649,8 @@ void markdown_rows(std::string &out, const std::vector<FieldInfo> &fields,
     for (const auto &[l, name] : listed)
       if (l == sub) same_as = name;
     if (sub && !same_as.empty()) meaning += "; fields as `" + same_as + "`";
-    out += "| `" + key + "` | " + kind_name(f.kind) + " | " + cell(f.unit) + " | " + meaning +
-           " |\n";
+    out +=
+        "| `" + key + "` | " + kind_name(f.kind) + " | " + cell(f.unit) + " | " + meaning + " |\n";
     if (sub && same_as.empty()) {
       listed.emplace_back(sub, key);
       markdown_rows(out, *sub, key + ".", listed);

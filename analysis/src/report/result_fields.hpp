@@ -32,7 +32,7 @@ enum class FieldKind {
 const char *kind_name(FieldKind k);
 
 struct FieldInfo {
-  std::string_view key;     // the name in every output
+  std::string_view key; // the name in every output
   FieldKind kind;
   std::string_view unit;    // "" for a pure number (an exponent, a count, a flag)
   std::string_view meaning; // one line
@@ -47,10 +47,10 @@ using FieldArray = std::variant<std::vector<double>, std::vector<long>, std::vec
 // The value of one field of one result.
 struct FieldValue {
   const FieldInfo *info = nullptr;
-  nlohmann::json scalar;                        // scalar: a number, a bool or null
-  FieldArray array;                             // array
-  std::optional<std::vector<FieldValue>> part;  // part: its fields' values; nullopt: null
-  std::vector<std::vector<FieldValue>> rows;    // rows: each row's fields' values
+  nlohmann::json scalar;                       // scalar: a number, a bool or null
+  FieldArray array;                            // array
+  std::optional<std::vector<FieldValue>> part; // part: its fields' values; nullopt: null
+  std::vector<std::vector<FieldValue>> rows;   // rows: each row's fields' values
   bool omitted = false; // left out of the summary (not null): a part that was not asked for
 };
 
@@ -70,6 +70,8 @@ template <class R> using FieldTable = std::vector<Field<R>>;
 
 // The declarations (result_fields.cpp).
 const FieldTable<SpectrumResult> &spectrum_fields();
+// The switching statistics; alpha_K and the sums with it read the run's spectra (context.run).
+const FieldTable<SwitchingResult> &switching_fields();
 
 // The declarations without their accessors, for the documentation: the top-level results in the
 // order docs/analysis.md lists them, each with the title of its table.
@@ -95,6 +97,7 @@ struct PrintedPiece {
 using PrintedLine = std::vector<PrintedPiece>;
 // A spectrum's line; the key "name" is the spectrum's name.
 const PrintedLine &spectrum_printed();
+const PrintedLine &switching_printed();
 // The line rendered from a result's summary object (fields_json), with a newline; throws
 // std::logic_error if the line names a key the object lacks.
 std::string printed_line(const PrintedLine &line, const nlohmann::json &fields);
@@ -124,6 +127,8 @@ template <class R> std::vector<FieldInfo> infos_of(const FieldTable<R> &t)
 
 // The renderers (result_fields.cpp): summary.json's object of a result. Arrays are left out.
 nlohmann::json fields_json(const std::vector<FieldValue> &values);
+// Whether summary.json holds a field: not an array, nor a part of arrays only.
+bool in_summary(const FieldInfo &f);
 // One value: the summary's value of a scalar, part or rows field (null for an array).
 nlohmann::json field_json(const FieldValue &v);
 
@@ -137,8 +142,7 @@ FieldValue finite(const std::optional<double> &v);
 FieldValue value(nlohmann::json v);
 FieldValue array(FieldArray a);
 // A part from another table: null where `sub` is null.
-template <class S>
-FieldValue part(const FieldTable<S> &t, const S *sub, const FieldContext &c)
+template <class S> FieldValue part(const FieldTable<S> &t, const S *sub, const FieldContext &c)
 {
   FieldValue v;
   if (sub) v.part = field_values(t, *sub, c);

@@ -49,6 +49,7 @@ void write_attribute(const hdf5::Location &loc, const std::string &key, const nl
 void write_fields(const hdf5::Location &loc, const std::vector<FieldValue> &values)
 {
   for (const auto &v : values) {
+    if (v.omitted) continue;
     const std::string key(v.info->key);
     switch (v.info->kind) {
     case FieldKind::scalar:
@@ -58,7 +59,6 @@ void write_fields(const hdf5::Location &loc, const std::vector<FieldValue> &valu
       std::visit([&](const auto &a) { loc.write(key, a); }, v.array);
       break;
     case FieldKind::part:
-      if (v.omitted) break;
       if (v.part)
         write_fields(loc.create_group(key), *v.part);
       else
@@ -98,23 +98,9 @@ void write_results_hdf5(const std::string &path, const RunResults &r,
       for (const auto &s : r.spectra)
         write_fields(group.create_group(s.name), field_values(spectrum_fields(), s, context));
     }
-    if (r.switching) {
-      const auto &w = *r.switching;
-      const auto g = file.create_group("switching");
-      g.write("time", w.time);
-      g.write("K", w.K); // int8, +-1
-      g.write("K_filtered", w.K_filtered);
-      g.write("waiting_times", w.waiting_times);
-      g.write("waiting_times_unfiltered", w.waiting_times_raw);
-      if (w.mle_bootstrap) g.write("bootstrap_ks_distance", w.mle_bootstrap->ks_distances);
-      const auto d = g.create_group("density");
-      d.write("bin_lower", w.density.bin_lower);
-      d.write("bin_upper", w.density.bin_upper);
-      d.write("bin_centre", w.density.bin_centre);
-      d.write("density", w.density.density);
-      d.write("count", w.density.count);
-      attributes_from_json(g, summary["switching"]);
-    }
+    if (r.switching)
+      write_fields(file.create_group("switching"),
+                   field_values(switching_fields(), *r.switching, context));
     if (r.avalanches) {
       const auto &a = *r.avalanches;
       const auto g = file.create_group("avalanches");

@@ -36,64 +36,7 @@ nlohmann::json spectrum_json(const SpectrumResult &r, const AnalysisOptions &opt
 
 nlohmann::json switching_json(const RunResults &r, const AnalysisOptions &options)
 {
-  const SwitchingResult &w = *r.switching;
-  nlohmann::json j;
-  j["median_filter_width"] = w.median_width;
-  j["median_filter_samples"] = w.median_width_samples;
-  j["n_waiting_times"] = w.waiting_times.size();
-  j["n_waiting_times_unfiltered"] = w.waiting_times_raw.size();
-  j["fraction_K_minus"] = w.fraction_K_minus;
-  j["D_lsq"] = number_or_null(w.density.D_lsq);
-  j["D_lsq_stderr"] = number_or_null(w.density.D_lsq_stderr);
-  j["D_lsq_bins"] = w.density.fit_bins;
-  j["D_lsq_tau_min"] = w.d_lsq_tau_min;
-  j["density_bins_per_decade"] = options.density_bins_per_decade;
-  if (w.mle) {
-    j["D_mle"] = -w.mle->exponent;
-    j["D_mle_stderr"] = w.mle->exponent_stderr;
-    j["tau_min_mle"] = w.mle->x_min;
-    j["ks_distance"] = w.mle->ks_distance;
-    j["n_tail_mle"] = w.mle->n_tail;
-  } else {
-    for (const char *k : {"D_mle", "D_mle_stderr", "tau_min_mle", "ks_distance", "n_tail_mle"})
-      j[k] = nullptr;
-  }
-  // Goodness of fit of the MLE power law (null without an MLE or with --bootstrap 0).
-  j["D_mle_ks_p_value"] =
-      w.mle_bootstrap ? number_or_null(w.mle_bootstrap->p_value) : nlohmann::json(nullptr);
-  j["D_mle_bootstrap_sets"] = w.mle_bootstrap ? w.mle_bootstrap->sets : 0;
-  j["D_mle_bootstrap_seed"] = options.mle_bootstrap.seed;
-  // Likelihood ratios of the power-law tail against exponential and log-normal tails.
-  if (w.likelihood_ratios) {
-    const auto &lr = *w.likelihood_ratios;
-    j["lr_exponential_R"] = number_or_null(lr.vs_exponential.R);
-    j["lr_exponential_p"] = number_or_null(lr.vs_exponential.p_value);
-    j["lr_exponential_rate"] = number_or_null(lr.exponential.rate);
-    j["lr_lognormal_R"] = number_or_null(lr.vs_lognormal.R);
-    j["lr_lognormal_p"] = number_or_null(lr.vs_lognormal.p_value);
-    j["lr_lognormal_mu"] = number_or_null(lr.lognormal.mu);
-    j["lr_lognormal_sigma"] = number_or_null(lr.lognormal.sigma);
-    j["lr_lognormal_power_law_limit"] = lr.lognormal.power_law_limit;
-  } else {
-    for (const char *k : {"lr_exponential_R", "lr_exponential_p", "lr_exponential_rate",
-                          "lr_lognormal_R", "lr_lognormal_p", "lr_lognormal_mu",
-                          "lr_lognormal_sigma", "lr_lognormal_power_law_limit"})
-      j[k] = nullptr;
-  }
-  const SpectrumResult *k = r.find("K");
-  const SpectrumResult *kf = r.find("K_filtered");
-  const double alpha_K = k ? k->fit.alpha : std::nan("");
-  const double alpha_Kf = kf ? kf->fit.alpha : std::nan("");
-  j["alpha_K"] = number_or_null(alpha_K);
-  j["alpha_K_stderr"] = k ? number_or_null(k->fit.alpha_stderr) : nlohmann::json(nullptr);
-  j["alpha_K_filtered"] = number_or_null(alpha_Kf);
-  j["alpha_K_filtered_stderr"] =
-      kf ? number_or_null(kf->fit.alpha_stderr) : nlohmann::json(nullptr);
-  const double D = w.mle ? -w.mle->exponent : std::nan("");
-  j["alpha_plus_D"] = number_or_null(alpha_K + D);
-  j["alpha_K_filtered_plus_D"] = number_or_null(alpha_Kf + D);
-  j["alpha_plus_D_lsq"] = number_or_null(alpha_K + w.density.D_lsq);
-  return j;
+  return fields_json(field_values(switching_fields(), *r.switching, FieldContext{options, &r}));
 }
 
 nlohmann::json duration_json(const DurationStatistics &d)
