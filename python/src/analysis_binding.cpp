@@ -167,17 +167,13 @@ py::dict spectrum(py::handle data, bool lorentzian, std::optional<double> dt,
 py::dict switching(py::handle energy, py::handle top, const py::dict &options)
 {
   const AnalysisOptions o = analysis_options_from(options);
-  RunInput in = run_input(top, energy, o);
-  RunResults r = computed([&] { return analyze_run(in, o); });
-  std::vector<std::pair<std::string, std::string>> files = {{"energy", name_of(in.energy)}};
-  std::vector<std::size_t> skipped = {in.energy_skipped};
-  if (!top.is_none()) {
-    files.emplace_back("top", name_of(in.top));
-    skipped.push_back(in.top_skipped);
-  }
-  const nlohmann::json summary = run_summary_json(r, o, inputs_json(files, skipped, o));
+  const RunInput in = run_input(top, energy, o);
+  const RunResults r = computed([&] { return analyze_run(in, o); });
   py::dict d = fields_dict(field_values(switching_fields(), *r.switching, FieldContext{o, &r}));
-  d["conditional"] = to_python(summary.at("conditional"));
+  d["conditional"] = r.conditional
+                         ? py::object(fields_dict(field_values(conditional_fields(), *r.conditional,
+                                                               FieldContext{o, &r})))
+                         : py::object(py::none());
   return d;
 }
 

@@ -257,7 +257,7 @@ TEST(Cli, AllWritesJsonHdf5AndPlots)
   H5Gclose(g);
   for (const char *path :
        {"/switching/K", "/switching/waiting_times", "/switching/density/density",
-        "/conditional/probability", "/spectrum/K_l/frequency", "/switching/bootstrap_ks_distance"})
+        "/conditional/bins/P", "/spectrum/K_l/frequency", "/switching/bootstrap_ks_distance"})
     EXPECT_GT(H5Lexists(f, path, H5P_DEFAULT), 0) << path;
   EXPECT_GT(H5Aexists(f, "seed"), 0);
   EXPECT_GT(H5Aexists(f, "skip"), 0);

@@ -124,7 +124,7 @@ SpectrumResult walk_spectrum(const AnalysisOptions &o)
 void expect_rendered(const std::vector<FieldValue> &values, const nlohmann::json &j,
                      const hdf5::Location &g, const std::string &where)
 {
-  std::set<std::string> json_keys, summary_keys, attributes, datasets;
+  std::set<std::string> json_keys, summary_keys, attributes, datasets, subgroups;
   for (const auto &[k, v] : j.items()) json_keys.insert(k);
   for (const auto &v : values) {
     if (v.omitted) continue;
@@ -134,6 +134,8 @@ void expect_rendered(const std::vector<FieldValue> &values, const nlohmann::json
       datasets.insert(key);
     else if (v.info->kind == FieldKind::scalar || (v.info->kind == FieldKind::part && !v.part))
       attributes.insert(key);
+    else if (v.info->kind == FieldKind::rows)
+      subgroups.insert(key);
     else if (v.info->kind == FieldKind::part)
       expect_rendered(*v.part, in_summary(*v.info) ? j.at(key) : nlohmann::json::object(),
                       g.open_group(key), where + "." + key);
@@ -143,6 +145,14 @@ void expect_rendered(const std::vector<FieldValue> &values, const nlohmann::json
   const auto d = g.dataset_names();
   EXPECT_EQ(std::set<std::string>(a.begin(), a.end()), attributes) << where;
   EXPECT_EQ(std::set<std::string>(d.begin(), d.end()), datasets) << where;
+  for (const auto &key : subgroups) { // rows: a column per field of the rows
+    const auto columns = g.open_group(key).dataset_names();
+    std::set<std::string> expected;
+    for (const auto &v : values)
+      if (v.info->key == key)
+        for (const auto &f : v.info->fields()) expected.insert(std::string(f.key));
+    EXPECT_EQ(std::set<std::string>(columns.begin(), columns.end()), expected) << where << key;
+  }
 }
 
 // Every renderer holds every declared field of a real spectrum: summary.json the numbers and
@@ -222,6 +232,16 @@ TEST(ResultFields, SummaryAndHdf5HoldEveryDeclaredFieldOfAnArchivedRun)
                     file.open_group("spectrum").open_group(s.name), s.name);
   expect_rendered(field_values(switching_fields(), *r.switching, c), summary.at("switching"),
                   file.open_group("switching"), "switching");
+  ASSERT_TRUE(r.conditional);
+  expect_rendered(field_values(conditional_fields(), *r.conditional, c), summary.at("conditional"),
+                  file.open_group("conditional"), "conditional");
+  // the rows: a list of objects in summary.json, a group of columns in analysis.h5
+  const hdf5::Location bins = file.open_group("conditional").open_group("bins");
+  EXPECT_EQ(bins.read_doubles("P"), r.conditional->probability);
+  EXPECT_EQ(bins.read_doubles("x_top"), r.conditional->bin_centre);
+  ASSERT_EQ(summary.at("conditional").at("bins").size(), r.conditional->count.size());
+  EXPECT_EQ(summary.at("conditional").at("bins").at(3).at("count").get<long>(),
+            r.conditional->count[3]);
   EXPECT_EQ(summary.at("switching").at("D_mle").get<double>(), -r.switching->mle->exponent);
   EXPECT_EQ(summary.at("switching").at("alpha_K").get<double>(), r.find("K")->fit.alpha);
   // the printed lines are the summary's numbers

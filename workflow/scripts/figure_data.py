@@ -110,10 +110,9 @@ def main(argv):
                       [d["bin_centre"][()], d["bin_lower"][()], d["bin_upper"][()],
                        d["count"][()], d["density"][()]])
         if "conditional" in h5:
-            c = h5["conditional"]
+            c = h5["conditional"]["bins"]
             write_tsv(os.path.join(out, "conditional.tsv"), ["x_top", "count", "P", "stderr"],
-                      [c["bin_centre"][()], c["count"][()], c["probability"][()],
-                       c["stderr"][()]])
+                      [c["x_top"][()], c["count"][()], c["P"][()], c["stderr"][()]])
     cols, params = read_top(top_path)
     t, xt = cols["time"], cols["x_top"]
     T = float(params.get("T", "nan"))

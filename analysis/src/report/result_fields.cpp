@@ -487,6 +487,63 @@ const PrintedLine &switching_printed()
   return line;
 }
 
+// --- P(K = -1 | x_top) -----------------------------------------------------------------------
+
+namespace {
+
+// One bin of the conditional probability (a row of its table).
+struct ConditionalBin {
+  const ConditionalProbability *c;
+  std::size_t b;
+};
+
+const FieldTable<ConditionalBin> &conditional_bin_fields()
+{
+  using B = ConditionalBin;
+  using C = FieldContext;
+  static const FieldTable<B> t = {
+      {{"x_top", FieldKind::scalar, "d", "the bin's centre"},
+       [](const B &b, const C &) { return value(b.c->bin_centre[b.b]); }},
+      {{"count", FieldKind::scalar, none, "x_top samples in the bin"},
+       [](const B &b, const C &) { return value(b.c->count[b.b]); }},
+      {{"P", FieldKind::scalar, none, "P(K = -1 | x_top) in the bin"},
+       [](const B &b, const C &) { return finite(b.c->probability[b.b]); }},
+      {{"stderr", FieldKind::scalar, none, "its binomial error sqrt(P(1-P)/count)"},
+       [](const B &b, const C &) { return finite(b.c->stderr_[b.b]); }},
+  };
+  return t;
+}
+
+const std::vector<FieldInfo> &conditional_bin_infos()
+{
+  static const std::vector<FieldInfo> v = infos_of(conditional_bin_fields());
+  return v;
+}
+
+} // namespace
+
+const FieldTable<ConditionalProbability> &conditional_fields()
+{
+  using P = ConditionalProbability;
+  using C = FieldContext;
+  static const FieldTable<P> t = {
+      {{"matched_samples", FieldKind::scalar, none, "x_top samples paired with a K sample"},
+       [](const P &p, const C &) { return value(p.matched_samples); }},
+      {{"bins", FieldKind::rows, none, "one row per bin of x_top (--x-bins)",
+        conditional_bin_infos},
+       [](const P &p, const C &c) {
+         std::vector<ConditionalBin> bins;
+         for (std::size_t b = 0; b < p.bin_centre.size(); ++b) bins.push_back({&p, b});
+         return rows(conditional_bin_fields(), bins, c);
+       }},
+      {{"bin_lower", FieldKind::array, "d", "lower edge of each bin"},
+       [](const P &p, const C &) { return array(p.bin_lower); }},
+      {{"bin_upper", FieldKind::array, "d", "upper edge of each bin"},
+       [](const P &p, const C &) { return array(p.bin_upper); }},
+  };
+  return t;
+}
+
 // --- rendering -------------------------------------------------------------------------------
 
 bool in_summary(const FieldInfo &f)
@@ -621,9 +678,11 @@ std::vector<ResultFields> result_field_tables()
 {
   static const std::vector<FieldInfo> spectrum = infos_of(spectrum_fields());
   static const std::vector<FieldInfo> switching = infos_of(switching_fields());
+  static const std::vector<FieldInfo> conditional = infos_of(conditional_fields());
   return {
       {"spectrum.<name>", "a spectrum (x_top or the --column, K_l, K_r, K, K_filtered)", spectrum},
-      {"switching", "the switching statistics of K(t)", switching}};
+      {"switching", "the switching statistics of K(t)", switching},
+      {"conditional", "P(K = -1 | x_top) (with both series)", conditional}};
 }
 
 namespace {
@@ -653,7 +712,7 @@ void markdown_rows(std::string &out, const std::vector<FieldInfo> &fields,
         "| `" + key + "` | " + kind_name(f.kind) + " | " + cell(f.unit) + " | " + meaning + " |\n";
     if (sub && same_as.empty()) {
       listed.emplace_back(sub, key);
-      markdown_rows(out, *sub, key + ".", listed);
+      markdown_rows(out, *sub, key + (f.kind == FieldKind::rows ? "[]." : "."), listed);
     }
   }
 }

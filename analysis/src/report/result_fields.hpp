@@ -72,6 +72,7 @@ template <class R> using FieldTable = std::vector<Field<R>>;
 const FieldTable<SpectrumResult> &spectrum_fields();
 // The switching statistics; alpha_K and the sums with it read the run's spectra (context.run).
 const FieldTable<SwitchingResult> &switching_fields();
+const FieldTable<ConditionalProbability> &conditional_fields();
 
 // The declarations without their accessors, for the documentation: the top-level results in the
 // order docs/analysis.md lists them, each with the title of its table.

@@ -8,6 +8,7 @@
 #include <sandpile/io/hdf5_file.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <variant>
 
 namespace sandpile {
@@ -64,8 +65,28 @@ void write_fields(const hdf5::Location &loc, const std::vector<FieldValue> &valu
       else
         write_attribute(loc, key, nullptr);
       break;
-    case FieldKind::rows:
+    case FieldKind::rows: { // a subgroup of columns, one dataset per field of the rows
+      const hdf5::Location g = loc.create_group(key);
+      for (std::size_t i = 0; i < v.info->fields().size(); ++i) {
+        const FieldInfo &column = v.info->fields()[i];
+        bool integers = true;
+        for (const auto &row : v.rows) integers = integers && row[i].scalar.is_number_integer();
+        std::vector<double> reals;
+        std::vector<long> counts;
+        for (const auto &row : v.rows) {
+          const nlohmann::json &x = row[i].scalar;
+          if (integers)
+            counts.push_back(x.get<long>());
+          else
+            reals.push_back(x.is_number() ? x.get<double>() : std::nan(""));
+        }
+        if (integers && !v.rows.empty())
+          g.write(std::string(column.key), counts);
+        else
+          g.write(std::string(column.key), reals);
+      }
       break;
+    }
     }
   }
 }
@@ -134,17 +155,9 @@ void write_results_hdf5(const std::string &path, const RunResults &r,
       g.write("T_c", o.avalanches.causing);
       attributes_from_json(g, summary["outflow_avalanches"]);
     }
-    if (r.conditional) {
-      const auto &c = *r.conditional;
-      const auto g = file.create_group("conditional");
-      g.write("bin_lower", c.bin_lower);
-      g.write("bin_upper", c.bin_upper);
-      g.write("bin_centre", c.bin_centre);
-      g.write("probability", c.probability);
-      g.write("stderr", c.stderr_);
-      g.write("count", c.count);
-      g.write_attribute("matched_samples", static_cast<double>(c.matched_samples));
-    }
+    if (r.conditional)
+      write_fields(file.create_group("conditional"),
+                   field_values(conditional_fields(), *r.conditional, context));
     file.close(); // written here, checked (a full disk shows here)
   } catch (const hdf5::Hdf5Error &e) {
     throw std::runtime_error(out.named(e.what()));

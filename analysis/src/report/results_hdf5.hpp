@@ -5,7 +5,7 @@
 //                        scalars as attributes, parts (long_times, lorentzian, ...) as groups
 //   /switching/          time, K, K_filtered (int8), waiting_times, waiting_times_unfiltered,
 //                        density/{bin_lower, bin_upper, bin_centre, density, count}
-//   /conditional/        bin_lower, bin_upper, bin_centre, probability, stderr, count
+//   /conditional/        bin_lower, bin_upper, bins/{x_top, count, P, stderr}
 #pragma once
 
 #include "run/run_analysis.hpp"

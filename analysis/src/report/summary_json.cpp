@@ -161,18 +161,9 @@ nlohmann::json run_summary_json(const RunResults &r, const AnalysisOptions &opti
   j["switching"] = r.switching ? switching_json(r, options) : nlohmann::json(nullptr);
   j["avalanches"] = r.avalanches ? avalanches_json(*r.avalanches) : nlohmann::json(nullptr);
   j["outflow_avalanches"] = r.outflow ? outflow_json(*r.outflow) : nlohmann::json(nullptr);
-  if (r.conditional) {
-    const auto &c = *r.conditional;
-    nlohmann::json p = nlohmann::json::array();
-    for (std::size_t b = 0; b < c.bin_centre.size(); ++b)
-      p.push_back({{"x_top", c.bin_centre[b]},
-                   {"count", c.count[b]},
-                   {"P", number_or_null(c.probability[b])},
-                   {"stderr", number_or_null(c.stderr_[b])}});
-    j["conditional"] = {{"matched_samples", c.matched_samples}, {"bins", p}};
-  } else {
-    j["conditional"] = nullptr;
-  }
+  j["conditional"] = r.conditional ? fields_json(field_values(conditional_fields(), *r.conditional,
+                                                              FieldContext{options, &r}))
+                                   : nlohmann::json(nullptr);
   return j;
 }
 
