@@ -102,6 +102,7 @@ py::dict fields_dict(const std::vector<FieldValue> &values)
     const py::str key(std::string(v.info->key));
     switch (v.info->kind) {
     case FieldKind::scalar:
+    case FieldKind::list:
       d[key] = to_python(v.scalar);
       break;
     case FieldKind::array:
@@ -177,30 +178,14 @@ py::dict switching(py::handle energy, py::handle top, const py::dict &options)
   return d;
 }
 
-// As command_avalanches: avalanches.json's entries with the events as arrays.
+// As command_avalanches: the avalanches' fields (avalanches.json's and the arrays), its inputs.
 py::dict avalanches(py::handle energy, const py::dict &options)
 {
   const AnalysisOptions o = analysis_options_from(options);
   const RunInput in = run_input(py::none(), energy, o);
   const AvalancheStatistics a = computed([&] { return analyze_avalanches(in.energy, o); });
-  nlohmann::json j = avalanches_json(a);
-  j["inputs"] = inputs_json({{"energy", name_of(in.energy)}}, {in.energy_skipped}, o);
-  py::dict d = to_python(j);
-  std::vector<double> start, end, peak, work;
-  for (const auto &e : a.events) {
-    start.push_back(e.start);
-    end.push_back(e.end);
-    peak.push_back(e.peak);
-    work.push_back(e.work);
-  }
-  py::dict events;
-  events["start"] = array_from(std::move(start));
-  events["end"] = array_from(std::move(end));
-  events["peak"] = array_from(std::move(peak));
-  events["work"] = array_from(std::move(work));
-  d["events"] = events;
-  d["lifetimes"] = array_copy(a.lifetimes);
-  d["causing"] = array_copy(a.causing);
+  py::dict d = fields_dict(field_values(avalanches_fields(), a, FieldContext{o}));
+  d["inputs"] = to_python(inputs_json({{"energy", name_of(in.energy)}}, {in.energy_skipped}, o));
   return d;
 }
 

@@ -80,6 +80,12 @@ TEST(ResultFields, ThePrintedSummaryNamesDeclaredKeysOnly)
   keys.clear();
   declared_keys(infos_of(switching_fields()), "", keys);
   for (const auto &k : printed_keys(switching_printed())) EXPECT_TRUE(keys.count(k)) << k;
+  keys.clear();
+  declared_keys(infos_of(avalanches_fields()), "", keys);
+  for (const auto &k : printed_keys(avalanches_printed())) EXPECT_TRUE(keys.count(k)) << k;
+  keys.clear();
+  declared_keys(infos_of(outflow_fields()), "", keys);
+  for (const auto &k : printed_keys(outflow_printed())) EXPECT_TRUE(keys.count(k)) << k;
   // and a key that is not declared is refused, not printed as a blank
   EXPECT_THROW(printed_line({{"", "{no_such_key:g}"}}, nlohmann::json::object()), std::logic_error);
 }
@@ -118,8 +124,9 @@ SpectrumResult walk_spectrum(const AnalysisOptions &o)
 }
 
 // The keys a result's summary object and its analysis.h5 group must hold, from its values:
-// summary.json the scalars and parts (not arrays, nor parts of arrays only), the group the
-// scalars and null parts as attributes, the arrays as datasets, the other parts as subgroups
+// summary.json the scalars, lists and parts (not arrays, nor parts of arrays only), the group
+// the scalars and null parts as attributes, the arrays and lists as datasets, the other parts
+// and the rows as subgroups
 // (each checked the same way).
 void expect_rendered(const std::vector<FieldValue> &values, const nlohmann::json &j,
                      const hdf5::Location &g, const std::string &where)
@@ -130,7 +137,7 @@ void expect_rendered(const std::vector<FieldValue> &values, const nlohmann::json
     if (v.omitted) continue;
     const std::string key(v.info->key);
     if (in_summary(*v.info)) summary_keys.insert(key);
-    if (v.info->kind == FieldKind::array)
+    if (v.info->kind == FieldKind::array || v.info->kind == FieldKind::list)
       datasets.insert(key);
     else if (v.info->kind == FieldKind::scalar || (v.info->kind == FieldKind::part && !v.part))
       attributes.insert(key);
@@ -235,6 +242,22 @@ TEST(ResultFields, SummaryAndHdf5HoldEveryDeclaredFieldOfAnArchivedRun)
   ASSERT_TRUE(r.conditional);
   expect_rendered(field_values(conditional_fields(), *r.conditional, c), summary.at("conditional"),
                   file.open_group("conditional"), "conditional");
+  ASSERT_TRUE(r.avalanches && r.outflow && r.outflow->start_phase);
+  expect_rendered(field_values(avalanches_fields(), *r.avalanches, c), summary.at("avalanches"),
+                  file.open_group("avalanches"), "avalanches");
+  expect_rendered(field_values(outflow_fields(), *r.outflow, c), summary.at("outflow_avalanches"),
+                  file.open_group("outflow_avalanches"), "outflow_avalanches");
+  EXPECT_EQ(file.open_group("outflow_avalanches").open_group("events").read_doubles("size"),
+            r.outflow->sizes);
+  EXPECT_EQ(summary.at("outflow_avalanches").at("merge_gap_scan").size(), r.outflow->scan.size());
+  EXPECT_EQ(
+      file.open_group("outflow_avalanches").open_group("merge_gap_scan").read_doubles("size_mean"),
+      [&] {
+        std::vector<double> v;
+        for (const auto &row : r.outflow->scan) v.push_back(row.mean_size);
+        return v;
+      }());
+  EXPECT_EQ(summary.at("avalanches").at("T_a").at("mean").get<double>(), r.avalanches->T_a.mean);
   // the rows: a list of objects in summary.json, a group of columns in analysis.h5
   const hdf5::Location bins = file.open_group("conditional").open_group("bins");
   EXPECT_EQ(bins.read_doubles("P"), r.conditional->probability);

@@ -215,32 +215,9 @@ void write_run_outputs(OutputSet &out, const RunInput &in, const RunResults &r,
   out.add(out.path("summary.json"));
 }
 
-void print_avalanches(const AvalancheStatistics &a)
+void print_avalanches(const AvalancheStatistics &a, const AnalysisOptions &o)
 {
-  std::printf("avalanches  %zu with E = K_l + K_r > %g (ending below %g, gaps < %g merged), "
-              "%.1f %% of the time\n"
-              "            T_a = %.3g +- %.2g (median %.3g), T_c = %.3g +- %.2g (median %.3g), "
-              "T_c/T_a = %.3g +- %.2g\n"
-              "            errors over %zu blocks (jackknife): T_a +- %.2g, T_c +- %.2g, "
-              "T_c/T_a +- %.2g\n",
-              a.events.size(), a.threshold_on, a.threshold_off, a.merge_gap,
-              100 * a.active_fraction, a.T_a.mean, a.T_a.mean_stderr, a.T_a.median, a.T_c.mean,
-              a.T_c.mean_stderr, a.T_c.median, a.ratio, a.ratio_stderr, a.blocks,
-              a.T_a.mean_block_stderr, a.T_c.mean_block_stderr, a.ratio_block_stderr);
-}
-
-void print_outflow(const OutflowAvalancheStatistics &o)
-{
-  const AvalancheStatistics &a = o.avalanches;
-  std::printf("outflow     %.0f discs left in %zu avalanches (gaps < %g merged), %.1f %% of the "
-              "time, size %.3g (max %.0f)\n"
-              "            T_a = %.3g, T_c = %.3g, T_c/T_a = %.3g +- %.2g (%zu blocks)",
-              o.departures, a.events.size(), a.merge_gap, 100 * a.active_fraction, o.size.mean,
-              o.size.max, a.T_a.mean, a.T_c.mean, a.ratio, a.ratio_block_stderr, a.blocks);
-  if (o.start_phase)
-    std::printf(", feed phase of the starts R = %.3f (Rayleigh p = %.2g)", o.start_phase->resultant,
-                o.start_phase->rayleigh_p);
-  std::printf("\n");
+  std::fputs(printed_line(avalanches_printed(), avalanches_json(a, o)).c_str(), stdout);
 }
 
 void print_run_summary(const RunResults &r, const AnalysisOptions &o)
@@ -252,8 +229,9 @@ void print_run_summary(const RunResults &r, const AnalysisOptions &o)
   }
   if (r.switching)
     std::fputs(printed_line(switching_printed(), switching_json(r, o)).c_str(), stdout);
-  if (r.avalanches) print_avalanches(*r.avalanches);
-  if (r.outflow) print_outflow(*r.outflow);
+  if (r.avalanches) print_avalanches(*r.avalanches, o);
+  if (r.outflow)
+    std::fputs(printed_line(outflow_printed(), outflow_json(*r.outflow, o)).c_str(), stdout);
   std::fflush(stdout);
 }
 
@@ -351,11 +329,11 @@ int command_avalanches(const std::vector<std::string> &argv)
              format_number(e.work) + "\n";
   write_file_atomically(out.path("avalanches.txt"), table);
   out.add(out.path("avalanches.txt"));
-  nlohmann::json j = avalanches_json(av);
+  nlohmann::json j = avalanches_json(av, o);
   j["inputs"] = inputs_json({{"energy", energy}}, {in.energy_skipped}, o);
   write_json(out.path("avalanches.json"), j);
   out.add(out.path("avalanches.json"));
-  print_avalanches(av);
+  print_avalanches(av, o);
   out.finish();
   return 0;
 }

@@ -19,6 +19,8 @@ const char *kind_name(FieldKind k)
     return "part";
   case FieldKind::rows:
     return "rows";
+  case FieldKind::list:
+    return "list";
   }
   return "?";
 }
@@ -544,6 +546,314 @@ const FieldTable<ConditionalProbability> &conditional_fields()
   return t;
 }
 
+// --- avalanches ------------------------------------------------------------------------------
+
+namespace {
+
+// [v] is the unit of the values described: t.u. for T_a and T_c, discs for the outflow's size.
+const FieldTable<DurationStatistics> &duration_fields()
+{
+  using D = DurationStatistics;
+  using C = FieldContext;
+  // a number of the MLE tail, null without one
+  static const FieldTable<D> t = {
+      {{"count", FieldKind::scalar, none, "values"},
+       [](const D &d, const C &) { return value(d.count); }},
+      {{"mean", FieldKind::scalar, "[v]", "their mean"},
+       [](const D &d, const C &) { return finite(d.mean); }},
+      {{"mean_stderr", FieldKind::scalar, "[v]", "SD / sqrt(count)"},
+       [](const D &d, const C &) { return finite(d.mean_stderr); }},
+      {{"mean_block_stderr", FieldKind::scalar, "[v]",
+        "the mean's delete-one-block jackknife error (NaN-null without blocks)"},
+       [](const D &d, const C &) { return finite(d.mean_block_stderr); }},
+      {{"sd", FieldKind::scalar, "[v]", "standard deviation"},
+       [](const D &d, const C &) { return finite(d.sd); }},
+      {{"median", FieldKind::scalar, "[v]", "median"},
+       [](const D &d, const C &) { return finite(d.median); }},
+      {{"max", FieldKind::scalar, "[v]", "largest value"},
+       [](const D &d, const C &) { return finite(d.max); }},
+      {{"tail_exponent", FieldKind::scalar, none,
+        "MLE power-law tail p ~ x^tail_exponent (null: too few values)"},
+       [](const D &d, const C &) { return d.tail ? value(-d.tail->exponent) : value(nullptr); }},
+      {{"tail_exponent_stderr", FieldKind::scalar, none, "its error"},
+       [](const D &d, const C &) {
+         return d.tail ? value(d.tail->exponent_stderr) : value(nullptr);
+       }},
+      {{"tail_x_min", FieldKind::scalar, "[v]", "the tail's x_min (KS scan)"},
+       [](const D &d, const C &) { return d.tail ? value(d.tail->x_min) : value(nullptr); }},
+      {{"tail_n", FieldKind::scalar, none, "values in the tail"},
+       [](const D &d, const C &) { return d.tail ? value(d.tail->n_tail) : value(nullptr); }},
+      {{"tail_ks_distance", FieldKind::scalar, none, "the tail's KS distance"},
+       [](const D &d, const C &) { return d.tail ? value(d.tail->ks_distance) : value(nullptr); }},
+  };
+  return t;
+}
+
+const std::vector<FieldInfo> &duration_infos()
+{
+  static const std::vector<FieldInfo> v = infos_of(duration_fields());
+  return v;
+}
+
+const FieldTable<FeedPhase> &feed_phase_fields()
+{
+  using F = FeedPhase;
+  using C = FieldContext;
+  static const FieldTable<F> t = {
+      {{"events", FieldKind::scalar, none, "starts"},
+       [](const F &f, const C &) { return value(f.events); }},
+      {{"resultant", FieldKind::scalar, none,
+        "R = |mean exp(2 pi i phi)| (0: spread over the cycle, 1: at one phase)"},
+       [](const F &f, const C &) { return finite(f.resultant); }},
+      {{"mean_phase", FieldKind::scalar, "1/T", "the resultant's phase, in [0, 1)"},
+       [](const F &f, const C &) { return finite(f.mean_phase); }},
+      {{"rayleigh_p", FieldKind::scalar, none, "Rayleigh's p = exp(-n R^2)"},
+       [](const F &f, const C &) { return finite(f.rayleigh_p); }},
+      {{"histogram", FieldKind::list, none, "starts in 10 equal bins of the phase"},
+       [](const F &f, const C &) { return value(f.histogram); }},
+  };
+  return t;
+}
+
+const std::vector<FieldInfo> &feed_phase_infos()
+{
+  static const std::vector<FieldInfo> v = infos_of(feed_phase_fields());
+  return v;
+}
+
+template <class Get> std::vector<double> of_events(const std::vector<Avalanche> &events, Get get)
+{
+  std::vector<double> out;
+  out.reserve(events.size());
+  for (const auto &e : events) out.push_back(get(e));
+  return out;
+}
+
+const FieldTable<AvalancheStatistics> &avalanche_event_fields()
+{
+  using A = AvalancheStatistics;
+  using C = FieldContext;
+  static const FieldTable<A> t = {
+      {{"start", FieldKind::array, time_unit, "first sample above E_on"},
+       [](const A &a, const C &) {
+         return array(of_events(a.events, [](const Avalanche &e) { return e.start; }));
+       }},
+      {{"end", FieldKind::array, time_unit, "first later sample below E_off"},
+       [](const A &a, const C &) {
+         return array(of_events(a.events, [](const Avalanche &e) { return e.end; }));
+       }},
+      {{"peak", FieldKind::array, "m g d", "largest E during it"},
+       [](const A &a, const C &) {
+         return array(of_events(a.events, [](const Avalanche &e) { return e.peak; }));
+       }},
+      {{"work", FieldKind::array, "m g d t.u.", "E integrated over it"},
+       [](const A &a, const C &) {
+         return array(of_events(a.events, [](const Avalanche &e) { return e.work; }));
+       }},
+  };
+  return t;
+}
+
+const std::vector<FieldInfo> &avalanche_event_infos()
+{
+  static const std::vector<FieldInfo> v = infos_of(avalanche_event_fields());
+  return v;
+}
+
+} // namespace
+
+const FieldTable<AvalancheStatistics> &avalanches_fields()
+{
+  using A = AvalancheStatistics;
+  using C = FieldContext;
+  static const FieldTable<A> t = {
+      {{"threshold_on", FieldKind::scalar, "m g d", "E_on: an avalanche starts above it"},
+       [](const A &a, const C &) { return value(a.threshold_on); }},
+      {{"threshold_off", FieldKind::scalar, "m g d", "E_off: it ends below it"},
+       [](const A &a, const C &) { return value(a.threshold_off); }},
+      {{"merge_gap", FieldKind::scalar, time_unit, "quiet spells shorter than this do not end one"},
+       [](const A &a, const C &) { return value(a.merge_gap); }},
+      {{"observed_time", FieldKind::scalar, time_unit, "the series' length"},
+       [](const A &a, const C &) { return value(a.observed_time); }},
+      {{"n_avalanches", FieldKind::scalar, none, "avalanches counted"},
+       [](const A &a, const C &) { return value(a.events.size()); }},
+      {{"active_fraction", FieldKind::scalar, none, "fraction of the time inside them"},
+       [](const A &a, const C &) { return value(a.active_fraction); }},
+      {{"T_a", FieldKind::part, time_unit, "lifetimes T_a = end - start", duration_infos},
+       [](const A &a, const C &c) { return part(duration_fields(), &a.T_a, c); }},
+      {{"T_c", FieldKind::part, time_unit,
+        "times to cause one, T_c = the next start - this end; fields as `T_a`", duration_infos},
+       [](const A &a, const C &c) { return part(duration_fields(), &a.T_c, c); }},
+      {{"T_c_over_T_a", FieldKind::scalar, none, "mean T_c / mean T_a"},
+       [](const A &a, const C &) { return finite(a.ratio); }},
+      {{"T_c_over_T_a_stderr", FieldKind::scalar, none, "its error from the two standard errors"},
+       [](const A &a, const C &) { return finite(a.ratio_stderr); }},
+      {{"T_c_over_T_a_block_stderr", FieldKind::scalar, none, "its jackknife block error"},
+       [](const A &a, const C &) { return finite(a.ratio_block_stderr); }},
+      {{"blocks", FieldKind::scalar, none, "blocks of the jackknife (0: none)"},
+       [](const A &a, const C &) { return value(a.blocks); }},
+      {{"both_slopes_fraction", FieldKind::scalar, none,
+        "of the samples inside avalanches, those with K_l and K_r both above E_off"},
+       [](const A &a, const C &) { return finite(a.both_slopes); }},
+      {{"both_slopes_fraction_independent", FieldKind::scalar, none,
+        "the product of each slope's own fraction (independent slopes)"},
+       [](const A &a, const C &) { return finite(a.both_slopes_independent); }},
+      {{"start_phase", FieldKind::part, none, "feed phase of the starts (null without T)",
+        feed_phase_infos},
+       [](const A &a, const C &c) { return part(feed_phase_fields(), a.start_phase, c); }},
+      {{"events", FieldKind::part, none, "one entry per avalanche (arrays only)",
+        avalanche_event_infos},
+       [](const A &a, const C &c) { return part(avalanche_event_fields(), &a, c); }},
+      {{"lifetimes", FieldKind::array, time_unit, "T_a of each avalanche"},
+       [](const A &a, const C &) { return array(a.lifetimes); }},
+      {{"causing", FieldKind::array, time_unit, "T_c after each avalanche but the last"},
+       [](const A &a, const C &) { return array(a.causing); }},
+  };
+  return t;
+}
+
+const PrintedLine &avalanches_printed()
+{
+  static const PrintedLine line = {
+      {"", "avalanches  {n_avalanches:zu} with E = K_l + K_r > {threshold_on:g} (ending below "
+           "{threshold_off:g}, gaps < {merge_gap:g} merged), {active_fraction:.1f%} % of the time\n"
+           "            T_a = {T_a.mean:.3g} +- {T_a.mean_stderr:.2g} (median {T_a.median:.3g}), "
+           "T_c = {T_c.mean:.3g} +- {T_c.mean_stderr:.2g} (median {T_c.median:.3g}), T_c/T_a = "
+           "{T_c_over_T_a:.3g} +- {T_c_over_T_a_stderr:.2g}\n"
+           "            errors over {blocks:zu} blocks (jackknife): T_a +- "
+           "{T_a.mean_block_stderr:.2g}, T_c +- {T_c.mean_block_stderr:.2g}, T_c/T_a +- "
+           "{T_c_over_T_a_block_stderr:.2g}"},
+  };
+  return line;
+}
+
+// --- avalanches of the outflow ---------------------------------------------------------------
+
+namespace {
+
+using Outflow = OutflowAvalancheStatistics;
+
+const FieldTable<Outflow> &outflow_event_fields()
+{
+  using C = FieldContext;
+  static const FieldTable<Outflow> t = {
+      {{"start", FieldKind::array, time_unit, "first sample with discs leaving"},
+       [](const Outflow &o, const C &) {
+         return array(of_events(o.avalanches.events, [](const Avalanche &e) { return e.start; }));
+       }},
+      {{"end", FieldKind::array, time_unit, "first later sample without"},
+       [](const Outflow &o, const C &) {
+         return array(of_events(o.avalanches.events, [](const Avalanche &e) { return e.end; }));
+       }},
+      {{"size", FieldKind::array, "discs", "discs it carried off"},
+       [](const Outflow &o, const C &) { return array(o.sizes); }},
+  };
+  return t;
+}
+
+const std::vector<FieldInfo> &outflow_event_infos()
+{
+  static const std::vector<FieldInfo> v = infos_of(outflow_event_fields());
+  return v;
+}
+
+const FieldTable<OutflowScanRow> &outflow_scan_fields()
+{
+  using S = OutflowScanRow;
+  using C = FieldContext;
+  static const FieldTable<S> t = {
+      {{"merge_gap", FieldKind::scalar, time_unit, "the merge gap"},
+       [](const S &s, const C &) { return value(s.merge_gap); }},
+      {{"n_avalanches", FieldKind::scalar, none, "avalanches with it"},
+       [](const S &s, const C &) { return value(s.count); }},
+      {{"T_a_mean", FieldKind::scalar, time_unit, "their mean T_a"},
+       [](const S &s, const C &) { return finite(s.T_a); }},
+      {{"T_c_mean", FieldKind::scalar, time_unit, "their mean T_c"},
+       [](const S &s, const C &) { return finite(s.T_c); }},
+      {{"T_c_over_T_a", FieldKind::scalar, none, "mean T_c / mean T_a"},
+       [](const S &s, const C &) { return finite(s.ratio); }},
+      {{"T_c_over_T_a_block_stderr", FieldKind::scalar, none, "its jackknife block error"},
+       [](const S &s, const C &) { return finite(s.ratio_block_stderr); }},
+      {{"size_mean", FieldKind::scalar, "discs", "their mean size"},
+       [](const S &s, const C &) { return finite(s.mean_size); }},
+  };
+  return t;
+}
+
+const std::vector<FieldInfo> &outflow_scan_infos()
+{
+  static const std::vector<FieldInfo> v = infos_of(outflow_scan_fields());
+  return v;
+}
+
+} // namespace
+
+const FieldTable<OutflowAvalancheStatistics> &outflow_fields()
+{
+  using C = FieldContext;
+  static const FieldTable<Outflow> t = {
+      {{"merge_gap", FieldKind::scalar, time_unit, "--outflow-merge-gap"},
+       [](const Outflow &o, const C &) { return value(o.avalanches.merge_gap); }},
+      {{"observed_time", FieldKind::scalar, time_unit, "the series' length"},
+       [](const Outflow &o, const C &) { return value(o.avalanches.observed_time); }},
+      {{"sample_interval", FieldKind::scalar, time_unit, "dt of the top series"},
+       [](const Outflow &o, const C &) { return value(o.sample_interval); }},
+      {{"departures", FieldKind::scalar, "discs", "discs that left over the series"},
+       [](const Outflow &o, const C &) { return value(o.departures); }},
+      {{"departures_per_feed", FieldKind::scalar, "discs", "per feed interval T (null without T)"},
+       [](const Outflow &o, const C &) { return finite(o.departures_per_feed); }},
+      {{"n_avalanches", FieldKind::scalar, none, "avalanches counted"},
+       [](const Outflow &o, const C &) { return value(o.avalanches.events.size()); }},
+      {{"avalanches_per_feed", FieldKind::scalar, none, "per feed interval T (null without T)"},
+       [](const Outflow &o, const C &) { return finite(o.avalanches_per_feed); }},
+      {{"active_fraction", FieldKind::scalar, none, "fraction of the time inside them"},
+       [](const Outflow &o, const C &) { return value(o.avalanches.active_fraction); }},
+      {{"T_a", FieldKind::part, time_unit, "lifetimes; fields as avalanches' `T_a`",
+        duration_infos},
+       [](const Outflow &o, const C &c) { return part(duration_fields(), &o.avalanches.T_a, c); }},
+      {{"T_c", FieldKind::part, time_unit, "times to cause one", duration_infos},
+       [](const Outflow &o, const C &c) { return part(duration_fields(), &o.avalanches.T_c, c); }},
+      {{"size", FieldKind::part, "discs", "discs carried off per avalanche", duration_infos},
+       [](const Outflow &o, const C &c) { return part(duration_fields(), &o.size, c); }},
+      {{"T_c_over_T_a", FieldKind::scalar, none, "mean T_c / mean T_a"},
+       [](const Outflow &o, const C &) { return finite(o.avalanches.ratio); }},
+      {{"T_c_over_T_a_stderr", FieldKind::scalar, none, "its error from the two standard errors"},
+       [](const Outflow &o, const C &) { return finite(o.avalanches.ratio_stderr); }},
+      {{"T_c_over_T_a_block_stderr", FieldKind::scalar, none, "its jackknife block error"},
+       [](const Outflow &o, const C &) { return finite(o.avalanches.ratio_block_stderr); }},
+      {{"blocks", FieldKind::scalar, none, "blocks of the jackknife (0: none)"},
+       [](const Outflow &o, const C &) { return value(o.avalanches.blocks); }},
+      {{"start_phase", FieldKind::part, none, "feed phase of the starts (null without T)",
+        feed_phase_infos},
+       [](const Outflow &o, const C &c) { return part(feed_phase_fields(), o.start_phase, c); }},
+      {{"merge_gap_scan", FieldKind::rows, none,
+        "the detection repeated for merge gaps of 0, 2, 3, 5, 10, 20, 50", outflow_scan_infos},
+       [](const Outflow &o, const C &c) { return rows(outflow_scan_fields(), o.scan, c); }},
+      {{"events", FieldKind::part, none, "one entry per avalanche (arrays only)",
+        outflow_event_infos},
+       [](const Outflow &o, const C &c) { return part(outflow_event_fields(), &o, c); }},
+      {{"lifetimes", FieldKind::array, time_unit, "T_a of each avalanche"},
+       [](const Outflow &o, const C &) { return array(o.avalanches.lifetimes); }},
+      {{"causing", FieldKind::array, time_unit, "T_c after each avalanche but the last"},
+       [](const Outflow &o, const C &) { return array(o.avalanches.causing); }},
+  };
+  return t;
+}
+
+const PrintedLine &outflow_printed()
+{
+  static const PrintedLine line = {
+      {"", "outflow     {departures:.0f} discs left in {n_avalanches:zu} avalanches (gaps < "
+           "{merge_gap:g} merged), {active_fraction:.1f%} % of the time, size {size.mean:.3g} "
+           "(max {size.max:.0f})\n"
+           "            T_a = {T_a.mean:.3g}, T_c = {T_c.mean:.3g}, T_c/T_a = {T_c_over_T_a:.3g} "
+           "+- {T_c_over_T_a_block_stderr:.2g} ({blocks:zu} blocks)"},
+      {"start_phase", ", feed phase of the starts R = {start_phase.resultant:.3f} (Rayleigh p = "
+                      "{start_phase.rayleigh_p:.2g})"},
+  };
+  return line;
+}
+
 // --- rendering -------------------------------------------------------------------------------
 
 bool in_summary(const FieldInfo &f)
@@ -559,6 +869,7 @@ nlohmann::json field_json(const FieldValue &v)
 {
   switch (v.info->kind) {
   case FieldKind::scalar:
+  case FieldKind::list:
     return v.scalar;
   case FieldKind::array:
     return nullptr;
@@ -679,10 +990,17 @@ std::vector<ResultFields> result_field_tables()
   static const std::vector<FieldInfo> spectrum = infos_of(spectrum_fields());
   static const std::vector<FieldInfo> switching = infos_of(switching_fields());
   static const std::vector<FieldInfo> conditional = infos_of(conditional_fields());
+  static const std::vector<FieldInfo> avalanches = infos_of(avalanches_fields());
+  static const std::vector<FieldInfo> outflow = infos_of(outflow_fields());
   return {
       {"spectrum.<name>", "a spectrum (x_top or the --column, K_l, K_r, K, K_filtered)", spectrum},
       {"switching", "the switching statistics of K(t)", switching},
-      {"conditional", "P(K = -1 | x_top) (with both series)", conditional}};
+      {"conditional", "P(K = -1 | x_top) (with both series)", conditional},
+      {"avalanches",
+       "avalanches of E = K_l + K_r (also avalanches.json of the avalanches command, with its "
+       "inputs)",
+       avalanches},
+      {"outflow_avalanches", "avalanches of the outflow (null without n_removed)", outflow}};
 }
 
 namespace {

@@ -27,6 +27,7 @@ enum class FieldKind {
   array,  // an array of numbers (analysis.h5 and Python; not in summary.json)
   part,   // an object with fields of its own, or null where the result has none
   rows,   // a list of objects with the same fields (a table)
+  list,   // a short list of counts, in summary.json too (a histogram)
 };
 
 const char *kind_name(FieldKind k);
@@ -47,7 +48,7 @@ using FieldArray = std::variant<std::vector<double>, std::vector<long>, std::vec
 // The value of one field of one result.
 struct FieldValue {
   const FieldInfo *info = nullptr;
-  nlohmann::json scalar;                       // scalar: a number, a bool or null
+  nlohmann::json scalar;                       // scalar: a number, a bool or null; list: an array
   FieldArray array;                            // array
   std::optional<std::vector<FieldValue>> part; // part: its fields' values; nullopt: null
   std::vector<std::vector<FieldValue>> rows;   // rows: each row's fields' values
@@ -73,6 +74,8 @@ const FieldTable<SpectrumResult> &spectrum_fields();
 // The switching statistics; alpha_K and the sums with it read the run's spectra (context.run).
 const FieldTable<SwitchingResult> &switching_fields();
 const FieldTable<ConditionalProbability> &conditional_fields();
+const FieldTable<AvalancheStatistics> &avalanches_fields();
+const FieldTable<OutflowAvalancheStatistics> &outflow_fields();
 
 // The declarations without their accessors, for the documentation: the top-level results in the
 // order docs/analysis.md lists them, each with the title of its table.
@@ -99,6 +102,8 @@ using PrintedLine = std::vector<PrintedPiece>;
 // A spectrum's line; the key "name" is the spectrum's name.
 const PrintedLine &spectrum_printed();
 const PrintedLine &switching_printed();
+const PrintedLine &avalanches_printed();
+const PrintedLine &outflow_printed();
 // The line rendered from a result's summary object (fields_json), with a newline; throws
 // std::logic_error if the line names a key the object lacks.
 std::string printed_line(const PrintedLine &line, const nlohmann::json &fields);

@@ -15,23 +15,6 @@ namespace sandpile {
 
 namespace {
 
-// Scalar JSON members become attributes (numbers as float64, strings/bools as strings);
-// nested objects and arrays are skipped (they are datasets or subgroups).
-void attributes_from_json(const hdf5::Location &loc, const nlohmann::json &j)
-{
-  if (!j.is_object()) return;
-  for (const auto &[key, value] : j.items()) {
-    if (value.is_number())
-      loc.write_attribute(key, value.get<double>());
-    else if (value.is_string())
-      loc.write_attribute(key, value.get<std::string>());
-    else if (value.is_boolean())
-      loc.write_attribute(key, std::string(value.get<bool>() ? "true" : "false"));
-    else if (value.is_null())
-      loc.write_attribute(key, std::string("null"));
-  }
-}
-
 void write_attribute(const hdf5::Location &loc, const std::string &key, const nlohmann::json &v)
 {
   if (v.is_number())
@@ -55,6 +38,9 @@ void write_fields(const hdf5::Location &loc, const std::vector<FieldValue> &valu
     switch (v.info->kind) {
     case FieldKind::scalar:
       write_attribute(loc, key, v.scalar);
+      break;
+    case FieldKind::list: // counts
+      loc.write(key, v.scalar.get<std::vector<long>>());
       break;
     case FieldKind::array:
       std::visit([&](const auto &a) { loc.write(key, a); }, v.array);
@@ -122,39 +108,12 @@ void write_results_hdf5(const std::string &path, const RunResults &r,
     if (r.switching)
       write_fields(file.create_group("switching"),
                    field_values(switching_fields(), *r.switching, context));
-    if (r.avalanches) {
-      const auto &a = *r.avalanches;
-      const auto g = file.create_group("avalanches");
-      std::vector<double> start, end, peak, work;
-      for (const auto &e : a.events) {
-        start.push_back(e.start);
-        end.push_back(e.end);
-        peak.push_back(e.peak);
-        work.push_back(e.work);
-      }
-      g.write("start", start);
-      g.write("end", end);
-      g.write("peak", peak);
-      g.write("work", work);
-      g.write("T_a", a.lifetimes);
-      g.write("T_c", a.causing);
-      attributes_from_json(g, summary["avalanches"]);
-    }
-    if (r.outflow) {
-      const auto &o = *r.outflow;
-      const auto g = file.create_group("outflow_avalanches");
-      std::vector<double> start, end;
-      for (const auto &e : o.avalanches.events) {
-        start.push_back(e.start);
-        end.push_back(e.end);
-      }
-      g.write("start", start);
-      g.write("end", end);
-      g.write("size", o.sizes);
-      g.write("T_a", o.avalanches.lifetimes);
-      g.write("T_c", o.avalanches.causing);
-      attributes_from_json(g, summary["outflow_avalanches"]);
-    }
+    if (r.avalanches)
+      write_fields(file.create_group("avalanches"),
+                   field_values(avalanches_fields(), *r.avalanches, context));
+    if (r.outflow)
+      write_fields(file.create_group("outflow_avalanches"),
+                   field_values(outflow_fields(), *r.outflow, context));
     if (r.conditional)
       write_fields(file.create_group("conditional"),
                    field_values(conditional_fields(), *r.conditional, context));

@@ -1,4 +1,5 @@
-// The JSON summary of an analysis: stable key names, documented in docs/analysis.md.
+// The JSON summary of an analysis: stable key names, documented in docs/analysis.md. Each
+// result's object is rendered from its fields (report/result_fields.hpp).
 #pragma once
 
 #include "run/run_analysis.hpp"
@@ -15,9 +16,8 @@ namespace sandpile {
 
 nlohmann::json spectrum_json(const SpectrumResult &r, const AnalysisOptions &options);
 nlohmann::json switching_json(const RunResults &r, const AnalysisOptions &options);
-nlohmann::json avalanches_json(const AvalancheStatistics &a);
-nlohmann::json outflow_json(const OutflowAvalancheStatistics &o);
-nlohmann::json feed_phase_json(const std::optional<FeedPhase> &p);
+nlohmann::json avalanches_json(const AvalancheStatistics &a, const AnalysisOptions &options);
+nlohmann::json outflow_json(const OutflowAvalancheStatistics &o, const AnalysisOptions &options);
 // The whole summary: {"sandpile_analyze_version", "inputs", "parameters", "T", "H",
 // "spectrum": {name: ...}, "switching": {...}, "conditional": {...}}.
 // The summary's "inputs": the files read (role -> path, or how a series in memory is named),
