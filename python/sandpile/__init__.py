@@ -200,12 +200,12 @@ def spectrum(data, column=None, *, lorentzian=False, dt=None, **options):
     detrend=False)[1] divided by 2 dt, and by 1 dt at f = 0 and at the Nyquist frequency
     (window="hann" for hann=True, detrend="constant" for remove_mean=True).
 
-    Returns a dict: the keys of summary.json's "spectrum" entry (alpha, alpha_stderr,
-    alpha_segment_sd, fit_fmin, fit_fmax, n_fit_points, log_binned, lorentzian, ...;
-    docs/analysis.md), and the arrays frequency, power (S(f_j), j = 0 .. N/2), segment_power (M x (N/2+1)),
-    segment_alpha, fit_frequency and fit_power (the points fitted; also in log_binned and the
-    parts), with name and T
-    (the feed interval used, or None).
+    Returns a dict: every field of a spectrum under the names summary.json and analysis.h5 use
+    (docs/analysis.md, "summary.json keys"): summary.json's "spectrum" entry (alpha,
+    alpha_stderr, alpha_segment_sd, fit_fmin, fit_fmax, n_fit_points, log_binned, lorentzian,
+    ...), and the arrays frequency, power (S(f_j), j = 0 .. N/2), segment_power
+    (M x (N/2+1)), segment_alpha, fit_frequency and fit_power (the points fitted; also in
+    log_binned and the parts), with name and T (the feed interval used, or None).
     """
     _refuse_unused("spectrum", options)
     if column is not None:
@@ -226,8 +226,9 @@ def switching(energy, top=None, **options):
     P(K = -1 | x_top).
 
     Returns a dict: the keys of summary.json's "switching" entry (docs/analysis.md) and
-    "conditional" (None without top), and the arrays time, K, K_filtered (int8, +-1),
-    waiting_times, waiting_times_unfiltered, and density (the waiting-time density p(tau'):
+    "conditional" (None without top; its bins, and the arrays bin_lower, bin_upper), and the
+    arrays time, K, K_filtered (int8, +-1), waiting_times, waiting_times_unfiltered,
+    bootstrap_ks_distance (with a bootstrap), and density (the waiting-time density p(tau'):
     a dict of arrays bin_lower, bin_upper, bin_centre, density, count), named as in
     analysis.h5's switching group.
     """

@@ -1,7 +1,8 @@
 // spectrum, switching, avalanches and analyze: the analysis library's functions as
 // sandpile-analyze's subcommands call them (analysis/src/app/commands.cpp), their results as
-// the dicts of summary.json (report/summary_json.hpp, the same code) plus the arrays behind
-// them. Series come from files (paths), from Series objects, or, for spectrum, from an array.
+// dicts of every declared field (report/result_fields.hpp: summary.json's numbers and the
+// arrays of analysis.h5, under the same names); analyze gives summary.json itself. Series
+// come from files (paths), from Series objects, or, for spectrum, from an array.
 #include "analysis_options.hpp"
 #include "bindings.hpp"
 #include "to_python.hpp"
