@@ -84,7 +84,8 @@ py::array_t<double> matrix_copy(const std::vector<std::vector<double>> &rows)
 py::object array_of(const FieldArray &a)
 {
   return std::visit(
-      [](const auto &v) -> py::object {
+      [](const auto &held) -> py::object {
+        const auto &v = array_values(held);
         if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::vector<std::vector<double>>>)
           return matrix_copy(v);
         else

@@ -44,10 +44,10 @@ FieldValue value(nlohmann::json v)
   return out;
 }
 
-FieldValue array(FieldArray a)
+FieldValue array(std::vector<double> &&made)
 {
   FieldValue out;
-  out.array = std::move(a);
+  out.array = std::move(made);
   return out;
 }
 
@@ -463,7 +463,7 @@ const FieldTable<SwitchingResult> &switching_fields()
         "the KS distances of the bootstrap's synthetic sets (left out without a bootstrap)"},
        [](const W &w, const C &) {
          FieldValue v =
-             array(w.mle_bootstrap ? w.mle_bootstrap->ks_distances : std::vector<double>());
+             w.mle_bootstrap ? array(w.mle_bootstrap->ks_distances) : array(std::vector<double>());
          v.omitted = !w.mle_bootstrap;
          return v;
        }},

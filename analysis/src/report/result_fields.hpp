@@ -41,9 +41,22 @@ struct FieldInfo {
   const std::vector<FieldInfo> &(*fields)() = nullptr;
 };
 
-// An array of a result: doubles, counts, K(t) (+-1), or a matrix (rows of equal length).
-using FieldArray = std::variant<std::vector<double>, std::vector<long>, std::vector<std::int8_t>,
-                                std::vector<std::vector<double>>>;
+// An array of a result: doubles, counts, K(t) (+-1), or a matrix (rows of equal length); a
+// pointer into the result (which outlives the values made of it), or an array made from it
+// (the events' starts).
+using FieldArray = std::variant<const std::vector<double> *, const std::vector<long> *,
+                                const std::vector<std::int8_t> *,
+                                const std::vector<std::vector<double>> *, std::vector<double>>;
+
+// The array a FieldArray holds.
+template <class T> const T &array_values(const T *a)
+{
+  return *a;
+}
+inline const std::vector<double> &array_values(const std::vector<double> &a)
+{
+  return a;
+}
 
 // The value of one field of one result.
 struct FieldValue {
@@ -146,7 +159,14 @@ FieldValue finite(const std::optional<double> &v);
 // A value as it is (a double NaN stays a number: summary.json writes it as null, analysis.h5
 // and Python keep the NaN).
 FieldValue value(nlohmann::json v);
-FieldValue array(FieldArray a);
+// An array of the result itself (not copied), or one made from it.
+template <class T> FieldValue array(const std::vector<T> &of_result)
+{
+  FieldValue out;
+  out.array = &of_result;
+  return out;
+}
+FieldValue array(std::vector<double> &&made);
 // A part from another table: null where `sub` is null.
 template <class S> FieldValue part(const FieldTable<S> &t, const S *sub, const FieldContext &c)
 {

@@ -43,7 +43,7 @@ void write_fields(const hdf5::Location &loc, const std::vector<FieldValue> &valu
       loc.write(key, v.scalar.get<std::vector<long>>());
       break;
     case FieldKind::array:
-      std::visit([&](const auto &a) { loc.write(key, a); }, v.array);
+      std::visit([&](const auto &a) { loc.write(key, array_values(a)); }, v.array);
       break;
     case FieldKind::part:
       if (v.part)
