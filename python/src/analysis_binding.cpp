@@ -1,11 +1,13 @@
 // spectrum, switching, avalanches and analyze: the analysis library's functions as
 // sandpile-analyze's subcommands call them (analysis/src/app/commands.cpp), their results as
-// the dicts of summary.json (report/summary_json.hpp, the same code) plus the arrays behind
-// them. Series come from files (paths), from Series objects, or, for spectrum, from an array.
+// dicts of every declared field (report/result_fields.hpp: summary.json's numbers and the
+// arrays of analysis.h5, under the same names); analyze gives summary.json itself. Series
+// come from files (paths), from Series objects, or, for spectrum, from an array.
 #include "analysis_options.hpp"
 #include "bindings.hpp"
 #include "to_python.hpp"
 
+#include "report/result_fields.hpp"
 #include "report/summary_json.hpp"
 #include "run/analysis_options.hpp"
 #include "run/run_analysis.hpp"
@@ -16,6 +18,9 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+
+#include <type_traits>
+#include <variant>
 
 namespace py = pybind11;
 
@@ -76,23 +81,54 @@ py::array_t<double> matrix_copy(const std::vector<std::vector<double>> &rows)
   return out;
 }
 
-// spectrum_json's entries with the spectrum and the fitted points (raw and log-binned) as
-// arrays, named as in analysis.h5's spectrum groups.
+py::object array_of(const FieldArray &a)
+{
+  return std::visit(
+      [](const auto &held) -> py::object {
+        const auto &v = array_values(held);
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::vector<std::vector<double>>>)
+          return matrix_copy(v);
+        else
+          return array_copy(v);
+      },
+      a);
+}
+
+// A result's fields (report/result_fields.hpp) as a dict: the summary's numbers, the arrays as
+// numpy arrays, parts as dicts (None where null), rows as lists of dicts.
+py::dict fields_dict(const std::vector<FieldValue> &values)
+{
+  py::dict d;
+  for (const auto &v : values) {
+    if (v.omitted) continue;
+    const py::str key(std::string(v.info->key));
+    switch (v.info->kind) {
+    case FieldKind::scalar:
+    case FieldKind::list:
+      d[key] = to_python(v.scalar);
+      break;
+    case FieldKind::array:
+      d[key] = array_of(v.array);
+      break;
+    case FieldKind::part:
+      d[key] = v.part ? py::object(fields_dict(*v.part)) : py::object(py::none());
+      break;
+    case FieldKind::rows: {
+      py::list rows;
+      for (const auto &row : v.rows) rows.append(fields_dict(row));
+      d[key] = rows;
+      break;
+    }
+    }
+  }
+  return d;
+}
+
+// The spectrum's fields, with its name.
 py::dict spectrum_dict(const SpectrumResult &r, const AnalysisOptions &o)
 {
-  py::dict d = to_python(spectrum_json(r, o));
+  py::dict d = fields_dict(field_values(spectrum_fields(), r, FieldContext{o}));
   d["name"] = r.name;
-  d["f"] = array_copy(r.spectrum.frequency);
-  d["S"] = array_copy(r.spectrum.power);
-  d["S_segments"] = matrix_copy(r.spectrum.segment_power);
-  d["segment_alpha"] = array_copy(r.fit.segment_alpha);
-  d["fit_f"] = array_copy(r.fit.fit_frequency);
-  d["fit_S"] = array_copy(r.fit.fit_power);
-  if (r.log_binned_fit) {
-    py::dict binned = d["log_binned"];
-    binned["fit_f"] = array_copy(r.log_binned_fit->fit_frequency);
-    binned["fit_S"] = array_copy(r.log_binned_fit->fit_power);
-  }
   return d;
 }
 
@@ -130,61 +166,28 @@ py::dict spectrum(py::handle data, bool lorentzian, std::optional<double> dt,
   return d;
 }
 
-// switching_json's entries (and "conditional" with a top series) with the series behind them.
+// The switching statistics' fields (and "conditional" with a top series).
 py::dict switching(py::handle energy, py::handle top, const py::dict &options)
 {
   const AnalysisOptions o = analysis_options_from(options);
-  RunInput in = run_input(top, energy, o);
-  RunResults r = computed([&] { return analyze_run(in, o); });
-  std::vector<std::pair<std::string, std::string>> files = {{"energy", name_of(in.energy)}};
-  std::vector<std::size_t> skipped = {in.energy_skipped};
-  if (!top.is_none()) {
-    files.emplace_back("top", name_of(in.top));
-    skipped.push_back(in.top_skipped);
-  }
-  const nlohmann::json summary = run_summary_json(r, o, inputs_json(files, skipped, o));
-  py::dict d = to_python(summary.at("switching"));
-  d["conditional"] = to_python(summary.at("conditional"));
-  SwitchingResult &w = *r.switching;
-  d["time"] = array_from(std::move(w.time));
-  d["K"] = array_from(std::move(w.K));
-  d["K_filtered"] = array_from(std::move(w.K_filtered));
-  d["waiting_times"] = array_from(std::move(w.waiting_times));
-  d["waiting_times_unfiltered"] = array_from(std::move(w.waiting_times_raw));
-  py::dict density;
-  density["bin_lower"] = array_from(std::move(w.density.bin_lower));
-  density["bin_upper"] = array_from(std::move(w.density.bin_upper));
-  density["bin_centre"] = array_from(std::move(w.density.bin_centre));
-  density["density"] = array_from(std::move(w.density.density));
-  density["count"] = array_from(std::move(w.density.count));
-  d["density"] = density;
+  const RunInput in = run_input(top, energy, o);
+  const RunResults r = computed([&] { return analyze_run(in, o); });
+  py::dict d = fields_dict(field_values(switching_fields(), *r.switching, FieldContext{o, &r}));
+  d["conditional"] = r.conditional
+                         ? py::object(fields_dict(field_values(conditional_fields(), *r.conditional,
+                                                               FieldContext{o, &r})))
+                         : py::object(py::none());
   return d;
 }
 
-// As command_avalanches: avalanches.json's entries with the events as arrays.
+// As command_avalanches: the avalanches' fields (avalanches.json's and the arrays), its inputs.
 py::dict avalanches(py::handle energy, const py::dict &options)
 {
   const AnalysisOptions o = analysis_options_from(options);
   const RunInput in = run_input(py::none(), energy, o);
   const AvalancheStatistics a = computed([&] { return analyze_avalanches(in.energy, o); });
-  nlohmann::json j = avalanches_json(a);
-  j["inputs"] = inputs_json({{"energy", name_of(in.energy)}}, {in.energy_skipped}, o);
-  py::dict d = to_python(j);
-  std::vector<double> start, end, peak, work;
-  for (const auto &e : a.events) {
-    start.push_back(e.start);
-    end.push_back(e.end);
-    peak.push_back(e.peak);
-    work.push_back(e.work);
-  }
-  py::dict events;
-  events["start"] = array_from(std::move(start));
-  events["end"] = array_from(std::move(end));
-  events["peak"] = array_from(std::move(peak));
-  events["work"] = array_from(std::move(work));
-  d["events"] = events;
-  d["lifetimes"] = array_copy(a.lifetimes);
-  d["causing"] = array_copy(a.causing);
+  py::dict d = fields_dict(field_values(avalanches_fields(), a, FieldContext{o}));
+  d["inputs"] = to_python(inputs_json({{"energy", name_of(in.energy)}}, {in.energy_skipped}, o));
   return d;
 }
 

@@ -12,6 +12,7 @@
 #include "plot/pile_frame.hpp"
 #include "plot/pile_movie.hpp"
 #include "plot/run_plots.hpp"
+#include "report/result_fields.hpp"
 #include "report/results_hdf5.hpp"
 #include "report/summary_json.hpp"
 #include "report/sweep_outputs.hpp"
@@ -201,7 +202,7 @@ void write_run_outputs(OutputSet &out, const RunInput &in, const RunResults &r,
                        const AnalysisOptions &o, const nlohmann::json &inputs, Plots plots)
 {
   const nlohmann::json summary = run_summary_json(r, o, inputs);
-  write_results_hdf5(out.path("analysis.h5"), r, summary);
+  write_results_hdf5(out.path("analysis.h5"), r, o, summary);
   out.add(out.path("analysis.h5"));
   if (plots == Plots::spectrum) {
     const std::string p = out.path("spectrum_" + r.spectra.front().name + ".png");
@@ -214,62 +215,23 @@ void write_run_outputs(OutputSet &out, const RunInput &in, const RunResults &r,
   out.add(out.path("summary.json"));
 }
 
-void print_avalanches(const AvalancheStatistics &a)
+void print_avalanches(const AvalancheStatistics &a, const AnalysisOptions &o)
 {
-  std::printf("avalanches  %zu with E = K_l + K_r > %g (ending below %g, gaps < %g merged), "
-              "%.1f %% of the time\n"
-              "            T_a = %.3g +- %.2g (median %.3g), T_c = %.3g +- %.2g (median %.3g), "
-              "T_c/T_a = %.3g +- %.2g\n"
-              "            errors over %zu blocks (jackknife): T_a +- %.2g, T_c +- %.2g, "
-              "T_c/T_a +- %.2g\n",
-              a.events.size(), a.threshold_on, a.threshold_off, a.merge_gap,
-              100 * a.active_fraction, a.T_a.mean, a.T_a.mean_stderr, a.T_a.median, a.T_c.mean,
-              a.T_c.mean_stderr, a.T_c.median, a.ratio, a.ratio_stderr, a.blocks,
-              a.T_a.mean_block_stderr, a.T_c.mean_block_stderr, a.ratio_block_stderr);
+  std::fputs(printed_line(avalanches_printed(), avalanches_json(a, o)).c_str(), stdout);
 }
 
-void print_outflow(const OutflowAvalancheStatistics &o)
-{
-  const AvalancheStatistics &a = o.avalanches;
-  std::printf("outflow     %.0f discs left in %zu avalanches (gaps < %g merged), %.1f %% of the "
-              "time, size %.3g (max %.0f)\n"
-              "            T_a = %.3g, T_c = %.3g, T_c/T_a = %.3g +- %.2g (%zu blocks)",
-              o.departures, a.events.size(), a.merge_gap, 100 * a.active_fraction, o.size.mean,
-              o.size.max, a.T_a.mean, a.T_c.mean, a.ratio, a.ratio_block_stderr, a.blocks);
-  if (o.start_phase)
-    std::printf(", feed phase of the starts R = %.3f (Rayleigh p = %.2g)", o.start_phase->resultant,
-                o.start_phase->rayleigh_p);
-  std::printf("\n");
-}
-
-void print_run_summary(const RunResults &r)
+void print_run_summary(const RunResults &r, const AnalysisOptions &o)
 {
   for (const auto &s : r.spectra) {
-    std::printf("%-11s alpha = %+.4f +- %.4f (segment SD %.4f, %zu points in [%g, %g])",
-                s.name.c_str(), s.fit.alpha, s.fit.alpha_stderr, s.fit.alpha_segment_sd,
-                s.fit.points, s.fit.f_min, s.fit.f_max);
-    if (s.lorentzian) std::printf("  f_c = %.4g", s.lorentzian->corner_frequency);
-    std::printf("\n");
+    nlohmann::json j = spectrum_json(s, o);
+    j["name"] = s.name;
+    std::fputs(printed_line(spectrum_printed(), j).c_str(), stdout);
   }
-  if (r.switching) {
-    const auto &w = *r.switching;
-    std::printf("switching   %zu waiting times, D_lsq = %.3f", w.waiting_times.size(),
-                w.density.D_lsq);
-    if (w.mle)
-      std::printf(", D_mle = %.3f +- %.3f (tau_min = %g, %zu in tail)", -w.mle->exponent,
-                  w.mle->exponent_stderr, w.mle->x_min, w.mle->n_tail);
-    if (w.mle_bootstrap)
-      std::printf(", KS p = %.3f (%zu sets)", w.mle_bootstrap->p_value, w.mle_bootstrap->sets);
-    if (w.likelihood_ratios)
-      std::printf("\n            LR power law vs exponential R = %+.2f (p = %.3g), vs log-normal "
-                  "R = %+.2f (p = %.3g)",
-                  w.likelihood_ratios->vs_exponential.R,
-                  w.likelihood_ratios->vs_exponential.p_value, w.likelihood_ratios->vs_lognormal.R,
-                  w.likelihood_ratios->vs_lognormal.p_value);
-    std::printf("\n");
-  }
-  if (r.avalanches) print_avalanches(*r.avalanches);
-  if (r.outflow) print_outflow(*r.outflow);
+  if (r.switching)
+    std::fputs(printed_line(switching_printed(), switching_json(r, o)).c_str(), stdout);
+  if (r.avalanches) print_avalanches(*r.avalanches, o);
+  if (r.outflow)
+    std::fputs(printed_line(outflow_printed(), outflow_json(*r.outflow, o)).c_str(), stdout);
   std::fflush(stdout);
 }
 
@@ -293,7 +255,7 @@ int command_all(const std::vector<std::string> &argv)
       out, in, r, o,
       inputs_json({{"top", top}, {"energy", energy}}, {in.top_skipped, in.energy_skipped}, o),
       a.flag("no-plots") ? Plots::none : Plots::run);
-  print_run_summary(r);
+  print_run_summary(r, o);
   out.finish();
   return 0;
 }
@@ -322,7 +284,7 @@ int command_spectrum(const std::vector<std::string> &argv)
   OutputSet out(a.value("out").value_or(file + ".analysis"));
   write_run_outputs(out, in, r, o, inputs_json({{"series", file}}, {in.top_skipped}, o),
                     a.flag("no-plots") ? Plots::none : Plots::spectrum);
-  print_run_summary(r);
+  print_run_summary(r, o);
   out.finish();
   return 0;
 }
@@ -345,7 +307,7 @@ int command_switching(const std::vector<std::string> &argv)
   }
   write_run_outputs(out, in, r, o, inputs_json(files, skipped, o),
                     a.flag("no-plots") ? Plots::none : Plots::run);
-  print_run_summary(r);
+  print_run_summary(r, o);
   out.finish();
   return 0;
 }
@@ -367,11 +329,11 @@ int command_avalanches(const std::vector<std::string> &argv)
              format_number(e.work) + "\n";
   write_file_atomically(out.path("avalanches.txt"), table);
   out.add(out.path("avalanches.txt"));
-  nlohmann::json j = avalanches_json(av);
+  nlohmann::json j = avalanches_json(av, o);
   j["inputs"] = inputs_json({{"energy", energy}}, {in.energy_skipped}, o);
   write_json(out.path("avalanches.json"), j);
   out.add(out.path("avalanches.json"));
-  print_avalanches(av);
+  print_avalanches(av, o);
   out.finish();
   return 0;
 }

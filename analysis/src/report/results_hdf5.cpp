@@ -1,38 +1,88 @@
 // analysis.h5: every array of an analysis, the summary's numbers as attributes.
 #include "report/results_hdf5.hpp"
 
+#include "report/result_fields.hpp"
 #include "switching/binary_series.hpp"
 
 #include <sandpile/io/atomic_output.hpp>
 #include <sandpile/io/hdf5_file.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <variant>
 
 namespace sandpile {
 
 namespace {
 
-// Scalar JSON members become attributes (numbers as float64, strings/bools as strings);
-// nested objects and arrays are skipped (they are datasets or subgroups).
-void attributes_from_json(const hdf5::Location &loc, const nlohmann::json &j)
+void write_attribute(const hdf5::Location &loc, const std::string &key, const nlohmann::json &v)
 {
-  if (!j.is_object()) return;
-  for (const auto &[key, value] : j.items()) {
-    if (value.is_number())
-      loc.write_attribute(key, value.get<double>());
-    else if (value.is_string())
-      loc.write_attribute(key, value.get<std::string>());
-    else if (value.is_boolean())
-      loc.write_attribute(key, std::string(value.get<bool>() ? "true" : "false"));
-    else if (value.is_null())
-      loc.write_attribute(key, std::string("null"));
+  if (v.is_number())
+    loc.write_attribute(key, v.get<double>());
+  else if (v.is_string())
+    loc.write_attribute(key, v.get<std::string>());
+  else if (v.is_boolean())
+    loc.write_attribute(key, std::string(v.get<bool>() ? "true" : "false"));
+  else if (v.is_null())
+    loc.write_attribute(key, std::string("null"));
+}
+
+// A result's fields (report/result_fields.hpp) into its group: scalars as attributes (numbers as
+// float64, flags as "true"/"false", null as "null"), arrays as datasets, parts as subgroups (a
+// part that is null as the attribute "null").
+void write_fields(const hdf5::Location &loc, const std::vector<FieldValue> &values)
+{
+  for (const auto &v : values) {
+    if (v.omitted) continue;
+    const std::string key(v.info->key);
+    switch (v.info->kind) {
+    case FieldKind::scalar:
+      write_attribute(loc, key, v.scalar);
+      break;
+    case FieldKind::list: // counts
+      loc.write(key, v.scalar.get<std::vector<long>>());
+      break;
+    case FieldKind::array:
+      std::visit([&](const auto &a) { loc.write(key, array_values(a)); }, v.array);
+      break;
+    case FieldKind::part:
+      if (v.part)
+        write_fields(loc.create_group(key), *v.part);
+      else
+        write_attribute(loc, key, nullptr);
+      break;
+    case FieldKind::rows: { // a subgroup of columns, one dataset per field of the rows
+      const hdf5::Location g = loc.create_group(key);
+      for (std::size_t i = 0; i < v.info->fields().size(); ++i) {
+        const FieldInfo &column = v.info->fields()[i];
+        bool integers = true;
+        for (const auto &row : v.rows) integers = integers && row[i].scalar.is_number_integer();
+        std::vector<double> reals;
+        std::vector<long> counts;
+        for (const auto &row : v.rows) {
+          const nlohmann::json &x = row[i].scalar;
+          if (integers)
+            counts.push_back(x.get<long>());
+          else
+            reals.push_back(x.is_number() ? x.get<double>() : std::nan(""));
+        }
+        if (integers && !v.rows.empty())
+          g.write(std::string(column.key), counts);
+        else
+          g.write(std::string(column.key), reals);
+      }
+      break;
+    }
+    }
   }
 }
 
 } // namespace
 
-void write_results_hdf5(const std::string &path, const RunResults &r, const nlohmann::json &summary)
+void write_results_hdf5(const std::string &path, const RunResults &r,
+                        const AnalysisOptions &options, const nlohmann::json &summary)
 {
+  const FieldContext context{options, &r};
   AtomicOutput out(path);
   try {
     hdf5::Location file = hdf5::create_file(out.temporary_path());
@@ -52,87 +102,21 @@ void write_results_hdf5(const std::string &path, const RunResults &r, const nloh
       file.write_attribute("skip", summary["inputs"]["skip"].get<double>());
     if (!r.spectra.empty()) {
       const auto group = file.create_group("spectrum");
-      for (const auto &s : r.spectra) {
-        const auto g = group.create_group(s.name);
-        g.write("frequency", s.spectrum.frequency);
-        g.write("power", s.spectrum.power);
-        g.write("segment_alpha", s.fit.segment_alpha);
-        g.write("fit_frequency", s.fit.fit_frequency);
-        g.write("fit_power", s.fit.fit_power);
-        attributes_from_json(g, summary["spectrum"][s.name]);
-        if (s.lorentzian) {
-          const auto lg = g.create_group("lorentzian");
-          attributes_from_json(lg, summary["spectrum"][s.name]["lorentzian"]);
-        }
-        if (s.log_binned_fit) {
-          const auto lb = g.create_group("log_binned");
-          lb.write("fit_frequency", s.log_binned_fit->fit_frequency);
-          lb.write("fit_power", s.log_binned_fit->fit_power);
-          attributes_from_json(lb, summary["spectrum"][s.name]["log_binned"]);
-        }
-      }
+      for (const auto &s : r.spectra)
+        write_fields(group.create_group(s.name), field_values(spectrum_fields(), s, context));
     }
-    if (r.switching) {
-      const auto &w = *r.switching;
-      const auto g = file.create_group("switching");
-      g.write("time", w.time);
-      g.write("K", w.K); // int8, +-1
-      g.write("K_filtered", w.K_filtered);
-      g.write("waiting_times", w.waiting_times);
-      g.write("waiting_times_unfiltered", w.waiting_times_raw);
-      if (w.mle_bootstrap) g.write("bootstrap_ks_distance", w.mle_bootstrap->ks_distances);
-      const auto d = g.create_group("density");
-      d.write("bin_lower", w.density.bin_lower);
-      d.write("bin_upper", w.density.bin_upper);
-      d.write("bin_centre", w.density.bin_centre);
-      d.write("density", w.density.density);
-      d.write("count", w.density.count);
-      attributes_from_json(g, summary["switching"]);
-    }
-    if (r.avalanches) {
-      const auto &a = *r.avalanches;
-      const auto g = file.create_group("avalanches");
-      std::vector<double> start, end, peak, work;
-      for (const auto &e : a.events) {
-        start.push_back(e.start);
-        end.push_back(e.end);
-        peak.push_back(e.peak);
-        work.push_back(e.work);
-      }
-      g.write("start", start);
-      g.write("end", end);
-      g.write("peak", peak);
-      g.write("work", work);
-      g.write("T_a", a.lifetimes);
-      g.write("T_c", a.causing);
-      attributes_from_json(g, summary["avalanches"]);
-    }
-    if (r.outflow) {
-      const auto &o = *r.outflow;
-      const auto g = file.create_group("outflow_avalanches");
-      std::vector<double> start, end;
-      for (const auto &e : o.avalanches.events) {
-        start.push_back(e.start);
-        end.push_back(e.end);
-      }
-      g.write("start", start);
-      g.write("end", end);
-      g.write("size", o.sizes);
-      g.write("T_a", o.avalanches.lifetimes);
-      g.write("T_c", o.avalanches.causing);
-      attributes_from_json(g, summary["outflow_avalanches"]);
-    }
-    if (r.conditional) {
-      const auto &c = *r.conditional;
-      const auto g = file.create_group("conditional");
-      g.write("bin_lower", c.bin_lower);
-      g.write("bin_upper", c.bin_upper);
-      g.write("bin_centre", c.bin_centre);
-      g.write("probability", c.probability);
-      g.write("stderr", c.stderr_);
-      g.write("count", c.count);
-      g.write_attribute("matched_samples", static_cast<double>(c.matched_samples));
-    }
+    if (r.switching)
+      write_fields(file.create_group("switching"),
+                   field_values(switching_fields(), *r.switching, context));
+    if (r.avalanches)
+      write_fields(file.create_group("avalanches"),
+                   field_values(avalanches_fields(), *r.avalanches, context));
+    if (r.outflow)
+      write_fields(file.create_group("outflow_avalanches"),
+                   field_values(outflow_fields(), *r.outflow, context));
+    if (r.conditional)
+      write_fields(file.create_group("conditional"),
+                   field_values(conditional_fields(), *r.conditional, context));
     file.close(); // written here, checked (a full disk shows here)
   } catch (const hdf5::Hdf5Error &e) {
     throw std::runtime_error(out.named(e.what()));

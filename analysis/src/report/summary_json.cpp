@@ -1,6 +1,8 @@
 // summary.json: the numbers of an analysis under stable keys (docs/analysis.md).
 #include "report/summary_json.hpp"
 
+#include "report/result_fields.hpp"
+
 #include "sandpile_git_commit.hpp"
 
 #include <sandpile/io/atomic_output.hpp>
@@ -29,209 +31,22 @@ nlohmann::json optional_number(const std::optional<double> &v)
 
 nlohmann::json spectrum_json(const SpectrumResult &r, const AnalysisOptions &options)
 {
-  const auto &s = r.spectrum;
-  nlohmann::json j;
-  j["alpha"] = number_or_null(r.fit.alpha);
-  j["alpha_stderr"] = number_or_null(r.fit.alpha_stderr);
-  j["alpha_segment_sd"] = number_or_null(r.fit.alpha_segment_sd);
-  j["segments_fitted"] = r.fit.segments_fitted;
-  j["fit_fmin"] = r.fit.f_min;
-  j["fit_fmax"] = r.fit.f_max;
-  j["n_fit_points"] = r.fit.points;
-  j["segments"] = s.segments;
-  j["samples_per_segment"] = s.samples_per_segment;
-  j["segment_length"] = s.segment_length;
-  j["sample_interval"] = s.sample_interval;
-  j["samples_used"] = s.samples_used;
-  j["hann_window"] = options.spectrum.hann_window;
-  j["remove_mean"] = options.spectrum.remove_mean;
-  const auto part = [](const std::optional<SpectrumFit> &f) {
-    if (!f) return nlohmann::json(nullptr);
-    return nlohmann::json{{"alpha", number_or_null(f->alpha)},
-                          {"alpha_stderr", number_or_null(f->alpha_stderr)},
-                          {"alpha_segment_sd", number_or_null(f->alpha_segment_sd)},
-                          {"segments_fitted", f->segments_fitted},
-                          {"fit_fmin", f->f_min},
-                          {"fit_fmax", f->f_max},
-                          {"n_fit_points", f->points}};
-  };
-  j["long_times"] = part(r.long_times_fit);
-  j["middle_times"] = part(r.middle_times_fit);
-  j["short_times"] = part(r.short_times_fit);
-  j["above_corner"] = part(r.above_corner_fit);
-  j["to_feed_frequency"] = part(r.to_feed_frequency_fit);
-  if (r.log_binned_fit) {
-    j["log_binned"] = {{"alpha", number_or_null(r.log_binned_fit->alpha)},
-                       {"alpha_stderr", number_or_null(r.log_binned_fit->alpha_stderr)},
-                       {"alpha_segment_sd", number_or_null(r.log_binned_fit->alpha_segment_sd)},
-                       {"n_fit_points", r.log_binned_fit->points},
-                       {"bins_per_decade", options.log_bins_per_decade}};
-  } else {
-    j["log_binned"] = nullptr;
-  }
-  if (r.lorentzian) {
-    const auto &l = *r.lorentzian;
-    j["lorentzian"] = {{"A", l.amplitude},
-                       {"f_c", l.corner_frequency},
-                       {"log_residual_rms", l.log_residual_rms},
-                       {"fit_fmin", l.f_min},
-                       {"fit_fmax", l.f_max},
-                       {"n_fit_points", l.points},
-                       {"f_c_at_search_edge", l.corner_at_range_edge}};
-  }
-  return j;
+  return fields_json(field_values(spectrum_fields(), r, FieldContext{options}));
 }
 
 nlohmann::json switching_json(const RunResults &r, const AnalysisOptions &options)
 {
-  const SwitchingResult &w = *r.switching;
-  nlohmann::json j;
-  j["median_filter_width"] = w.median_width;
-  j["median_filter_samples"] = w.median_width_samples;
-  j["n_waiting_times"] = w.waiting_times.size();
-  j["n_waiting_times_unfiltered"] = w.waiting_times_raw.size();
-  j["fraction_K_minus"] = w.fraction_K_minus;
-  j["D_lsq"] = number_or_null(w.density.D_lsq);
-  j["D_lsq_stderr"] = number_or_null(w.density.D_lsq_stderr);
-  j["D_lsq_bins"] = w.density.fit_bins;
-  j["D_lsq_tau_min"] = w.d_lsq_tau_min;
-  j["density_bins_per_decade"] = options.density_bins_per_decade;
-  if (w.mle) {
-    j["D_mle"] = -w.mle->exponent;
-    j["D_mle_stderr"] = w.mle->exponent_stderr;
-    j["tau_min_mle"] = w.mle->x_min;
-    j["ks_distance"] = w.mle->ks_distance;
-    j["n_tail_mle"] = w.mle->n_tail;
-  } else {
-    for (const char *k : {"D_mle", "D_mle_stderr", "tau_min_mle", "ks_distance", "n_tail_mle"})
-      j[k] = nullptr;
-  }
-  // Goodness of fit of the MLE power law (null without an MLE or with --bootstrap 0).
-  j["D_mle_ks_p_value"] =
-      w.mle_bootstrap ? number_or_null(w.mle_bootstrap->p_value) : nlohmann::json(nullptr);
-  j["D_mle_bootstrap_sets"] = w.mle_bootstrap ? w.mle_bootstrap->sets : 0;
-  j["D_mle_bootstrap_seed"] = options.mle_bootstrap.seed;
-  // Likelihood ratios of the power-law tail against exponential and log-normal tails.
-  if (w.likelihood_ratios) {
-    const auto &lr = *w.likelihood_ratios;
-    j["lr_exponential_R"] = number_or_null(lr.vs_exponential.R);
-    j["lr_exponential_p"] = number_or_null(lr.vs_exponential.p_value);
-    j["lr_exponential_rate"] = number_or_null(lr.exponential.rate);
-    j["lr_lognormal_R"] = number_or_null(lr.vs_lognormal.R);
-    j["lr_lognormal_p"] = number_or_null(lr.vs_lognormal.p_value);
-    j["lr_lognormal_mu"] = number_or_null(lr.lognormal.mu);
-    j["lr_lognormal_sigma"] = number_or_null(lr.lognormal.sigma);
-    j["lr_lognormal_power_law_limit"] = lr.lognormal.power_law_limit;
-  } else {
-    for (const char *k : {"lr_exponential_R", "lr_exponential_p", "lr_exponential_rate",
-                          "lr_lognormal_R", "lr_lognormal_p", "lr_lognormal_mu",
-                          "lr_lognormal_sigma", "lr_lognormal_power_law_limit"})
-      j[k] = nullptr;
-  }
-  const SpectrumResult *k = r.find("K");
-  const SpectrumResult *kf = r.find("K_filtered");
-  const double alpha_K = k ? k->fit.alpha : std::nan("");
-  const double alpha_Kf = kf ? kf->fit.alpha : std::nan("");
-  j["alpha_K"] = number_or_null(alpha_K);
-  j["alpha_K_stderr"] = k ? number_or_null(k->fit.alpha_stderr) : nlohmann::json(nullptr);
-  j["alpha_K_filtered"] = number_or_null(alpha_Kf);
-  j["alpha_K_filtered_stderr"] =
-      kf ? number_or_null(kf->fit.alpha_stderr) : nlohmann::json(nullptr);
-  const double D = w.mle ? -w.mle->exponent : std::nan("");
-  j["alpha_plus_D"] = number_or_null(alpha_K + D);
-  j["alpha_K_filtered_plus_D"] = number_or_null(alpha_Kf + D);
-  j["alpha_plus_D_lsq"] = number_or_null(alpha_K + w.density.D_lsq);
-  return j;
+  return fields_json(field_values(switching_fields(), *r.switching, FieldContext{options, &r}));
 }
 
-nlohmann::json duration_json(const DurationStatistics &d)
+nlohmann::json avalanches_json(const AvalancheStatistics &a, const AnalysisOptions &options)
 {
-  nlohmann::json j;
-  j["count"] = d.count;
-  j["mean"] = number_or_null(d.mean);
-  j["mean_stderr"] = number_or_null(d.mean_stderr);
-  j["mean_block_stderr"] = number_or_null(d.mean_block_stderr);
-  j["sd"] = number_or_null(d.sd);
-  j["median"] = number_or_null(d.median);
-  j["max"] = number_or_null(d.max);
-  if (d.tail) {
-    j["tail_exponent"] = -d.tail->exponent; // p(x) ~ x^(tail_exponent)
-    j["tail_exponent_stderr"] = d.tail->exponent_stderr;
-    j["tail_x_min"] = d.tail->x_min;
-    j["tail_n"] = d.tail->n_tail;
-    j["tail_ks_distance"] = d.tail->ks_distance;
-  } else {
-    for (const char *k :
-         {"tail_exponent", "tail_exponent_stderr", "tail_x_min", "tail_n", "tail_ks_distance"})
-      j[k] = nullptr;
-  }
-  return j;
+  return fields_json(field_values(avalanches_fields(), a, FieldContext{options}));
 }
 
-nlohmann::json feed_phase_json(const std::optional<FeedPhase> &p)
+nlohmann::json outflow_json(const OutflowAvalancheStatistics &o, const AnalysisOptions &options)
 {
-  if (!p) return nullptr;
-  nlohmann::json j;
-  j["events"] = p->events;
-  j["resultant"] = number_or_null(p->resultant);
-  j["mean_phase"] = number_or_null(p->mean_phase);
-  j["rayleigh_p"] = number_or_null(p->rayleigh_p);
-  j["histogram"] = p->histogram;
-  return j;
-}
-
-nlohmann::json outflow_json(const OutflowAvalancheStatistics &o)
-{
-  const AvalancheStatistics &a = o.avalanches;
-  nlohmann::json j;
-  j["merge_gap"] = a.merge_gap;
-  j["observed_time"] = a.observed_time;
-  j["sample_interval"] = o.sample_interval;
-  j["departures"] = o.departures;
-  j["departures_per_feed"] = number_or_null(o.departures_per_feed);
-  j["n_avalanches"] = a.events.size();
-  j["avalanches_per_feed"] = number_or_null(o.avalanches_per_feed);
-  j["active_fraction"] = a.active_fraction;
-  j["T_a"] = duration_json(a.T_a);
-  j["T_c"] = duration_json(a.T_c);
-  j["size"] = duration_json(o.size);
-  j["T_c_over_T_a"] = number_or_null(a.ratio);
-  j["T_c_over_T_a_stderr"] = number_or_null(a.ratio_stderr);
-  j["T_c_over_T_a_block_stderr"] = number_or_null(a.ratio_block_stderr);
-  j["blocks"] = a.blocks;
-  j["start_phase"] = feed_phase_json(o.start_phase);
-  nlohmann::json scan = nlohmann::json::array();
-  for (const auto &s : o.scan)
-    scan.push_back({{"merge_gap", s.merge_gap},
-                    {"n_avalanches", s.count},
-                    {"T_a_mean", number_or_null(s.T_a)},
-                    {"T_c_mean", number_or_null(s.T_c)},
-                    {"T_c_over_T_a", number_or_null(s.ratio)},
-                    {"T_c_over_T_a_block_stderr", number_or_null(s.ratio_block_stderr)},
-                    {"size_mean", number_or_null(s.mean_size)}});
-  j["merge_gap_scan"] = scan;
-  return j;
-}
-
-nlohmann::json avalanches_json(const AvalancheStatistics &a)
-{
-  nlohmann::json j;
-  j["threshold_on"] = a.threshold_on;
-  j["threshold_off"] = a.threshold_off;
-  j["merge_gap"] = a.merge_gap;
-  j["observed_time"] = a.observed_time;
-  j["n_avalanches"] = a.events.size();
-  j["active_fraction"] = a.active_fraction;
-  j["T_a"] = duration_json(a.T_a);
-  j["T_c"] = duration_json(a.T_c);
-  j["T_c_over_T_a"] = number_or_null(a.ratio);
-  j["T_c_over_T_a_stderr"] = number_or_null(a.ratio_stderr);
-  j["T_c_over_T_a_block_stderr"] = number_or_null(a.ratio_block_stderr);
-  j["blocks"] = a.blocks;
-  j["both_slopes_fraction"] = number_or_null(a.both_slopes);
-  j["both_slopes_fraction_independent"] = number_or_null(a.both_slopes_independent);
-  j["start_phase"] = feed_phase_json(a.start_phase);
-  return j;
+  return fields_json(field_values(outflow_fields(), o, FieldContext{options}));
 }
 
 nlohmann::json inputs_json(const std::vector<std::pair<std::string, std::string>> &files,
@@ -264,20 +79,12 @@ nlohmann::json run_summary_json(const RunResults &r, const AnalysisOptions &opti
   for (const auto &s : r.spectra) spectra[s.name] = spectrum_json(s, options);
   j["spectrum"] = spectra;
   j["switching"] = r.switching ? switching_json(r, options) : nlohmann::json(nullptr);
-  j["avalanches"] = r.avalanches ? avalanches_json(*r.avalanches) : nlohmann::json(nullptr);
-  j["outflow_avalanches"] = r.outflow ? outflow_json(*r.outflow) : nlohmann::json(nullptr);
-  if (r.conditional) {
-    const auto &c = *r.conditional;
-    nlohmann::json p = nlohmann::json::array();
-    for (std::size_t b = 0; b < c.bin_centre.size(); ++b)
-      p.push_back({{"x_top", c.bin_centre[b]},
-                   {"count", c.count[b]},
-                   {"P", number_or_null(c.probability[b])},
-                   {"stderr", number_or_null(c.stderr_[b])}});
-    j["conditional"] = {{"matched_samples", c.matched_samples}, {"bins", p}};
-  } else {
-    j["conditional"] = nullptr;
-  }
+  j["avalanches"] =
+      r.avalanches ? avalanches_json(*r.avalanches, options) : nlohmann::json(nullptr);
+  j["outflow_avalanches"] = r.outflow ? outflow_json(*r.outflow, options) : nlohmann::json(nullptr);
+  j["conditional"] = r.conditional ? fields_json(field_values(conditional_fields(), *r.conditional,
+                                                              FieldContext{options, &r}))
+                                   : nlohmann::json(nullptr);
   return j;
 }
 
