@@ -198,7 +198,7 @@ def outflow_table(w, L, by_t):
 def lammps_width(w, L, points, results):
     """The width effect in the other engine: the LAMMPS path at w = 40 (group width_lammps)
     against the reference DEM's w = 40 point, and each engine's alpha(40) - alpha(80) at T = 2
-    (the LAMMPS w = 80 point: the paper campaign's M = 10 run of results/)."""
+    (w = 80: each engine's M = 10 run of the paper campaign in results/)."""
     lmp40 = [p for p in points if p["group"] == "width_lammps"]
     w("### D2. The width effect in the other engine")
     w("")
@@ -213,8 +213,19 @@ def lammps_width(w, L, points, results):
            and p["summary"]}
     lmp80 = pts.load([dict(pid=f"lammps_truncate_classes/T{fnum(T)}_H20_s1_M10",
                            floor=pts.FLOOR, T=T, M=10)], results)[0]
+    # w = 80: each engine's paper-campaign run (M = 10, seed 1), the same protocol for both
+    dem80 = pts.load([dict(pid=f"dem_truncate_continuous/T{fnum(T)}_H20_s1_M10",
+                           floor=pts.FLOOR, T=T, M=10)], results)[0]
     engines = [("LAMMPS path (classes)", {40: lp, 80: lmp80 if lmp80["summary"] else None}),
-               ("reference DEM (continuous)", {40: dem.get(40), 80: dem.get(80)})]
+               ("reference DEM (continuous)", {40: dem.get(40),
+                                               80: dem80 if dem80["summary"] else None})]
+    if lp["wall_s"]:
+        w(f"The LAMMPS path's w = 40 point (`{lp['pid']}`, its own pile grown by inputs/sandpile.in "
+          f"at w = 40, M = {lp['M']}, {lp['summary']['spectrum']['x_top']['segments']} segments "
+          f"analysed) took {lp['wall_s'] / 3600:.1f} h of LAMMPS loop time on 2 ranks (sharing "
+          "the machine with the campaign). Each engine's step from w = 80 to 40, and the two "
+          "engines at w = 40:")
+        w("")
     L.extend(tables.header(["engine", "part", "alpha, w = 40", "alpha, w = 80 (M)",
                             "alpha(40) - alpha(80)", "resolved at 95 %?"]))
     steps = {}
@@ -249,8 +260,8 @@ def lammps_width(w, L, points, results):
         w(f"**Verdict.** Halving the floor from 80 to 40 changes alpha by {pm(dl, el)} in the "
           f"LAMMPS path ({in_lammps}) and by {pm(dd, ed)} in the reference DEM; the two steps "
           f"differ by {pm(dl - dd, math.hypot(el, ed))} ({both}). " + (
-              "The width effect is there in both engines, by the same amount: it is not a "
-              "property of one engine." if in_lammps.startswith("resolved") and dl > 0
+              "The width effect is there in both engines, and their steps agree within their "
+              "errors: it is not a property of one engine." if in_lammps.startswith("resolved") and dl > 0
               and not both.startswith("resolved") else
               "The LAMMPS path does not resolve the step; " + (
                   "the two steps agree within their errors, so the test cannot tell." if
