@@ -29,8 +29,12 @@ target_compile_definitions(test_plugin PRIVATE
   SANDPILE_TEST_RESULTS="${PROJECT_SOURCE_DIR}/results"
   SANDPILE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SANDPILE_TEST_LAMMPS_VERSION_ID=${SANDPILE_LAMMPS_VERSION_ID}
-  SANDPILE_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work")
-add_dependencies(test_plugin ${SANDPILE_PLUGIN_TARGET})
+  SANDPILE_TEST_WORKDIR="${CMAKE_CURRENT_BINARY_DIR}/work"
+  # a pile for a LAMMPS that cannot read the campaign's restart files: the reference DEM's
+  # LAMMPS data file of a committed pile, made a restart by bench/reference-dem/lammps-pile.in
+  SANDPILE_TEST_DEM="$<TARGET_FILE:sandpile-dem>"
+  SANDPILE_TEST_LAMMPS_PILE_INPUT="${PROJECT_SOURCE_DIR}/bench/reference-dem/lammps-pile.in")
+add_dependencies(test_plugin ${SANDPILE_PLUGIN_TARGET} sandpile-dem)
 sandpile_set_warnings(test_plugin)
 
 # OpenMPI refuses to run as root without these (CI runs as root); --oversubscribe is

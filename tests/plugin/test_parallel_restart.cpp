@@ -201,10 +201,31 @@ std::vector<std::string> printed_rows(const std::string &path, std::size_t from 
 // split after 5.3 parted 3 time units later (1 rank; 1 time unit on 2).
 TEST(SandpileInput, ASplitRunOnARealPileIsTheUnsplitRunBitForBit)
 {
-  const std::string pile =
+  // the campaign's w = 40 pile (results/), written by LAMMPS 29 Sep 2021; a restart file is
+  // LAMMPS's own format, which another version need not read (4 Feb 2025 cannot read its pair
+  // granular section), so with another LAMMPS the test makes the pile that LAMMPS's restart from
+  // the reference DEM's committed w = 40 pile (its LAMMPS data file, made a restart by
+  // bench/reference-dem/lammps-pile.in; the tangential histories start from zero)
+  std::string pile =
       std::string(SANDPILE_TEST_RESULTS) + "/lammps_truncate_classes_w40/pile.restart";
-  ASSERT_FALSE(read_text(pile).empty()) << pile;
   const std::string input = read_text(input_file);
+  if (SANDPILE_TEST_LAMMPS_VERSION_ID != 20210929) {
+    const std::string made = scratch_dir("bitwise_pile");
+    const std::string dem = std::string(SANDPILE_TEST_DEM) + " --mode lammps --initial " +
+                            SANDPILE_TEST_RESULTS +
+                            "/dem_truncate_continuous_w40/pile.ckpt --floor-discs 40 "
+                            "--duration 0 --formats txt -o " +
+                            made + "/zero --write-lammps-data " + made + "/pile.data --quiet";
+    ASSERT_EQ(std::system((dem + " > " + made + "/dem.out 2>&1").c_str()), 0)
+        << dem << "\n"
+        << read_text(made + "/dem.out");
+    auto convert = run_lmp(made, read_text(SANDPILE_TEST_LAMMPS_PILE_INPUT), 1,
+                           "-var data pile.data -var feed no -var steps 0 -var save yes "
+                           "-var restart pile.restart");
+    ASSERT_EQ(convert.exit_code, 0) << convert.output;
+    pile = made + "/pile.restart";
+  }
+  ASSERT_FALSE(read_text(pile).empty()) << pile;
   const std::string common = " -var T 2 -var H 10 -var seed 2024";
   for (int np : {1, 2}) {
     SCOPED_TRACE(std::to_string(np) + " rank(s)");

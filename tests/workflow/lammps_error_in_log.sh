@@ -4,7 +4,8 @@
 # case is an error that stops one rank (LAMMPS's Error::one, "ERROR on proc 0: ...", which ends
 # in MPI_Abort), on 1 and on 2 ranks:
 #   - chunk 0 from a truncated pile restart (lammps_chunk: read_restart's "Unexpected end of
-#     file"),
+#     file"; LAMMPS 4 Feb 2025 checks the file first, "Incomplete or corrupted LAMMPS restart
+#     file", an error of every rank),
 #   - chunk 0 whose series file cannot be opened (lammps_chunk: print's "Cannot open print
 #     file"; the file's name is taken by a directory),
 #   - a pile whose restart cannot be opened (lammps_pile: write_restart's "Cannot open restart
@@ -34,7 +35,8 @@ size=$(wc -c < "$dir/whole.end.restart")
 head -c $((size / 2)) "$dir/whole.end.restart" > "$dir/cut.restart"
 
 cases=0
-# run_case NAME RANKS TARGET MESSAGE LOG [SETUP...]: SETUP (a command) prepares the directory
+# run_case NAME RANKS TARGET MESSAGE LOG [SETUP...]: SETUP (a command) prepares the directory;
+# MESSAGE is an extended regular expression (the words differ between LAMMPS versions)
 run_case() {
   local name=$1 ranks=$2 target=$3 message=$4 log=$5
   shift 5
@@ -46,7 +48,7 @@ run_case() {
     --config build="$build" lammps_ranks="$ranks") > "$work/snakemake.out" 2>&1 || status=$?
   [ "$status" -ne 0 ] || fail "$name, $ranks ranks: snakemake succeeded; $work/snakemake.out"
   [ -f "$work/$log" ] || fail "$name, $ranks ranks: no log $work/$log; $work/snakemake.out"
-  grep -qF "$message" "$work/$log" || {
+  grep -qE "$message" "$work/$log" || {
     echo "--- $work/$log:" >&2
     cat "$work/$log" >&2
     fail "$name, $ranks ranks: the log lacks LAMMPS's \"$message\""
@@ -70,10 +72,11 @@ taken_pile() {
 }
 for ranks in 1 2; do
   run_case truncated "$ranks" "runs/$point/chunk0.top.txt" \
-    "ERROR on proc 0: Unexpected end of file while reading file" "runs/$point/chunk0.log" cut_pile
+    "ERROR on proc 0: Unexpected end of file while reading file|ERROR: Incomplete or corrupted LAMMPS restart file" \
+    "runs/$point/chunk0.log" cut_pile
   run_case print_file "$ranks" "runs/$point/chunk0.top.txt" \
-    "ERROR on proc 0: Cannot open print file" "runs/$point/chunk0.log" taken_series
+    "ERROR( on proc 0)?: Cannot open print file" "runs/$point/chunk0.log" taken_series
   run_case pile_file "$ranks" "results/lammps_truncate_classes/pile.restart" \
-    "ERROR on proc 0: Cannot open restart file" "runs/lammps_truncate_classes/grow.log" taken_pile
+    "ERROR( on proc 0)?: Cannot open restart file" "runs/lammps_truncate_classes/grow.log" taken_pile
 done
 echo "lammps_error_in_log: $cases cases, each job's log holds LAMMPS's ERROR line"
