@@ -20,6 +20,7 @@
 #include <pybind11/stl.h>
 
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 namespace py = pybind11;
@@ -155,11 +156,9 @@ py::dict spectrum(py::handle data, bool lorentzian, std::optional<double> dt,
   } else {
     if (dt) throw py::type_error("dt is for an array: a series has its own time column");
     const CheckedSeries c = checked_series(data, {column}, o.skip);
-    const std::string file = name_of(c.series);
-    T = feed_interval_of(o.feed_interval, c.series, Series{}, file);
-    SpectrumRequest request{column, file + " column " + column, c.dt, n, T};
-    request.lorentzian = lorentzian;
-    r = analyze_spectrum(c.series.column(column), request, o);
+    SeriesSpectrum x = analyze_series_spectrum(c, name_of(c.series), lorentzian, o);
+    T = x.feed_interval;
+    r = std::move(x.spectrum);
   }
   py::dict d = spectrum_dict(r, o);
   d["T"] = T ? py::object(py::float_(*T)) : py::object(py::none());

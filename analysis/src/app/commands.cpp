@@ -33,6 +33,7 @@
 #include <iostream>
 #include <optional>
 #include <unistd.h>
+#include <utility>
 
 #include <sandpile/series_schema.hpp>
 
@@ -275,12 +276,10 @@ int command_spectrum(const std::vector<std::string> &argv)
   in.top = s;
   RunResults r;
   r.parameters = s.parameters;
-  r.feed_interval = feed_interval_of(o.feed_interval, s, Series{}, file);
   r.drop_height = o.drop_height ? o.drop_height : numeric_parameter(s, "H");
-  SpectrumRequest request{column, file + " column " + column, in.top_dt,
-                          samples_per_segment_for(column, o), r.feed_interval};
-  request.lorentzian = a.flag("lorentzian");
-  r.spectra.push_back(analyze_spectrum(s.column(column), request, o));
+  SeriesSpectrum x = analyze_series_spectrum(c, file, a.flag("lorentzian"), o);
+  r.feed_interval = x.feed_interval;
+  r.spectra.push_back(std::move(x.spectrum));
   OutputSet out(a.value("out").value_or(file + ".analysis"));
   write_run_outputs(out, in, r, o, inputs_json({{"series", file}}, {in.top_skipped}, o),
                     a.flag("no-plots") ? Plots::none : Plots::spectrum);

@@ -217,6 +217,19 @@ RunInput load_run(const std::string &top_path, const std::string &energy_path,
                       top_path.empty() ? energy_path : top_path);
 }
 
+SeriesSpectrum analyze_series_spectrum(const CheckedSeries &series, const std::string &file,
+                                       bool lorentzian, const AnalysisOptions &options)
+{
+  const std::string &column = options.x_column;
+  SeriesSpectrum out;
+  out.feed_interval = feed_interval_of(options.feed_interval, series.series, Series{}, file);
+  SpectrumRequest request{column, file + " column " + column, series.dt,
+                          samples_per_segment_for(column, options), out.feed_interval};
+  request.lorentzian = lorentzian;
+  out.spectrum = analyze_spectrum(series.series.column(column), request, options);
+  return out;
+}
+
 SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequest &request,
                                 const AnalysisOptions &options)
 {

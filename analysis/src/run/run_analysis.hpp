@@ -162,6 +162,17 @@ struct SpectrumRequest {
 SpectrumResult analyze_spectrum(const std::vector<double> &x, const SpectrumRequest &request,
                                 const AnalysisOptions &options);
 
+// The spectrum of one column (options.x_column) of a checked series, as the `spectrum` command
+// and the Python module's spectrum() compute it: T from --feed-interval or the series' `# T:`
+// (FILE names the series in messages), the column's samples per segment, the Lorentzian fit when
+// asked for.
+struct SeriesSpectrum {
+  std::optional<double> feed_interval;
+  SpectrumResult spectrum;
+};
+SeriesSpectrum analyze_series_spectrum(const CheckedSeries &series, const std::string &file,
+                                       bool lorentzian, const AnalysisOptions &options);
+
 // The samples per segment of a column's spectrum: the energy series' (K_l, K_r) take
 // --energy-segment-samples when it is given, every other column --segment-samples.
 std::size_t samples_per_segment_for(const std::string &column, const AnalysisOptions &options);
