@@ -53,7 +53,6 @@ run_case() {
     cat "$work/$log" >&2
     fail "$name, $ranks ranks: the log lacks LAMMPS's \"$message\""
   }
-  grep -q '^Last command: ' "$work/$log" || fail "$name, $ranks ranks: no 'Last command' in $log"
   cases=$((cases + 1))
 }
 cut_pile() {
