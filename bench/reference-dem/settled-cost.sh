@@ -6,7 +6,9 @@
 #     (counts, not seconds: the same on a loaded machine, so the rise can be told apart by cause);
 #   - CPU nanoseconds, the median of RUNS native runs (seconds: only on an idle core).
 # Each figure is the difference of a run of D2 and one of D1 time units divided by the
-# difference of their disc-steps, so that reading the pile and building the first list drop out.
+# difference of their disc-steps, so that reading the pile and building the first list drop out
+# (the native runs' D2 is longer where the pile is small: 4e8 disc-steps at least, since the
+# CPU time is printed to 0.01 s).
 #
 #   bash bench/reference-dem/settled-cost.sh [BUILD_DIR]
 #   env: PILES ("W:FILE ..."; default: every results/dem_truncate_continuous*/pile.ckpt),
@@ -87,11 +89,18 @@ for pair in $PILES; do
     [ -n "${i1:-}" ] && [ -n "${i2:-}" ] || exit 1
   fi
   ds=$(( (s2 - s1) * discs ))
+  # The native runs span at least NATIVE_DISC_STEPS disc-steps (4e8: about 5 CPU seconds):
+  # sandpile-dem prints its CPU time to 0.01 s, which over the cachegrind span (2000 steps of
+  # 382 discs at w = 40) is a step of 13 ns a disc-step, as large as the figure itself.
+  d2n=$(awk -v d1="$d1" -v d2="$d2" -v n="$discs" -v m="${NATIVE_DISC_STEPS:-4e8}" \
+    'BEGIN { x = d1 + m / (1000 * n); x = (x > d2) ? x : d2; printf "%d", x + 0.999 }')
+  read -r _ s2n _ <<< "$(run "$w" "$file" "$d2n")"
+  dsn=$(( (s2n - s1) * discs ))
   per=()
   for k in $(seq "$runs"); do
     read -r _ _ c1 <<< "$(run "$w" "$file" "$d1")"
-    read -r _ _ c2 <<< "$(run "$w" "$file" "$d2")"
-    per+=("$(awk -v a="$c1" -v b="$c2" -v n="$ds" 'BEGIN { printf "%.3f", (b - a) / n * 1e9 }')")
+    read -r _ _ c2 <<< "$(run "$w" "$file" "$d2n")"
+    per+=("$(awk -v a="$c1" -v b="$c2" -v n="$dsn" 'BEGIN { printf "%.3f", (b - a) / n * 1e9 }')")
   done
   ns=$(printf '%s\n' "${per[@]}" | median)
   [ -z "$first_ns" ] && first_ns=$ns
