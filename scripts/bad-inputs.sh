@@ -414,6 +414,9 @@ V "\`-var K 0\`" -var K 0
 V "\`-var K 2.5\`" -var K 2.5
 V "\`-var floor 41\` (odd)" -var floor 41
 V "\`-var floor wide\`" -var floor wide
+V "\`-var rebalance often\`" -var rebalance often
+V "\`-var rebalance -1\`" -var rebalance -1
+V "\`-var layout y\`" -var layout y
 V "\`-var dlo 1.2\` (above \`dhi\`)" -var dlo 1.2
 V "\`-var dlo 0\`" -var variant continuous -var dlo 0
 V "\`-var offset -0.1\`" -var offset -0.1
