@@ -65,13 +65,13 @@ for kb in 24 32 40 48 56 64 72 80 88 128; do
   run_small "$kb" "$dem" "${dem_args[@]}" -o "$work/small/run" || status=$?
   after_small "$kb" "$status" "sandpile-dem --formats h5" reads_back_dem
 done
-# the analysis: summary.json (11 kB) and analysis.h5 (125 kB)
+# the analysis: summary.json (17 kB) and analysis.h5 (240 kB, its segment spectra included)
 "$dem" --duration 400 -T 2 -H 5 --seed 4 --quiet -o "$work/series" 2> /dev/null
 reads_back_analysis() {
   h5dump "$work/small/out/analysis.h5" > /dev/null 2>&1 &&
     python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$work/small/out/summary.json"
 }
-for kb in 40 64 88 112 128 200; do
+for kb in 40 88 136 184 232 256 400; do
   status=0
   run_small "$kb" "$analyze" all "$work/series" --no-plots --bootstrap 0 --out "$work/small/out" ||
     status=$?
