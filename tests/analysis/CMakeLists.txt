@@ -50,7 +50,11 @@ sandpile_analysis_test(test_analysis_goodness_of_fit SOURCES test_goodness_of_fi
                        LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_sampling SOURCES test_sampling.cpp LIBS sandpile::analysis)
 sandpile_analysis_test(test_analysis_dump SOURCES test_dump.cpp LIBS sandpile::analysis)
-sandpile_analysis_test(test_analysis_cli SOURCES test_cli.cpp LIBS sandpile::analysis)
+# the command line end to end, one file per command (cli_runs: their synthetic runs)
+sandpile_analysis_test(test_analysis_cli
+                       SOURCES cli_runs.cpp test_cli_all.cpp test_cli_spectrum.cpp
+                               test_cli_recompute.cpp test_cli_archive.cpp test_cli_errors.cpp
+                       LIBS sandpile::analysis)
 add_dependencies(test_analysis_cli sandpile-analyze)
 sandpile_analysis_test(test_analysis_cli_args
                        SOURCES test_cli_args.cpp ${PROJECT_SOURCE_DIR}/analysis/src/app/cli.cpp
