@@ -1,6 +1,9 @@
 # Analysis tests: real files written and read back, real FFTW, analytic references.
 function(sandpile_analysis_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)
@@ -8,14 +11,15 @@ function(sandpile_analysis_test name)
     SANDPILE_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
     SANDPILE_ANALYZE="$<TARGET_FILE:sandpile-analyze>")
   sandpile_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS analysis TIMEOUT 120)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS analysis TIMEOUT ${T_TIMEOUT})
 endfunction()
 
 sandpile_analysis_test(test_analysis_series SOURCES test_series.cpp LIBS sandpile::series HDF5::HDF5)
 sandpile_analysis_test(test_analysis_archive SOURCES test_archive.cpp LIBS sandpile::series)
 # results/ against its archives: the workflow's analysis rerun on each committed archive.
+# (every archive analysed again: about a minute on two busy cores, more as results/ grows)
 sandpile_analysis_test(test_analysis_results SOURCES test_results.cpp
-                       LIBS sandpile::analysis)
+                       LIBS sandpile::analysis TIMEOUT 600)
 target_compile_definitions(test_analysis_results PRIVATE SANDPILE_TEST_REPO="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_analysis_results sandpile-analyze)
 # docs/analysis.md's copy of the analysis options is what `sandpile-analyze all --help` prints.
