@@ -1,18 +1,10 @@
 // The synthetic runs and checks the command-line tests share.
 #include "cli_runs.hpp"
 
-#include "run_analyze.hpp"
-
-#include <gtest/gtest.h>
-
 #include <cstdio>
-#include <filesystem>
 #include <random>
 
 namespace sandpile::test::cli {
-
-using sandpile::Series;
-namespace fs = std::filesystem;
 
 // A small run: switching modes with Pareto waiting times (D = -2, tau >= 30), K_l / K_r
 // exponential noise whose mean depends on the mode, x_top drifting opposite to the active side.

@@ -1,13 +1,28 @@
-// The synthetic runs and checks the command-line tests share (test_cli_*.cpp).
+// The synthetic runs and checks the command-line tests share (test_cli_*.cpp), and their
+// vocabulary: each test file says `using namespace sandpile::test::cli;`.
 #pragma once
+
+#include "run_analyze.hpp"
+#include "temp_dir.hpp"
 
 #include <sandpile/series.hpp>
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 namespace sandpile::test::cli {
+
+using sandpile::Series;
+using sandpile::test::fresh_dir;
+using sandpile::test::run_analyze;
+using sandpile::test::slurp_file;
+using sandpile::test::ToolResult;
+using sandpile::test::write_text;
+namespace fs = std::filesystem;
 
 // A small run: switching modes with Pareto waiting times (D = -2, tau >= 30), K_l / K_r
 // exponential noise whose mean depends on the mode, x_top drifting opposite to the active side.

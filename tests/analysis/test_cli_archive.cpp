@@ -1,30 +1,12 @@
 // The sandpile-analyze executable end to end, `archive`: a run kept compactly, analysed as the run,
 // written whole or not at all.
 #include "cli_runs.hpp"
-#include <sandpile/number.hpp>
-#include <sandpile/series.hpp>
 
-#include "run_analyze.hpp"
-#include "temp_dir.hpp"
-
-#include <gtest/gtest.h>
-#include <hdf5.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <random>
-#include <sstream>
 
-using sandpile::Series;
-using sandpile::test::fresh_dir;
-using sandpile::test::run_analyze;
-using sandpile::test::slurp_file;
-using sandpile::test::ToolResult;
-using sandpile::test::write_text;
 using namespace sandpile::test::cli;
-namespace fs = std::filesystem;
 
 // `archive` then `all` on the archive: K(t) is kept exact, so every switching number equals the
 // text run's; x_top is float32 (relative 6e-8) and K_l, K_r carry 1.2e-4, so their alphas move

@@ -1,30 +1,10 @@
 // The sandpile-analyze executable end to end, bad inputs to every command: exit status 1, a message
 // naming the file, the line and the problem, no output that looks complete.
 #include "cli_runs.hpp"
-#include <sandpile/number.hpp>
-#include <sandpile/series.hpp>
 
-#include "run_analyze.hpp"
-#include "temp_dir.hpp"
-
-#include <gtest/gtest.h>
-#include <hdf5.h>
 #include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <random>
-#include <sstream>
-
-using sandpile::Series;
-using sandpile::test::fresh_dir;
-using sandpile::test::run_analyze;
-using sandpile::test::slurp_file;
-using sandpile::test::ToolResult;
-using sandpile::test::write_text;
 using namespace sandpile::test::cli;
-namespace fs = std::filesystem;
 
 // An end of the fit range of 0 or below is refused, not replaced by the default range.
 TEST(Cli, FitRangeEndsOfZeroOrBelowAreRefused)
