@@ -20,9 +20,10 @@
 # nothing: run it on an otherwise idle machine (the script prints the load).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-repo=$(cd "$here/../.." && pwd)
-build=$(cd "${1:-$repo/build}" && pwd)
-lmp=$build/bin/lmp
+# shellcheck source=bench/lib/common.sh
+source "$here/../lib/common.sh"
+bench_build "${1:-}"
+bench_lmp strong-scaling
 dem=${SANDPILE_DEM:-$build/bin/sandpile-dem}
 w=${W:-640}
 ranks=${RANKS:-1 2}
@@ -30,14 +31,16 @@ layouts=${LAYOUTS:-auto x x+rebalance}
 run=${RUN:-2}
 rebalance=${REBALANCE:-0.5}
 repeats=${REPEATS:-3}
-[ -x "$lmp" ] || { echo "strong-scaling: $lmp not found: build with LAMMPS first" >&2; exit 1; }
 [ -x "$dem" ] || { echo "strong-scaling: $dem is not an executable (build first)" >&2; exit 1; }
-work=$(mktemp -d "${TMPDIR:-/tmp}/sandpile-strong.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-
 pile=${PILE:-}
+if [ -n "$pile" ]; then
+  [ -f "$pile" ] || { echo "strong-scaling: PILE=$pile is not a file" >&2; exit 1; }
+  pile=$(realpath "$pile") # the runs happen in a folder of their own
+fi
+bench_workdir strong
+cd "$work"
+bench_mpi_as_root
+
 if [ -z "$pile" ]; then
   echo "strong-scaling: growing the w = $w pile (1700 time units at T = 0.025; tens of minutes)" >&2
   "$dem" --mode lammps --floor-discs "$w" --duration 1700 -T 0.025 -H 20 \
@@ -46,12 +49,12 @@ if [ -z "$pile" ]; then
   pile=$PWD/pile.ckpt
 fi
 "$dem" --mode lammps --initial "$pile" --floor-discs "$w" --duration 0 --formats txt -o zero \
-  --write-lammps-data pile.data --quiet
+  --write-lammps-data pile.data --quiet 2> convert-dem.out ||
+  { echo "strong-scaling: writing the pile's data file failed:" >&2; cat convert-dem.out >&2; exit 1; }
 "$lmp" -in "$repo/bench/reference-dem/lammps-pile.in" -var data pile.data -var feed no \
   -var steps 0 -var save yes -var restart pile.restart -log none -screen convert.out ||
   { echo "strong-scaling: converting the pile failed:" >&2; tail -20 convert.out >&2; exit 1; }
 
-median() { printf '%s\n' "$@" | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 # one run: prints "steps_per_wall_second atoms max_over_mean_Nlocal"
 one_run() { # ranks layout
   local np=$1 layout=$2 launch=() vars=()
@@ -87,13 +90,13 @@ for r in $(seq 1 "$repeats"); do
 done
 echo "atoms: $atoms"
 # shellcheck disable=SC2086
-base=$(median ${rates[1.auto]})
+base=$(median_of ${rates[1.auto]})
 printf '%6s %-12s %14s %10s %11s %22s\n' ranks layout "steps/wall s" speed-up efficiency "max/mean discs a rank"
 for np in $ranks; do
   for layout in $layouts; do
     [ -n "${rates[$np.$layout]:-}" ] || continue
     # shellcheck disable=SC2086
-    m=$(median ${rates[$np.$layout]})
+    m=$(median_of ${rates[$np.$layout]})
     awk -v np="$np" -v l="$layout" -v m="$m" -v b="$base" -v i="${imbalance[$np.$layout]}" \
       -v all="${rates[$np.$layout]}" -v n="$atoms" \
       'BEGIN {printf "%6d %-12s %14.1f %10.2f %11.2f %22.3f   (ns per disc-step per rank %.1f; runs:%s)\n",
